@@ -1,0 +1,106 @@
+// `vibrogas bench`: one engine benchmark case, printed as a JSON object (see README, Performance).
+#include <sys/resource.h>
+
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/version.hpp"
+#include "engine/world.hpp"
+
+namespace vg::app {
+namespace {
+
+struct BenchOptions {
+    std::size_t n = 10000;
+    double eta = 0.3;
+    double alpha = 1.0;
+    std::uint64_t collisions = 2000000;
+    std::uint64_t seed = 1;
+    std::string kase = "periodic";
+    double occupancy = 0.0;  // 0 = engine default
+};
+
+std::uint64_t peak_rss_bytes() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<std::uint64_t>(u.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+WorldDef bench_definition(const BenchOptions& o) {
+    WorldDef d;
+    d.species = {SpeciesDef{}};
+    d.species[0].count = o.n;
+    d.eta0 = o.eta;
+    d.alpha_all = o.alpha;
+    d.seed = o.seed;
+    if (o.occupancy > 0.0) d.engine.cell_occupancy = o.occupancy;
+    if (o.kase == "periodic") {
+        d.bottom.kind = d.top.kind = WallKind::Periodic;
+    } else if (o.kase == "vibrated") {
+        d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
+    } else {
+        throw UsageError("--case must be 'periodic' or 'vibrated', got '" + o.kase + "'");
+    }
+    // Dense starts are placed on a lattice: random insertion slows down long before it jams.
+    if (o.eta > 0.35) d.initial.placement = Placement::Lattice;
+    return d;
+}
+
+int run_bench(const BenchOptions& o) {
+    const WorldDef def = bench_definition(o);
+    if (auto err = check(def)) throw UsageError(err->parameter + ": " + err->message);
+    World world(def);
+    // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
+    world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));
+    const Counters before = world.counters();
+    const auto t0 = std::chrono::steady_clock::now();
+    world.advance_collisions(o.collisions);
+    const auto t1 = std::chrono::steady_clock::now();
+    const Counters& after = world.counters();
+    const double wall_s = std::chrono::duration<double>(t1 - t0).count();
+    const auto coll = after.collisions - before.collisions;
+    const auto events = after.events - before.events;
+    nlohmann::json j;
+    j["case"] = o.kase;
+    j["n"] = world.size();
+    j["eta"] = packing_fraction(world.definition());
+    j["alpha"] = o.alpha;
+    j["seed"] = o.seed;
+    j["collisions"] = coll;
+    j["events"] = events;
+    j["cell_crossings"] = after.cell_crossings - before.cell_crossings;
+    j["wall_hits"] = after.wall_hits - before.wall_hits;
+    j["stale_events"] = after.stale_events - before.stale_events;
+    j["wall_s"] = wall_s;
+    j["collisions_per_s"] = static_cast<double>(coll) / wall_s;
+    j["events_per_collision"] = static_cast<double>(events) / static_cast<double>(coll);
+    j["peak_rss_bytes"] = peak_rss_bytes();
+    j["version"] = kVersion;
+    j["git_revision"] = kGitRevision;
+    std::cout << j.dump() << std::endl;
+    return kExitOk;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& cli, int& exit_code) {
+    auto opts = std::make_shared<BenchOptions>();
+    CLI::App* sub = cli.add_subcommand("bench", "Time the event engine on one case; prints one JSON object");
+    sub->add_option("--n", opts->n, "number of disks")->check(CLI::PositiveNumber);
+    sub->add_option("--eta", opts->eta, "packing fraction")->check(CLI::Range(1e-6, 0.9));
+    sub->add_option("--alpha", opts->alpha, "normal restitution")->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--collisions", opts->collisions, "collisions to time (after a 10% warm-up)")
+        ->check(CLI::PositiveNumber);
+    sub->add_option("--seed", opts->seed, "random seed");
+    sub->add_option("--case", opts->kase, "periodic | vibrated (two sawtooth walls, v0 = 1)")
+        ->check(CLI::IsMember({"periodic", "vibrated"}));
+    sub->add_option("--cell-occupancy", opts->occupancy, "target particles per cell (engine tuning)")
+        ->check(CLI::PositiveNumber);
+    sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });
+}
+
+}  // namespace vg::app

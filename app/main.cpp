@@ -1,0 +1,31 @@
+// vibrogas: event-driven simulations of driven granular gases (Barrat & Trizac, PRE 66, 051303).
+#include <exception>
+#include <iostream>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/version.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App cli{"vibrogas: event-driven MD of vibrated granular gases (inelastic hard disks in 2D)"};
+    cli.set_version_flag("--version", std::string(vg::app::kVersion) + " (" + vg::app::kGitRevision + ")");
+    cli.require_subcommand(1);
+
+    int exit_code = vg::app::kExitOk;
+    vg::app::add_bench_command(cli, exit_code);
+
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // Help and version exit 0; anything else is bad input.
+        const int code = cli.exit(e);
+        return code == 0 ? 0 : vg::app::kExitBadInput;
+    } catch (const vg::app::UsageError& e) {
+        vg::app::print_error(e.what());
+        return vg::app::kExitBadInput;
+    } catch (const std::exception& e) {
+        vg::app::print_error(e.what());
+        return vg::app::kExitRunFailed;
+    }
+    return exit_code;
+}

@@ -1,0 +1,611 @@
+#include "app/run_file.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "app/cli_errors.hpp"
+
+namespace vg::app {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Locating messages: "file:line: key 'a.b': what is wrong".
+
+struct Context {
+    std::string file;
+    std::vector<std::string> set_keys;  // dotted keys given with --set (no source line)
+};
+
+std::string where(const Context& ctx, const toml::node* node, const std::string& key) {
+    if (node != nullptr && node->source().begin.line > 0) {
+        return ctx.file + ":" + std::to_string(node->source().begin.line) + ": key '" + key + "'";
+    }
+    for (const auto& k : ctx.set_keys) {
+        if (key == k || key.starts_with(k + ".") || k.starts_with(key + ".") || k.starts_with(key + "[")) {
+            return "--set " + k;
+        }
+    }
+    return ctx.file + ": key '" + key + "'";
+}
+
+[[noreturn]] void fail(const Context& ctx, const toml::node* node, const std::string& key,
+                       const std::string& what) {
+    throw UsageError(where(ctx, node, key) + ": " + what);
+}
+
+std::string join(const std::string& prefix, std::string_view key) {
+    return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+const char* type_name(const toml::node& n) {
+    switch (n.type()) {
+        case toml::node_type::table: return "a table";
+        case toml::node_type::array: return "an array";
+        case toml::node_type::string: return "a string";
+        case toml::node_type::integer: return "an integer";
+        case toml::node_type::floating_point: return "a number";
+        case toml::node_type::boolean: return "a boolean";
+        default: return "a date/time";
+    }
+}
+
+// A table being read: remembers which keys were used so that any other key is reported.
+class TableReader {
+public:
+    TableReader(const Context& ctx, const toml::table* table, std::string prefix)
+        : ctx_(ctx), table_(table), prefix_(std::move(prefix)) {}
+
+    // Fails on any key not in `allowed`.
+    void only(std::initializer_list<std::string_view> allowed) const {
+        if (table_ == nullptr) return;
+        for (auto&& [k, v] : *table_) {
+            bool ok = false;
+            for (auto a : allowed) ok = ok || (k.str() == a);
+            if (!ok) {
+                std::string list;
+                for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+                if (k.source().begin.line > 0) {
+                    throw UsageError(ctx_.file + ":" + std::to_string(k.source().begin.line) +
+                                     ": unknown key '" + join(prefix_, k.str()) + "' (allowed here: " +
+                                     list + ")");
+                }
+                fail(ctx_, &v, join(prefix_, k.str()), "unknown key (allowed here: " + list + ")");
+            }
+        }
+    }
+
+    const toml::node* get(std::string_view key) const {
+        return table_ == nullptr ? nullptr : table_->get(key);
+    }
+    std::string key(std::string_view k) const { return join(prefix_, k); }
+    const Context& ctx() const { return ctx_; }
+
+    TableReader sub(std::string_view k) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return TableReader(ctx_, nullptr, key(k));
+        if (!n->is_table()) fail(ctx_, n, key(k), std::string("expected a table, found ") + type_name(*n));
+        return TableReader(ctx_, n->as_table(), key(k));
+    }
+
+    void read(std::string_view k, double& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        out = as_double(*n, key(k));
+    }
+    double as_double(const toml::node& n, const std::string& full) const {
+        if (n.is_integer()) return static_cast<double>(n.as_integer()->get());
+        if (n.is_floating_point()) return n.as_floating_point()->get();
+        fail(ctx_, &n, full, std::string("expected a number, found ") + type_name(n));
+    }
+    void read(std::string_view k, int& out) const {
+        std::int64_t v = out;
+        read_int(k, v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+        out = static_cast<int>(v);
+    }
+    void read(std::string_view k, std::uint64_t& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        std::int64_t v = 0;
+        read_int(k, v, 0, std::numeric_limits<std::int64_t>::max());
+        out = static_cast<std::uint64_t>(v);
+    }
+    void read(std::string_view k, std::size_t& out, int /*tag*/) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        std::int64_t v = 0;
+        read_int(k, v, 0, std::numeric_limits<std::int64_t>::max());
+        out = static_cast<std::size_t>(v);
+    }
+    void read_int(std::string_view k, std::int64_t& out, std::int64_t lo, std::int64_t hi) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        if (!n->is_integer()) fail(ctx_, n, key(k), std::string("expected an integer, found ") + type_name(*n));
+        const std::int64_t v = n->as_integer()->get();
+        if (v < lo || v > hi) {
+            fail(ctx_, n, key(k), "value " + std::to_string(v) + " out of range [" + std::to_string(lo) +
+                                      ", " + std::to_string(hi) + "]");
+        }
+        out = v;
+    }
+    void read(std::string_view k, bool& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        if (!n->is_boolean()) fail(ctx_, n, key(k), std::string("expected true or false, found ") + type_name(*n));
+        out = n->as_boolean()->get();
+    }
+    void read(std::string_view k, std::string& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        if (!n->is_string()) fail(ctx_, n, key(k), std::string("expected a string, found ") + type_name(*n));
+        out = n->as_string()->get();
+    }
+    void read(std::string_view k, std::pair<double, double>& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        const toml::array* a = n->as_array();
+        if (a == nullptr || a->size() != 2) fail(ctx_, n, key(k), "expected an array of two numbers [lo, hi]");
+        out = {as_double(*a->get(0), key(k)), as_double(*a->get(1), key(k))};
+        if (!(out.first < out.second)) fail(ctx_, n, key(k), "expected lo < hi");
+    }
+    void read(std::string_view k, std::vector<double>& out) const {
+        const toml::node* n = get(k);
+        if (n == nullptr) return;
+        const toml::array* a = n->as_array();
+        if (a == nullptr) fail(ctx_, n, key(k), std::string("expected an array of numbers, found ") + type_name(*n));
+        out.clear();
+        for (const auto& e : *a) out.push_back(as_double(e, key(k)));
+    }
+
+    // Range checks on values already read (report at the key's line).
+    void require(bool ok, std::string_view k, const std::string& what) const {
+        if (!ok) fail(ctx_, get(k), key(k), what);
+    }
+
+private:
+    const Context& ctx_;
+    const toml::table* table_;
+    std::string prefix_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The world.
+
+WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fallback) {
+    std::string s;
+    r.read(k, s);
+    if (s.empty()) return fallback;
+    if (s == "periodic") return WallKind::Periodic;
+    if (s == "elastic") return WallKind::Elastic;
+    if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
+    if (s == "thermal") return WallKind::Thermal;
+    fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal)");
+}
+
+void read_wall(const TableReader& r, WallDef& wall) {
+    wall.kind = parse_wall_kind(r, "kind", wall.kind);
+    r.read("velocity", wall.velocity);
+    r.read("temperature", wall.temperature);
+    r.read("redraw_tangential", wall.redraw_tangential);
+    r.require(std::isfinite(wall.velocity) && wall.velocity > 0.0, "velocity", "must be > 0");
+    r.require(std::isfinite(wall.temperature) && wall.temperature > 0.0, "temperature", "must be > 0");
+}
+
+// alpha = 0.9 or alpha = [[0.9, 0.8], [0.8, 0.7]] (symmetric, ns x ns).
+void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::vector<double>& matrix,
+                 double lo, double hi) {
+    const toml::node* n = r.get(k);
+    if (n == nullptr) return;
+    if (n->is_number()) {
+        scalar = r.as_double(*n, r.key(k));
+        r.require(scalar >= lo && scalar <= hi, k,
+                  "value out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        matrix.clear();
+        return;
+    }
+    const toml::array* rows = n->as_array();
+    if (rows == nullptr) fail(r.ctx(), n, r.key(k), std::string("expected a number or an array of arrays, found ") + type_name(*n));
+    const std::size_t ns = rows->size();
+    matrix.assign(ns * ns, 0.0);
+    for (std::size_t i = 0; i < ns; ++i) {
+        const toml::array* row = rows->get(i)->as_array();
+        if (row == nullptr || row->size() != ns) fail(r.ctx(), rows->get(i), r.key(k), "expected a square matrix (one row per species)");
+        for (std::size_t j = 0; j < ns; ++j) {
+            const double v = r.as_double(*row->get(j), r.key(k));
+            if (!(v >= lo && v <= hi)) fail(r.ctx(), row->get(j), r.key(k), "value out of range");
+            matrix[i * ns + j] = v;
+        }
+    }
+    for (std::size_t i = 0; i < ns; ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (matrix[i * ns + j] != matrix[j * ns + i]) fail(r.ctx(), n, r.key(k), "matrix must be symmetric (alpha_ij = alpha_ji)");
+}
+
+void read_world(const TableReader& root, WorldDef& w) {
+    {
+        std::int64_t seed = static_cast<std::int64_t>(w.seed);
+        root.read_int("seed", seed, 0, std::numeric_limits<std::int64_t>::max());
+        w.seed = static_cast<std::uint64_t>(seed);
+    }
+    {
+        const TableReader r = root.sub("box");
+        r.only({"lx", "ly", "eta0", "aspect"});
+        r.read("lx", w.lx);
+        r.read("ly", w.ly);
+        r.read("eta0", w.eta0);
+        r.read("aspect", w.aspect);
+        r.require(w.lx >= 0.0, "lx", "must be >= 0 (0 = from eta0)");
+        r.require(w.ly >= 0.0, "ly", "must be >= 0 (0 = from eta0)");
+        r.require((w.lx > 0.0) == (w.ly > 0.0), w.lx > 0.0 ? "ly" : "lx", "give both lx and ly, or neither");
+        r.require(w.eta0 > 0.0 && w.eta0 < 0.9069, "eta0", "must be in (0, 0.9069)");
+        r.require(w.aspect > 0.0, "aspect", "must be > 0");
+    }
+    {
+        const TableReader r = root.sub("particles");
+        r.only({"n"});
+        r.read("n", w.n_total, 0);
+    }
+    {
+        const toml::node* n = root.get("species");
+        if (n != nullptr) {
+            const toml::array* arr = n->as_array();
+            if (arr == nullptr || arr->empty() || !arr->is_array_of_tables()) {
+                fail(root.ctx(), n, "species", "expected one or more [[species]] tables");
+            }
+            w.species.clear();
+            for (std::size_t i = 0; i < arr->size(); ++i) {
+                const TableReader r(root.ctx(), arr->get(i)->as_table(), "species[" + std::to_string(i) + "]");
+                r.only({"name", "mass", "diameter", "count", "fraction", "inertia_factor"});
+                SpeciesDef s;
+                r.read("name", s.name);
+                r.read("mass", s.mass);
+                r.read("diameter", s.diameter);
+                r.read("count", s.count, 0);
+                r.read("fraction", s.fraction);
+                r.read("inertia_factor", s.inertia_factor);
+                r.require(s.mass > 0.0, "mass", "must be > 0");
+                r.require(s.diameter > 0.0, "diameter", "must be > 0");
+                r.require(s.fraction >= 0.0 && s.fraction <= 1.0, "fraction", "must be in [0, 1]");
+                r.require(s.inertia_factor > 0.0 && s.inertia_factor <= 1.0, "inertia_factor", "must be in (0, 1]");
+                w.species.push_back(s);
+            }
+        }
+        // A single species given neither count nor fraction is the whole gas.
+        if (w.species.size() == 1 && w.species[0].count == 0 && w.species[0].fraction == 0.0) {
+            w.species[0].fraction = 1.0;
+        }
+    }
+    {
+        const TableReader r = root.sub("restitution");
+        r.only({"alpha", "alpha_t"});
+        read_matrix(r, "alpha", w.alpha_all, w.alpha, 0.0, 1.0);
+        read_matrix(r, "alpha_t", w.alpha_t_all, w.alpha_t, -1.0, 1.0);
+        const std::size_t ns = w.species.size();
+        r.require(w.alpha.empty() || w.alpha.size() == ns * ns, "alpha", "matrix size must match the number of species");
+        r.require(w.alpha_t.empty() || w.alpha_t.size() == ns * ns, "alpha_t", "matrix size must match the number of species");
+    }
+    {
+        const TableReader r = root.sub("walls");
+        r.only({"kind", "velocity", "temperature", "redraw_tangential", "bottom", "top"});
+        WallDef both = w.bottom;
+        read_wall(r, both);
+        w.bottom = both;
+        w.top = both;
+        const TableReader b = r.sub("bottom");
+        b.only({"kind", "velocity", "temperature", "redraw_tangential"});
+        read_wall(b, w.bottom);
+        const TableReader t = r.sub("top");
+        t.only({"kind", "velocity", "temperature", "redraw_tangential"});
+        read_wall(t, w.top);
+        if ((w.bottom.kind == WallKind::Periodic) != (w.top.kind == WallKind::Periodic)) {
+            fail(r.ctx(), r.get("bottom") ? r.get("bottom") : r.get("top"), "walls",
+                 "periodic in y needs both walls periodic");
+        }
+    }
+    {
+        const TableReader r = root.sub("initial");
+        r.only({"temperature", "placement"});
+        r.read("temperature", w.initial.temperature);
+        r.require(w.initial.temperature > 0.0, "temperature", "must be > 0");
+        std::string p;
+        r.read("placement", p);
+        if (p == "random") w.initial.placement = Placement::Random;
+        else if (p == "lattice") w.initial.placement = Placement::Lattice;
+        else if (!p.empty()) fail(r.ctx(), r.get("placement"), r.key("placement"), "unknown placement '" + p + "' (random, lattice)");
+    }
+    {
+        const TableReader r = root.sub("engine");
+        r.only({"validate_every", "overlap_tolerance", "cell_occupancy"});
+        r.read("validate_every", w.engine.validate_every);
+        r.read("overlap_tolerance", w.engine.overlap_tolerance);
+        r.read("cell_occupancy", w.engine.cell_occupancy);
+        r.require(w.engine.overlap_tolerance >= 0.0, "overlap_tolerance", "must be >= 0");
+        r.require(w.engine.cell_occupancy > 0.0, "cell_occupancy", "must be > 0");
+    }
+}
+
+void read_run_control(const TableReader& root, RunFile& run) {
+    {
+        const TableReader r = root.sub("steady");
+        r.only({"window_time", "windows", "tolerance", "min_time", "max_time"});
+        auto& s = run.steady;
+        r.read("window_time", s.window_time);
+        r.read("windows", s.windows);
+        r.read("tolerance", s.tolerance);
+        r.read("min_time", s.min_time);
+        r.read("max_time", s.max_time);
+        r.require(s.window_time >= 0.0, "window_time", "must be >= 0 (0 = derived)");
+        r.require(s.windows >= 1 && s.windows <= 1000, "windows", "must be in [1, 1000]");
+        r.require(s.tolerance > 0.0 && s.tolerance < 1.0, "tolerance", "must be in (0, 1)");
+        r.require(s.min_time >= 0.0, "min_time", "must be >= 0");
+        r.require(s.max_time >= 0.0, "max_time", "must be >= 0 (0 = 50 windows)");
+    }
+    {
+        const TableReader r = root.sub("average");
+        r.only({"time", "collisions", "sample_interval", "blocks"});
+        auto& a = run.average;
+        r.read("time", a.time);
+        r.read("collisions", a.collisions);
+        r.read("sample_interval", a.sample_interval);
+        r.read("blocks", a.blocks);
+        r.require(a.time >= 0.0, "time", "must be >= 0");
+        r.require(a.sample_interval >= 0.0, "sample_interval", "must be >= 0 (0 = derived)");
+        r.require(a.blocks >= 2 && a.blocks <= 10000, "blocks", "must be in [2, 10000]");
+        if (a.time == 0.0 && a.collisions == 0) a.time = 20000.0;
+    }
+    {
+        const TableReader r = root.sub("observables");
+        r.only({"bins", "mid_cell", "bulk", "flatness", "fit_window", "cy_slices", "cx_slices", "pdf_bins",
+                "pdf_range", "gx", "gx_halfwidth", "alpha1d_range", "tail_range", "beta_range"});
+        auto& o = run.observables;
+        r.read("bins", o.bins);
+        r.read("mid_cell", o.mid_cell);
+        r.read("bulk", o.bulk);
+        r.read("flatness", o.flatness);
+        r.read("fit_window", o.fit_window);
+        r.read("cy_slices", o.cy_slices);
+        r.read("cx_slices", o.cx_slices);
+        r.read("pdf_bins", o.pdf_bins);
+        r.read("pdf_range", o.pdf_range);
+        r.read("gx", o.gx);
+        r.read("gx_halfwidth", o.gx_halfwidth);
+        r.read("alpha1d_range", o.alpha1d_range);
+        r.read("tail_range", o.tail_range);
+        r.read("beta_range", o.beta_range);
+        r.require(o.bins >= 1 && o.bins <= 100000, "bins", "must be in [1, 100000]");
+        auto unit = [](std::pair<double, double> p) { return p.first >= 0.0 && p.second <= 1.0; };
+        r.require(unit(o.mid_cell), "mid_cell", "must lie within [0, 1] (units of L)");
+        r.require(unit(o.bulk), "bulk", "must lie within [0, 1] (units of L)");
+        r.require(unit(o.flatness), "flatness", "must lie within [0, 1] (units of L)");
+        r.require(unit(o.fit_window), "fit_window", "must lie within [0, 1] (units of L)");
+        r.require(o.cy_slices >= 1 && o.cy_slices <= 1000, "cy_slices", "must be in [1, 1000]");
+        r.require(o.cx_slices >= 1 && o.cx_slices <= 1000, "cx_slices", "must be in [1, 1000]");
+        r.require(o.pdf_bins >= 2 && o.pdf_bins <= 100000, "pdf_bins", "must be in [2, 100000]");
+        r.require(o.pdf_range > 0.0, "pdf_range", "must be > 0");
+        for (double g : o.gx) r.require(g > 0.0, "gx", "windows must be > 0");
+        r.require(o.gx_halfwidth > 0.0 && o.gx_halfwidth < 1.0, "gx_halfwidth", "must be in (0, 1)");
+        r.require(o.tail_range.first >= 1.0, "tail_range", "the tail starts at alpha_1d >= 1");
+        r.require(o.beta_range.first >= 0.0, "beta_range", "beta is >= 0");
+    }
+    {
+        const TableReader r = root.sub("output");
+        r.only({"dir", "progress", "progress_interval"});
+        r.read("dir", run.output.dir);
+        std::string p;
+        r.read("progress", p);
+        if (p == "auto") run.output.progress = ProgressMode::Auto;
+        else if (p == "bar") run.output.progress = ProgressMode::Bar;
+        else if (p == "lines") run.output.progress = ProgressMode::Lines;
+        else if (p == "none") run.output.progress = ProgressMode::None;
+        else if (!p.empty()) fail(r.ctx(), r.get("progress"), r.key("progress"), "unknown progress mode '" + p + "' (auto, bar, lines, none)");
+        r.read("progress_interval", run.output.progress_interval);
+        r.require(run.output.progress_interval > 0.0, "progress_interval", "must be > 0");
+        r.require(!run.output.dir.empty(), "dir", "must not be empty");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// --set key=value
+
+// Splits "walls.bottom.kind" / "species[1].mass" into path components; an index is "[n]".
+std::vector<std::string> split_key(const std::string& key) {
+    std::vector<std::string> out;
+    std::string cur;
+    for (std::size_t i = 0; i < key.size(); ++i) {
+        const char c = key[i];
+        if (c == '.') {
+            if (!cur.empty()) out.push_back(cur);
+            cur.clear();
+        } else if (c == '[') {
+            if (!cur.empty()) out.push_back(cur);
+            cur = "[";
+        } else if (c == ']') {
+            cur += c;
+            out.push_back(cur);
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) out.push_back(cur);
+    return out;
+}
+
+void apply_override(toml::table& root, const std::string& assignment) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw UsageError("--set " + assignment + ": expected key=value");
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    toml::table parsed;
+    bool is_toml = true;
+    try {
+        parsed = toml::parse("v = " + text);
+    } catch (const toml::parse_error&) {
+        is_toml = false;
+    }
+    const auto path = split_key(key);
+    if (path.empty()) throw UsageError("--set " + assignment + ": empty key");
+
+    toml::node* cur = &root;
+    for (std::size_t p = 0; p + 1 < path.size(); ++p) {
+        const std::string& part = path[p];
+        if (part.front() == '[') {
+            toml::array* arr = cur->as_array();
+            const long idx = std::strtol(part.c_str() + 1, nullptr, 10);
+            if (arr == nullptr || idx < 0 || static_cast<std::size_t>(idx) > arr->size()) {
+                throw UsageError("--set " + key + ": no such element " + part);
+            }
+            if (static_cast<std::size_t>(idx) == arr->size()) arr->push_back(toml::table{});
+            cur = arr->get(static_cast<std::size_t>(idx));
+        } else {
+            toml::table* t = cur->as_table();
+            if (t == nullptr) throw UsageError("--set " + key + ": '" + part + "' is not a table");
+            if (t->get(part) == nullptr) {
+                // An index next means an array of tables.
+                if (path[p + 1].front() == '[') t->insert(part, toml::array{});
+                else t->insert(part, toml::table{});
+            }
+            cur = t->get(part);
+        }
+    }
+    toml::table* t = cur->as_table();
+    if (t == nullptr || path.back().front() == '[') throw UsageError("--set " + key + ": not a key of a table");
+    if (is_toml) {
+        t->insert_or_assign(path.back(), *parsed.get("v"));
+    } else {
+        t->insert_or_assign(path.back(), text);
+    }
+}
+
+// Engine parameter names (DefinitionError::parameter) -> run-file keys.
+std::string run_file_key(const std::string& parameter) {
+    static const std::map<std::string, std::string> keys = {
+        {"alpha", "restitution.alpha"}, {"alpha_t", "restitution.alpha_t"},
+        {"alpha_all", "restitution.alpha"}, {"alpha_t_all", "restitution.alpha_t"},
+        {"lx", "box.lx"}, {"ly", "box.ly"}, {"eta0", "box.eta0"}, {"aspect", "box.aspect"},
+        {"n_total", "particles.n"}, {"species", "species"}, {"seed", "seed"},
+        {"initial.temperature", "initial.temperature"}, {"initial.placement", "initial.placement"},
+        {"bottom", "walls.bottom"}, {"top", "walls.top"},
+    };
+    if (auto it = keys.find(parameter); it != keys.end()) return it->second;
+    if (parameter.starts_with("bottom.") || parameter.starts_with("top.")) return "walls." + parameter;
+    if (parameter.starts_with("engine.") || parameter.starts_with("species")) return parameter;
+    return parameter;
+}
+
+RunFile build(const toml::table& table, const std::string& name, const std::vector<std::string>& overrides) {
+    Context ctx{name, {}};
+    for (const auto& o : overrides) ctx.set_keys.push_back(o.substr(0, o.find('=')));
+    RunFile run;
+    run.path = name;
+    const TableReader root(ctx, &table, "");
+    root.only({"title", "seed", "box", "particles", "species", "restitution", "walls", "initial", "engine",
+               "steady", "average", "observables", "output"});
+    root.read("title", run.title);
+    read_world(root, run.world);
+    read_run_control(root, run);
+    if (auto err = check(run.world)) {
+        const std::string key = run_file_key(err->parameter);
+        // Point at the line of the key when the file has it.
+        const toml::node* at = table.at_path(key).node();
+        throw UsageError(where(ctx, at, key) + ": " + err->message + " (parameter " + err->parameter + ")");
+    }
+    return run;
+}
+
+}  // namespace
+
+RunFile parse_run_file(const std::string& toml_text, const std::string& name,
+                       const std::vector<std::string>& set_overrides) {
+    toml::table table;
+    try {
+        table = toml::parse(toml_text, name);
+    } catch (const toml::parse_error& e) {
+        throw UsageError(name + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
+                         std::string(e.description()));
+    }
+    for (const auto& o : set_overrides) apply_override(table, o);
+    return build(table, name, set_overrides);
+}
+
+RunFile load_run_file(const std::string& path, const std::vector<std::string>& set_overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError(path + ": cannot read run file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse_run_file(text.str(), path, set_overrides);
+}
+
+const char* to_string(WallKind kind) {
+    switch (kind) {
+        case WallKind::Periodic: return "periodic";
+        case WallKind::Elastic: return "elastic";
+        case WallKind::Sawtooth: return "sawtooth";
+        case WallKind::Thermal: return "thermal";
+    }
+    return "?";
+}
+
+namespace {
+nlohmann::json wall_json(const WallDef& w) {
+    return {{"kind", to_string(w.kind)}, {"velocity", w.velocity}, {"temperature", w.temperature},
+            {"redraw_tangential", w.redraw_tangential}};
+}
+nlohmann::json pair_json(std::pair<double, double> p) { return nlohmann::json::array({p.first, p.second}); }
+const char* to_string(ProgressMode m) {
+    switch (m) {
+        case ProgressMode::Auto: return "auto";
+        case ProgressMode::Bar: return "bar";
+        case ProgressMode::Lines: return "lines";
+        case ProgressMode::None: return "none";
+    }
+    return "?";
+}
+}  // namespace
+
+nlohmann::json to_json(const RunFile& run) {
+    const WorldDef& w = run.world;
+    nlohmann::json species = nlohmann::json::array();
+    for (const auto& s : w.species) {
+        species.push_back({{"name", s.name}, {"mass", s.mass}, {"diameter", s.diameter}, {"count", s.count},
+                           {"fraction", s.fraction}, {"inertia_factor", s.inertia_factor}});
+    }
+    nlohmann::json j;
+    j["title"] = run.title;
+    j["seed"] = w.seed;
+    j["box"] = {{"lx", w.lx}, {"ly", w.ly}, {"eta0", w.eta0}, {"aspect", w.aspect}};
+    j["particles"] = {{"n", w.n_total}};
+    j["species"] = species;
+    j["restitution"] = {{"alpha", w.alpha.empty() ? nlohmann::json(w.alpha_all) : nlohmann::json(w.alpha)},
+                        {"alpha_t", w.alpha_t.empty() ? nlohmann::json(w.alpha_t_all) : nlohmann::json(w.alpha_t)}};
+    j["walls"] = {{"bottom", wall_json(w.bottom)}, {"top", wall_json(w.top)}};
+    j["initial"] = {{"temperature", w.initial.temperature},
+                    {"placement", w.initial.placement == Placement::Random ? "random" : "lattice"}};
+    j["engine"] = {{"validate_every", w.engine.validate_every}, {"overlap_tolerance", w.engine.overlap_tolerance},
+                   {"cell_occupancy", w.engine.cell_occupancy}};
+    j["steady"] = {{"window_time", run.steady.window_time}, {"windows", run.steady.windows},
+                   {"tolerance", run.steady.tolerance}, {"min_time", run.steady.min_time},
+                   {"max_time", run.steady.max_time}};
+    j["average"] = {{"time", run.average.time}, {"collisions", run.average.collisions},
+                    {"sample_interval", run.average.sample_interval}, {"blocks", run.average.blocks}};
+    const auto& o = run.observables;
+    j["observables"] = {{"bins", o.bins}, {"mid_cell", pair_json(o.mid_cell)}, {"bulk", pair_json(o.bulk)},
+                        {"flatness", pair_json(o.flatness)}, {"fit_window", pair_json(o.fit_window)},
+                        {"cy_slices", o.cy_slices}, {"cx_slices", o.cx_slices}, {"pdf_bins", o.pdf_bins},
+                        {"pdf_range", o.pdf_range}, {"gx", o.gx}, {"gx_halfwidth", o.gx_halfwidth},
+                        {"alpha1d_range", pair_json(o.alpha1d_range)}, {"tail_range", pair_json(o.tail_range)},
+                        {"beta_range", pair_json(o.beta_range)}};
+    j["output"] = {{"dir", run.output.dir}, {"progress", to_string(run.output.progress)},
+                   {"progress_interval", run.output.progress_interval}};
+    return j;
+}
+
+}  // namespace vg::app

@@ -1,0 +1,103 @@
+#pragma once
+// Run files: a TOML description of one simulation (the world, how to reach and detect the steady
+// state, how long to average, what to measure, where to write), turned into typed definitions.
+//
+// Layout (every key optional; assets/presets/default.toml shows them all with their defaults):
+//   seed = 1                      title = "..."
+//   [box]          lx, ly | eta0, aspect
+//   [particles]    n                              (total, used with species fractions)
+//   [[species]]    name, mass, diameter, count | fraction, inertia_factor
+//   [restitution]  alpha, alpha_t                 (scalar, or an ns x ns array of arrays)
+//   [walls]        kind, velocity, temperature, redraw_tangential   (both walls)
+//   [walls.bottom] / [walls.top]  the same keys, overriding [walls] for one side
+//   [initial]      temperature, placement ("random" | "lattice")
+//   [engine]       validate_every, overlap_tolerance, cell_occupancy
+//   [steady]       window_time, windows, tolerance, min_time, max_time
+//   [average]      time, collisions, sample_interval, blocks
+//   [observables]  bins, mid_cell, bulk, fit_window, cy_slices, gx, gx_halfwidth, ...
+//   [output]       dir, progress ("auto" | "bar" | "lines" | "none"), progress_interval
+//
+// Overrides "--set key=value" use dotted keys ("walls.bottom.kind=thermal", "species[1].mass=3");
+// the value is read as a TOML value, or as a string when it is not one (so kind=thermal works).
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine/world_def.hpp"
+
+namespace vg::app {
+
+// Steady-state criterion (see run_command.cpp): consecutive windows of `window_time`; the state is
+// steady once, over the last `windows` windows, the total kinetic energy per window (time average)
+// changes by less than `tolerance` (relative) from one window to the next AND the energy balance
+// residual |injected - dissipated| / injected of each window is below `tolerance`. Averaging
+// starts then, or at `max_time` at the latest (the manifest says which).
+struct SteadyStateDef {
+    double window_time = 0.0;   // simulated time per window; 0 = derived (about 20 mean free times)
+    int windows = 3;            // consecutive stationary windows required (>= 1)
+    double tolerance = 0.05;    // relative tolerance on window-to-window KE change and on balance
+    double min_time = 0.0;      // never start averaging before this time
+    double max_time = 0.0;      // cap: start averaging at this time regardless; 0 = 50 windows
+};
+
+struct AverageDef {
+    double time = 0.0;              // simulated averaging time (used when > 0)
+    std::uint64_t collisions = 0;   // or a number of pair collisions (used when time == 0)
+    double sample_interval = 0.0;   // sim time between profile samples; 0 = derived
+    int blocks = 10;                // blocks for the error bars (block averaging, >= 2)
+};
+
+struct ObservablesDef {
+    int bins = 50;                                  // y slices of the profiles
+    std::pair<double, double> mid_cell{0.4, 0.6};   // pooled "mid-cell" region, in units of L
+    std::pair<double, double> bulk{0.2, 0.8};       // bulk region of P(c_x) and P_yy flatness
+    std::pair<double, double> flatness{0.1, 0.9};   // region of the P_yy flatness measure
+    std::pair<double, double> fit_window{0.5, 0.8}; // y window of the eq. (8) fit
+    int cy_slices = 5;                              // height slices of P(c_y) over [0, L/2]
+    int cx_slices = 5;                              // height slices of P(c_x) over [0, L/2]
+    int pdf_bins = 200;                             // bins of the rescaled velocity PDFs
+    double pdf_range = 6.0;                         // |c| range of the velocity PDFs
+    std::vector<double> gx{0.2, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0};  // mu(alpha_1d | g_x) windows
+    double gx_halfwidth = 0.1;                      // relative half-width of each g_x window
+    std::pair<double, double> alpha1d_range{-10.0, 10.0};  // linear histogram of alpha_1d
+    std::pair<double, double> tail_range{2.0, 50.0};       // alpha_1d > 1 tail fit range
+    std::pair<double, double> beta_range{0.0, 3.0};
+};
+
+enum class ProgressMode { Auto, Bar, Lines, None };
+
+struct OutputDef {
+    std::string dir = "out";
+    ProgressMode progress = ProgressMode::Auto;
+    double progress_interval = 2.0;   // wall-clock seconds between progress lines
+};
+
+struct RunFile {
+    std::string path;     // file it was read from
+    std::string title;
+    WorldDef world;       // checked with vg::check(); not resolved
+    SteadyStateDef steady;
+    AverageDef average;
+    ObservablesDef observables;
+    OutputDef output;
+};
+
+// Reads and validates a run file, applying "key=value" overrides in order. Throws UsageError with
+// one line naming file:line and key (or "--set key") for malformed TOML, unknown keys, wrong types
+// and out-of-range values, and naming the parameter when vg::check() refuses the world.
+RunFile load_run_file(const std::string& path, const std::vector<std::string>& set_overrides);
+
+// The same from TOML text (tests; `name` stands in for the file name in messages).
+RunFile parse_run_file(const std::string& toml_text, const std::string& name,
+                       const std::vector<std::string>& set_overrides);
+
+// Every parameter after defaults, for the run manifest.
+nlohmann::json to_json(const RunFile& run);
+
+const char* to_string(WallKind kind);
+
+}  // namespace vg::app

@@ -1,0 +1,74 @@
+#include "engine/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vg {
+namespace {
+
+std::uint32_t cells_along(double length, double side_min, double side_target, std::uint32_t at_least) {
+    const auto most = static_cast<std::uint32_t>(std::floor(length / side_min));
+    const auto wanted = static_cast<std::uint32_t>(std::floor(length / std::max(side_min, side_target)));
+    return std::max(std::min(at_least, most), std::max<std::uint32_t>(wanted, 1));
+}
+
+}  // namespace
+
+void CellGrid::build(double lx, double ly, bool periodic_y, double side_min, double side_target, std::size_t n) {
+    lx_ = lx;
+    ly_ = ly;
+    periodic_y_ = periodic_y;
+    // Periodic directions need three distinct cells so the 3x3 neighbourhood has no repeats.
+    nx_ = cells_along(lx, side_min, side_target, 3);
+    ny_ = cells_along(ly, side_min, side_target, periodic_y ? 3 : 1);
+    cw_ = lx / nx_;
+    ch_ = ly / ny_;
+    head_.assign(static_cast<std::size_t>(nx_) * ny_, kNone);
+    next_.assign(n, kNone);
+    prev_.assign(n, kNone);
+}
+
+std::uint32_t CellGrid::cell_at(Vec2 r) const {
+    auto x = static_cast<std::int64_t>(std::floor(r.x / cw_));
+    auto y = static_cast<std::int64_t>(std::floor(r.y / ch_));
+    x = std::clamp<std::int64_t>(x, 0, nx_ - 1);
+    y = std::clamp<std::int64_t>(y, 0, ny_ - 1);
+    return index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
+}
+
+void CellGrid::insert(std::uint32_t id, std::uint32_t cell) {
+    const std::uint32_t h = head_[cell];
+    next_[id] = h;
+    prev_[id] = kNone;
+    if (h != kNone) prev_[h] = id;
+    head_[cell] = id;
+}
+
+void CellGrid::remove(std::uint32_t id, std::uint32_t cell) {
+    const std::uint32_t p = prev_[id], q = next_[id];
+    if (p != kNone) next_[p] = q;
+    else head_[cell] = q;
+    if (q != kNone) prev_[q] = p;
+}
+
+int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const {
+    const std::uint32_t x = cx(cell), y = cy(cell);
+    const std::uint32_t xs[3] = {x == 0 ? nx_ - 1 : x - 1, x, x + 1 == nx_ ? 0 : x + 1};
+    std::uint32_t ys[3];
+    int nyn = 0;
+    if (periodic_y_) {
+        ys[nyn++] = y == 0 ? ny_ - 1 : y - 1;
+        ys[nyn++] = y;
+        ys[nyn++] = y + 1 == ny_ ? 0 : y + 1;
+    } else {
+        if (y > 0) ys[nyn++] = y - 1;
+        ys[nyn++] = y;
+        if (y + 1 < ny_) ys[nyn++] = y + 1;
+    }
+    int k = 0;
+    for (int a = 0; a < nyn; ++a)
+        for (int b = 0; b < 3; ++b) out[k++] = index(xs[b], ys[a]);
+    return k;
+}
+
+}  // namespace vg

@@ -1,0 +1,56 @@
+#pragma once
+// Cell list for neighbour search.
+//
+// Design note. The box is cut into nx x ny cells no smaller than the largest diameter, so a
+// particle can only touch particles in its own and the 8 surrounding cells before it leaves its
+// cell; leaving is itself an event (a cell crossing) after which its neighbourhood is rescanned.
+// In dilute gases (the paper's eta0 = 0.015-0.04) crossings would outnumber collisions if cells
+// were one diameter wide, so the side is chosen for a target mean occupancy (a few particles per
+// cell): fewer crossings for a few more pair tests, which are much cheaper than events. Cells hold
+// intrusive doubly linked lists so insertion and removal are O(1) with no allocation. x is always
+// periodic; y is periodic or bounded by walls. Membership is decided by the crossing events, never
+// recomputed from positions, so rounding cannot make a particle disappear from its neighbourhood.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/vec2.hpp"
+
+namespace vg {
+
+class CellGrid {
+public:
+    static constexpr std::uint32_t kNone = 0xffffffffu;
+
+    // side_min: smallest allowed cell side (largest diameter); side_target: wanted side.
+    void build(double lx, double ly, bool periodic_y, double side_min, double side_target, std::size_t n);
+
+    std::uint32_t nx() const { return nx_; }
+    std::uint32_t ny() const { return ny_; }
+    double cell_width() const { return cw_; }
+    double cell_height() const { return ch_; }
+    std::uint32_t cell_at(Vec2 r) const;  // for initial insertion only
+    std::uint32_t cx(std::uint32_t cell) const { return cell % nx_; }
+    std::uint32_t cy(std::uint32_t cell) const { return cell / nx_; }
+    std::uint32_t index(std::uint32_t x, std::uint32_t y) const { return y * nx_ + x; }
+    double x_lo(std::uint32_t x) const { return x * cw_; }
+    double x_hi(std::uint32_t x) const { return x + 1 == nx_ ? lx_ : (x + 1) * cw_; }
+    double y_lo(std::uint32_t y) const { return y * ch_; }
+    double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? ly_ : (y + 1) * ch_; }
+
+    void insert(std::uint32_t id, std::uint32_t cell);
+    void remove(std::uint32_t id, std::uint32_t cell);
+    std::uint32_t head(std::uint32_t cell) const { return head_[cell]; }
+    std::uint32_t next(std::uint32_t id) const { return next_[id]; }
+
+    // The up-to-9 distinct cells around `cell` (itself included); returns how many.
+    int neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const;
+
+private:
+    double lx_ = 0, ly_ = 0, cw_ = 0, ch_ = 0;
+    bool periodic_y_ = false;
+    std::uint32_t nx_ = 0, ny_ = 0;
+    std::vector<std::uint32_t> head_, next_, prev_;
+};
+
+}  // namespace vg

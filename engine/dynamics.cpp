@@ -1,0 +1,264 @@
+#include "engine/dynamics.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/kernels/pair_time.hpp"
+#include "engine/kernels/wall_law.hpp"
+#include "engine/world.hpp"
+
+namespace vg {
+namespace {
+
+inline void drift(Particle& a, double now) {
+    a.r += a.v * (now - a.t);
+    a.t = now;
+}
+
+inline double wrap_delta(double d, double l) {
+    if (d > 0.5 * l) return d - l;
+    if (d < -0.5 * l) return d + l;
+    return d;
+}
+
+inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
+    Vec2 d = ri - rj;
+    d.x = wrap_delta(d.x, s.lx);
+    if (s.periodic_y) d.y = wrap_delta(d.y, s.ly);
+    return d;
+}
+
+// Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time.
+Event own_event(const WorldState& s, const Particle& a) {
+    Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
+    const CellGrid& g = s.grid;
+    const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
+    if (a.v.x > 0.0) {
+        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
+    } else if (a.v.x < 0.0) {
+        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::MinusX};
+    }
+    double ty = kNever;
+    Exit ey = Exit::PlusY;
+    if (a.v.y > 0.0 && (s.periodic_y || cy + 1 < g.ny())) {
+        ty = std::max(0.0, (g.y_hi(cy) - a.r.y) / a.v.y);
+        ey = Exit::PlusY;
+    } else if (a.v.y < 0.0 && (s.periodic_y || cy > 0)) {
+        ty = std::max(0.0, (g.y_lo(cy) - a.r.y) / a.v.y);
+        ey = Exit::MinusY;
+    }
+    if (s.now + ty < e.time) e = {s.now + ty, 0, 0, EventKind::CellCross, ey};
+    if (!s.periodic_y) {
+        const double rad = s.radius_of[a.species];
+        const double tb = bottom_wall_time(a.r.y, a.v.y, rad);
+        if (s.now + tb < e.time) e = {s.now + tb, 0, 0, EventKind::WallBottom, Exit::MinusY};
+        const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad);
+        if (s.now + tt < e.time) e = {s.now + tt, 0, 0, EventKind::WallTop, Exit::PlusY};
+    }
+    return e;
+}
+
+void predict(WorldState& s, std::uint32_t i) {
+    Particle& a = s.p[i];
+    drift(a, s.now);
+    Event best = own_event(s, a);
+    std::uint32_t cells[9];
+    const int nc = s.grid.neighbourhood(a.cell, cells);
+    const PairTable* row = &s.pairs[a.species * s.ns];
+    for (int c = 0; c < nc; ++c) {
+        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = s.grid.next(j)) {
+            if (j == i) continue;
+            const Particle& b = s.p[j];
+            const Vec2 rb = b.r + b.v * (s.now - b.t);
+            const double dt = pair_collision_time(separation(s, a.r, rb), a.v - b.v, row[b.species].sigma);
+            const double tc = s.now + dt;
+            if (tc < best.time && tc < s.ev[j].time) best = {tc, j, b.count, EventKind::Collision, Exit::MinusX};
+        }
+    }
+    s.ev[i] = best;
+    s.queue.update(i, best.time);
+    if (best.kind == EventKind::Collision) {
+        const std::uint32_t j = best.partner;
+        s.ev[j] = {best.time, i, a.count, EventKind::Collision, Exit::MinusX};
+        s.queue.update(j, best.time);
+    }
+}
+
+void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
+    Particle& a = s.p[i];
+    Particle& b = s.p[j];
+    drift(a, s.now);
+    drift(b, s.now);
+    const Vec2 dr = separation(s, a.r, b.r);
+    const double dist = norm(dr);
+    const Vec2 n = (1.0 / dist) * dr;
+    const PairTable& pt = s.pair(a.species, b.species);
+    // Relative motion is linear, so d(dr.dv)/dt = |dv|^2 > 0: a grazing pair predicted to meet can
+    // be found receding at contact by rounding. Such a pair is not collided (no impulse).
+    if (dot(a.v - b.v, n) < 0.0) {
+        const PairState pre{a.v, b.v, a.w, b.w};
+        const CollisionOutcome out = s.rough ? collide_rough(pre, n, pt.law)
+                                             : collide_smooth(pre, n, pt.law.m1, pt.law.m2, pt.law.alpha);
+        a.v = out.post.v1;
+        b.v = out.post.v2;
+        a.w = out.post.w1;
+        b.w = out.post.w2;
+        ++a.count;
+        ++b.count;
+        ++s.counters.collisions;
+        s.counters.energy_dissipated += out.energy_loss;
+        s.counters.virial += dot(dr, out.impulse);
+        if (!s.observers.empty()) {
+            CollisionRecord rec;
+            rec.time = s.now;
+            rec.i = i;
+            rec.j = j;
+            rec.r_i = a.r;
+            rec.r_j = a.r - dr;
+            rec.v_i_pre = pre.v1;
+            rec.v_j_pre = pre.v2;
+            rec.v_i_post = a.v;
+            rec.v_j_post = b.v;
+            rec.w_i_pre = pre.w1;
+            rec.w_j_pre = pre.w2;
+            rec.w_i_post = a.w;
+            rec.w_j_post = b.w;
+            rec.impulse = out.impulse;
+            rec.energy_loss = out.energy_loss;
+            for (EventObserver* o : s.observers) o->on_collision(rec);
+        }
+    }
+    s.ev[i].time = kNever;
+    s.ev[j].time = kNever;
+    predict(s, i);
+    predict(s, j);
+}
+
+void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
+    Particle& a = s.p[i];
+    drift(a, s.now);
+    const SpeciesInfo& sp = s.species[a.species];
+    const double rad = s.radius_of[a.species];
+    const WallDef& wall = side == WallSide::Bottom ? s.def.bottom : s.def.top;
+    const double direction = side == WallSide::Bottom ? 1.0 : -1.0;  // into the gas
+    a.r.y = side == WallSide::Bottom ? rad : s.ly - rad;             // exactly at contact
+    const Vec2 pre = a.v;
+    switch (wall.kind) {
+        case WallKind::Elastic: a.v = elastic_wall(a.v); break;
+        case WallKind::Sawtooth: a.v = sawtooth_wall(a.v, direction * wall.velocity); break;
+        case WallKind::Thermal:
+            a.v = thermal_wall(a.v, direction, wall.temperature, sp.mass, wall.redraw_tangential, s.wall_rng);
+            break;
+        case WallKind::Periodic: break;  // unreachable: no wall events in a periodic box
+    }
+    ++a.count;
+    ++s.counters.wall_hits;
+    const double de = 0.5 * sp.mass * (norm2(a.v) - norm2(pre));
+    const double dpy = sp.mass * (a.v.y - pre.y);
+    s.counters.energy_injected += de;
+    s.counters.wall_impulse_y[static_cast<int>(side)] += dpy;
+    if (!s.observers.empty()) {
+        const WallRecord rec{s.now, i, side, a.r, pre, a.v, de, dpy};
+        for (EventObserver* o : s.observers) o->on_wall(rec);
+    }
+    predict(s, i);
+}
+
+void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
+    Particle& a = s.p[i];
+    drift(a, s.now);
+    const CellGrid& g = s.grid;
+    std::uint32_t x = g.cx(a.cell), y = g.cy(a.cell);
+    switch (exit) {
+        case Exit::PlusX:
+            if (++x == g.nx()) { x = 0; a.r.x -= s.lx; }
+            break;
+        case Exit::MinusX:
+            if (x == 0) { x = g.nx(); a.r.x += s.lx; }
+            --x;
+            break;
+        case Exit::PlusY:
+            if (++y == g.ny()) { y = 0; a.r.y -= s.ly; }
+            break;
+        case Exit::MinusY:
+            if (y == 0) { y = g.ny(); a.r.y += s.ly; }
+            --y;
+            break;
+    }
+    s.grid.remove(i, a.cell);
+    a.cell = g.index(x, y);
+    s.grid.insert(i, a.cell);
+    ++s.counters.cell_crossings;
+    predict(s, i);
+}
+
+}  // namespace
+
+void predict_all(WorldState& s) {
+    for (auto& e : s.ev) e.time = kNever;
+    for (std::uint32_t i = 0; i < s.p.size(); ++i) predict(s, i);
+}
+
+void process_next_event(WorldState& s) {
+    const std::uint32_t i = s.queue.top();
+    const Event e = s.ev[i];
+    s.now = e.time;
+    ++s.counters.events;
+    switch (e.kind) {
+        case EventKind::Collision:
+            if (s.p[e.partner].count != e.partner_count) {
+                ++s.counters.stale_events;
+                predict(s, i);
+            } else {
+                resolve_collision(s, i, e.partner);
+            }
+            break;
+        case EventKind::WallBottom: resolve_wall(s, i, WallSide::Bottom); break;
+        case EventKind::WallTop: resolve_wall(s, i, WallSide::Top); break;
+        case EventKind::CellCross: resolve_crossing(s, i, e.exit); break;
+        case EventKind::None: break;
+    }
+}
+
+void validate_state(const WorldState& s) {
+    const double tol = s.def.engine.overlap_tolerance;
+    auto fail = [&](const std::string& what) {
+        std::ostringstream os;
+        os.precision(17);
+        os << "engine validation failed at t = " << s.now << " after " << s.counters.events << " events: " << what;
+        throw EngineError(os.str());
+    };
+    if (!s.queue.valid()) fail("event calendar heap is inconsistent");
+    const CellGrid& g = s.grid;
+    const double slack_x = 1e-9 * g.cell_width(), slack_y = 1e-9 * g.cell_height();
+    for (std::uint32_t i = 0; i < s.p.size(); ++i) {
+        const Particle& a = s.p[i];
+        const Vec2 r = a.r + a.v * (s.now - a.t);
+        const double rad = s.radius_of[a.species];
+        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y))
+            fail("particle " + std::to_string(i) + " has a non-finite position or velocity");
+        if (!s.periodic_y && (r.y < rad * (1.0 - tol) - slack_y || r.y > s.ly - rad * (1.0 - tol) + slack_y))
+            fail("particle " + std::to_string(i) + " is through a wall (y = " + std::to_string(r.y) + ")");
+        const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
+        if (r.x < g.x_lo(cx) - slack_x || r.x > g.x_hi(cx) + slack_x || r.y < g.y_lo(cy) - slack_y ||
+            r.y > g.y_hi(cy) + slack_y)
+            fail("particle " + std::to_string(i) + " is outside its cell");
+        std::uint32_t cells[9];
+        const int nc = g.neighbourhood(a.cell, cells);
+        for (int c = 0; c < nc; ++c)
+            for (std::uint32_t j = g.head(cells[c]); j != CellGrid::kNone; j = g.next(j)) {
+                if (j <= i) continue;
+                const Particle& b = s.p[j];
+                const Vec2 d = separation(s, r, b.r + b.v * (s.now - b.t));
+                const double sigma = s.pair(a.species, b.species).sigma;
+                if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
+                    std::ostringstream os;
+                    os << "particles " << i << " and " << j << " overlap: distance " << norm(d) << " < " << sigma
+                       << " at (" << r.x << ", " << r.y << ")";
+                    fail(os.str());
+                }
+            }
+    }
+}
+
+}  // namespace vg

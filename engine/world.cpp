@@ -1,0 +1,206 @@
+#include "engine/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "engine/dynamics.hpp"
+#include "engine/initial_state.hpp"
+#include "engine/kernels/pair_time.hpp"
+
+namespace vg {
+namespace {
+
+// Random streams, one per consumer (see derive_seed).
+enum Stream : std::uint64_t { kStreamInitial = 1, kStreamWalls = 2 };
+
+void build_tables(WorldState& s) {
+    const WorldDef& d = s.def;
+    s.ns = d.species.size();
+    s.species.clear();
+    s.radius_of.clear();
+    for (const auto& sp : d.species) {
+        s.species.push_back({sp.name, sp.mass, sp.diameter, sp.inertia_factor * sp.mass * sp.diameter * sp.diameter / 4.0});
+        s.radius_of.push_back(0.5 * sp.diameter);
+    }
+    s.pairs.assign(s.ns * s.ns, {});
+    s.rough = false;
+    for (std::size_t a = 0; a < s.ns; ++a)
+        for (std::size_t b = 0; b < s.ns; ++b) {
+            PairTable& t = s.pairs[a * s.ns + b];
+            t.sigma = 0.5 * (s.species[a].diameter + s.species[b].diameter);
+            t.law = {s.species[a].mass,    s.species[b].mass,    s.species[a].diameter, s.species[b].diameter,
+                     s.species[a].inertia, s.species[b].inertia, d.alpha[a * s.ns + b], d.alpha_t[a * s.ns + b]};
+            s.rough = s.rough || t.law.alpha_t != -1.0;
+        }
+}
+
+void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) {
+        h ^= p[k];
+        h *= 0x100000001b3ULL;
+    }
+}
+
+}  // namespace
+
+World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
+    if (auto err = check(def)) throw std::invalid_argument(err->parameter + ": " + err->message);
+    WorldState& s = *s_;
+    s.def = resolve(def);
+    s.lx = s.def.lx;
+    s.ly = s.def.ly;
+    s.periodic_y = is_periodic_y(s.def);
+    build_tables(s);
+
+    Rng init_rng(derive_seed(s.def.seed, kStreamInitial));
+    s.wall_rng = Rng(derive_seed(s.def.seed, kStreamWalls));
+    InitialState init = make_initial_state(s.def, init_rng);
+
+    const std::size_t n = init.position.size();
+    double max_d = 0.0;
+    for (const auto& sp : s.species) max_d = std::max(max_d, sp.diameter);
+    const double density = static_cast<double>(n) / (s.lx * s.ly);
+    s.grid.build(s.lx, s.ly, s.periodic_y, max_d, std::sqrt(s.def.engine.cell_occupancy / density), n);
+
+    s.p.resize(n);
+    s.ev.assign(n, Event{});
+    for (std::uint32_t i = 0; i < n; ++i) {
+        Particle& a = s.p[i];
+        a.r = init.position[i];
+        a.v = init.velocity[i];
+        a.w = init.omega[i];
+        a.species = init.species[i];
+        a.cell = s.grid.cell_at(a.r);
+        s.grid.insert(i, a.cell);
+    }
+    s.queue.reset(n);
+    predict_all(s);
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+World::World(const World& o) : s_(std::make_unique<WorldState>(*o.s_)) { s_->observers.clear(); }
+World& World::operator=(const World& o) {
+    if (this != &o) {
+        s_ = std::make_unique<WorldState>(*o.s_);
+        s_->observers.clear();
+    }
+    return *this;
+}
+
+const WorldDef& World::definition() const { return s_->def; }
+double World::time() const { return s_->now; }
+std::size_t World::size() const { return s_->p.size(); }
+double World::lx() const { return s_->lx; }
+double World::ly() const { return s_->ly; }
+const Counters& World::counters() const { return s_->counters; }
+
+void World::advance_to(double t) {
+    WorldState& s = *s_;
+    if (!(t >= s.now)) throw std::invalid_argument("advance_to: target time is before the current time");
+    const std::uint64_t every = s.def.engine.validate_every;
+    while (s.queue.top_time() <= t) {
+        process_next_event(s);
+        if (every && s.counters.events % every == 0) validate_state(s);
+    }
+    s.now = t;
+}
+
+std::uint64_t World::advance_events(std::uint64_t n) {
+    WorldState& s = *s_;
+    const std::uint64_t every = s.def.engine.validate_every;
+    std::uint64_t done = 0;
+    for (; done < n && s.queue.top_time() < kNever; ++done) {
+        process_next_event(s);
+        if (every && s.counters.events % every == 0) validate_state(s);
+    }
+    return done;
+}
+
+void World::advance_collisions(std::uint64_t collisions) {
+    WorldState& s = *s_;
+    const std::uint64_t target = s.counters.collisions + collisions;
+    const std::uint64_t every = s.def.engine.validate_every;
+    while (s.counters.collisions < target && s.queue.top_time() < kNever) {
+        process_next_event(s);
+        if (every && s.counters.events % every == 0) validate_state(s);
+    }
+}
+
+Snapshot World::snapshot() const {
+    Snapshot out;
+    fill_snapshot(out);
+    return out;
+}
+
+void World::fill_snapshot(Snapshot& out) const {
+    const WorldState& s = *s_;
+    out.time = s.now;
+    out.lx = s.lx;
+    out.ly = s.ly;
+    out.bottom = s.def.bottom.kind;
+    out.top = s.def.top.kind;
+    out.species = s.species;
+    out.counters = s.counters;
+    const std::size_t n = s.p.size();
+    out.position.resize(n);
+    out.velocity.resize(n);
+    out.omega.resize(n);
+    out.species_of.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Particle& a = s.p[i];
+        Vec2 r = a.r + a.v * (s.now - a.t);
+        if (r.x < 0.0) r.x += s.lx;
+        else if (r.x >= s.lx) r.x -= s.lx;
+        if (s.periodic_y) {
+            if (r.y < 0.0) r.y += s.ly;
+            else if (r.y >= s.ly) r.y -= s.ly;
+        }
+        out.position[i] = r;
+        out.velocity[i] = a.v;
+        out.omega[i] = a.w;
+        out.species_of[i] = a.species;
+    }
+}
+
+double World::kinetic_energy() const {
+    double e = 0.0;
+    for (const Particle& a : s_->p) {
+        const SpeciesInfo& sp = s_->species[a.species];
+        e += 0.5 * (sp.mass * norm2(a.v) + sp.inertia * a.w * a.w);
+    }
+    return e;
+}
+
+Vec2 World::momentum() const {
+    Vec2 p{};
+    for (const Particle& a : s_->p) p += s_->species[a.species].mass * a.v;
+    return p;
+}
+
+void World::validate() const { validate_state(*s_); }
+
+std::uint64_t World::state_hash() const {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    hash_bytes(h, &s_->now, sizeof(double));
+    for (const Particle& a : s_->p) {
+        const double v[6] = {a.r.x, a.r.y, a.v.x, a.v.y, a.w, a.t};
+        hash_bytes(h, v, sizeof v);
+    }
+    return h;
+}
+
+void World::add_observer(EventObserver* observer) {
+    if (observer && std::find(s_->observers.begin(), s_->observers.end(), observer) == s_->observers.end())
+        s_->observers.push_back(observer);
+}
+
+void World::remove_observer(EventObserver* observer) {
+    auto& o = s_->observers;
+    o.erase(std::remove(o.begin(), o.end(), observer), o.end());
+}
+
+}  // namespace vg

@@ -1,0 +1,77 @@
+#pragma once
+// World: the one context object that owns a simulation's state (particles, event calendar, cell
+// list, random stream, counters). No globals: many Worlds may live side by side.
+//
+// Typical use:
+//   vg::World world(def);          // throws std::invalid_argument when check(def) fails
+//   world.add_observer(&stats);    // non-owning
+//   world.advance_to(100.0);       // process every event with time <= 100
+//   vg::Snapshot s = world.snapshot();
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/records.hpp"
+#include "engine/snapshot.hpp"
+#include "engine/world_def.hpp"
+
+namespace vg {
+
+// Raised when the dynamics reaches an impossible state (an overlap, a particle outside the box):
+// a bug or an inelastic collapse, never something a caller should continue from.
+class EngineError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct WorldState;  // internal: engine/world_state.hpp
+
+class World {
+public:
+    explicit World(const WorldDef& def);
+    ~World();
+    World(World&&) noexcept;
+    World& operator=(World&&) noexcept;
+    World(const World&);
+    World& operator=(const World&);
+
+    // The resolved definition (counts, matrices and box size filled in).
+    const WorldDef& definition() const;
+    double time() const;
+    std::size_t size() const;
+    double lx() const;
+    double ly() const;
+
+    // Processes every event with time <= t, then sets the clock to t (t >= time()).
+    void advance_to(double t);
+    // Processes exactly n events (stale ones included); returns the number processed
+    // (fewer only when no event is left, e.g. a single free particle in a periodic box).
+    std::uint64_t advance_events(std::uint64_t n);
+    // Processes events until `collisions` more pair collisions have been resolved.
+    void advance_collisions(std::uint64_t collisions);
+
+    Snapshot snapshot() const;
+    void fill_snapshot(Snapshot& out) const;  // reuses out's storage
+
+    const Counters& counters() const;
+    double kinetic_energy() const;            // translational + rotational
+    Vec2 momentum() const;
+
+    // Full check: no pair overlaps beyond the tolerance, every centre inside the box and in its
+    // cell. Throws EngineError naming time, particles and overlap.
+    void validate() const;
+
+    // FNV-1a hash of the complete dynamical state (positions, velocities, spins, times, clock).
+    std::uint64_t state_hash() const;
+
+    void add_observer(EventObserver* observer);
+    void remove_observer(EventObserver* observer);
+
+private:
+    std::unique_ptr<WorldState> s_;
+};
+
+}  // namespace vg

@@ -1,0 +1,197 @@
+#include "engine/world_def.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace vg {
+namespace {
+
+// Densest packing of equal disks (hexagonal); no box can hold more.
+constexpr double kClosePacking = std::numbers::pi / (2.0 * std::numbers::sqrt3);
+
+std::string fmt(double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+}
+
+std::string species_key(std::size_t i, const char* field) {
+    return "species[" + std::to_string(i) + "]." + field;
+}
+
+std::optional<DefinitionError> check_matrix(const std::vector<double>& m, std::size_t ns, const char* name,
+                                            double lo, double hi) {
+    if (m.empty()) return std::nullopt;
+    if (m.size() != ns * ns)
+        return DefinitionError{name, std::string(name) + " must be an " + std::to_string(ns) + "x" +
+                                         std::to_string(ns) + " matrix (one row per species), got " +
+                                         std::to_string(m.size()) + " entries"};
+    for (std::size_t i = 0; i < ns; ++i)
+        for (std::size_t j = 0; j < ns; ++j) {
+            const double v = m[i * ns + j];
+            if (!(v >= lo && v <= hi))
+                return DefinitionError{name, std::string(name) + "[" + std::to_string(i) + "][" + std::to_string(j) +
+                                                 "] = " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]"};
+            if (m[i * ns + j] != m[j * ns + i])
+                return DefinitionError{name, std::string(name) + " must be symmetric (momentum conservation): [" +
+                                                 std::to_string(i) + "][" + std::to_string(j) + "] != [" +
+                                                 std::to_string(j) + "][" + std::to_string(i) + "]"};
+        }
+    return std::nullopt;
+}
+
+bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>& err) {
+    const std::string key = side;
+    if (w.kind == WallKind::Sawtooth && !(w.velocity > 0.0 && std::isfinite(w.velocity))) {
+        err = DefinitionError{key + ".velocity", "sawtooth wall velocity v0 must be > 0, got " + fmt(w.velocity)};
+        return false;
+    }
+    if (w.kind == WallKind::Thermal && !(w.temperature > 0.0 && std::isfinite(w.temperature))) {
+        err = DefinitionError{key + ".temperature",
+                              "thermal wall temperature T0 must be > 0, got " + fmt(w.temperature)};
+        return false;
+    }
+    return true;
+}
+
+std::vector<std::size_t> resolve_counts(const WorldDef& def) {
+    std::vector<std::size_t> counts(def.species.size(), 0);
+    bool by_fraction = false;
+    for (std::size_t i = 0; i < def.species.size(); ++i) {
+        counts[i] = def.species[i].count;
+        if (def.species[i].count == 0) by_fraction = true;
+    }
+    if (!by_fraction) return counts;
+    // Largest-remainder rounding of n_total * fraction over the species given by fraction.
+    std::size_t fixed = 0;
+    double fsum = 0.0;
+    for (std::size_t i = 0; i < def.species.size(); ++i) {
+        if (def.species[i].count) fixed += def.species[i].count;
+        else fsum += def.species[i].fraction;
+    }
+    const std::size_t rest = def.n_total > fixed ? def.n_total - fixed : 0;
+    std::vector<std::pair<double, std::size_t>> remainders;
+    std::size_t assigned = 0;
+    for (std::size_t i = 0; i < def.species.size(); ++i) {
+        if (def.species[i].count) continue;
+        const double exact = fsum > 0.0 ? static_cast<double>(rest) * def.species[i].fraction / fsum : 0.0;
+        counts[i] = static_cast<std::size_t>(std::floor(exact));
+        assigned += counts[i];
+        remainders.emplace_back(exact - std::floor(exact), i);
+    }
+    std::stable_sort(remainders.begin(), remainders.end(), [](auto a, auto b) { return a.first > b.first; });
+    for (std::size_t k = 0; assigned < rest && k < remainders.size(); ++k, ++assigned) ++counts[remainders[k].second];
+    return counts;
+}
+
+}  // namespace
+
+std::optional<DefinitionError> check(const WorldDef& def) {
+    const std::size_t ns = def.species.size();
+    if (ns == 0) return DefinitionError{"species", "at least one species is needed"};
+    double max_d = 0.0;
+    for (std::size_t i = 0; i < ns; ++i) {
+        const auto& s = def.species[i];
+        if (!(s.mass > 0.0 && std::isfinite(s.mass)))
+            return DefinitionError{species_key(i, "mass"), "mass must be > 0, got " + fmt(s.mass)};
+        if (!(s.diameter > 0.0 && std::isfinite(s.diameter)))
+            return DefinitionError{species_key(i, "diameter"), "diameter must be > 0, got " + fmt(s.diameter)};
+        if (!(s.inertia_factor > 0.0 && s.inertia_factor <= 1.0))
+            return DefinitionError{species_key(i, "inertia_factor"),
+                                   "inertia factor q must be in (0, 1] (1/2 for uniform disks), got " +
+                                       fmt(s.inertia_factor)};
+        if (s.count == 0 && !(s.fraction > 0.0 && s.fraction <= 1.0))
+            return DefinitionError{species_key(i, "count"),
+                                   "give a count >= 1 or a number fraction in (0, 1] with n_total"};
+        max_d = std::max(max_d, s.diameter);
+    }
+    const auto counts = resolve_counts(def);
+    std::size_t n = 0;
+    for (auto c : counts) n += c;
+    if (n < 1) return DefinitionError{"n_total", "the number of particles N must be >= 1"};
+    if (n > (std::size_t{1} << 31))
+        return DefinitionError{"n_total", "N = " + std::to_string(n) + " exceeds the engine's limit of 2^31"};
+    for (std::size_t i = 0; i < ns; ++i)
+        if (counts[i] == 0)
+            return DefinitionError{species_key(i, "fraction"),
+                                   "species " + std::to_string(i) + " gets no particle with n_total = " +
+                                       std::to_string(def.n_total) + "; raise n_total or the fraction"};
+
+    if (def.alpha.empty() && !(def.alpha_all >= 0.0 && def.alpha_all <= 1.0))
+        return DefinitionError{"alpha", "normal restitution alpha must be in [0, 1], got " + fmt(def.alpha_all)};
+    if (def.alpha_t.empty() && !(def.alpha_t_all >= -1.0 && def.alpha_t_all <= 1.0))
+        return DefinitionError{"alpha_t",
+                               "tangential restitution alpha_t must be in [-1, 1], got " + fmt(def.alpha_t_all)};
+    if (auto e = check_matrix(def.alpha, ns, "alpha", 0.0, 1.0)) return e;
+    if (auto e = check_matrix(def.alpha_t, ns, "alpha_t", -1.0, 1.0)) return e;
+
+    if ((def.bottom.kind == WallKind::Periodic) != (def.top.kind == WallKind::Periodic))
+        return DefinitionError{"walls", "periodic y needs both bottom and top set to periodic"};
+    std::optional<DefinitionError> err;
+    if (!wall_ok(def.bottom, "bottom", err) || !wall_ok(def.top, "top", err)) return err;
+
+    if (def.lx == 0.0 && def.ly == 0.0) {
+        if (!(def.eta0 > 0.0 && def.eta0 < kClosePacking))
+            return DefinitionError{"eta0", "packing fraction eta0 must be in (0, " + fmt(kClosePacking) +
+                                               ") (hexagonal close packing), got " + fmt(def.eta0)};
+        if (!(def.aspect > 0.0 && std::isfinite(def.aspect)))
+            return DefinitionError{"aspect", "aspect ratio ly/lx must be > 0, got " + fmt(def.aspect)};
+    } else if (!(def.lx > 0.0 && def.ly > 0.0 && std::isfinite(def.lx) && std::isfinite(def.ly))) {
+        return DefinitionError{"lx", "box sides lx and ly must both be > 0 (or both 0 to derive them from eta0)"};
+    }
+    const WorldDef r = resolve(def);
+    if (r.lx < 3.0 * max_d)
+        return DefinitionError{"lx", "box width lx = " + fmt(r.lx) + " must be at least 3 largest diameters (" +
+                                         fmt(3.0 * max_d) + ") for the periodic cell list"};
+    if (is_periodic_y(r) ? r.ly < 3.0 * max_d : r.ly <= max_d)
+        return DefinitionError{"ly", "box height ly = " + fmt(r.ly) + " is too small for a disk of diameter " +
+                                         fmt(max_d) + (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)" : "")};
+    const double eta = packing_fraction(r);
+    if (!(eta < kClosePacking))
+        return DefinitionError{"eta0", "packing fraction " + fmt(eta) + " is at or beyond close packing (" +
+                                           fmt(kClosePacking) + ")"};
+    if (!(def.initial.temperature > 0.0 && std::isfinite(def.initial.temperature)))
+        return DefinitionError{"initial.temperature",
+                               "initial temperature must be > 0, got " + fmt(def.initial.temperature)};
+    if (!(def.engine.cell_occupancy > 0.0))
+        return DefinitionError{"engine.cell_occupancy", "cell occupancy must be > 0"};
+    if (!(def.engine.overlap_tolerance >= 0.0 && def.engine.overlap_tolerance < 0.1))
+        return DefinitionError{"engine.overlap_tolerance", "overlap tolerance must be in [0, 0.1)"};
+    return std::nullopt;
+}
+
+WorldDef resolve(const WorldDef& def) {
+    WorldDef r = def;
+    const std::size_t ns = def.species.size();
+    const auto counts = resolve_counts(def);
+    r.n_total = 0;
+    for (std::size_t i = 0; i < ns; ++i) {
+        r.species[i].count = counts[i];
+        r.species[i].fraction = 0.0;
+        if (r.species[i].name.empty()) r.species[i].name = std::to_string(i + 1);
+        r.n_total += counts[i];
+    }
+    if (r.alpha.empty()) r.alpha.assign(ns * ns, def.alpha_all);
+    if (r.alpha_t.empty()) r.alpha_t.assign(ns * ns, def.alpha_t_all);
+    if (r.lx == 0.0 && r.ly == 0.0) {
+        double area = 0.0;
+        for (const auto& s : r.species)
+            area += static_cast<double>(s.count) * std::numbers::pi * s.diameter * s.diameter / 4.0;
+        const double box = area / def.eta0;
+        r.lx = std::sqrt(box / def.aspect);
+        r.ly = def.aspect * r.lx;
+    }
+    r.eta0 = packing_fraction(r);
+    return r;
+}
+
+double packing_fraction(const WorldDef& r) {
+    double area = 0.0;
+    for (const auto& s : r.species)
+        area += static_cast<double>(s.count) * std::numbers::pi * s.diameter * s.diameter / 4.0;
+    return area / (r.lx * r.ly);
+}
+
+}  // namespace vg

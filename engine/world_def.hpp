@@ -1,0 +1,90 @@
+#pragma once
+// WorldDef: everything needed to build a World, as plain values with defaults (zero/empty means
+// "derive it"). check() validates it once; the World constructor refuses an invalid one. Parsing of
+// run files lives in app/, never here.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vg {
+
+struct SpeciesDef {
+    std::string name;              // label for outputs ("1", "big", ...); empty = index + 1
+    double mass = 1.0;             // in units of the reference mass
+    double diameter = 1.0;         // in units of the reference diameter
+    std::size_t count = 0;         // number of particles; 0 = use fraction * WorldDef::n_total
+    double fraction = 0.0;         // number fraction, used only when count == 0
+    double inertia_factor = 0.5;   // q in I = q m sigma^2 / 4 (paper App. A; 1/2 for uniform disks)
+};
+
+enum class WallKind {
+    Periodic,  // no wall: y is periodic (both ends must then be Periodic)
+    Elastic,   // specular reflection, v_y' = -v_y
+    Sawtooth,  // vibrating wall of paper III.A(2): fixed position, v_y' = +-2 v0 - v_y
+    Thermal,   // thermal wall of paper III.A(1), outgoing normal speed from the flux Maxwellian
+};
+
+struct WallDef {
+    WallKind kind = WallKind::Sawtooth;
+    double velocity = 1.0;      // v0 of a sawtooth wall (> 0; the sign is set by the side)
+    double temperature = 1.0;   // T0 of a thermal wall
+    bool redraw_tangential = false;  // thermal wall: also draw v_x from the Gaussian at T0
+};
+
+enum class Placement {
+    Random,   // random sequential insertion; fails with a clear error near its packing limit
+    Lattice,  // square lattice filling the box, then melted by the dynamics
+};
+
+struct InitialDef {
+    double temperature = 1.0;  // Gaussian velocities at this temperature, zero total momentum
+    Placement placement = Placement::Random;
+};
+
+struct EngineOptions {
+    std::uint64_t validate_every = 0;   // full overlap/cell check every K events (0 = never)
+    double overlap_tolerance = 1e-9;    // relative overlap a validation accepts (rounding)
+    double cell_occupancy = 2.0;        // target mean number of particles per cell (cells >= sigma_max)
+};
+
+struct WorldDef {
+    std::vector<SpeciesDef> species{SpeciesDef{}};
+    std::size_t n_total = 0;                // used with species fractions
+    // Row-major ns x ns restitution matrices; empty = fill from the scalar below.
+    std::vector<double> alpha;              // normal restitution alpha_ij in [0, 1]
+    std::vector<double> alpha_t;            // tangential restitution in [-1, 1]; -1 = smooth
+    double alpha_all = 1.0;                 // alpha_ij when the matrix is empty
+    double alpha_t_all = -1.0;              // alpha^t_ij when the matrix is empty
+
+    double lx = 0.0;                        // box width; 0 = from eta0 and aspect
+    double ly = 0.0;                        // box height; 0 = from eta0 and aspect
+    double eta0 = 0.04;                     // mean packing fraction, used when lx, ly are 0
+    double aspect = 1.0;                    // ly / lx when derived from eta0
+
+    WallDef bottom{};                       // wall at y = 0
+    WallDef top{};                          // wall at y = ly
+    InitialDef initial{};
+    EngineOptions engine{};
+    std::uint64_t seed = 1;
+};
+
+struct DefinitionError {
+    std::string parameter;  // the setting to change, e.g. "alpha", "species[1].mass", "eta0"
+    std::string message;    // what is wrong and the allowed range
+};
+
+// Returns the first problem found, or nothing when the definition can build a World.
+std::optional<DefinitionError> check(const WorldDef& def);
+
+// A copy with every derived value filled in: counts per species, full matrices, lx and ly.
+// Precondition: check(def) found nothing.
+WorldDef resolve(const WorldDef& def);
+
+// Sum of disk areas over box area for a resolved definition.
+double packing_fraction(const WorldDef& resolved);
+
+inline bool is_periodic_y(const WorldDef& def) { return def.bottom.kind == WallKind::Periodic; }
+
+}  // namespace vg

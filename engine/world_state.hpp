@@ -1,0 +1,71 @@
+#pragma once
+// Internal state of a World. Plain vectors and values only, so the whole state (random stream
+// included) can be copied, hashed and, later, serialised for bit-exact checkpoints.
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/cell_grid.hpp"
+#include "engine/event_queue.hpp"
+#include "engine/kernels/collision_law.hpp"
+#include "engine/records.hpp"
+#include "engine/rng.hpp"
+#include "engine/snapshot.hpp"
+#include "engine/world_def.hpp"
+
+namespace vg {
+
+// A particle in its delayed state: position r at its own time t; it moves freely until its next
+// event. 64 bytes, so one cache line per particle.
+struct Particle {
+    Vec2 r;
+    Vec2 v;
+    double t = 0.0;
+    double w = 0.0;               // angular velocity
+    std::uint32_t species = 0;
+    std::uint32_t cell = 0;
+    std::uint32_t count = 0;      // bumped whenever v or w changes: invalidates partners' events
+    std::uint32_t unused = 0;
+};
+
+enum class EventKind : std::uint8_t { None, Collision, WallBottom, WallTop, CellCross };
+
+// Directions of a cell crossing.
+enum class Exit : std::uint8_t { MinusX, PlusX, MinusY, PlusY };
+
+struct Event {
+    double time = 0.0;
+    std::uint32_t partner = 0;
+    std::uint32_t partner_count = 0;
+    EventKind kind = EventKind::None;
+    Exit exit = Exit::MinusX;
+};
+
+struct PairTable {
+    double sigma = 1.0;        // (sigma_i + sigma_j) / 2
+    PairParams law;
+};
+
+struct WorldState {
+    WorldDef def;              // resolved
+    double lx = 0.0, ly = 0.0;
+    bool periodic_y = false;
+    bool rough = false;
+    std::vector<SpeciesInfo> species;
+    std::vector<double> radius_of;      // per species
+    std::vector<PairTable> pairs;       // ns x ns
+    std::size_t ns = 1;
+
+    std::vector<Particle> p;
+    std::vector<Event> ev;
+    EventQueue queue;
+    CellGrid grid;
+    Rng wall_rng;
+    double now = 0.0;
+    Counters counters;
+    std::vector<EventObserver*> observers;
+
+    const PairTable& pair(std::uint32_t si, std::uint32_t sj) const { return pairs[si * ns + sj]; }
+};
+
+}  // namespace vg
