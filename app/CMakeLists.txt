@@ -9,6 +9,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
   bench_command.cpp
+  run_file.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -1,0 +1,471 @@
+#include "engine/observables/profiles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/observables/block_average.hpp"
+#include "engine/observables/eos.hpp"
+
+namespace vg::obs {
+
+const Column* Profiles::find(std::string_view name) const {
+    for (const auto& c : columns)
+        if (c.name == name) return &c;
+    return nullptr;
+}
+
+const Column& Profiles::at(std::string_view name) const {
+    if (const Column* c = find(name)) return *c;
+    throw std::out_of_range("profile column '" + std::string(name) + "' not present");
+}
+
+const Scalar& RegionValues::at(std::string_view key) const {
+    for (const auto& v : values)
+        if (v.name == key) return v;
+    throw std::out_of_range("region value '" + std::string(key) + "' not present in " + name);
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string species_label(const std::vector<SpeciesInfo>& sp, std::size_t s) {
+    return sp[s].name.empty() ? std::to_string(s + 1) : sp[s].name;
+}
+
+// "T" + "_" + label, built by appends (GCC 12 at -O3 warns falsely on operator+ chains here).
+std::string suffixed(std::string_view base, const std::string& label) {
+    std::string out;
+    out.reserve(base.size() + 1 + label.size());
+    out.append(base);
+    out.push_back('_');
+    out.append(label);
+    return out;
+}
+
+void resize_sums(ProfileSums& s, std::size_t ns, std::size_t bins, std::size_t regions) {
+    s = ProfileSums{};
+    for (auto* v : {&s.n, &s.mvx2, &s.mvy2, &s.mvxvy, &s.iw2, &s.vy}) v->assign(ns * bins, 0.0);
+    for (auto* v : {&s.coll_xx, &s.coll_yy, &s.coll_xy}) v->assign(bins, 0.0);
+    for (auto* v : {&s.rn, &s.rmvx2, &s.rmvy2, &s.riw2}) v->assign(regions * ns, 0.0);
+}
+
+void add_sums(ProfileSums& a, const ProfileSums& b) {
+    a.samples += b.samples;
+    a.duration += b.duration;
+    auto add = [](std::vector<double>& x, const std::vector<double>& y) {
+        for (std::size_t k = 0; k < x.size(); ++k) x[k] += y[k];
+    };
+    add(a.n, b.n);
+    add(a.mvx2, b.mvx2);
+    add(a.mvy2, b.mvy2);
+    add(a.mvxvy, b.mvxvy);
+    add(a.iw2, b.iw2);
+    add(a.vy, b.vy);
+    add(a.coll_xx, b.coll_xx);
+    add(a.coll_yy, b.coll_yy);
+    add(a.coll_xy, b.coll_xy);
+    add(a.rn, b.rn);
+    add(a.rmvx2, b.rmvx2);
+    add(a.rmvy2, b.rmvy2);
+    add(a.riw2, b.riw2);
+    a.wall_impulse[0] += b.wall_impulse[0];
+    a.wall_impulse[1] += b.wall_impulse[1];
+    a.energy_injected += b.energy_injected;
+    a.energy_dissipated += b.energy_dissipated;
+    a.collisions += b.collisions;
+    a.wall_hits += b.wall_hits;
+    a.region_samples += b.region_samples;
+}
+
+double ratio(double a, double b) { return b > 0.0 ? a / b : kNaN; }
+
+// Temperatures of one group of particles from its sums.
+struct Temps {
+    double n = 0, tx = kNaN, ty = kNaN, t = kNaN, tr = kNaN, a = kNaN;
+};
+Temps temps(double n, double mvx2, double mvy2, double iw2) {
+    Temps r;
+    r.n = n;
+    r.tx = ratio(mvx2, n);
+    r.ty = ratio(mvy2, n);
+    r.t = 0.5 * (r.tx + r.ty);
+    r.tr = ratio(iw2, n);
+    r.a = (r.ty - r.tx) / (2.0 * r.t);
+    return r;
+}
+
+// All profile columns from one set of sums (values only).
+std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums& s) {
+    const std::size_t ns = cfg.species.size();
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    const double dy = cfg.ly / static_cast<double>(cfg.bins);
+    const double area = cfg.lx * dy;
+    const double samples = static_cast<double>(s.samples);
+    const double tau = s.duration;
+
+    std::vector<Column> cols;
+    cols.reserve(40 + 8 * ns);  // col() hands out references: no reallocation may happen
+    auto col = [&](const std::string& name) -> std::vector<double>& {
+        cols.push_back(Column{name, std::vector<double>(nb, kNaN), {}});
+        return cols.back().value;
+    };
+
+    // Global packing fraction from the mean number of particles.
+    double eta0 = 0.0;
+    for (std::size_t sp = 0; sp < ns; ++sp) {
+        double nsum = 0.0;
+        for (std::size_t b = 0; b < nb; ++b) nsum += s.n[sp * nb + b];
+        const double sigma = cfg.species[sp].diameter;
+        eta0 += ratio(nsum, samples) * std::numbers::pi / 4.0 * sigma * sigma / (cfg.lx * cfg.ly);
+    }
+
+    auto& rho = col("rho");
+    auto& eta = col("eta");
+    auto& eta_rel = col("eta_over_eta0");
+    auto& T = col("T");
+    auto& Tx = col("Tx");
+    auto& Ty = col("Ty");
+    auto& Tr = col("Tr");
+    auto& A = col("A");
+    auto& uy = col("u_y");
+    auto& p_ideal = col("P_ideal");
+    auto& pyy_ideal = col("P_yy_ideal");
+    auto& p_eos = col("P_eos");
+    auto& pyy_eos = col("P_yy_eos");
+    auto& p_v2 = col("P_virial2");
+    auto& pyy_v2 = col("P_yy_virial2");
+    std::vector<double>* p_11 = nullptr;
+    std::vector<double>* pyy_11 = nullptr;
+    if (ns == 2) {
+        p_11 = &col("P_eq11");
+        pyy_11 = &col("P_yy_eq11");
+    }
+    auto& pyy_meas = col("P_yy_measured");
+    auto& pyy_kin = col("P_yy_kinetic");
+    auto& pyy_coll = col("P_yy_collisional");
+    auto& pxx_meas = col("P_xx_measured");
+    auto& pxy_meas = col("P_xy_measured");
+
+    struct PerSpecies {
+        std::vector<double>*rho, *eta, *T, *Tx, *Ty, *Tr, *A;
+    };
+    std::vector<PerSpecies> ps;
+    for (std::size_t sp = 0; sp < ns; ++sp) {
+        const std::string l = species_label(cfg.species, sp);
+        PerSpecies p{};
+        p.rho = &col(suffixed("rho", l));
+        p.eta = &col(suffixed("eta", l));
+        p.T = &col(suffixed("T", l));
+        p.Tx = &col(suffixed("Tx", l));
+        p.Ty = &col(suffixed("Ty", l));
+        p.Tr = &col(suffixed("Tr", l));
+        p.A = &col(suffixed("A", l));
+        ps.push_back(p);
+    }
+    std::vector<double>*g = nullptr, *gx = nullptr, *gy = nullptr, *gr = nullptr;
+    if (ns == 2) {
+        g = &col("gamma");
+        gx = &col("gamma_x");
+        gy = &col("gamma_y");
+        gr = &col("gamma_r");
+    }
+    if (cols.size() > cols.capacity()) throw std::logic_error("profile columns: reserve more");
+
+    for (std::size_t b = 0; b < nb; ++b) {
+        double n = 0, mvx2 = 0, mvy2 = 0, iw2 = 0, vy = 0, mvxvy = 0;
+        std::vector<SpeciesState> st(ns), st_y(ns);
+        std::vector<Temps> tt(ns);
+        double eta_b = 0.0;
+        for (std::size_t sp = 0; sp < ns; ++sp) {
+            const std::size_t k = sp * nb + b;
+            n += s.n[k];
+            mvx2 += s.mvx2[k];
+            mvy2 += s.mvy2[k];
+            iw2 += s.iw2[k];
+            vy += s.vy[k];
+            mvxvy += s.mvxvy[k];
+            tt[sp] = temps(s.n[k], s.mvx2[k], s.mvy2[k], s.iw2[k]);
+            const double r = ratio(s.n[k], samples * area);
+            const double sigma = cfg.species[sp].diameter;
+            const double e = std::numbers::pi / 4.0 * r * sigma * sigma;
+            eta_b += e;
+            (*ps[sp].rho)[b] = r;
+            (*ps[sp].eta)[b] = e;
+            (*ps[sp].T)[b] = tt[sp].t;
+            (*ps[sp].Tx)[b] = tt[sp].tx;
+            (*ps[sp].Ty)[b] = tt[sp].ty;
+            (*ps[sp].Tr)[b] = tt[sp].tr;
+            (*ps[sp].A)[b] = tt[sp].a;
+            // An empty slice contributes rho = 0 (and no temperature) to the EOS.
+            const double t_use = s.n[k] > 0.0 ? tt[sp].t : 0.0;
+            const double ty_use = s.n[k] > 0.0 ? tt[sp].ty : 0.0;
+            st[sp] = SpeciesState{r, t_use, cfg.species[sp].mass, sigma};
+            st_y[sp] = SpeciesState{r, ty_use, cfg.species[sp].mass, sigma};
+        }
+        const Temps all = temps(n, mvx2, mvy2, iw2);
+        rho[b] = ratio(n, samples * area);
+        eta[b] = eta_b;
+        eta_rel[b] = eta_b / eta0;
+        T[b] = all.t;
+        Tx[b] = all.tx;
+        Ty[b] = all.ty;
+        Tr[b] = all.tr;
+        A[b] = all.a;
+        uy[b] = ratio(vy, n);
+        p_ideal[b] = pressure_ideal(st);
+        pyy_ideal[b] = pressure_ideal(st_y);
+        p_eos[b] = pressure_eq4(st, cfg.alpha, ContactValue::JenkinsMancini);
+        pyy_eos[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::JenkinsMancini);
+        p_v2[b] = pressure_eq4(st, cfg.alpha, ContactValue::One);
+        pyy_v2[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::One);
+        if (ns == 2) {
+            (*p_11)[b] = pressure_eq11(st[0], st[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+            (*pyy_11)[b] = pressure_eq11(st_y[0], st_y[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+            (*g)[b] = tt[1].t / tt[0].t;
+            (*gx)[b] = tt[1].tx / tt[0].tx;
+            (*gy)[b] = tt[1].ty / tt[0].ty;
+            (*gr)[b] = tt[1].tr / tt[0].tr;
+        }
+        const double kin = ratio(mvy2, samples * area);
+        const double coll = ratio(s.coll_yy[b], area * tau);
+        pyy_kin[b] = kin;
+        pyy_coll[b] = coll;
+        pyy_meas[b] = kin + coll;
+        pxx_meas[b] = ratio(mvx2, samples * area) + ratio(s.coll_xx[b], area * tau);
+        pxy_meas[b] = ratio(mvxvy, samples * area) + ratio(s.coll_xy[b], area * tau);
+    }
+    return cols;
+}
+
+std::vector<Scalar> compute_region(const ProfileConfig& cfg, const ProfileSums& s, std::size_t r) {
+    const std::size_t ns = cfg.species.size();
+    const RegionDef& def = cfg.regions[r];
+    const double area = cfg.lx * cfg.ly * (def.hi - def.lo);
+    std::vector<Scalar> out;
+    auto put = [&](const std::string& name, double v) { out.push_back(Scalar{name, v, kNaN}); };
+    double n = 0, x = 0, y = 0, w = 0;
+    std::vector<Temps> tt(ns);
+    for (std::size_t sp = 0; sp < ns; ++sp) {
+        const std::size_t k = r * ns + sp;
+        n += s.rn[k];
+        x += s.rmvx2[k];
+        y += s.rmvy2[k];
+        w += s.riw2[k];
+        tt[sp] = temps(s.rn[k], s.rmvx2[k], s.rmvy2[k], s.riw2[k]);
+    }
+    const Temps all = temps(n, x, y, w);
+    const double samples = s.region_samples;
+    put("rho", ratio(n, samples * area));
+    put("T", all.t);
+    put("Tx", all.tx);
+    put("Ty", all.ty);
+    put("Tr", all.tr);
+    put("A", all.a);
+    for (std::size_t sp = 0; sp < ns; ++sp) {
+        const std::string l = species_label(cfg.species, sp);
+        put(suffixed("rho", l), ratio(tt[sp].n, samples * area));
+        put(suffixed("T", l), tt[sp].t);
+        put(suffixed("Tx", l), tt[sp].tx);
+        put(suffixed("Ty", l), tt[sp].ty);
+        put(suffixed("Tr", l), tt[sp].tr);
+        put(suffixed("A", l), tt[sp].a);
+    }
+    if (ns == 2) {
+        put("gamma", tt[1].t / tt[0].t);
+        put("gamma_x", tt[1].tx / tt[0].tx);
+        put("gamma_y", tt[1].ty / tt[0].ty);
+        put("gamma_r", tt[1].tr / tt[0].tr);
+    }
+    return out;
+}
+
+}  // namespace
+
+ProfileAccumulator::ProfileAccumulator(const ProfileConfig& config) : config_(config) {
+    if (config_.bins < 1 || !(config_.lx > 0.0) || !(config_.ly > 0.0) || config_.species.empty()) {
+        throw std::invalid_argument("ProfileAccumulator: need bins >= 1, lx, ly > 0 and at least one species");
+    }
+    ns_ = config_.species.size();
+    if (config_.alpha.size() != ns_ * ns_) {
+        throw std::invalid_argument("ProfileAccumulator: alpha must be an ns x ns matrix");
+    }
+    start(0.0);
+}
+
+void ProfileAccumulator::start(double t) {
+    t_start_ = t_block_ = t;
+    closed_.clear();
+    resize_sums(open_, ns_, static_cast<std::size_t>(config_.bins), config_.regions.size());
+}
+
+int ProfileAccumulator::bin_of(double y) const {
+    const int b = static_cast<int>(std::floor(y / config_.ly * config_.bins));
+    return std::clamp(b, 0, config_.bins - 1);
+}
+
+void ProfileAccumulator::sample(const Snapshot& snap) {
+    const std::size_t nb = static_cast<std::size_t>(config_.bins);
+    ++open_.samples;
+    open_.region_samples += 1.0;
+    for (std::size_t p = 0; p < snap.size(); ++p) {
+        const std::size_t sp = snap.species_of[p];
+        const double m = config_.species[sp].mass;
+        const double inertia = config_.species[sp].inertia;
+        const Vec2 v = snap.velocity[p];
+        const double w = snap.omega.empty() ? 0.0 : snap.omega[p];
+        const double y = snap.position[p].y;
+        const std::size_t k = sp * nb + static_cast<std::size_t>(bin_of(y));
+        open_.n[k] += 1.0;
+        open_.mvx2[k] += m * v.x * v.x;
+        open_.mvy2[k] += m * v.y * v.y;
+        open_.mvxvy[k] += m * v.x * v.y;
+        open_.iw2[k] += inertia * w * w;
+        open_.vy[k] += v.y;
+        for (std::size_t r = 0; r < config_.regions.size(); ++r) {
+            const auto& reg = config_.regions[r];
+            if (y >= reg.lo * config_.ly && y < reg.hi * config_.ly) {
+                const std::size_t q = r * ns_ + sp;
+                open_.rn[q] += 1.0;
+                open_.rmvx2[q] += m * v.x * v.x;
+                open_.rmvy2[q] += m * v.y * v.y;
+                open_.riw2[q] += inertia * w * w;
+            }
+        }
+    }
+}
+
+// Spreads one momentum transfer over the slices crossed by the segment from height y_a to y_b
+// (any order; may leave [0, ly) when y is periodic, in which case it is wrapped).
+void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, double dpy, double dx, double dy) {
+    const double cxx = dpx * dx, cyy = dpy * dy, cxy = dpx * dy;
+    const double lo = std::min(y_a, y_b), hi = std::max(y_a, y_b);
+    const double len = hi - lo;
+    const double h = config_.ly / config_.bins;
+    auto put = [&](int b, double f) {
+        open_.coll_xx[static_cast<std::size_t>(b)] += cxx * f;
+        open_.coll_yy[static_cast<std::size_t>(b)] += cyy * f;
+        open_.coll_xy[static_cast<std::size_t>(b)] += cxy * f;
+    };
+    if (len <= 1e-12 * config_.ly) {  // a horizontal segment lies in one slice
+        double y = lo - std::floor(lo / config_.ly) * config_.ly;
+        put(bin_of(y), 1.0);
+        return;
+    }
+    // Walk the slices in unwrapped coordinates, wrapping the slice index.
+    const auto first = static_cast<long>(std::floor(lo / h));
+    const auto last = static_cast<long>(std::floor(hi / h));
+    for (long k = first; k <= last; ++k) {
+        const double a = std::max(lo, static_cast<double>(k) * h);
+        const double b = std::min(hi, static_cast<double>(k + 1) * h);
+        if (b <= a) continue;
+        long idx = k % config_.bins;
+        if (idx < 0) idx += config_.bins;
+        put(static_cast<int>(idx), (b - a) / len);
+    }
+}
+
+void ProfileAccumulator::on_collision(const CollisionRecord& c) {
+    const Vec2 rij = c.r_i - c.r_j;
+    deposit_segment(c.r_i.y, c.r_j.y, c.impulse.x, c.impulse.y, rij.x, rij.y);
+    open_.energy_dissipated += c.energy_loss;
+    ++open_.collisions;
+}
+
+void ProfileAccumulator::on_wall(const WallRecord& w) {
+    const int side = w.side == WallSide::Bottom ? 0 : 1;
+    const double y_wall = side == 0 ? 0.0 : config_.ly;
+    // The wall acts at the contact point below (above) the centre: the segment wall -> centre.
+    deposit_segment(y_wall, w.r.y, 0.0, w.impulse_y, 0.0, w.r.y - y_wall);
+    open_.wall_impulse[side] += w.impulse_y;
+    open_.energy_injected += w.energy_change;
+    ++open_.wall_hits;
+}
+
+void ProfileAccumulator::end_block(double t) {
+    open_.duration = t - t_block_;
+    closed_.push_back(open_);
+    t_block_ = t;
+    resize_sums(open_, ns_, static_cast<std::size_t>(config_.bins), config_.regions.size());
+}
+
+ProfileSums ProfileAccumulator::total(double t) const {
+    ProfileSums sum;
+    resize_sums(sum, ns_, static_cast<std::size_t>(config_.bins), config_.regions.size());
+    for (const auto& b : closed_) add_sums(sum, b);
+    ProfileSums open = open_;
+    open.duration = t - t_block_;
+    add_sums(sum, open);
+    return sum;
+}
+
+Profiles ProfileAccumulator::profiles(double t) const {
+    Profiles out;
+    const std::size_t nb = static_cast<std::size_t>(config_.bins);
+    out.dy = config_.ly / config_.bins;
+    out.lx = config_.lx;
+    out.ly = config_.ly;
+    for (std::size_t b = 0; b < nb; ++b) out.y.push_back((static_cast<double>(b) + 0.5) * out.dy);
+    for (std::size_t s = 0; s < ns_; ++s) out.species_names.push_back(species_label(config_.species, s));
+    const ProfileSums sum = total(t);
+    out.samples = sum.samples;
+    out.duration = sum.duration;
+    out.blocks = static_cast<int>(closed_.size());
+    out.columns = compute_columns(config_, sum);
+
+    std::vector<std::vector<Column>> per_block;
+    for (const auto& b : closed_) per_block.push_back(compute_columns(config_, b));
+    for (std::size_t c = 0; c < out.columns.size(); ++c) {
+        auto& col = out.columns[c];
+        col.error.assign(nb, kNaN);
+        for (std::size_t b = 0; b < nb; ++b) {
+            std::vector<double> v;
+            for (const auto& pb : per_block) v.push_back(pb[c].value[b]);
+            col.error[b] = standard_error(v);
+        }
+    }
+    return out;
+}
+
+std::vector<RegionValues> ProfileAccumulator::regions(double t) const {
+    std::vector<RegionValues> out;
+    const ProfileSums sum = total(t);
+    for (std::size_t r = 0; r < config_.regions.size(); ++r) {
+        RegionValues rv{config_.regions[r].name, config_.regions[r].lo, config_.regions[r].hi,
+                        compute_region(config_, sum, r)};
+        std::vector<std::vector<Scalar>> per_block;
+        for (const auto& b : closed_) per_block.push_back(compute_region(config_, b, r));
+        for (std::size_t k = 0; k < rv.values.size(); ++k) {
+            std::vector<double> v;
+            for (const auto& pb : per_block) v.push_back(pb[k].value);
+            rv.values[k].error = standard_error(v);
+        }
+        out.push_back(std::move(rv));
+    }
+    return out;
+}
+
+Scalar ProfileAccumulator::wall_pressure(int side, double t) const {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const ProfileSums sum = total(t);
+    Scalar out{side == 0 ? "P_wall_bottom" : "P_wall_top", sign * sum.wall_impulse[side] / (config_.lx * sum.duration),
+               kNaN};
+    std::vector<double> v;
+    for (const auto& b : closed_) v.push_back(sign * b.wall_impulse[side] / (config_.lx * b.duration));
+    out.error = standard_error(v);
+    return out;
+}
+
+double ProfileAccumulator::energy_balance_residual() const {
+    double in = open_.energy_injected, diss = open_.energy_dissipated;
+    for (const auto& b : closed_) {
+        in += b.energy_injected;
+        diss += b.energy_dissipated;
+    }
+    return in != 0.0 ? (in - diss) / in : kNaN;
+}
+
+}  // namespace vg::obs
