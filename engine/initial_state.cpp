@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -138,7 +139,12 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
     for (std::size_t i = 0; i < n; ++i) {
         const auto& s = def.species[out.species[i]];
         const double sd = std::sqrt(t0 / s.mass);
-        out.velocity[i] = {sd * rng.normal(), sd * rng.normal()};
+        if (def.initial.velocities == VelocityStart::FixedSpeed) {
+            const double phi = 2.0 * std::numbers::pi * rng.uniform();
+            out.velocity[i] = {std::cos(phi), std::sin(phi)};
+        } else {
+            out.velocity[i] = {sd * rng.normal(), sd * rng.normal()};
+        }
         p += s.mass * out.velocity[i];
         mass += s.mass;
         if (rough) out.omega[i] = std::sqrt(t0 / (s.inertia_factor * s.mass * s.diameter * s.diameter / 4.0)) * rng.normal();

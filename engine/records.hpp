@@ -40,7 +40,7 @@ struct Counters {
     double energy_injected = 0.0;      // net energy given by the walls
     double energy_dissipated = 0.0;    // lost in pair collisions
     double wall_impulse_y[2] = {0.0, 0.0};  // momentum given by bottom [0] and top [1] walls
-    double virial = 0.0;               // sum over collisions of r_ij . Delta p_i (pressure, eq. B1)
+    double virial = 0.0;  // sum over collisions (each once) of r_ij . Delta p_i: P V = N T + virial / (2 t) in 2D
 };
 
 // Non-owning listener: the World calls it for each event; the caller keeps it alive while

@@ -38,9 +38,15 @@ enum class Placement {
     Lattice,  // square lattice filling the box, then melted by the dynamics
 };
 
+enum class VelocityStart {
+    Gaussian,    // Maxwellian at the initial temperature
+    FixedSpeed,  // one speed, random directions (far from equilibrium: for relaxation tests)
+};
+
 struct InitialDef {
-    double temperature = 1.0;  // Gaussian velocities at this temperature, zero total momentum
+    double temperature = 1.0;  // kinetic temperature of the start, zero total momentum
     Placement placement = Placement::Random;
+    VelocityStart velocities = VelocityStart::Gaussian;
 };
 
 struct EngineOptions {

@@ -3,3 +3,8 @@ vibrogas_add_test(engine_unit_tests
           world_def_test.cpp world_test.cpp
   LIBS vibrogas_engine
   LABELS unit)
+
+vibrogas_add_test(engine_physics_tests
+  SOURCES equilibrium_test.cpp vibrated_test.cpp
+  LIBS vibrogas_engine
+  LABELS physics)

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds vibrogas and runs the whole test suite: a Release build with every test, then an
+# AddressSanitizer + UndefinedBehaviorSanitizer build running the fast unit tests.
+# This is the README's second command and what CI (.ci/run) runs.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+"$root/scripts/install-deps.sh"
+jobs=$(nproc)
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
+
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVIBROGAS_SANITIZE=ON -DVIBROGAS_BUILD_RENDER=OFF
+cmake --build build-asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-asan -j "$jobs" --output-on-failure -L unit --timeout 600

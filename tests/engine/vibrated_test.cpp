@@ -1,0 +1,62 @@
+// The paper's vibrated gas (sec. III): energy injected by the sawtooth walls balances the energy
+// dissipated in collisions in the steady state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "engine/world.hpp"
+
+namespace {
+
+vg::WorldDef paper_gas(std::uint64_t seed) {
+    vg::WorldDef d;
+    d.species[0].count = 500;
+    d.eta0 = 0.04;
+    d.alpha_all = 0.9;
+    d.seed = seed;
+    d.bottom = d.top = vg::WallDef{vg::WallKind::Sawtooth, 1.0, 1.0, false};
+    return d;
+}
+
+}  // namespace
+
+TEST(VibratedGas, SteadyStateBalancesWallInjectionAndCollisionalDissipation) {
+    vg::World w(paper_gas(41));
+    w.advance_collisions(500000);  // transient: ~2000 collisions per disk
+    const vg::Counters c0 = w.counters();
+    w.advance_collisions(3000000);
+    const vg::Counters& c1 = w.counters();
+    const double injected = c1.energy_injected - c0.energy_injected;
+    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
+    ASSERT_GT(injected, 0.0);
+    EXPECT_NEAR(dissipated / injected, 1.0, 0.01);
+    std::printf("sawtooth walls: dissipated / injected = %.5f\n", dissipated / injected);
+    EXPECT_NO_THROW(w.validate());
+}
+
+TEST(VibratedGas, ThermalWallsAlsoReachABalancedSteadyState) {
+    auto d = paper_gas(42);
+    d.bottom = d.top = vg::WallDef{vg::WallKind::Thermal, 1.0, 1.0, false};
+    vg::World w(d);
+    w.advance_collisions(300000);
+    const vg::Counters c0 = w.counters();
+    w.advance_collisions(2000000);
+    const vg::Counters& c1 = w.counters();
+    const double injected = c1.energy_injected - c0.energy_injected;
+    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
+    ASSERT_GT(injected, 0.0);
+    EXPECT_NEAR(dissipated / injected, 1.0, 0.01);
+}
+
+TEST(VibratedGas, PinnedStateHashGuardsBitExactDeterminism) {
+    // Same definition + seed + build => same bits. The pinned value is this build's trajectory
+    // (x86-64, -ffp-contract=off, glibc libm); an intended change of the dynamics updates it,
+    // printing the new value below. Set VIBROGAS_PRINT_HASH=1 to print it without failing.
+    vg::World w(paper_gas(7));
+    w.advance_collisions(100000);
+    const std::uint64_t h = w.state_hash();
+    if (std::getenv("VIBROGAS_PRINT_HASH")) std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
+    EXPECT_EQ(h, 0xed20cb23df605403ULL) << std::hex << "state hash is 0x" << h;
+}
