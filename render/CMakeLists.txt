@@ -1,0 +1,57 @@
+# The offscreen renderer: GL context (OSMesa), disks and plots, PNG and movie sinks.
+# GL entry points come from a glad2 loader generated at build time from Debian's python3-glad;
+# libGL is never linked (it would shadow OSMesa's entry points, see shared STACK.md).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_program(GLAD_EXECUTABLE glad REQUIRED)
+
+# --- glad2 GL 3.3 core loader, generated offline (--reproducible uses the bundled Khronos XML).
+set(GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/include/glad/gl.h
+  COMMAND ${GLAD_EXECUTABLE} --api gl:core=3.3 --out-path ${GLAD_DIR} --quiet --reproducible c
+  COMMENT "Generating the glad2 GL 3.3 core loader"
+  VERBATIM)
+add_library(vibrogas_glad STATIC ${GLAD_DIR}/src/gl.c)
+target_include_directories(vibrogas_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
+set_target_properties(vibrogas_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- Shaders and colormaps embedded into the binary.
+file(GLOB VIBROGAS_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
+     ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB VIBROGAS_COLORMAPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/colormaps/*.csv)
+set(EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
+add_custom_command(
+  OUTPUT ${EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${VIBROGAS_SHADERS};${VIBROGAS_COLORMAPS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${VIBROGAS_SHADERS} ${VIBROGAS_COLORMAPS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding shaders and colormaps"
+  VERBATIM)
+
+add_library(vibrogas_render STATIC
+  ${EMBED_CPP}
+  embedded_files.cpp
+  osmesa_context.cpp
+  gl_program.cpp
+  colormap.cpp
+  color_modes.cpp
+  disk_renderer.cpp
+  imgui_gl.cpp
+  plot.cpp
+  scene.cpp
+  image.cpp
+  png_io.cpp
+  png_sink.cpp
+  movie_sink.cpp
+)
+target_include_directories(vibrogas_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vibrogas_render
+  PUBLIC vibrogas_engine Threads::Threads
+  PRIVATE vibrogas_glad PkgConfig::OSMESA PkgConfig::PNG PkgConfig::LIBAV PkgConfig::IMGUI vibrogas_warnings)
+# Third-party headers are system headers: our warning flags stay strict for our own code only.
+target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS})

@@ -1,0 +1,129 @@
+#include "render/color_modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vg::render {
+namespace {
+
+// The q-quantile of |values| (q in [0, 1]) by partial sort of a copy.
+double abs_quantile(std::vector<double> values, double q) {
+    if (values.empty()) return 0.0;
+    for (double& v : values) v = std::fabs(v);
+    const auto k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    return values[k];
+}
+
+void map_values(const std::vector<double>& v, const ColorScale& scale, std::vector<Rgba8>& out) {
+    const Colormap& map = colormap(scale.map);
+    const double span = scale.hi - scale.lo;
+    out.resize(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = map.at(span > 0 ? (v[i] - scale.lo) / span : 0.5);
+}
+
+}  // namespace
+
+std::optional<ColorMode> parse_color_mode(std::string_view name) {
+    if (name == "species") return ColorMode::Species;
+    if (name == "temperature" || name == "ke") return ColorMode::Temperature;
+    if (name == "speed") return ColorMode::Speed;
+    if (name == "vx") return ColorMode::Vx;
+    if (name == "spin") return ColorMode::Spin;
+    return std::nullopt;
+}
+
+std::string_view color_mode_name(ColorMode mode) {
+    switch (mode) {
+        case ColorMode::Species: return "species";
+        case ColorMode::Temperature: return "temperature";
+        case ColorMode::Speed: return "speed";
+        case ColorMode::Vx: return "vx";
+        case ColorMode::Spin: return "spin";
+    }
+    return "?";
+}
+
+int temperature_slabs(std::size_t particles) {
+    return static_cast<int>(std::clamp<std::size_t>(particles / 40, 1, 64));
+}
+
+double nice_ceiling(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) return 1.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(v)));
+    for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+        if (m * decade >= v * (1.0 - 1e-12)) return m * decade;
+    }
+    return 10.0 * decade;
+}
+
+ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range, std::vector<Rgba8>& out) {
+    const std::size_t n = s.size();
+    ColorScale scale;
+    std::vector<double> value(n);
+    auto mass = [&](std::size_t i) { return s.species.empty() ? 1.0 : s.species[s.species_of[i]].mass; };
+
+    switch (mode) {
+        case ColorMode::Species: {
+            scale.map = ColormapId::Tab10;
+            scale.label = "species";
+            for (std::size_t k = 0; k < s.species.size(); ++k) {
+                scale.categories.push_back(s.species[k].name.empty() ? std::to_string(k + 1) : s.species[k].name);
+            }
+            scale.lo = 0;
+            scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));
+            const Colormap& palette = colormap(ColormapId::Tab10);
+            out.resize(n);
+            for (std::size_t i = 0; i < n; ++i) out[i] = palette.category(s.species_of[i]);
+            return scale;
+        }
+        case ColorMode::Temperature: {
+            // e_i / <e>(slab of y_i): 1 is a particle as hot as its surroundings.
+            const int slabs = temperature_slabs(n);
+            std::vector<double> sum(static_cast<std::size_t>(slabs), 0.0);
+            std::vector<double> count(static_cast<std::size_t>(slabs), 0.0);
+            std::vector<int> slab_of(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const double e = 0.5 * mass(i) * norm2(s.velocity[i]);
+                value[i] = e;
+                const int k = std::clamp(static_cast<int>(s.position[i].y / s.ly * slabs), 0, slabs - 1);
+                slab_of[i] = k;
+                sum[static_cast<std::size_t>(k)] += e;
+                count[static_cast<std::size_t>(k)] += 1.0;
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                const auto k = static_cast<std::size_t>(slab_of[i]);
+                const double mean = sum[k] / count[k];
+                value[i] = mean > 0 ? value[i] / mean : 1.0;
+            }
+            scale.map = ColormapId::Magma;
+            scale.label = "E / <E>(y)";
+            scale.lo = range.lo.value_or(0.0);
+            scale.hi = range.hi.value_or(3.0);
+            break;
+        }
+        case ColorMode::Speed: {
+            for (std::size_t i = 0; i < n; ++i) value[i] = norm(s.velocity[i]);
+            scale.map = ColormapId::Viridis;
+            scale.label = "|v|";
+            scale.lo = range.lo.value_or(0.0);
+            scale.hi = range.hi.value_or(nice_ceiling(abs_quantile(value, 0.99)));
+            break;
+        }
+        case ColorMode::Vx:
+        case ColorMode::Spin: {
+            const bool spin = mode == ColorMode::Spin;
+            for (std::size_t i = 0; i < n; ++i) value[i] = spin ? s.omega[i] : s.velocity[i].x;
+            const double a = nice_ceiling(abs_quantile(value, 0.99));
+            scale.map = ColormapId::Coolwarm;
+            scale.label = spin ? "omega" : "v_x";
+            scale.lo = range.lo.value_or(-a);
+            scale.hi = range.hi.value_or(a);
+            break;
+        }
+    }
+    map_values(value, scale, out);
+    return scale;
+}
+
+}  // namespace vg::render

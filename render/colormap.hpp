@@ -1,0 +1,35 @@
+#pragma once
+// Perceptual colormaps (viridis, magma, the diverging coolwarm) and the categorical species palette,
+// read from the CSV tables in assets/colormaps/ that are embedded into the binary.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace vg::render {
+
+struct Rgba8 {
+    std::uint8_t r = 0, g = 0, b = 0, a = 255;
+    friend bool operator==(Rgba8, Rgba8) = default;
+};
+
+enum class ColormapId { Viridis, Magma, Coolwarm, Tab10 };
+
+class Colormap {
+public:
+    explicit Colormap(std::vector<Rgba8> table) : table_(std::move(table)) {}
+    // Colour at t in [0, 1] (clamped), linear interpolation between table entries.
+    Rgba8 at(double t) const;
+    // Entry k modulo the table size (categorical palettes).
+    Rgba8 category(std::size_t k) const { return table_[k % table_.size()]; }
+    std::size_t size() const { return table_.size(); }
+
+private:
+    std::vector<Rgba8> table_;
+};
+
+// The named map, parsed once from its embedded table (thread-safe).
+const Colormap& colormap(ColormapId id);
+std::string_view colormap_name(ColormapId id);
+
+}  // namespace vg::render

@@ -1,0 +1,95 @@
+#pragma once
+// Where finished frames go. Each sink owns a worker thread fed by a bounded (blocking) queue, so
+// PNG compression and video encoding overlap with simulating and rendering the next frame.
+// finish() waits for the worker and reports its first error; a sink destroyed without finish()
+// leaves no partial output behind.
+
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "render/bounded_queue.hpp"
+#include "render/image.hpp"
+
+namespace vg::render {
+
+// Writes each frame as DIR/000000.png, DIR/000001.png, ... (fast zlib level), atomically.
+class PngSequenceSink {
+public:
+    explicit PngSequenceSink(std::string directory, std::size_t queue_capacity = 4);
+    ~PngSequenceSink();
+    PngSequenceSink(const PngSequenceSink&) = delete;
+    PngSequenceSink& operator=(const PngSequenceSink&) = delete;
+
+    void push(Image frame);  // throws the worker's error, if it has failed
+    void finish();           // waits for every frame to be on disk; throws the first error
+    std::uint64_t written() const { return written_; }
+
+private:
+    void run();
+    std::string directory_;
+    BoundedQueue<Image> queue_;
+    std::thread worker_;
+    std::exception_ptr error_;
+    std::atomic<std::uint64_t> written_{0};
+    std::atomic<bool> failed_{false};
+};
+
+// The path of frame `index` in a sequence folder: "DIR/000042.png".
+std::string frame_path(const std::string& directory, std::uint64_t index);
+
+}  // namespace vg::render
+
+namespace vg::render {
+
+enum class MovieFormat {
+    Mp4H264,   // H.264 (libx264) in MP4, yuv420p: the default
+    WebmVp9,   // VP9 (libvpx) in WebM
+    Gif,       // animated GIF, 3-3-2 bit colour
+};
+
+struct MovieOptions {
+    MovieFormat format = MovieFormat::Mp4H264;
+    int width = 1280, height = 720;  // must match the frames; even for MP4 and WebM
+    int fps = 30;
+    int quality = 0;                 // constant-rate factor (lower = better); 0 = 23 for H.264, 33 for VP9
+    std::string preset = "veryfast"; // x264 speed preset
+};
+
+// The format implied by a file name: .mp4 / .webm / .gif; nothing for anything else.
+std::optional<MovieFormat> movie_format_for(const std::string& path);
+
+// Checks options before any work: returns a one-line problem or an empty string.
+std::string check_movie_options(const MovieOptions& options);
+
+// Encodes frames into a movie at `path`, written under a temporary name and renamed by finish():
+// every pushed frame is one video frame with a duration of 1/fps.
+class MovieSink {
+public:
+    MovieSink(std::string path, const MovieOptions& options, std::size_t queue_capacity = 4);  // throws
+    ~MovieSink();
+    MovieSink(const MovieSink&) = delete;
+    MovieSink& operator=(const MovieSink&) = delete;
+
+    void push(Image frame);   // throws the encoder's error, if it has failed
+    void finish();            // flushes the encoder, writes the trailer, renames; throws on failure
+    std::uint64_t frames_encoded() const { return encoded_; }
+
+private:
+    struct Encoder;
+    void run();
+    std::string path_;
+    std::unique_ptr<Encoder> encoder_;
+    BoundedQueue<Image> queue_;
+    std::thread worker_;
+    std::exception_ptr error_;
+    std::atomic<std::uint64_t> encoded_{0};
+    std::atomic<bool> failed_{false};
+    bool finished_ = false;
+};
+
+}  // namespace vg::render

@@ -1,0 +1,210 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "render/colormap.hpp"
+#include "render/plot_draw.hpp"
+
+namespace vg::render {
+namespace {
+
+constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
+constexpr ImU32 kGrid = IM_COL32(225, 225, 225, 255);
+
+ImU32 to_imu32(std::uint32_t rgb, std::uint8_t alpha = 255) {
+    return IM_COL32((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff, alpha);
+}
+
+bool usable(double v, AxisScale scale) { return std::isfinite(v) && (scale == AxisScale::Linear || v > 0); }
+
+// Data range of one coordinate over all series, padded; decades for log axes.
+std::pair<double, double> data_range(const PlotData& p, bool want_x, const Axis& axis) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Series& s : p.series) {
+        const auto& v = want_x ? s.x : s.y;
+        for (double a : v) {
+            if (!usable(a, axis.scale)) continue;
+            lo = std::min(lo, a);
+            hi = std::max(hi, a);
+        }
+    }
+    if (!(lo <= hi)) {
+        lo = axis.scale == AxisScale::Log ? 0.1 : 0.0;
+        hi = 1.0;
+    }
+    if (axis.scale == AxisScale::Log) {
+        lo = std::pow(10.0, std::floor(std::log10(lo) + 1e-9));
+        hi = std::pow(10.0, std::ceil(std::log10(hi) - 1e-9));
+        if (hi <= lo) hi = lo * 10.0;
+    } else {
+        if (hi == lo) {
+            const double d = lo == 0 ? 1.0 : 0.1 * std::fabs(lo);
+            lo -= d;
+            hi += d;
+        } else {
+            const double pad = 0.05 * (hi - lo);
+            // Keep 0 as the edge when the data starts at 0 (densities, temperatures).
+            lo = lo == 0.0 ? 0.0 : lo - pad;
+            hi += pad;
+        }
+    }
+    if (axis.min) lo = *axis.min;
+    if (axis.max) hi = *axis.max;
+    return {lo, hi};
+}
+
+struct Mapping {
+    double lo, hi;
+    AxisScale scale;
+    float p0, p1;  // pixels of lo and hi
+    float operator()(double v) const {
+        const double t = scale == AxisScale::Log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                                                 : (v - lo) / (hi - lo);
+        return p0 + static_cast<float>(t) * (p1 - p0);
+    }
+};
+
+void text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y) {
+    const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str());
+    list.AddText(font, size, ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
+                 s.c_str());
+}
+
+}  // namespace
+
+std::uint32_t series_colour(std::size_t k) {
+    const Rgba8 c = colormap(ColormapId::Tab10).category(k);
+    return (std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b;
+}
+
+std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target_count) {
+    std::vector<double> ticks;
+    if (!(hi > lo)) return ticks;
+    if (scale == AxisScale::Log) {
+        if (!(lo > 0)) return ticks;
+        const int d0 = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
+        const int d1 = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
+        const int decades = std::max(d1 - d0, 1);
+        const int every = std::max(1, decades / std::max(target_count, 1));
+        for (int d = d0; d <= d1; ++d) {
+            for (double m : decades <= 2 ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
+                if (m == 1 && (d - d0) % every != 0) continue;
+                const double v = m * std::pow(10.0, d);
+                if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) ticks.push_back(v);
+            }
+        }
+        return ticks;
+    }
+    const double raw = (hi - lo) / std::max(target_count, 1);
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    double step = 10 * decade;
+    for (double m : {1.0, 2.0, 5.0}) {
+        if (m * decade >= raw) {
+            step = m * decade;
+            break;
+        }
+    }
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
+        ticks.push_back(std::fabs(v) < 1e-9 * step ? 0.0 : v);
+    }
+    return ticks;
+}
+
+std::string tick_label(double v) {
+    char buf[32];
+    const double a = std::fabs(v);
+    if (v == 0) return "0";
+    if (a >= 1e4 || a < 1e-3) {
+        const int e = static_cast<int>(std::floor(std::log10(a) + 1e-9));
+        const double m = v / std::pow(10.0, e);
+        if (std::fabs(std::fabs(m) - 1.0) < 1e-9) std::snprintf(buf, sizeof buf, "%se%d", m < 0 ? "-" : "", e);
+        else std::snprintf(buf, sizeof buf, "%.3ge%d", m, e);
+    } else {
+        std::snprintf(buf, sizeof buf, "%.4g", v);
+    }
+    return buf;
+}
+
+void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, const PlotLayout& layout) {
+    const PixelRect r = layout.data;
+    auto [xlo, xhi] = data_range(plot, true, plot.x);
+    auto [ylo, yhi] = layout.y_range ? *layout.y_range : data_range(plot, false, plot.y);
+    const Mapping mx{xlo, xhi, plot.x.scale, r.x0, r.x1};
+    const Mapping my{ylo, yhi, layout.y_range ? AxisScale::Linear : plot.y.scale, r.y1, r.y0};
+
+    list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
+    const auto xt = axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)));
+    const auto yt = axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
+    for (double t : xt) {
+        const float px = std::round(mx(t)) + 0.5f;
+        list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
+        list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
+        text(list, font, fs, ImVec2(px, r.y1 + 5), tick_label(t), 0.5f, 0.0f);
+    }
+    for (double t : yt) {
+        const float py = std::round(my(t)) + 0.5f;
+        list.AddLine(ImVec2(r.x0, py), ImVec2(r.x1, py), kGrid);
+        list.AddLine(ImVec2(r.x0 - 4, py), ImVec2(r.x0, py), kInk);
+        if (layout.y_tick_labels) text(list, font, fs, ImVec2(r.x0 - 6, py), tick_label(t), 1.0f, 0.5f);
+    }
+
+    // Series, clipped to the data area.
+    list.PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), true);
+    std::size_t auto_colour = 0;
+    std::vector<std::pair<std::string, ImU32>> legend;
+    for (const Series& s : plot.series) {
+        const std::uint32_t rgb = s.colour != 0 ? s.colour : series_colour(auto_colour++);
+        const ImU32 col = to_imu32(rgb);
+        std::vector<ImVec2> run;
+        auto flush = [&] {
+            if (s.line && run.size() >= 2) {
+                if (s.dashed) {
+                    for (std::size_t k = 0; k + 1 < run.size(); k += 2) list.AddLine(run[k], run[k + 1], col, 1.5f);
+                } else {
+                    list.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None, 1.5f);
+                }
+            }
+            run.clear();
+        };
+        const std::size_t n = std::min(s.x.size(), s.y.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!usable(s.x[i], mx.scale) || !usable(s.y[i], my.scale)) {
+                flush();
+                continue;
+            }
+            const ImVec2 p(mx(s.x[i]), my(s.y[i]));
+            run.push_back(p);
+            if (s.markers) list.AddCircleFilled(p, 2.5f, col, 8);
+        }
+        flush();
+        if (!s.label.empty()) legend.emplace_back(s.label, col);
+    }
+    list.PopClipRect();
+    list.AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), kInk);
+
+    // Axis labels and title.
+    if (!plot.x.label.empty()) text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
+    std::string top = plot.title;
+    if (!plot.y.label.empty() && !layout.y_range) top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
+    if (!top.empty()) text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
+
+    // Legend in the top-right corner.
+    if (!legend.empty()) {
+        float w = 0;
+        for (const auto& [label, col] : legend) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+        const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
+        list.AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + line_h * static_cast<float>(legend.size()) + 4),
+                           IM_COL32(255, 255, 255, 220));
+        list.AddRect(ImVec2(x0, y0), ImVec2(x1, y0 + line_h * static_cast<float>(legend.size()) + 4),
+                     IM_COL32(160, 160, 160, 255));
+        float y = y0 + 2;
+        for (const auto& [label, col] : legend) {
+            list.AddLine(ImVec2(x0 + 4, y + 0.5f * line_h), ImVec2(x0 + 18, y + 0.5f * line_h), col, 2.0f);
+            list.AddText(font, fs, ImVec2(x0 + 21, y + 1), kInk, label.c_str());
+            y += line_h;
+        }
+    }
+}
+
+}  // namespace vg::render

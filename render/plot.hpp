@@ -1,0 +1,52 @@
+#pragma once
+// Generic plot data, independent of the physics and of the drawing library: series of (x, y)
+// points with a label, on linear or log axes. The renderer draws these with its own ImDrawList
+// widget (plot.cpp); obs_plots.hpp turns the observables into them.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vg::render {
+
+enum class AxisScale { Linear, Log };
+
+struct Axis {
+    std::string label;
+    AxisScale scale = AxisScale::Linear;
+    std::optional<double> min, max;  // unset = from the data
+};
+
+struct Series {
+    std::string label;            // legend entry; empty = not in the legend
+    std::vector<double> x, y;     // same length; non-finite points (and <= 0 on a log axis) break the line
+    std::uint32_t colour = 0;     // 0xRRGGBB; 0 = next colour of the categorical palette
+    bool line = true;
+    bool markers = false;
+    bool dashed = false;          // e.g. a reference curve (the Gaussian)
+};
+
+struct PlotData {
+    std::string title;
+    Axis x, y;
+    std::vector<Series> series;
+};
+
+// What the frame shows beside the box. Profiles are functions of the height y and share the box's
+// y axis (their y axis is the height, from 0 to ly, whatever Axis::min/max say); the others
+// (distributions) are stacked in a column of their own.
+struct PlotPanels {
+    std::vector<PlotData> profiles;
+    std::vector<PlotData> others;
+    bool empty() const { return profiles.empty() && others.empty(); }
+};
+
+// Tick positions for an axis range: "nice" steps (1, 2, 5 x 10^k) for linear axes, decades (and
+// 2, 5 within a decade when the range is short) for log axes.
+std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target_count = 5);
+
+// Short tick label: "0", "0.5", "1e-3", "2.5", "1e4".
+std::string tick_label(double value);
+
+}  // namespace vg::render

@@ -1,0 +1,31 @@
+#pragma once
+// Internal: the plot widget on a Dear ImGui draw list (implot is not packaged in Debian).
+// Immediate mode: everything is rebuilt each frame from PlotData; no widget state is kept.
+
+#include <imgui.h>
+
+#include <optional>
+#include <utility>
+
+#include "render/plot.hpp"
+
+namespace vg::render {
+
+struct PixelRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin; (x0, y0) is the top-left corner
+};
+
+struct PlotLayout {
+    PixelRect data;                       // the area inside the axes
+    bool y_tick_labels = true;            // false when the y axis is shared with a neighbour
+    std::optional<std::pair<double, double>> y_range;  // forces the y range (shared height axis)
+};
+
+// Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
+// `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
+void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot, const PlotLayout& layout);
+
+// The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
+std::uint32_t series_colour(std::size_t k);
+
+}  // namespace vg::render

@@ -1,0 +1,197 @@
+#include "render/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "render/disk_renderer.hpp"
+#include "render/gl_program.hpp"
+#include "render/imgui_layer.hpp"
+#include "render/plot_draw.hpp"
+
+namespace vg::render {
+namespace {
+
+constexpr float kHeaderPx = 20.0f;
+constexpr float kMargin = 8.0f;
+constexpr float kAxisPx = 44.0f;      // room left of the box for its height tick labels
+constexpr float kBottomPx = 36.0f;    // room below for tick labels and axis labels
+constexpr float kColourBarPx = 86.0f; // bar, ticks, labels
+constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
+
+std::string wall_name(WallKind k) {
+    switch (k) {
+        case WallKind::Sawtooth: return "vibrating";
+        case WallKind::Thermal: return "thermal";
+        case WallKind::Elastic: return "elastic";
+        case WallKind::Periodic: return "periodic";
+    }
+    return "?";
+}
+
+std::string header_text(const Snapshot& s, const FrameInfo& info) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "t = %.2f   collisions = %llu", s.time,
+                  static_cast<unsigned long long>(s.counters.collisions));
+    std::string line = buf;
+    if (info.collisions_per_second >= 0) {
+        std::snprintf(buf, sizeof buf, "   %.3g coll/s", info.collisions_per_second);
+        line += buf;
+    }
+    std::snprintf(buf, sizeof buf, "   N = %zu   box %.4g x %.4g   walls: %s / %s", s.size(), s.lx, s.ly,
+                  wall_name(s.bottom).c_str(), wall_name(s.top).c_str());
+    line += buf;
+    if (!info.parameters.empty()) line += "   " + info.parameters;
+    return line;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+    Framebuffer target;
+    DiskRenderer disks;
+    ImGuiLayer overlay;
+    std::vector<Rgba8> colours;
+    Impl(int w, int h) : target(w, h) {}
+};
+
+BoxLayout layout_box(const SceneOptions& o, double lx, double ly, bool with_plots) {
+    BoxLayout b;
+    b.lx = lx;
+    b.ly = ly;
+    b.frame_height = o.height;
+    b.wall_px = 8.0;
+    const double top = (o.header ? kHeaderPx : 0.0) + kMargin + b.wall_px;
+    const double avail_h = o.height - top - b.wall_px - kBottomPx;
+    const double right = o.colour_bar ? kColourBarPx : kMargin;
+    const double width = o.width;
+    const double avail_w = with_plots ? 0.42 * width : width - kAxisPx - right;
+    double scale = std::min(avail_h / std::max(ly, 1e-9), avail_w / std::max(lx, 1e-9));
+    if (!(scale > 0)) scale = 1.0;
+    b.scale = scale;
+    b.left = kAxisPx;
+    b.top = std::floor(top);
+    return b;
+}
+
+Renderer::Renderer(const SceneOptions& options) : options_(options) {
+    if (options.width < kMinFrameSide || options.height < kMinFrameSide || options.width > kMaxFrameSide ||
+        options.height > kMaxFrameSide) {
+        throw std::invalid_argument("frame size " + std::to_string(options.width) + "x" +
+                                    std::to_string(options.height) + " is outside " + std::to_string(kMinFrameSide) +
+                                    ".." + std::to_string(kMaxFrameSide) + " pixels per side");
+    }
+    impl_ = std::make_unique<Impl>(options.width, options.height);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
+    const int W = options_.width, H = options_.height;
+    box_ = layout_box(options_, s.lx, s.ly, !plots.empty());
+    scale_ = color_particles(s, options_.color, options_.range, impl_->colours);
+
+    impl_->target.bind();
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    impl_->disks.draw(s, impl_->colours, box_, W, H, BoxDrawOptions{options_.arrows, options_.trail});
+
+    ImGuiLayer& ui = impl_->overlay;
+    ImDrawList& list = ui.begin(W, H);
+    ImFont* font = ui.font();
+    const float fs = ui.font_size();
+    const float bx0 = static_cast<float>(box_.left), by0 = static_cast<float>(box_.top);
+    const float bx1 = static_cast<float>(box_.left + box_.width_px());
+    const float by1 = static_cast<float>(box_.top + box_.height_px());
+
+    if (options_.header) list.AddText(font, fs, ImVec2(kMargin, 4.0f), kInk, header_text(s, info).c_str());
+
+    // Height axis of the box (shared by the profile plots): ticks on the left in units of sigma.
+    for (double t : axis_ticks(0.0, s.ly, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)))) {
+        const float py = std::round(static_cast<float>(box_.pixel_row(t))) + 0.5f;
+        list.AddLine(ImVec2(bx0 - 12, py), ImVec2(bx0 - 8, py), kInk);
+        const std::string l = tick_label(t);
+        const ImVec2 e = font->CalcTextSizeA(fs, 1e9f, 0.0f, l.c_str());
+        list.AddText(font, fs, ImVec2(bx0 - 14 - e.x, std::round(py - 0.5f * e.y)), kInk, l.c_str());
+    }
+    list.AddText(font, fs, ImVec2(4.0f, by1 + 12), kInk, "y/sigma");
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "x: 0 .. %.4g sigma", s.lx);
+        list.AddText(font, fs, ImVec2(bx0, by1 + 12), kInk, buf);
+    }
+
+    // Colour bar right of the box.
+    float cursor = bx1 + 12;
+    if (options_.colour_bar) {
+        const float cx0 = cursor, cx1 = cursor + 14, cy0 = by0, cy1 = by1;
+        if (scale_.categorical()) {
+            const Colormap& pal = colormap(ColormapId::Tab10);
+            float y = cy0;
+            for (std::size_t k = 0; k < scale_.categories.size(); ++k) {
+                const Rgba8 c = pal.category(k);
+                list.AddRectFilled(ImVec2(cx0, y), ImVec2(cx1, y + 14), IM_COL32(c.r, c.g, c.b, 255));
+                list.AddRect(ImVec2(cx0, y), ImVec2(cx1, y + 14), kInk);
+                list.AddText(font, fs, ImVec2(cx1 + 4, y), kInk, scale_.categories[k].c_str());
+                y += 18;
+            }
+            list.AddText(font, fs, ImVec2(cx0, cy1 + 12), kInk, scale_.label.c_str());
+        } else {
+            const Colormap& map = colormap(scale_.map);
+            const int steps = std::max(1, static_cast<int>(cy1 - cy0));
+            for (int k = 0; k < steps; ++k) {
+                const Rgba8 c = map.at(1.0 - (k + 0.5) / steps);
+                const float y = cy0 + static_cast<float>(k);
+                list.AddRectFilled(ImVec2(cx0, y), ImVec2(cx1, y + 1), IM_COL32(c.r, c.g, c.b, 255));
+            }
+            list.AddRect(ImVec2(cx0, cy0), ImVec2(cx1 + 1, cy1 + 1), kInk);
+            for (double t : axis_ticks(scale_.lo, scale_.hi, AxisScale::Linear, 5)) {
+                const float py = std::round(cy1 - static_cast<float>((t - scale_.lo) / (scale_.hi - scale_.lo)) * (cy1 - cy0)) + 0.5f;
+                list.AddLine(ImVec2(cx1, py), ImVec2(cx1 + 4, py), kInk);
+                const std::string l = tick_label(t);
+                list.AddText(font, fs, ImVec2(cx1 + 6, std::round(py - 0.5f * fs)), kInk, l.c_str());
+            }
+            list.AddText(font, fs, ImVec2(cx0, cy1 + 12), kInk, scale_.label.c_str());
+        }
+        cursor += kColourBarPx;
+    }
+
+    // Plots: profiles share the box's height axis; the others fill a column on the right.
+    if (!plots.empty()) {
+        const float right_edge = static_cast<float>(W) - kMargin;
+        const float others_w = plots.others.empty() ? 0.0f : std::max(160.0f, 0.24f * static_cast<float>(W));
+        const float profiles_x1 = right_edge - (plots.others.empty() ? 0.0f : others_w + 12.0f);
+        if (!plots.profiles.empty()) {
+            const auto n = static_cast<float>(plots.profiles.size());
+            const float gap = 10.0f;
+            const float w = (profiles_x1 - cursor - gap * (n - 1)) / n;
+            for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
+                PlotLayout pl;
+                const float x0 = std::round(cursor + static_cast<float>(k) * (w + gap));
+                pl.data = {x0, by0, std::round(x0 + w), by1};
+                pl.y_tick_labels = false;
+                pl.y_range = std::make_pair(0.0, s.ly);
+                if (w > 20) draw_plot(list, font, fs, plots.profiles[k], pl);
+            }
+        }
+        if (!plots.others.empty()) {
+            const float x0 = right_edge - others_w + kAxisPx, x1 = right_edge;
+            const float top = by0, bottom = static_cast<float>(H) - kBottomPx;
+            const auto n = static_cast<float>(plots.others.size());
+            const float h = (bottom - top) / n;
+            for (std::size_t k = 0; k < plots.others.size(); ++k) {
+                PlotLayout pl;
+                const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? fs + 8 : 0.0f));
+                pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (fs + 12))};
+                if (pl.data.y1 - pl.data.y0 > 20) draw_plot(list, font, fs, plots.others[k], pl);
+            }
+        }
+    }
+    ui.end();
+    impl_->target.read(out);
+}
+
+}  // namespace vg::render
