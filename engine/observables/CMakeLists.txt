@@ -4,6 +4,10 @@ add_library(vibrogas_observables STATIC
   block_average.cpp
   eos.cpp
   profiles.cpp
+  pdf_table.cpp
+  velocity_pdfs.cpp
+  restitution.cpp
+  hydro_fit.cpp
 )
 target_include_directories(vibrogas_observables PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_observables PUBLIC vibrogas_engine Eigen3::Eigen PRIVATE vibrogas_warnings)

@@ -1,0 +1,185 @@
+#include "engine/observables/velocity_pdfs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace vg::obs {
+
+int TemperatureField::bin_of(double y) const {
+    return std::clamp(static_cast<int>(std::floor(y / ly * bins)), 0, bins - 1);
+}
+
+TemperatureField TemperatureField::uniform(int bins, double ly, std::size_t species, double tx, double ty, double tr) {
+    TemperatureField f;
+    f.bins = bins;
+    f.ly = ly;
+    f.species = species;
+    const std::size_t n = species * static_cast<std::size_t>(bins);
+    f.tx.assign(n, tx);
+    f.ty.assign(n, ty);
+    f.tr.assign(n, tr);
+    f.t_total.assign(static_cast<std::size_t>(bins), 0.5 * (tx + ty));
+    return f;
+}
+
+TemperatureField temperature_field(const Profiles& p) {
+    TemperatureField f;
+    f.bins = static_cast<int>(p.y.size());
+    f.ly = p.ly;
+    f.species = p.species_names.size();
+    for (const auto& name : p.species_names) {
+        const auto& tx = p.at("Tx_" + name).value;
+        const auto& ty = p.at("Ty_" + name).value;
+        const auto& tr = p.at("Tr_" + name).value;
+        f.tx.insert(f.tx.end(), tx.begin(), tx.end());
+        f.ty.insert(f.ty.end(), ty.begin(), ty.end());
+        f.tr.insert(f.tr.end(), tr.begin(), tr.end());
+    }
+    f.t_total = p.at("T").value;
+    return f;
+}
+
+VelocityPdfAccumulator::VelocityPdfAccumulator(const VelocityPdfConfig& config)
+    : config_(config), ns_(config.species.size()) {
+    if (ns_ == 0 || config_.bins < 2 || config_.cx_slices < 1 || config_.cy_slices < 1 || !(config_.range > 0.0)) {
+        throw std::invalid_argument("VelocityPdfAccumulator: bad configuration");
+    }
+    field_ = TemperatureField::uniform(1, config_.ly, ns_, 1.0, 1.0, 1.0);
+    clear();
+}
+
+VelocityPdfAccumulator::Dist VelocityPdfAccumulator::make() const {
+    return Dist{Histogram(-config_.range, config_.range, static_cast<std::size_t>(config_.bins)), Moments{}};
+}
+
+void VelocityPdfAccumulator::clear() {
+    cx_.assign(ns_ + 1, make());
+    omega_.assign(ns_ + 1, make());
+    cx_slice_.assign((ns_ + 1) * static_cast<std::size_t>(config_.cx_slices), make());
+    cy_slice_.assign((ns_ + 1) * static_cast<std::size_t>(config_.cy_slices), make());
+}
+
+void VelocityPdfAccumulator::sample(const Snapshot& snap) {
+    const double ly = config_.ly;
+    const std::size_t fb = static_cast<std::size_t>(field_.bins);
+    for (std::size_t p = 0; p < snap.size(); ++p) {
+        const std::size_t s = snap.species_of[p];
+        const double y = snap.position[p].y;
+        const std::size_t k = s * fb + static_cast<std::size_t>(field_.bin_of(y));
+        const double m = config_.species[s].mass, inertia = config_.species[s].inertia;
+        const Vec2 v = snap.velocity[p];
+        const double w = snap.omega.empty() ? 0.0 : snap.omega[p];
+        const double tx = field_.tx[k], ty = field_.ty[k], tr = field_.tr[k];
+        const bool ok_x = tx > 0.0 && std::isfinite(tx);
+        const bool ok_y = ty > 0.0 && std::isfinite(ty);
+        const bool ok_r = tr > 0.0 && std::isfinite(tr);
+        const double cx = ok_x ? v.x / std::sqrt(tx / m) : 0.0;
+        const double cy = ok_y ? v.y / std::sqrt(ty / m) : 0.0;
+        const double cw = ok_r ? w / std::sqrt(tr / inertia) : 0.0;
+        if (y >= config_.bulk.first * ly && y < config_.bulk.second * ly) {
+            if (ok_x) {
+                cx_[s].add(cx);
+                cx_[ns_].add(cx);
+            }
+            if (ok_r) {
+                omega_[s].add(cw);
+                omega_[ns_].add(cw);
+            }
+        }
+        const double folded = std::min(y, ly - y);
+        const auto sx = static_cast<std::size_t>(
+            std::clamp(static_cast<int>(folded / (0.5 * ly) * config_.cx_slices), 0, config_.cx_slices - 1));
+        const auto sy = static_cast<std::size_t>(
+            std::clamp(static_cast<int>(folded / (0.5 * ly) * config_.cy_slices), 0, config_.cy_slices - 1));
+        if (ok_x) {
+            cx_slice_[s * config_.cx_slices + sx].add(cx);
+            cx_slice_[ns_ * config_.cx_slices + sx].add(cx);
+        }
+        if (ok_y) {
+            cy_slice_[s * config_.cy_slices + sy].add(cy);
+            cy_slice_[ns_ * config_.cy_slices + sy].add(cy);
+        }
+    }
+}
+
+std::string VelocityPdfAccumulator::label(std::size_t s) const {
+    if (s == ns_) return "all";
+    return config_.species[s].name.empty() ? std::to_string(s + 1) : config_.species[s].name;
+}
+
+PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::string& x_name,
+                                       const std::string& description,
+                                       const std::vector<std::pair<std::string, const Dist*>>& dists) const {
+    PdfTable t;
+    t.name = name;
+    t.x_name = x_name;
+    t.description = description;
+    const Histogram& h0 = dists.front().second->h;
+    for (std::size_t k = 0; k < h0.size(); ++k) t.x.push_back(h0.center(k));
+    Column gauss{"gaussian", {}, {}};
+    for (double x : t.x) {
+        gauss.value.push_back(std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi));
+        gauss.error.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    for (const auto& [col, d] : dists) {
+        t.columns.push_back(density_column(col, d->h));
+        t.stats.push_back(Scalar{col + ".samples", static_cast<double>(d->m.count()), 0.0});
+        t.stats.push_back(Scalar{col + ".c2", d->m.raw(2), 0.0});
+        t.stats.push_back(Scalar{col + ".kurtosis", d->m.kurtosis(), 0.0});
+        t.stats.push_back(Scalar{col + ".a2", d->m.sonine_a2(), 0.0});
+    }
+    t.columns.push_back(gauss);
+    return t;
+}
+
+PdfTable VelocityPdfAccumulator::cx() const {
+    std::vector<std::pair<std::string, const Dist*>> d;
+    d.emplace_back("P_all", &cx_[ns_]);
+    if (ns_ > 1)
+        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &cx_[s]);
+    return table("cx", "c_x", "P(c_x), c_x = v_x / sqrt(Tx_s(y) / m_s) with local Tx, bulk particles only", d);
+}
+
+PdfTable VelocityPdfAccumulator::omega() const {
+    std::vector<std::pair<std::string, const Dist*>> d;
+    d.emplace_back("P_all", &omega_[ns_]);
+    if (ns_ > 1)
+        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &omega_[s]);
+    return table("omega", "c_w", "P(c_w), c_w = w / sqrt(Tr_s(y) / I_s) with local Tr, bulk particles only", d);
+}
+
+PdfTable VelocityPdfAccumulator::cx_slices() const {
+    std::vector<std::pair<std::string, const Dist*>> d;
+    const double h = 0.5 / config_.cx_slices;
+    for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
+        for (int k = 0; k < config_.cx_slices; ++k) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
+            d.emplace_back(buf, &cx_slice_[s * config_.cx_slices + static_cast<std::size_t>(k)]);
+        }
+    }
+    return table("cx_slices", "c_x",
+                 "P(c_x) in height slices of the folded cell, y' = min(y, L - y), slice bounds in units of L", d);
+}
+
+PdfTable VelocityPdfAccumulator::cy_slices() const {
+    std::vector<std::pair<std::string, const Dist*>> d;
+    const double h = 0.5 / config_.cy_slices;
+    for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
+        for (int k = 0; k < config_.cy_slices; ++k) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
+            d.emplace_back(buf, &cy_slice_[s * config_.cy_slices + static_cast<std::size_t>(k)]);
+        }
+    }
+    return table("cy_slices", "c_y",
+                 "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s), in height slices of the folded cell, y' = min(y, L - y), "
+                 "bounds in units of L",
+                 d);
+}
+
+}  // namespace vg::obs
