@@ -113,7 +113,9 @@ ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& 
         case ColorMode::Vx:
         case ColorMode::Spin: {
             const bool spin = mode == ColorMode::Spin;
-            for (std::size_t i = 0; i < n; ++i) value[i] = spin ? s.omega[i] : s.velocity[i].x;
+            for (std::size_t i = 0; i < n; ++i) {
+                value[i] = spin ? (i < s.omega.size() ? s.omega[i] : 0.0) : s.velocity[i].x;
+            }
             const double a = nice_ceiling(abs_quantile(value, 0.99));
             scale.map = ColormapId::Coolwarm;
             scale.label = spin ? "omega" : "v_x";

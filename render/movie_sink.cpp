@@ -75,6 +75,7 @@ struct MovieSink::Encoder {
 
     void open(const std::string& path, const MovieOptions& o) {
         if (const std::string problem = check_movie_options(o); !problem.empty()) throw std::invalid_argument(problem);
+        av_log_set_level(AV_LOG_ERROR);  // the encoders are chatty; errors still reach stderr
         temporary = temporary_name_for(path);
         const char* muxer = o.format == MovieFormat::Mp4H264 ? "mp4" : o.format == MovieFormat::WebmVp9 ? "webm" : "gif";
         check(avformat_alloc_output_context2(&format, nullptr, muxer, temporary.c_str()), "no " + std::string(muxer) + " muxer");

@@ -118,7 +118,7 @@ std::string tick_label(double v) {
     if (a >= 1e4 || a < 1e-3) {
         const int e = static_cast<int>(std::floor(std::log10(a) + 1e-9));
         const double m = v / std::pow(10.0, e);
-        if (std::fabs(std::fabs(m) - 1.0) < 1e-9) std::snprintf(buf, sizeof buf, "%se%d", m < 0 ? "-" : "", e);
+        if (std::fabs(std::fabs(m) - 1.0) < 1e-9) std::snprintf(buf, sizeof buf, "%s1e%d", m < 0 ? "-" : "", e);
         else std::snprintf(buf, sizeof buf, "%.3ge%d", m, e);
     } else {
         std::snprintf(buf, sizeof buf, "%.4g", v);
@@ -180,11 +180,16 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         flush();
         if (!s.label.empty()) legend.emplace_back(s.label, col);
     }
+    if (legend.size() < 2) legend.clear();  // one series: the axis label names it
     list.PopClipRect();
     list.AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), kInk);
 
     // Axis labels and title.
-    if (!plot.x.label.empty()) text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
+    if (!plot.x.label.empty()) {
+        list.PushClipRect(ImVec2(r.x0, r.y1), ImVec2(r.x1, r.y1 + 8 + 2 * fs), true);
+        text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
+        list.PopClipRect();
+    }
     std::string top = plot.title;
     if (!plot.y.label.empty() && !layout.y_range) top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
     if (!top.empty()) text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);

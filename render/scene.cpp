@@ -117,10 +117,9 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
         const ImVec2 e = font->CalcTextSizeA(fs, 1e9f, 0.0f, l.c_str());
         list.AddText(font, fs, ImVec2(bx0 - 14 - e.x, std::round(py - 0.5f * e.y)), kInk, l.c_str());
     }
-    list.AddText(font, fs, ImVec2(4.0f, by1 + 12), kInk, "y/sigma");
     {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "x: 0 .. %.4g sigma", s.lx);
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "x: 0..%.4g  y: 0..%.4g  (units of sigma)", s.lx, s.ly);
         list.AddText(font, fs, ImVec2(bx0, by1 + 12), kInk, buf);
     }
 
@@ -166,7 +165,7 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
         const float profiles_x1 = right_edge - (plots.others.empty() ? 0.0f : others_w + 12.0f);
         if (!plots.profiles.empty()) {
             const auto n = static_cast<float>(plots.profiles.size());
-            const float gap = 10.0f;
+            const float gap = 14.0f;
             const float w = (profiles_x1 - cursor - gap * (n - 1)) / n;
             for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
                 PlotLayout pl;

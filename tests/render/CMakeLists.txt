@@ -1,0 +1,30 @@
+# Renderer tests (label "render"): golden images, pixel orientation, sinks, streaming.
+# Goldens: tests/golden/*.png; VIBROGAS_UPDATE_GOLDENS=1 rewrites them (see tests/golden/README.md).
+set(RENDER_TEST_DEFS
+  VIBROGAS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  VIBROGAS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+vibrogas_add_test(render_image_tests
+  SOURCES golden_test.cpp orientation_test.cpp render_fixture.cpp
+  LIBS vibrogas_render
+  LABELS render)
+target_compile_definitions(render_image_tests PRIVATE ${RENDER_TEST_DEFS})
+
+vibrogas_add_test(render_sink_tests
+  SOURCES movie_sink_test.cpp png_io_test.cpp
+  LIBS vibrogas_render PkgConfig::LIBAV
+  LABELS render)
+target_compile_definitions(render_sink_tests PRIVATE ${RENDER_TEST_DEFS})
+
+vibrogas_add_test(render_unit_tests
+  SOURCES queue_test.cpp plot_axis_test.cpp color_mode_test.cpp
+  LIBS vibrogas_render
+  LABELS render unit)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(render_benchmark render_benchmark.cpp render_fixture.cpp)
+  target_link_libraries(render_benchmark PRIVATE vibrogas_render benchmark::benchmark vibrogas_warnings)
+  target_compile_definitions(render_benchmark PRIVATE ${RENDER_TEST_DEFS})
+endif()

@@ -1,0 +1,89 @@
+// Colour modes and colormaps: names, ranges, the local-mean temperature colouring.
+#include <gtest/gtest.h>
+
+#include "render/color_modes.hpp"
+
+namespace vg::render {
+namespace {
+
+TEST(ColorMode, NamesRoundTripAndUnknownIsRefused) {
+    for (const char* n : {"species", "temperature", "speed", "vx", "spin"}) {
+        auto m = parse_color_mode(n);
+        ASSERT_TRUE(m.has_value()) << n;
+        EXPECT_EQ(color_mode_name(*m), n);
+    }
+    EXPECT_EQ(parse_color_mode("ke"), ColorMode::Temperature);
+    EXPECT_FALSE(parse_color_mode("rainbow").has_value());
+}
+
+TEST(Colormap, TablesHaveTheirKnownEnds) {
+    // viridis runs from dark purple (68, 1, 84) to yellow (253, 231, 37).
+    EXPECT_EQ(colormap(ColormapId::Viridis).at(0.0), (Rgba8{68, 1, 84, 255}));
+    EXPECT_EQ(colormap(ColormapId::Viridis).at(1.0), (Rgba8{253, 231, 37, 255}));
+    EXPECT_EQ(colormap(ColormapId::Viridis).size(), 256u);
+    EXPECT_EQ(colormap(ColormapId::Magma).at(0.0), (Rgba8{0, 0, 4, 255}));
+    EXPECT_EQ(colormap(ColormapId::Tab10).size(), 10u);
+    // The diverging map is symmetric in lightness about its middle: both ends are saturated.
+    const Rgba8 lo = colormap(ColormapId::Coolwarm).at(0.0), hi = colormap(ColormapId::Coolwarm).at(1.0);
+    EXPECT_GT(lo.b, lo.r);
+    EXPECT_GT(hi.r, hi.b);
+}
+
+Snapshot two_slabs() {
+    // 80 particles: 40 in the bottom half at speed 2, 40 in the top half at speed 1, plus one
+    // particle in each half at twice its slab's mean energy.
+    Snapshot s;
+    s.lx = 10;
+    s.ly = 10;
+    s.species = {SpeciesInfo{}};
+    for (int i = 0; i < 80; ++i) {
+        const bool low = i < 40;
+        s.position.push_back({0.1 * i, low ? 1.0 : 9.0});
+        s.velocity.push_back({low ? 2.0 : 1.0, 0.0});
+        s.omega.push_back(0.0);
+        s.species_of.push_back(0);
+    }
+    return s;
+}
+
+TEST(ColorMode, TemperatureIsRelativeToTheLocalMean) {
+    const Snapshot s = two_slabs();
+    ASSERT_EQ(temperature_slabs(s.size()), 2);
+    std::vector<Rgba8> colours;
+    const ColorScale scale = color_particles(s, ColorMode::Temperature, {}, colours);
+    EXPECT_EQ(scale.map, ColormapId::Magma);
+    // Every particle has exactly its slab's mean energy, whatever the slab: all the same colour.
+    const Rgba8 one = colormap(ColormapId::Magma).at((1.0 - scale.lo) / (scale.hi - scale.lo));
+    for (const Rgba8& c : colours) EXPECT_EQ(c, one);
+}
+
+TEST(ColorMode, SpeedAndVelocityRangesAreNiceAndSymmetric) {
+    Snapshot s = two_slabs();
+    s.velocity[0] = {-2.2, 0};
+    std::vector<Rgba8> colours;
+    const ColorScale speed = color_particles(s, ColorMode::Speed, {}, colours);
+    EXPECT_EQ(speed.lo, 0.0);
+    EXPECT_EQ(speed.hi, 2.0);  // 99th percentile of |v| is 2
+    const ColorScale vx = color_particles(s, ColorMode::Vx, {}, colours);
+    EXPECT_EQ(vx.lo, -vx.hi);
+    const ColorScale fixed = color_particles(s, ColorMode::Speed, ColorRange{0.0, 5.0}, colours);
+    EXPECT_EQ(fixed.hi, 5.0);
+    EXPECT_EQ(nice_ceiling(0.31), 0.5);
+    EXPECT_EQ(nice_ceiling(2.2), 2.5);
+    EXPECT_EQ(nice_ceiling(7.0), 10.0);
+}
+
+TEST(ColorMode, SpeciesUsesThePaletteAndNamesCategories) {
+    Snapshot s = two_slabs();
+    s.species = {SpeciesInfo{"small"}, SpeciesInfo{"big"}};
+    s.species_of[3] = 1;
+    std::vector<Rgba8> colours;
+    const ColorScale scale = color_particles(s, ColorMode::Species, {}, colours);
+    EXPECT_TRUE(scale.categorical());
+    EXPECT_EQ(scale.categories, (std::vector<std::string>{"small", "big"}));
+    EXPECT_EQ(colours[3], colormap(ColormapId::Tab10).category(1));
+    EXPECT_EQ(colours[0], colormap(ColormapId::Tab10).category(0));
+}
+
+}  // namespace
+}  // namespace vg::render

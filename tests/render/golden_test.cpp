@@ -1,0 +1,117 @@
+// Snapshot-comparison tests: each colour mode and the plots panel, rendered from the fixed state of
+// render_fixture.cpp, against tests/golden/<name>.png.
+//
+// Tolerance: a pixel matches when every channel differs by at most 2; an image matches when at
+// most 0.1% of its pixels do not (Mesa output was bit-identical across runs and thread counts on
+// one machine, but not checked across CPUs or Mesa versions; see tests/golden/MESA_VERSION.txt).
+// On failure the rendered image and a diff image (red = beyond tolerance, grey = within) are
+// written to build-*/tests/render/output/ and their paths printed.
+// VIBROGAS_UPDATE_GOLDENS=1 rewrites the goldens and MESA_VERSION.txt instead of comparing.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "render/png_io.hpp"
+#include "render/scene.hpp"
+#include "render_fixture.hpp"
+
+namespace vg::render {
+namespace {
+
+constexpr int kChannelTolerance = 2;
+constexpr double kBadPixelFraction = 0.001;
+
+bool regenerating() {
+    const char* v = std::getenv("VIBROGAS_UPDATE_GOLDENS");
+    return v != nullptr && std::string(v) == "1";
+}
+
+class Golden : public ::testing::Test {
+protected:
+    void SetUp() override {
+        context_ = testing::try_context(why_);
+        if (!context_) GTEST_SKIP() << why_;
+    }
+
+    void check(const std::string& name, const SceneOptions& options, const PlotPanels& panels = {}) {
+        Renderer renderer(options);
+        Image image;
+        FrameInfo info;
+        info.parameters = "alpha = 0.9  (golden state)";
+        renderer.render(testing::fixed_state(), info, panels, image);
+
+        const std::string golden = std::string(VIBROGAS_GOLDEN_DIR) + "/" + name + ".png";
+        if (regenerating()) {
+            write_png(golden, image, 9);
+            std::ofstream(std::string(VIBROGAS_GOLDEN_DIR) + "/MESA_VERSION.txt")
+                << "Goldens rendered with GL " << gl_version_string() << "\n";
+            GTEST_SKIP() << "regenerated " << golden;
+        }
+        ASSERT_TRUE(std::filesystem::exists(golden))
+            << golden << " is missing: run the render tests with VIBROGAS_UPDATE_GOLDENS=1 to create it";
+        const Image expected = read_png(golden);
+        ASSERT_EQ(expected.width, image.width);
+        ASSERT_EQ(expected.height, image.height);
+
+        Image diff;
+        diff.resize(image.width, image.height);
+        std::size_t bad = 0;
+        int worst = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                int d = 0;
+                for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int{image.at(x, y)[c]} - int{expected.at(x, y)[c]}));
+                worst = std::max(worst, d);
+                std::uint8_t* out = diff.at(x, y);
+                const bool over = d > kChannelTolerance;
+                bad += over ? 1 : 0;
+                const auto grey = static_cast<std::uint8_t>(255 - std::min(255, d * 8));
+                out[0] = over ? 255 : grey;
+                out[1] = over ? 0 : grey;
+                out[2] = over ? 0 : grey;
+                out[3] = 255;
+            }
+        }
+        const double fraction = static_cast<double>(bad) / (static_cast<double>(image.width) * image.height);
+        if (fraction > kBadPixelFraction) {
+            const std::string out = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/" + name;
+            write_png(out + ".actual.png", image);
+            write_png(out + ".diff.png", diff);
+            ADD_FAILURE() << name << ": " << bad << " pixels (" << 100 * fraction << "%) differ by more than "
+                          << kChannelTolerance << " (worst " << worst << "); see " << out << ".actual.png and "
+                          << out << ".diff.png. Renderer: " << gl_version_string();
+        }
+    }
+
+    static SceneOptions options(ColorMode mode) {
+        SceneOptions o;
+        o.width = 480;
+        o.height = 300;
+        o.color = mode;
+        return o;
+    }
+
+    std::unique_ptr<GlContext> context_;
+    std::string why_;
+};
+
+TEST_F(Golden, SpeciesColours) { check("species", options(ColorMode::Species)); }
+TEST_F(Golden, TemperatureRelativeToLocalMean) { check("temperature", options(ColorMode::Temperature)); }
+TEST_F(Golden, Speed) { check("speed", options(ColorMode::Speed)); }
+TEST_F(Golden, HorizontalVelocity) { check("vx", options(ColorMode::Vx)); }
+TEST_F(Golden, SpinWithArrows) {
+    SceneOptions o = options(ColorMode::Spin);
+    o.arrows = true;
+    check("spin_arrows", o);
+}
+TEST_F(Golden, PlotsPanel) {
+    SceneOptions o = options(ColorMode::Species);
+    o.width = 960;
+    o.height = 400;
+    check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
+}
+
+}  // namespace
+}  // namespace vg::render

@@ -1,0 +1,62 @@
+// PNG files: lossless round trip, atomic writes, frame sequence naming, clear errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "render/frame_sinks.hpp"
+#include "render/png_io.hpp"
+
+namespace vg::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+Image pattern(int w, int h, int seed) {
+    Image img;
+    img.resize(w, h);
+    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>((i * 31 + seed) % 251);
+    return img;
+}
+
+TEST(PngIo, RoundTripIsLosslessAndTopRowFirst) {
+    const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/roundtrip.png";
+    const Image img = pattern(37, 23, 5);
+    write_png(path, img);
+    const Image back = read_png(path);
+    EXPECT_EQ(back.width, 37);
+    EXPECT_EQ(back.height, 23);
+    EXPECT_EQ(back.rgba, img.rgba);
+}
+
+TEST(PngIo, UnwritableFolderIsAClearErrorAndLeavesNothing) {
+    try {
+        write_png("/nonexistent-folder/a.png", pattern(4, 4, 0));
+        FAIL() << "expected an error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent-folder/a.png"), std::string::npos) << e.what();
+    }
+}
+
+TEST(PngSequenceSink, WritesNumberedFramesInOrder) {
+    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/sequence";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    {
+        PngSequenceSink sink(dir, 2);
+        for (int k = 0; k < 7; ++k) sink.push(pattern(16, 8, k));
+        sink.finish();
+        EXPECT_EQ(sink.written(), 7u);
+    }
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(read_png(frame_path(dir, k)).rgba, pattern(16, 8, k).rgba) << k;
+    EXPECT_EQ(frame_path(dir, 42), dir + "/000042.png");
+    EXPECT_FALSE(fs::exists(frame_path(dir, 7)));
+}
+
+TEST(PngSequenceSink, ReportsAWriteFailure) {
+    PngSequenceSink sink("/nonexistent-folder", 2);
+    sink.push(pattern(4, 4, 0));
+    EXPECT_THROW(sink.finish(), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace vg::render

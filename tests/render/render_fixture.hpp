@@ -1,0 +1,27 @@
+#pragma once
+// Shared by the renderer tests: a GL context or a reasoned skip, and fixed hand-built states
+// (no engine run), so images depend only on the renderer.
+
+#include <memory>
+#include <string>
+
+#include "engine/snapshot.hpp"
+#include "render/gl_context.hpp"
+#include "render/plot.hpp"
+
+namespace vg::render::testing {
+
+// An activated OSMesa context, or nullptr with `why` set (the caller skips with that reason).
+std::unique_ptr<GlContext> try_context(std::string& why);
+
+// A fixed two-species state in a 40 x 24 box: a jittered lattice of 150 disks (diameters 1 and
+// 1.6), disks across the periodic x edge and touching both walls, vibrating bottom, thermal top.
+Snapshot fixed_state();
+
+// N equal disks at packing fraction eta in a 16:9 box (for benchmarks), deterministic.
+Snapshot dense_state(std::size_t n, double eta);
+
+// Synthetic profile and distribution plots (shapes, not physics) for the plot-panel golden.
+PlotPanels fixed_panels(double ly);
+
+}  // namespace vg::render::testing
