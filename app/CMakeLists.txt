@@ -10,9 +10,12 @@ add_library(vibrogas_app STATIC
   cli_errors.cpp
   bench_command.cpp
   run_file.cpp
+  render_command.cpp
+  run_command.cpp
+  output_files.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(vibrogas_app PUBLIC vibrogas_engine CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)

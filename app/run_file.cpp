@@ -310,7 +310,7 @@ void read_world(const TableReader& root, WorldDef& w) {
     }
     {
         const TableReader r = root.sub("initial");
-        r.only({"temperature", "placement"});
+        r.only({"temperature", "placement", "velocities"});
         r.read("temperature", w.initial.temperature);
         r.require(w.initial.temperature > 0.0, "temperature", "must be > 0");
         std::string p;
@@ -318,6 +318,11 @@ void read_world(const TableReader& root, WorldDef& w) {
         if (p == "random") w.initial.placement = Placement::Random;
         else if (p == "lattice") w.initial.placement = Placement::Lattice;
         else if (!p.empty()) fail(r.ctx(), r.get("placement"), r.key("placement"), "unknown placement '" + p + "' (random, lattice)");
+        std::string v;
+        r.read("velocities", v);
+        if (v == "gaussian") w.initial.velocities = VelocityStart::Gaussian;
+        else if (v == "fixed_speed") w.initial.velocities = VelocityStart::FixedSpeed;
+        else if (!v.empty()) fail(r.ctx(), r.get("velocities"), r.key("velocities"), "unknown velocities '" + v + "' (gaussian, fixed_speed)");
     }
     {
         const TableReader r = root.sub("engine");
@@ -588,7 +593,8 @@ nlohmann::json to_json(const RunFile& run) {
                         {"alpha_t", w.alpha_t.empty() ? nlohmann::json(w.alpha_t_all) : nlohmann::json(w.alpha_t)}};
     j["walls"] = {{"bottom", wall_json(w.bottom)}, {"top", wall_json(w.top)}};
     j["initial"] = {{"temperature", w.initial.temperature},
-                    {"placement", w.initial.placement == Placement::Random ? "random" : "lattice"}};
+                    {"placement", w.initial.placement == Placement::Random ? "random" : "lattice"},
+                    {"velocities", w.initial.velocities == VelocityStart::Gaussian ? "gaussian" : "fixed_speed"}};
     j["engine"] = {{"validate_every", w.engine.validate_every}, {"overlap_tolerance", w.engine.overlap_tolerance},
                    {"cell_occupancy", w.engine.cell_occupancy}};
     j["steady"] = {{"window_time", run.steady.window_time}, {"windows", run.steady.windows},

@@ -10,7 +10,7 @@
 //   [restitution]  alpha, alpha_t                 (scalar, or an ns x ns array of arrays)
 //   [walls]        kind, velocity, temperature, redraw_tangential   (both walls)
 //   [walls.bottom] / [walls.top]  the same keys, overriding [walls] for one side
-//   [initial]      temperature, placement ("random" | "lattice")
+//   [initial]      temperature, placement ("random" | "lattice"), velocities ("gaussian" | "fixed_speed")
 //   [engine]       validate_every, overlap_tolerance, cell_occupancy
 //   [steady]       window_time, windows, tolerance, min_time, max_time
 //   [average]      time, collisions, sample_interval, blocks

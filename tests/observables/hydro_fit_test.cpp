@@ -54,3 +54,24 @@ TEST(HydroFit, NoisyProfileGivesXiMWithinItsError) {
     EXPECT_GT(fit.xi_m_error, 0.0);
     EXPECT_LT(std::abs(fit.xi_m - 3.0), 4.0 * fit.xi_m_error);
 }
+
+#include "engine/observables/steady_state.hpp"
+
+TEST(SteadyState, DriftingEnergyIsNotSteadyStationaryBalancedIs) {
+    SteadyStateDetector d(3, 0.05);
+    double e = 100.0;
+    // Relaxing: energy falls 20% per window, walls give less than is lost.
+    for (int k = 0; k < 5; ++k) {
+        EXPECT_FALSE(d.add({k + 1.0, e, 10.0, 30.0}));
+        e *= 0.8;
+    }
+    // Stationary and balanced within 2%: steady after three such windows (the first compares with
+    // a drifting one and is stationary too only if within tolerance).
+    EXPECT_FALSE(d.add({6.0, e, 10.0, 10.1}));  // drift from the previous window 20%
+    EXPECT_FALSE(d.add({7.0, e * 1.01, 10.0, 9.9}));
+    EXPECT_FALSE(d.add({8.0, e * 1.00, 10.0, 10.2}));
+    EXPECT_TRUE(d.add({9.0, e * 0.99, 10.0, 10.0}));
+    // An unbalanced window resets the count.
+    EXPECT_FALSE(d.add({10.0, e, 10.0, 12.0}));
+    EXPECT_NEAR(d.last_balance(), 0.2, 1e-12);
+}

@@ -1,0 +1,119 @@
+#include "app/output_files.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/cli_errors.hpp"
+
+namespace vg::app {
+
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const std::string& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) {
+        throw UsageError("output folder '" + dir + "' cannot be created: " +
+                         (ec ? ec.message() : std::string("not a directory")));
+    }
+    fs::create_directories(fs::path(dir) / "distributions", ec);
+    std::ostringstream name;
+    name << ".vibrogas_write_test." << ::getpid();
+    const fs::path probe = fs::path(dir) / name.str();
+    {
+        std::ofstream out(probe);
+        if (!out || !(out << "ok") || !out.flush()) {
+            throw UsageError("output folder '" + dir + "' is not writable");
+        }
+    }
+    fs::remove(probe, ec);
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+    const fs::path final_path(path);
+    std::ostringstream name;  // (built by a stream: GCC 12 -O3 warns falsely on operator+ chains)
+    name << '.' << final_path.filename().string() << ".tmp." << ::getpid();
+    const fs::path tmp = final_path.parent_path() / name.str();
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error("cannot write " + tmp.string());
+        out << text;
+        out.flush();
+        if (!out) throw std::runtime_error("error while writing " + tmp.string());
+    }
+    std::error_code ec;
+    fs::rename(tmp, final_path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw std::runtime_error("cannot rename to " + path);
+    }
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
+
+namespace {
+
+void put(std::ostream& out, double v) {
+    if (std::isnan(v)) {
+        out << "nan";
+        return;
+    }
+    if (std::isinf(v)) {
+        out << (v > 0 ? "inf" : "-inf");
+        return;
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    out << buf;
+}
+
+void put_columns(std::ostream& out, const std::string& x_name, const std::vector<double>& x,
+                 const std::vector<obs::Column>& cols) {
+    out << x_name;
+    for (const auto& c : cols) out << ',' << c.name << ',' << c.name << "_err";
+    out << '\n';
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        put(out, x[k]);
+        for (const auto& c : cols) {
+            out << ',';
+            put(out, c.value[k]);
+            out << ',';
+            put(out, k < c.error.size() ? c.error[k] : std::nan(""));
+        }
+        out << '\n';
+    }
+}
+
+}  // namespace
+
+std::string profiles_csv(const obs::Profiles& p, const std::vector<std::string>& header_notes) {
+    std::ostringstream out;
+    for (const auto& n : header_notes) out << "# " << n << '\n';
+    put_columns(out, "y", p.y, p.columns);
+    return out.str();
+}
+
+std::string pdf_csv(const obs::PdfTable& t) {
+    std::ostringstream out;
+    out << "# " << t.description << '\n';
+    for (const auto& s : t.stats) {
+        out << "# " << s.name << " = ";
+        put(out, s.value);
+        if (s.error != 0.0 && !std::isnan(s.error)) {
+            out << " +- ";
+            put(out, s.error);
+        }
+        out << '\n';
+    }
+    put_columns(out, t.x_name, t.x, t.columns);
+    return out.str();
+}
+
+}  // namespace vg::app

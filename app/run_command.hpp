@@ -1,0 +1,49 @@
+#pragma once
+// `vibrogas run RUNFILE.toml [--out DIR] [--set key=value ...]`: a steady-state measurement.
+//
+//   1. build the World from the run file;
+//   2. equilibrate in windows until the steady-state criterion of engine/observables/steady_state.hpp
+//      holds for `steady.windows` consecutive windows (or `steady.max_time` is reached);
+//   3. average for `average.time` (or `average.collisions`), sampling every `sample_interval`,
+//      in `average.blocks` blocks (error bars);
+//   4. write run.json, profiles.csv, distributions/*.csv and summary.json into the output folder.
+// SIGINT / SIGTERM stop the run at the next sampling tick; the averages so far are written with
+// "complete": false and the exit status is 128 + signal.
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/run_file.hpp"
+
+namespace vg::app {
+
+struct RunOptions {
+    std::string run_file;
+    std::string out;                 // empty = [output] dir of the run file
+    std::vector<std::string> sets;   // --set key=value, in order
+    std::optional<std::uint64_t> seed;
+    std::optional<std::size_t> n;
+    std::optional<double> eta0, alpha, average_time;
+    std::optional<int> bins;
+};
+
+// The run file with the flags applied (flags first, then --set, so --set has the last word).
+RunFile load_with_flags(const RunOptions& options);
+
+struct RunOutcome {
+    bool complete = false;
+    int signal = 0;                  // the signal that stopped the run, 0 if none
+    nlohmann::json manifest;         // run.json
+    nlohmann::json summary;          // summary.json
+};
+
+// Runs and writes the files into out_dir (which must exist). Progress goes to `progress` (may be
+// null); `progress_is_terminal` selects the bar in Auto mode.
+RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress,
+                       bool progress_is_terminal);
+
+}  // namespace vg::app
