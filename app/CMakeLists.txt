@@ -11,6 +11,7 @@ add_library(vibrogas_app STATIC
   bench_command.cpp
   run_file.cpp
   render_command.cpp
+  render_command.cpp
   run_command.cpp
   output_files.cpp
 )

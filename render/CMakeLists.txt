@@ -48,10 +48,13 @@ add_library(vibrogas_render STATIC
   png_io.cpp
   png_sink.cpp
   movie_sink.cpp
+  obs_plots.cpp
 )
 target_include_directories(vibrogas_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_render
-  PUBLIC vibrogas_engine Threads::Threads
+  PUBLIC vibrogas_engine vibrogas_observables Threads::Threads
   PRIVATE vibrogas_glad PkgConfig::OSMESA PkgConfig::PNG PkgConfig::LIBAV PkgConfig::IMGUI vibrogas_warnings)
+# app/ compiles `vibrogas render` only when the renderer is built.
+target_compile_definitions(vibrogas_render PUBLIC VIBROGAS_HAS_RENDER=1)
 # Third-party headers are system headers: our warning flags stay strict for our own code only.
 target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS})

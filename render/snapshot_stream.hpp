@@ -16,26 +16,28 @@
 
 namespace vg::render {
 
-class SnapshotStream {
+// Frame is what one tick carries: a Snapshot, or a Snapshot with the running observables.
+template <class Frame>
+class FrameStream {
 public:
-    // Fills snapshot number `frame` (0, 1, 2, ...); returns false when there is no such frame.
-    using Producer = std::function<bool(std::uint64_t frame, Snapshot& out)>;
+    // Fills frame number `frame` (0, 1, 2, ...); returns false when there is no such frame.
+    using Producer = std::function<bool(std::uint64_t frame, Frame& out)>;
 
-    SnapshotStream(Producer producer, std::size_t capacity, FullQueue policy = FullQueue::Block)
+    FrameStream(Producer producer, std::size_t capacity, FullQueue policy = FullQueue::Block)
         : queue_(capacity, policy), producer_(std::move(producer)), thread_([this] { run(); }) {}
 
     // Stops the producer after its current frame and joins it.
-    ~SnapshotStream() {
+    ~FrameStream() {
         stop_ = true;
         queue_.close();
         if (thread_.joinable()) thread_.join();
     }
-    SnapshotStream(const SnapshotStream&) = delete;
-    SnapshotStream& operator=(const SnapshotStream&) = delete;
+    FrameStream(const FrameStream&) = delete;
+    FrameStream& operator=(const FrameStream&) = delete;
 
     // The next snapshot in production order; nothing at the end. Rethrows the producer's exception
     // (an EngineError, say) once the frames before it have been delivered.
-    std::optional<Snapshot> next() {
+    std::optional<Frame> next() {
         auto s = queue_.pop();
         if (!s && error_) std::rethrow_exception(error_);
         return s;
@@ -48,7 +50,7 @@ private:
     void run() {
         try {
             for (std::uint64_t k = 0; !stop_; ++k) {
-                Snapshot s;
+                Frame s;
                 if (!producer_(k, s)) break;
                 ++produced_;
                 queue_.push(std::move(s));
@@ -59,12 +61,14 @@ private:
         queue_.close();
     }
 
-    BoundedQueue<Snapshot> queue_;
+    BoundedQueue<Frame> queue_;
     Producer producer_;
     std::exception_ptr error_;  // written by the producer thread before close(), read after
     std::atomic<bool> stop_{false};
     std::atomic<std::uint64_t> produced_{0};
     std::thread thread_;
 };
+
+using SnapshotStream = FrameStream<Snapshot>;
 
 }  // namespace vg::render

@@ -1,0 +1,349 @@
+// `vibrogas render RUNFILE.toml`: runs the simulation of a run file on an engine thread and renders
+// it offscreen (OSMesa) into DIR/final.png, optionally every frame (DIR/frames/000000.png, ...) and a
+// movie (H.264 MP4, VP9 WebM or GIF by the file's extension). The picture shows the box, a colour
+// bar and live plots: running averages of the profiles and distributions since the first frame.
+//
+// Timing: frame k shows simulated time start + k * frame_dt; the movie has round(fps * duration)
+// frames, so --fps 30 --duration 20 is exactly 600 frames whatever the simulation costs.
+// Bad input (unknown colour mode, impossible size, unwritable output, no renderer) is one line on
+// stderr and exit code 2; outputs are written under temporary names and renamed when complete.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/run_file.hpp"
+
+#ifdef VIBROGAS_HAS_RENDER
+#include "engine/observables/profiles.hpp"
+#include "engine/observables/restitution.hpp"
+#include "engine/observables/velocity_pdfs.hpp"
+#include "engine/world.hpp"
+#include "render/color_modes.hpp"
+#include "render/frame_sinks.hpp"
+#include "render/gl_context.hpp"
+#include "render/obs_plots.hpp"
+#include "render/png_io.hpp"
+#include "render/scene.hpp"
+#include "render/snapshot_stream.hpp"
+#endif
+
+namespace vg::app {
+namespace {
+
+struct RenderOptions {
+    std::string run_file;
+    std::vector<std::string> set;
+    std::string out;          // empty = the run file's [output] dir
+    bool frames = false;
+    std::string movie;
+    int fps = 30;
+    std::string size = "1280x720";
+    std::string color = "species";
+    double frame_dt = 0.1;
+    double duration = 10.0;
+    double start = 0.0;
+    int quality = 0;
+    bool arrows = false;
+    int trail = 0;
+    bool no_plots = false;
+    bool drop_frames = false;
+    int queue = 4;
+};
+
+#ifdef VIBROGAS_HAS_RENDER
+
+namespace fs = std::filesystem;
+
+std::pair<int, int> parse_size(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern)) {
+        throw UsageError("--size must be WIDTHxHEIGHT in pixels (e.g. 1280x720), got '" + text + "'");
+    }
+    const int w = std::stoi(m[1].str()), h = std::stoi(m[2].str());
+    if (w < render::kMinFrameSide || h < render::kMinFrameSide || w > render::kMaxFrameSide ||
+        h > render::kMaxFrameSide) {
+        throw UsageError("--size " + text + " is impossible: each side must be " +
+                         std::to_string(render::kMinFrameSide) + ".." + std::to_string(render::kMaxFrameSide) +
+                         " pixels");
+    }
+    return {w, h};
+}
+
+// Creates `dir` and proves that a file can be written in it.
+void require_writable_dir(const fs::path& dir, const std::string& what) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) throw UsageError("cannot create the " + what + " folder " + dir.string());
+    const fs::path probe = dir / ".vibrogas-write-test";
+    {
+        std::ofstream f(probe);
+        if (!f) throw UsageError("the " + what + " folder " + dir.string() + " is not writable");
+    }
+    fs::remove(probe, ec);
+}
+
+// What one tick of the engine thread hands the renderer.
+struct LiveFrame {
+    Snapshot snapshot;
+    render::PlotPanels plots;
+    double collisions_per_second = -1.0;  // engine compute rate over this frame interval
+};
+
+// The running observables, owned and fed by the engine thread.
+class LiveObservables {
+public:
+    LiveObservables(const RunFile& run, const World& world, const Snapshot& first)
+        : profiles_(profile_config(run, world, first)),
+          pdfs_(pdf_config(run, world, first)),
+          restitution_(restitution_config(run)),
+          eta0_(packing_fraction(world.definition())) {
+        profiles_.start(first.time);
+    }
+    obs::ProfileAccumulator& profiles() { return profiles_; }
+    obs::RestitutionAccumulator& restitution() { return restitution_; }
+
+    void sample(const Snapshot& s) {
+        profiles_.sample(s);
+        pdfs_.sample(s);
+    }
+
+    render::PlotPanels panels(double t) {
+        const obs::Profiles p = profiles_.profiles(t);
+        if (p.samples > 0) {
+            obs::TemperatureField field = obs::temperature_field(p);
+            // Slices nobody has visited yet have no temperature: use the wall unit there.
+            for (auto* v : {&field.tx, &field.ty, &field.tr, &field.t_total}) {
+                for (double& x : *v) {
+                    if (!(x > 0) || !std::isfinite(x)) x = 1.0;
+                }
+            }
+            pdfs_.set_field(field);
+            restitution_.set_field(field);
+        }
+        const obs::PdfTable cx = pdfs_.cx();
+        const obs::PdfTable mu = restitution_.alpha1d();
+        return render::observable_panels(p, eta0_, &cx, &mu);
+    }
+
+private:
+    static obs::ProfileConfig profile_config(const RunFile& run, const World& world, const Snapshot& s) {
+        obs::ProfileConfig c;
+        c.bins = run.observables.bins;
+        c.lx = world.lx();
+        c.ly = world.ly();
+        c.species = s.species;
+        c.alpha = world.definition().alpha;
+        return c;
+    }
+    static obs::VelocityPdfConfig pdf_config(const RunFile& run, const World& world, const Snapshot& s) {
+        obs::VelocityPdfConfig c;
+        c.ly = world.ly();
+        c.species = s.species;
+        c.bulk = run.observables.bulk;
+        c.cx_slices = run.observables.cx_slices;
+        c.cy_slices = run.observables.cy_slices;
+        c.bins = run.observables.pdf_bins;
+        c.range = run.observables.pdf_range;
+        return c;
+    }
+    static obs::RestitutionConfig restitution_config(const RunFile& run) {
+        obs::RestitutionConfig c;
+        c.alpha1d_range = run.observables.alpha1d_range;
+        c.tail_range = run.observables.tail_range;
+        c.beta_range = run.observables.beta_range;
+        c.gx = run.observables.gx;
+        c.gx_halfwidth = run.observables.gx_halfwidth;
+        return c;
+    }
+
+    obs::ProfileAccumulator profiles_;
+    obs::VelocityPdfAccumulator pdfs_;
+    obs::RestitutionAccumulator restitution_;
+    double eta0_;
+};
+
+std::string key_parameters(const WorldDef& d) {
+    char buf[160];
+    const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
+    std::size_t n = 0;
+    for (const auto& s : d.species) n += s.count;
+    std::snprintf(buf, sizeof buf, "eta0 = %.3g   alpha = %.3g%s   seed = %llu", packing_fraction(d), alpha,
+                  d.species.size() > 1 ? " (11)" : "", static_cast<unsigned long long>(d.seed));
+    (void)n;
+    return buf;
+}
+
+int run_render(const RenderOptions& o) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    // --- Everything the user can get wrong is checked before any work.
+    const RunFile run = load_run_file(o.run_file, o.set);
+    const auto mode = render::parse_color_mode(o.color);
+    if (!mode) {
+        throw UsageError("unknown colour mode '" + o.color + "' for --color (choose from " +
+                         std::string(render::kColorModeNames) + ")");
+    }
+    const auto [width, height] = parse_size(o.size);
+    if (!(o.frame_dt > 0) || !std::isfinite(o.frame_dt)) throw UsageError("--frame-dt must be a positive time");
+    if (!(o.duration > 0) || !std::isfinite(o.duration)) throw UsageError("--duration must be positive (seconds of video)");
+    if (o.fps < 1 || o.fps > 240) throw UsageError("--fps must be 1..240, got " + std::to_string(o.fps));
+    if (!(o.start >= 0) || !std::isfinite(o.start)) throw UsageError("--start must be a time >= 0");
+    if (o.trail < 0 || o.trail > 64) throw UsageError("--trail must be 0..64 frames");
+    if (o.queue < 1 || o.queue > 256) throw UsageError("--queue must be 1..256 frames");
+    const auto frame_count = static_cast<std::uint64_t>(std::llround(o.fps * o.duration));
+    if (frame_count < 1) throw UsageError("--fps x --duration gives no frame");
+
+    const fs::path out_dir = o.out.empty() ? fs::path(run.output.dir) : fs::path(o.out);
+    require_writable_dir(out_dir, "output");
+    if (o.frames) require_writable_dir(out_dir / "frames", "frames");
+    std::optional<render::MovieOptions> movie;
+    if (!o.movie.empty()) {
+        const auto format = render::movie_format_for(o.movie);
+        if (!format) throw UsageError("--movie " + o.movie + ": the name must end in .mp4, .webm or .gif");
+        movie = render::MovieOptions{};
+        movie->format = *format;
+        movie->width = width;
+        movie->height = height;
+        movie->fps = o.fps;
+        movie->quality = o.quality;
+        if (const std::string problem = render::check_movie_options(*movie); !problem.empty()) {
+            throw UsageError("--movie: " + problem);
+        }
+        const fs::path parent = fs::absolute(o.movie).parent_path();
+        if (!fs::is_directory(parent)) throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
+    }
+
+    // --- The renderer (GL context on this thread).
+    std::unique_ptr<render::GlContext> context;
+    try {
+        context = render::create_osmesa_context();
+        render::activate(*context);
+    } catch (const render::RenderUnavailable& e) {
+        throw UsageError(std::string("no offscreen renderer: ") + e.what());
+    }
+    render::SceneOptions scene;
+    scene.width = width;
+    scene.height = height;
+    scene.color = *mode;
+    scene.arrows = o.arrows;
+    scene.trail = o.trail;
+    render::Renderer renderer(scene);
+
+    std::unique_ptr<render::MovieSink> movie_sink;
+    if (movie) movie_sink = std::make_unique<render::MovieSink>(o.movie, *movie);
+    std::unique_ptr<render::PngSequenceSink> png_sink;
+    if (o.frames) png_sink = std::make_unique<render::PngSequenceSink>((out_dir / "frames").string());
+
+    // --- The engine thread: advance, sample the live observables, hand over one frame per tick.
+    World world(run.world);
+    const std::string parameters = key_parameters(world.definition());
+    std::unique_ptr<LiveObservables> live;
+    constexpr int kSamplesPerFrame = 4;
+    const bool plots = !o.no_plots;
+    render::FrameStream<LiveFrame> stream(
+        [&](std::uint64_t k, LiveFrame& out) {
+            if (k >= frame_count) return false;
+            const auto t0 = std::chrono::steady_clock::now();
+            const std::uint64_t c0 = world.counters().collisions;
+            const double t_frame = o.start + static_cast<double>(k) * o.frame_dt;
+            if (k == 0) {
+                world.advance_to(t_frame);
+                world.fill_snapshot(out.snapshot);
+                if (plots) {
+                    live = std::make_unique<LiveObservables>(run, world, out.snapshot);
+                    world.add_observer(&live->profiles());
+                    world.add_observer(&live->restitution());
+                    live->sample(out.snapshot);
+                }
+            } else {
+                for (int j = 1; j <= kSamplesPerFrame; ++j) {
+                    world.advance_to(t_frame - o.frame_dt + o.frame_dt * j / kSamplesPerFrame);
+                    world.fill_snapshot(out.snapshot);
+                    if (live) live->sample(out.snapshot);
+                }
+            }
+            if (live) out.plots = live->panels(world.time());
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (k > 0 && seconds > 0) {
+                out.collisions_per_second = static_cast<double>(world.counters().collisions - c0) / seconds;
+            }
+            return true;
+        },
+        static_cast<std::size_t>(o.queue), o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
+
+    // --- The renderer loop on this thread; the sinks encode on their own threads.
+    render::Image image;
+    std::uint64_t rendered = 0;
+    double last_rate = -1.0;
+    double last_time = 0.0;
+    while (auto frame = stream.next()) {
+        if (frame->collisions_per_second >= 0) last_rate = frame->collisions_per_second;
+        render::FrameInfo info{last_rate, parameters};
+        renderer.render(frame->snapshot, info, frame->plots, image);
+        if (movie_sink) movie_sink->push(image);
+        if (png_sink) png_sink->push(image);
+        last_time = frame->snapshot.time;
+        ++rendered;
+    }
+    if (movie_sink) movie_sink->finish();
+    if (png_sink) png_sink->finish();
+    const std::string final_png = (out_dir / "final.png").string();
+    if (rendered > 0) render::write_png(final_png, image, 6);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+    std::cout << "vibrogas render: " << rendered << " frames (t = " << o.start << " .. " << last_time << ")";
+    if (stream.dropped() > 0) std::cout << ", " << stream.dropped() << " dropped (full queue)";
+    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
+    if (png_sink) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
+    if (movie_sink) {
+        std::cout << "  " << o.movie << " (" << movie_sink->frames_encoded() << " frames, " << o.fps << " fps)\n";
+    }
+    return kExitOk;
+}
+
+#else
+
+int run_render(const RenderOptions&) {
+    throw UsageError("this vibrogas was built without the renderer (VIBROGAS_BUILD_RENDER=OFF)");
+}
+
+#endif
+
+}  // namespace
+
+void add_render_command(CLI::App& cli, int& exit_code) {
+    auto opts = std::make_shared<RenderOptions>();
+    CLI::App* sub = cli.add_subcommand(
+        "render", "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
+    sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
+    sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
+    sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
+    sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");
+    sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");
+    sub->add_option("--fps", opts->fps, "movie frames per second (default 30)");
+    sub->add_option("--size", opts->size, "frame size WIDTHxHEIGHT (default 1280x720)");
+    sub->add_option("--color", opts->color, "disk colours: species, temperature, speed, vx, spin (default species)");
+    sub->add_option("--frame-dt", opts->frame_dt, "simulated time between frames (default 0.1)");
+    sub->add_option("--duration", opts->duration, "length of the video in seconds: fps x duration frames (default 10)");
+    sub->add_option("--start", opts->start, "simulated time of the first frame (default 0)");
+    sub->add_option("--quality", opts->quality, "movie constant-rate factor, lower is better (default 23 H.264, 33 VP9)");
+    sub->add_flag("--arrows", opts->arrows, "draw velocity arrows");
+    sub->add_option("--trail", opts->trail, "draw trails over this many past frames (default 0)");
+    sub->add_flag("--no-plots", opts->no_plots, "box only: no live profile and distribution plots");
+    sub->add_flag("--drop-frames", opts->drop_frames,
+                  "never make the engine wait for the renderer: drop frames when the queue is full");
+    sub->add_option("--queue", opts->queue, "snapshots buffered between engine and renderer (default 4)");
+    sub->callback([opts, &exit_code] { exit_code = run_render(*opts); });
+}
+
+}  // namespace vg::app
