@@ -24,6 +24,14 @@ struct BenchOptions {
     double occupancy = 0.0;  // 0 = engine default
 };
 
+// CPU time of this process: unlike wall time, not inflated when other work shares the cores.
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 std::uint64_t peak_rss_bytes() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -57,9 +65,11 @@ int run_bench(const BenchOptions& o) {
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
     world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));
     const Counters before = world.counters();
+    const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     world.advance_collisions(o.collisions);
     const auto t1 = std::chrono::steady_clock::now();
+    const double cpu_s = cpu_seconds() - cpu0;
     const Counters& after = world.counters();
     const double wall_s = std::chrono::duration<double>(t1 - t0).count();
     const auto coll = after.collisions - before.collisions;
@@ -76,7 +86,9 @@ int run_bench(const BenchOptions& o) {
     j["wall_hits"] = after.wall_hits - before.wall_hits;
     j["stale_events"] = after.stale_events - before.stale_events;
     j["wall_s"] = wall_s;
+    j["cpu_s"] = cpu_s;
     j["collisions_per_s"] = static_cast<double>(coll) / wall_s;
+    j["collisions_per_cpu_s"] = static_cast<double>(coll) / cpu_s;
     j["events_per_collision"] = static_cast<double>(events) / static_cast<double>(coll);
     j["peak_rss_bytes"] = peak_rss_bytes();
     j["version"] = kVersion;

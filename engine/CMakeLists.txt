@@ -8,6 +8,7 @@ add_library(vibrogas_engine STATIC
   cell_grid.cpp
   event_queue.cpp
   dynamics.cpp
+  slot_order.cpp
   world.cpp
 )
 target_include_directories(vibrogas_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -36,6 +36,8 @@ std::uint32_t CellGrid::cell_at(Vec2 r) const {
     return index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
 }
 
+void CellGrid::clear() { std::fill(head_.begin(), head_.end(), kNone); }
+
 void CellGrid::insert(std::uint32_t id, std::uint32_t cell) {
     const std::uint32_t h = head_[cell];
     next_[id] = h;
@@ -52,22 +54,42 @@ void CellGrid::remove(std::uint32_t id, std::uint32_t cell) {
 }
 
 int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const {
+    Vec2 unused[9];
+    return neighbourhood(cell, out, unused);
+}
+
+int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const {
     const std::uint32_t x = cx(cell), y = cy(cell);
     const std::uint32_t xs[3] = {x == 0 ? nx_ - 1 : x - 1, x, x + 1 == nx_ ? 0 : x + 1};
+    const double sx[3] = {x == 0 ? -lx_ : 0.0, 0.0, x + 1 == nx_ ? lx_ : 0.0};
     std::uint32_t ys[3];
+    double sy[3];
     int nyn = 0;
     if (periodic_y_) {
-        ys[nyn++] = y == 0 ? ny_ - 1 : y - 1;
-        ys[nyn++] = y;
-        ys[nyn++] = y + 1 == ny_ ? 0 : y + 1;
+        ys[nyn] = y == 0 ? ny_ - 1 : y - 1;
+        sy[nyn++] = y == 0 ? -ly_ : 0.0;
+        ys[nyn] = y;
+        sy[nyn++] = 0.0;
+        ys[nyn] = y + 1 == ny_ ? 0 : y + 1;
+        sy[nyn++] = y + 1 == ny_ ? ly_ : 0.0;
     } else {
-        if (y > 0) ys[nyn++] = y - 1;
-        ys[nyn++] = y;
-        if (y + 1 < ny_) ys[nyn++] = y + 1;
+        if (y > 0) {
+            ys[nyn] = y - 1;
+            sy[nyn++] = 0.0;
+        }
+        ys[nyn] = y;
+        sy[nyn++] = 0.0;
+        if (y + 1 < ny_) {
+            ys[nyn] = y + 1;
+            sy[nyn++] = 0.0;
+        }
     }
     int k = 0;
     for (int a = 0; a < nyn; ++a)
-        for (int b = 0; b < 3; ++b) out[k++] = index(xs[b], ys[a]);
+        for (int b = 0; b < 3; ++b) {
+            shift[k] = {sx[b], sy[a]};
+            out[k++] = index(xs[b], ys[a]);
+        }
     return k;
 }
 

@@ -38,13 +38,16 @@ public:
     double y_lo(std::uint32_t y) const { return y * ch_; }
     double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? ly_ : (y + 1) * ch_; }
 
+    void clear();  // empties every cell (before a re-insertion of all particles)
     void insert(std::uint32_t id, std::uint32_t cell);
     void remove(std::uint32_t id, std::uint32_t cell);
     std::uint32_t head(std::uint32_t cell) const { return head_[cell]; }
     std::uint32_t next(std::uint32_t id) const { return next_[id]; }
 
-    // The up-to-9 distinct cells around `cell` (itself included); returns how many.
+    // The up-to-9 distinct cells around `cell` (itself included); returns how many. With `shift`,
+    // also the periodic offset to add to a position in each of them to get its image next to `cell`.
     int neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const;
+    int neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const;
 
 private:
     double lx_ = 0, ly_ = 0, cw_ = 0, ch_ = 0;

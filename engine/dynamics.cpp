@@ -58,23 +58,40 @@ Event own_event(const WorldState& s, const Particle& a) {
     return e;
 }
 
+// The hot loop: pair tests against every disk of the 3x3 cells. Written out by hand (periodic
+// images from the cell offsets, the self pair rejected by the approach test since dr = 0) because
+// this is where an event-driven code spends most of its time.
+template <bool kMono>
+inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, Event& best) {
+    std::uint32_t cells[9];
+    Vec2 shift[9];
+    const int nc = s.grid.neighbourhood(a.cell, cells, shift);
+    const PairTable* row = &s.pairs[a.species * s.ns];
+    const double sigma_mono = row[0].sigma;
+    const double now = s.now;
+    const Particle* p = s.p.data();
+    for (int c = 0; c < nc; ++c) {
+        const double ax = a.r.x - shift[c].x, ay = a.r.y - shift[c].y;
+        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = s.grid.next(j)) {
+            const Particle& b = p[j];
+            const double tb = now - b.t;
+            const Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
+            const Vec2 dv = a.v - b.v;
+            if (dot(dr, dv) >= 0.0) continue;  // receding (or j == i): the common, cheap exit
+            const double dt = pair_collision_time(dr, dv, kMono ? sigma_mono : row[b.species].sigma);
+            const double tc = now + dt;
+            if (tc < best.time && tc < s.ev[j].time && j != i)
+                best = {tc, j, b.count, EventKind::Collision, Exit::MinusX};
+        }
+    }
+}
+
 void predict(WorldState& s, std::uint32_t i) {
     Particle& a = s.p[i];
     drift(a, s.now);
     Event best = own_event(s, a);
-    std::uint32_t cells[9];
-    const int nc = s.grid.neighbourhood(a.cell, cells);
-    const PairTable* row = &s.pairs[a.species * s.ns];
-    for (int c = 0; c < nc; ++c) {
-        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = s.grid.next(j)) {
-            if (j == i) continue;
-            const Particle& b = s.p[j];
-            const Vec2 rb = b.r + b.v * (s.now - b.t);
-            const double dt = pair_collision_time(separation(s, a.r, rb), a.v - b.v, row[b.species].sigma);
-            const double tc = s.now + dt;
-            if (tc < best.time && tc < s.ev[j].time) best = {tc, j, b.count, EventKind::Collision, Exit::MinusX};
-        }
-    }
+    if (s.ns == 1) scan_pairs<true>(s, i, a, best);
+    else scan_pairs<false>(s, i, a, best);
     s.ev[i] = best;
     s.queue.update(i, best.time);
     if (best.kind == EventKind::Collision) {
@@ -111,8 +128,8 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
         if (!s.observers.empty()) {
             CollisionRecord rec;
             rec.time = s.now;
-            rec.i = i;
-            rec.j = j;
+            rec.i = a.id;
+            rec.j = b.id;
             rec.r_i = a.r;
             rec.r_j = a.r - dr;
             rec.v_i_pre = pre.v1;
@@ -158,7 +175,7 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     s.counters.energy_injected += de;
     s.counters.wall_impulse_y[static_cast<int>(side)] += dpy;
     if (!s.observers.empty()) {
-        const WallRecord rec{s.now, i, side, a.r, pre, a.v, de, dpy};
+        const WallRecord rec{s.now, a.id, side, a.r, pre, a.v, de, dpy};
         for (EventObserver* o : s.observers) o->on_wall(rec);
     }
     predict(s, i);
@@ -236,13 +253,13 @@ void validate_state(const WorldState& s) {
         const Vec2 r = a.r + a.v * (s.now - a.t);
         const double rad = s.radius_of[a.species];
         if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y))
-            fail("particle " + std::to_string(i) + " has a non-finite position or velocity");
+            fail("particle " + std::to_string(a.id) + " has a non-finite position or velocity");
         if (!s.periodic_y && (r.y < rad * (1.0 - tol) - slack_y || r.y > s.ly - rad * (1.0 - tol) + slack_y))
-            fail("particle " + std::to_string(i) + " is through a wall (y = " + std::to_string(r.y) + ")");
+            fail("particle " + std::to_string(a.id) + " is through a wall (y = " + std::to_string(r.y) + ")");
         const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
         if (r.x < g.x_lo(cx) - slack_x || r.x > g.x_hi(cx) + slack_x || r.y < g.y_lo(cy) - slack_y ||
             r.y > g.y_hi(cy) + slack_y)
-            fail("particle " + std::to_string(i) + " is outside its cell");
+            fail("particle " + std::to_string(a.id) + " is outside its cell");
         std::uint32_t cells[9];
         const int nc = g.neighbourhood(a.cell, cells);
         for (int c = 0; c < nc; ++c)
@@ -253,7 +270,7 @@ void validate_state(const WorldState& s) {
                 const double sigma = s.pair(a.species, b.species).sigma;
                 if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
                     std::ostringstream os;
-                    os << "particles " << i << " and " << j << " overlap: distance " << norm(d) << " < " << sigma
+                    os << "particles " << a.id << " and " << b.id << " overlap: distance " << norm(d) << " < " << sigma
                        << " at (" << r.x << ", " << r.y << ")";
                     fail(os.str());
                 }

@@ -1,58 +1,186 @@
 #include "engine/event_queue.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace vg {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Wanted mean number of entries in a bucket.
+constexpr double kPerBucket = 3.0;
+}  // namespace
 
 void EventQueue::reset(std::size_t n) {
-    heap_.resize(n);
-    pos_.resize(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        heap_[k] = Node{std::numeric_limits<double>::infinity(), static_cast<std::uint32_t>(k)};
-        pos_[k] = static_cast<std::uint32_t>(k);
-    }
+    time_.assign(n, kInf);
+    next_.assign(n, kNil);
+    prev_.assign(n, kNil);
+    where_.assign(n, kNil);
+    nb_ = static_cast<std::uint32_t>(std::max<std::size_t>(n, 16));
+    head_.assign(nb_ + 1, kNil);
+    width_ = 1.0;
+    cur_ = 0;
+    year_end_ = nb_;
+    in_ring_ = 0;
+    pops_in_year_ = 0;
+    year_start_time_ = 0.0;
+    last_min_time_ = 0.0;
+    for (std::uint32_t id = 0; id < n; ++id) link(id, nb_);
+    min_valid_ = false;
+}
+
+std::uint32_t EventQueue::bucket_for(double t) const {
+    const double q = std::floor(t / width_);
+    if (!(q < static_cast<double>(year_end_))) return nb_;  // later than the ring (or infinite)
+    const auto b = std::max(static_cast<std::uint64_t>(std::max(q, 0.0)), cur_);
+    return static_cast<std::uint32_t>(b % nb_);
+}
+
+void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
+    const std::uint32_t h = head_[bucket];
+    next_[id] = h;
+    prev_[id] = kNil;
+    if (h != kNil) prev_[h] = id;
+    head_[bucket] = id;
+    where_[id] = bucket;
+    if (bucket != nb_) ++in_ring_;
+}
+
+void EventQueue::unlink(std::uint32_t id) {
+    const std::uint32_t b = where_[id], p = prev_[id], q = next_[id];
+    if (p != kNil) next_[p] = q;
+    else head_[b] = q;
+    if (q != kNil) prev_[q] = p;
+    if (b != nb_) --in_ring_;
 }
 
 void EventQueue::update(std::uint32_t id, double time) {
-    const std::size_t k = pos_[id];
-    const double old = heap_[k].time;
-    heap_[k].time = time;
-    if (time < old) sift_up(k);
-    else sift_down(k);
+    unlink(id);
+    time_[id] = time;
+    link(id, bucket_for(time));
+    if (!min_valid_) return;
+    if (id == min_id_) min_valid_ = false;  // the minimum's key changed (usually it grew)
+    else if (before(id, min_id_)) min_id_ = id;
 }
 
-void EventQueue::sift_up(std::size_t k) {
-    const Node node = heap_[k];
-    while (k > 0) {
-        const std::size_t parent = (k - 1) / 2;
-        if (!before(node, heap_[parent])) break;
-        heap_[k] = heap_[parent];
-        pos_[heap_[k].id] = static_cast<std::uint32_t>(k);
-        k = parent;
+void EventQueue::tune(double now) {
+    // Mean time ahead of the finite keys = N / (event rate): choose w for kPerBucket per bucket.
+    double sum = 0.0;
+    std::size_t finite = 0;
+    for (double t : time_)
+        if (t < kInf) {
+            sum += t - now;
+            ++finite;
+        }
+    last_min_time_ = now;
+    year_start_time_ = now;
+    pops_in_year_ = 0;
+    const double mean_ahead = finite ? sum / static_cast<double>(finite) : 0.0;
+    const double w = mean_ahead > 0.0 ? kPerBucket * mean_ahead / static_cast<double>(finite) : 1.0;
+    retune(w);
+    min_valid_ = false;
+}
+
+void EventQueue::assign(const std::vector<double>& keys) {
+    time_ = keys;
+    std::fill(head_.begin(), head_.end(), kNil);
+    in_ring_ = 0;
+    for (std::uint32_t id = 0; id < time_.size(); ++id) link(id, bucket_for(time_[id]));
+    min_valid_ = false;
+}
+
+void EventQueue::start_year(std::uint64_t first_bucket) {
+    cur_ = first_bucket;
+    year_end_ = cur_ + nb_;
+    // Pull every overflow entry that now falls inside the ring.
+    std::uint32_t id = head_[nb_];
+    while (id != kNil) {
+        const std::uint32_t nxt = next_[id];
+        const std::uint32_t b = bucket_for(time_[id]);
+        if (b != nb_) {
+            unlink(id);
+            link(id, b);
+        }
+        id = nxt;
     }
-    heap_[k] = node;
-    pos_[node.id] = static_cast<std::uint32_t>(k);
 }
 
-void EventQueue::sift_down(std::size_t k) {
-    const std::size_t n = heap_.size();
-    const Node node = heap_[k];
+void EventQueue::retune(double width) {
+    width_ = width;
+    std::fill(head_.begin(), head_.end(), kNil);
+    in_ring_ = 0;
+    const double q = std::floor(last_min_time_ / width_);
+    cur_ = static_cast<std::uint64_t>(std::max(q, 0.0));
+    year_end_ = cur_ + nb_;
+    for (std::uint32_t id = 0; id < time_.size(); ++id) link(id, bucket_for(time_[id]));
+}
+
+void EventQueue::find_min() {
     for (;;) {
-        std::size_t child = 2 * k + 1;
-        if (child >= n) break;
-        if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
-        if (!before(heap_[child], node)) break;
-        heap_[k] = heap_[child];
-        pos_[heap_[k].id] = static_cast<std::uint32_t>(k);
-        k = child;
+        if (in_ring_ == 0) {
+            // Nothing inside the ring: jump straight to the earliest overflow entry.
+            std::uint32_t best = kNil;
+            for (std::uint32_t id = head_[nb_]; id != kNil; id = next_[id])
+                if (best == kNil || before(id, best)) best = id;
+            if (best == kNil || time_[best] == kInf) {
+                min_id_ = best == kNil ? 0 : best;
+                min_valid_ = true;
+                return;
+            }
+            start_year(static_cast<std::uint64_t>(std::max(std::floor(time_[best] / width_), 0.0)));
+            continue;
+        }
+        std::uint32_t best = kNil;
+        std::size_t count = 0;
+        double latest = -kInf;
+        for (std::uint32_t id = head_[cur_ % nb_]; id != kNil; id = next_[id], ++count) {
+            if (best == kNil || before(id, best)) best = id;
+            latest = std::max(latest, time_[id]);
+        }
+        // Only when the entries are spread in time: narrowing cannot split simultaneous events.
+        if (static_cast<double>(count) > 16.0 * kPerBucket && latest - time_[best] > 1e-3 * width_) {
+            // Far too full (the rate rose sharply): narrow the buckets now rather than at year end.
+            last_min_time_ = time_[best];
+            retune(width_ * kPerBucket / static_cast<double>(count));
+            continue;
+        }
+        if (best != kNil) {
+            min_id_ = best;
+            min_valid_ = true;
+            if (time_[best] != last_min_time_) ++pops_in_year_;
+            last_min_time_ = time_[best];
+            return;
+        }
+        // Current bucket empty: move on; at the end of a year re-tune if the event rate drifted.
+        if (++cur_ == year_end_) {
+            const double span = last_min_time_ - year_start_time_;
+            if (pops_in_year_ > 64 && span > 0.0) {
+                const double wanted = kPerBucket * span / static_cast<double>(pops_in_year_);
+                if (wanted > 2.0 * width_ || wanted < 0.5 * width_) {
+                    pops_in_year_ = 0;
+                    year_start_time_ = last_min_time_;
+                    retune(wanted);
+                    continue;
+                }
+            }
+            pops_in_year_ = 0;
+            year_start_time_ = last_min_time_;
+            start_year(cur_);
+        }
     }
-    heap_[k] = node;
-    pos_[node.id] = static_cast<std::uint32_t>(k);
 }
 
 bool EventQueue::valid() const {
-    for (std::size_t k = 0; k < heap_.size(); ++k) {
-        if (pos_[heap_[k].id] != k) return false;
-        if (k > 0 && before(heap_[k], heap_[(k - 1) / 2])) return false;
-    }
+    std::size_t ring = 0;
+    std::vector<char> seen(time_.size(), 0);
+    for (std::uint32_t b = 0; b <= nb_; ++b)
+        for (std::uint32_t id = head_[b], prev = kNil; id != kNil; prev = id, id = next_[id]) {
+            if (id >= time_.size() || seen[id] || where_[id] != b || prev_[id] != prev) return false;
+            seen[id] = 1;
+            if (b != nb_) ++ring;
+        }
+    if (ring != in_ring_) return false;
+    for (char c : seen)
+        if (!c) return false;
     return true;
 }
 

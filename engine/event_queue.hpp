@@ -2,16 +2,20 @@
 // The future-event calendar: exactly one entry per particle, keyed by the time of that
 // particle's next predicted event.
 //
-// Design note. Event-driven MD spends most of its time here and in prediction, so the calendar is
-// an indexed binary min-heap over particle slots: update(i, t) moves slot i to its new place
-// (O(log N)), top() is O(1), and there is never more than one entry per particle, so memory is
-// fixed and stale entries cannot pile up. Stale *events* (a partner changed after prediction)
-// are detected by collision counters when popped, not searched for. Nodes carry their key next
-// to the particle index so sifting touches one array. Ties are broken by particle index, which
-// makes the order of simultaneous events (e.g. in a lattice start) deterministic.
+// Design note. Event-driven MD spends much of its time here, and a binary heap costs O(log N)
+// cache-missing steps per update, which grows with N. This is a calendar queue (Brown 1988; the
+// form used in EDMD by Marin et al. 1993 and Paul 2007): time is cut into buckets of width w, a
+// ring of nb buckets covers one "year" nb*w ahead of the current bucket, and later events wait in
+// an overflow list. Each bucket is an unsorted doubly linked list of particle slots, so update()
+// is O(1); the minimum is found by scanning the current bucket, which holds a few entries when w
+// is about three mean event spacings. The width is re-tuned from the measured event rate at year
+// boundaries (a cooling gas slows down by orders of magnitude), so the cost per event does not
+// grow with N. Ties are broken by particle index, so the order of simultaneous events is
+// deterministic.
 //
-// Contract: reset(n) gives n slots at +infinity; update(i, t) sets slot i's key; top() is the slot
-// with the smallest key.
+// Contract: reset(n) gives n slots at +infinity; update(i, t) sets slot i's key (t >= the time of
+// the last popped minimum); top() is the slot with the smallest (time, index); tune(now) picks the
+// bucket width from the keys present (call it after filling the calendar).
 
 #include <cstdint>
 #include <limits>
@@ -23,25 +27,44 @@ class EventQueue {
 public:
     void reset(std::size_t n);
     void update(std::uint32_t id, double time);
-    std::uint32_t top() const { return heap_[0].id; }
-    double top_time() const { return heap_[0].time; }
-    double time_of(std::uint32_t id) const { return heap_[pos_[id]].time; }
-    std::size_t size() const { return heap_.size(); }
-    bool valid() const;  // heap property and index consistency (tests, validation mode)
+    void tune(double now);
+    // Replaces every key at once (after the particle slots were renumbered), keeping the width.
+    void assign(const std::vector<double>& keys);
+    std::uint32_t top() {
+        if (!min_valid_) find_min();
+        return min_id_;
+    }
+    double top_time() { return time_[top()]; }
+    double time_of(std::uint32_t id) const { return time_[id]; }
+    std::size_t size() const { return time_.size(); }
+    bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
+    double bucket_width() const { return width_; }
 
 private:
-    struct Node {
-        double time;
-        std::uint32_t id;
-    };
-    static bool before(const Node& a, const Node& b) {
-        return a.time < b.time || (a.time == b.time && a.id < b.id);
+    static constexpr std::uint32_t kNil = 0xffffffffu;
+    bool before(std::uint32_t a, std::uint32_t b) const {
+        return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
     }
-    void sift_up(std::size_t k);
-    void sift_down(std::size_t k);
+    std::uint32_t bucket_for(double t) const;  // ring index, or nb_ for overflow
+    void link(std::uint32_t id, std::uint32_t bucket);
+    void unlink(std::uint32_t id);
+    void find_min();
+    void start_year(std::uint64_t first_bucket);
+    void retune(double width);
 
-    std::vector<Node> heap_;
-    std::vector<std::uint32_t> pos_;  // slot -> heap position
+    std::vector<double> time_;
+    std::vector<std::uint32_t> next_, prev_, where_;
+    std::vector<std::uint32_t> head_;  // nb_ ring buckets + 1 overflow
+    std::uint32_t nb_ = 1;
+    double width_ = 1.0;
+    std::uint64_t cur_ = 0;            // absolute index of the current bucket
+    std::uint64_t year_end_ = 0;       // first absolute bucket beyond the ring
+    std::size_t in_ring_ = 0;          // entries in ring buckets (not in overflow)
+    std::uint64_t pops_in_year_ = 0;
+    double year_start_time_ = 0.0;
+    double last_min_time_ = 0.0;
+    bool min_valid_ = false;
+    std::uint32_t min_id_ = 0;
 };
 
 }  // namespace vg

@@ -7,9 +7,17 @@
 #include "engine/dynamics.hpp"
 #include "engine/initial_state.hpp"
 #include "engine/kernels/pair_time.hpp"
+#include "engine/slot_order.hpp"
 
 namespace vg {
 namespace {
+
+// One event plus the periodic chores that keep the run fast and checked.
+inline void run_event(WorldState& s, std::uint64_t validate_every) {
+    process_next_event(s);
+    if (validate_every && s.counters.events % validate_every == 0) validate_state(s);
+    if (s.counters.events >= s.next_sort_event) sort_slots_by_cell(s);
+}
 
 // Random streams, one per consumer (see derive_seed).
 enum Stream : std::uint64_t { kStreamInitial = 1, kStreamWalls = 2 };
@@ -72,11 +80,14 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
         a.v = init.velocity[i];
         a.w = init.omega[i];
         a.species = init.species[i];
+        a.id = i;
         a.cell = s.grid.cell_at(a.r);
         s.grid.insert(i, a.cell);
     }
     s.queue.reset(n);
     predict_all(s);
+    s.queue.tune(s.now);
+    sort_slots_by_cell(s);
 }
 
 World::~World() = default;
@@ -102,10 +113,7 @@ void World::advance_to(double t) {
     WorldState& s = *s_;
     if (!(t >= s.now)) throw std::invalid_argument("advance_to: target time is before the current time");
     const std::uint64_t every = s.def.engine.validate_every;
-    while (s.queue.top_time() <= t) {
-        process_next_event(s);
-        if (every && s.counters.events % every == 0) validate_state(s);
-    }
+    while (s.queue.top_time() <= t) run_event(s, every);
     s.now = t;
 }
 
@@ -113,10 +121,7 @@ std::uint64_t World::advance_events(std::uint64_t n) {
     WorldState& s = *s_;
     const std::uint64_t every = s.def.engine.validate_every;
     std::uint64_t done = 0;
-    for (; done < n && s.queue.top_time() < kNever; ++done) {
-        process_next_event(s);
-        if (every && s.counters.events % every == 0) validate_state(s);
-    }
+    for (; done < n && s.queue.top_time() < kNever; ++done) run_event(s, every);
     return done;
 }
 
@@ -124,10 +129,7 @@ void World::advance_collisions(std::uint64_t collisions) {
     WorldState& s = *s_;
     const std::uint64_t target = s.counters.collisions + collisions;
     const std::uint64_t every = s.def.engine.validate_every;
-    while (s.counters.collisions < target && s.queue.top_time() < kNever) {
-        process_next_event(s);
-        if (every && s.counters.events % every == 0) validate_state(s);
-    }
+    while (s.counters.collisions < target && s.queue.top_time() < kNever) run_event(s, every);
 }
 
 Snapshot World::snapshot() const {
@@ -159,10 +161,10 @@ void World::fill_snapshot(Snapshot& out) const {
             if (r.y < 0.0) r.y += s.ly;
             else if (r.y >= s.ly) r.y -= s.ly;
         }
-        out.position[i] = r;
-        out.velocity[i] = a.v;
-        out.omega[i] = a.w;
-        out.species_of[i] = a.species;
+        out.position[a.id] = r;
+        out.velocity[a.id] = a.v;
+        out.omega[a.id] = a.w;
+        out.species_of[a.id] = a.species;
     }
 }
 
@@ -186,7 +188,11 @@ void World::validate() const { validate_state(*s_); }
 std::uint64_t World::state_hash() const {
     std::uint64_t h = 0xcbf29ce484222325ULL;
     hash_bytes(h, &s_->now, sizeof(double));
-    for (const Particle& a : s_->p) {
+    // In public index order, so the hash does not depend on how slots are currently sorted.
+    std::vector<std::uint32_t> slot_of(s_->p.size());
+    for (std::uint32_t k = 0; k < s_->p.size(); ++k) slot_of[s_->p[k].id] = k;
+    for (std::uint32_t k : slot_of) {
+        const Particle& a = s_->p[k];
         const double v[6] = {a.r.x, a.r.y, a.v.x, a.v.y, a.w, a.t};
         hash_bytes(h, v, sizeof v);
     }

@@ -25,7 +25,7 @@ struct Particle {
     std::uint32_t species = 0;
     std::uint32_t cell = 0;
     std::uint32_t count = 0;      // bumped whenever v or w changes: invalidates partners' events
-    std::uint32_t unused = 0;
+    std::uint32_t id = 0;         // the particle's public index (slots are re-sorted by cell)
 };
 
 enum class EventKind : std::uint8_t { None, Collision, WallBottom, WallTop, CellCross };
@@ -62,6 +62,7 @@ struct WorldState {
     CellGrid grid;
     Rng wall_rng;
     double now = 0.0;
+    std::uint64_t next_sort_event = 0;  // counters.events at which slots are next sorted by cell
     Counters counters;
     std::vector<EventObserver*> observers;
 
