@@ -511,6 +511,7 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     for (const auto& o : overrides) ctx.set_keys.push_back(o.substr(0, o.find('=')));
     RunFile run;
     run.path = name;
+    run.world.n_total = 500;  // the paper's N when neither [particles] n nor species counts are given
     const TableReader root(ctx, &table, "");
     root.only({"title", "seed", "box", "particles", "species", "restitution", "walls", "initial", "engine",
                "steady", "average", "observables", "output"});

@@ -5,7 +5,7 @@
 // Layout (every key optional; assets/presets/default.toml shows them all with their defaults):
 //   seed = 1                      title = "..."
 //   [box]          lx, ly | eta0, aspect
-//   [particles]    n                              (total, used with species fractions)
+//   [particles]    n                              (total, used with species fractions; default 500)
 //   [[species]]    name, mass, diameter, count | fraction, inertia_factor
 //   [restitution]  alpha, alpha_t                 (scalar, or an ns x ns array of arrays)
 //   [walls]        kind, velocity, temperature, redraw_tangential   (both walls)

@@ -1,0 +1,9 @@
+vibrogas_add_test(app_run_file_tests
+  SOURCES run_file_test.cpp output_files_test.cpp
+  LIBS vibrogas_app
+  LABELS unit)
+
+vibrogas_add_test(app_run_command_tests
+  SOURCES run_command_test.cpp
+  LIBS vibrogas_app
+  LABELS physics)

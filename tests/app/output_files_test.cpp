@@ -1,0 +1,39 @@
+// Output files: atomic writes and the CSV layout other tools read.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/cli_errors.hpp"
+#include "app/output_files.hpp"
+
+namespace fs = std::filesystem;
+
+TEST(OutputFiles, AtomicWriteLeavesOnlyTheFinalFile) {
+    const fs::path dir = fs::temp_directory_path() / "vibrogas_output_test";
+    fs::remove_all(dir);
+    vg::app::prepare_output_dir(dir.string());
+    vg::app::write_file_atomic((dir / "a.txt").string(), "first");
+    vg::app::write_file_atomic((dir / "a.txt").string(), "second");
+    std::ifstream in(dir / "a.txt");
+    std::stringstream s;
+    s << in.rdbuf();
+    EXPECT_EQ(s.str(), "second");
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+    EXPECT_EQ(files, 1) << "no temporary left behind";
+    fs::remove_all(dir);
+}
+
+TEST(OutputFiles, UnwritableFolderIsAUsageError) {
+    EXPECT_THROW(vg::app::prepare_output_dir("/proc/vibrogas_cannot_be_here"), vg::app::UsageError);
+}
+
+TEST(OutputFiles, ProfilesCsvHasNamedHeaderAndOneRowPerSlice) {
+    vg::obs::Profiles p;
+    p.y = {0.5, 1.5};
+    p.columns = {{"rho", {1.0, 2.0}, {0.1, 0.2}}, {"T", {3.0, std::nan("")}, {0.3, 0.4}}};
+    const std::string csv = vg::app::profiles_csv(p, {"note one"});
+    EXPECT_EQ(csv, "# note one\ny,rho,rho_err,T,T_err\n0.5,1,0.1,3,0.3\n1.5,2,0.2,nan,0.4\n");
+}

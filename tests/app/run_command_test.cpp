@@ -1,0 +1,185 @@
+// `vibrogas run` end to end on small systems: files, manifest, flags, interruption.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/run_command.hpp"
+#include "app/run_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace vg::app;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("vibrogas_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A small vibrated gas that reaches its steady state in a fraction of a second.
+RunFile small_run(const std::string& extra = "") {
+    return parse_run_file(R"(
+seed = 4
+[box]
+eta0 = 0.04
+[particles]
+n = 150
+[restitution]
+alpha = 0.9
+[steady]
+window_time = 200.0
+tolerance = 0.1
+max_time = 4000.0
+[average]
+time = 3000.0
+blocks = 5
+[observables]
+bins = 12
+[output]
+progress = "none"
+)" + extra,
+                          "small.toml", {});
+}
+
+}  // namespace
+
+TEST(RunCommand, WritesEveryDocumentedFile) {
+    const fs::path out = fresh_dir("run_files");
+    const RunOutcome r = execute_run(small_run(), out.string(), nullptr, false);
+    ASSERT_TRUE(r.complete);
+    for (const char* f : {"run.json", "profiles.csv", "summary.json", "distributions/cx.csv", "distributions/cx_slices.csv",
+                          "distributions/cy_slices.csv", "distributions/omega.csv", "distributions/alpha1d.csv",
+                          "distributions/alpha1d_tail.csv", "distributions/alpha1d_given_gx.csv", "distributions/beta.csv"}) {
+        EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+    }
+    const auto manifest = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_TRUE(manifest["complete"].get<bool>());
+    EXPECT_EQ(manifest["seed"].get<int>(), 4);
+    EXPECT_GT(manifest["counters"]["collisions"].get<double>(), 0.0);
+    EXPECT_GT(manifest["steady_state"]["averaging_began_at_time"].get<double>(), 0.0);
+    EXPECT_NEAR(manifest["averaging"]["time"].get<double>(), 3000.0, 1e-9);
+    EXPECT_EQ(manifest["parameters"]["restitution"]["alpha"].get<double>(), 0.9);
+
+    // profiles.csv: '#' notes, a header naming the columns, one row per slice, same width everywhere.
+    std::istringstream csv(slurp(out / "profiles.csv"));
+    std::string line, header;
+    int rows = 0;
+    std::size_t width = 0;
+    bool mid_cell_note = false;
+    while (std::getline(csv, line)) {
+        if (line.starts_with("#")) {
+            mid_cell_note = mid_cell_note || line.find("mid-cell") != std::string::npos;
+            continue;
+        }
+        const std::size_t commas = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+        if (header.empty()) {
+            header = line;
+            width = commas;
+            continue;
+        }
+        EXPECT_EQ(commas, width);
+        ++rows;
+    }
+    EXPECT_TRUE(mid_cell_note);
+    EXPECT_EQ(rows, 12);
+    for (const char* c : {"y,", ",rho,", ",eta,", ",T,", ",Tx,", ",Ty,", ",Tr,", ",A,", ",P_ideal,", ",P_eos,",
+                          ",P_yy_eos,", ",P_yy_measured,", ",rho_1,", ",T_1,", ",Tx_1,", ",P_yy_measured_err,"}) {
+        EXPECT_NE(header.find(c), std::string::npos) << c;
+    }
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    for (const char* k : {"anisotropy_plateau", "xi_m", "alpha1d_tail_exponent", "P_yy_flatness",
+                          "energy_balance_residual", "mid_cell"}) {
+        EXPECT_TRUE(summary.contains(k)) << k;
+    }
+}
+
+TEST(RunCommand, TwoSpeciesRoughDisksGiveTemperatureRatios) {
+    const fs::path out = fresh_dir("run_binary");
+    RunFile run = small_run(R"(
+[[species]]
+name = "heavy"
+mass = 3.0
+fraction = 0.5
+[[species]]
+name = "light"
+mass = 1.0
+fraction = 0.5
+)");
+    run.world.alpha_t_all = 0.0;
+    const RunOutcome r = execute_run(run, out.string(), nullptr, false);
+    ASSERT_TRUE(r.complete);
+    const std::string header = slurp(out / "profiles.csv");
+    for (const char* c : {",gamma,", ",gamma_x,", ",gamma_y,", ",gamma_r,", ",P_eq11,", ",T_heavy,", ",Tr_light,"}) {
+        EXPECT_NE(header.find(c), std::string::npos) << c;
+    }
+    // Section IV.B: the heavier species is hotter, gamma = T_light / T_heavy < 1; rough disks rotate.
+    const double gamma = r.summary["gamma"]["value"].get<double>();
+    EXPECT_LT(gamma, 1.0);
+    EXPECT_GT(gamma, 0.3);
+    EXPECT_GT(r.summary["mid_cell"]["Tr"]["value"].get<double>(), 0.0);
+}
+
+TEST(RunCommand, FlagsOverrideTheRunFile) {
+    RunOptions o;
+    o.run_file = "assets/presets/default.toml";
+    o.seed = 77;
+    o.n = 120;
+    o.eta0 = 0.03;
+    o.alpha = 0.8;
+    o.average_time = 123.0;
+    o.bins = 7;
+    o.out = "somewhere";
+    o.sets = {"restitution.alpha=0.85"};  // --set has the last word
+    const RunFile run = load_with_flags(o);
+    EXPECT_EQ(run.world.seed, 77u);
+    EXPECT_EQ(run.world.n_total, 120u);
+    EXPECT_DOUBLE_EQ(run.world.eta0, 0.03);
+    EXPECT_DOUBLE_EQ(run.world.alpha_all, 0.85);
+    EXPECT_DOUBLE_EQ(run.average.time, 123.0);
+    EXPECT_EQ(run.observables.bins, 7);
+    EXPECT_EQ(run.output.dir, "somewhere");
+}
+
+TEST(RunCommand, UnwritableOutputFolderIsBadInput) {
+    CLI::App cli;
+    int code = 0;
+    add_run_command(cli, code);
+    const char* argv[] = {"vibrogas", "run", "assets/presets/default.toml", "--out", "/proc/vibrogas/x"};
+    EXPECT_THROW(cli.parse(5, argv), UsageError);
+}
+
+TEST(RunCommand, SigtermStopsTheRunAndWritesIncompleteAverages) {
+    const fs::path out = fresh_dir("run_interrupted");
+    RunFile run = small_run();
+    run.average.time = 1e9;  // would run for hours
+    RunOutcome r;
+    std::thread worker([&] { r = execute_run(run, out.string(), nullptr, false); });
+    // run.json is written (status "running") once the signal handlers are installed.
+    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::raise(SIGTERM);
+    worker.join();
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.signal, SIGTERM);
+    const auto manifest = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_FALSE(manifest["complete"].get<bool>());
+    EXPECT_EQ(manifest["status"].get<std::string>(), "interrupted");
+    EXPECT_TRUE(fs::is_regular_file(out / "profiles.csv"));
+}
