@@ -11,7 +11,6 @@ add_library(vibrogas_app STATIC
   bench_command.cpp
   run_file.cpp
   render_command.cpp
-  render_command.cpp
   run_command.cpp
   output_files.cpp
 )
