@@ -379,7 +379,9 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
                              static_cast<double>(run.average.collisions);
     };
     progress.begin_phase();
-    while (!stopped() && fraction_done() < 1.0) {
+    // (By time, the loop tests the clock itself: the fraction may round to just below 1 at t_stop.)
+    auto more = [&] { return by_time ? world.time() < t_stop : fraction_done() < 1.0; };
+    while (!stopped() && more()) {
         const double t_next = by_time ? std::min(world.time() + dt, t_stop) : world.time() + dt;
         world.advance_to(t_next);
         world.fill_snapshot(snap);
