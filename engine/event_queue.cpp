@@ -126,7 +126,9 @@ void EventQueue::find_min() {
                 min_valid_ = true;
                 return;
             }
-            start_year(static_cast<std::uint64_t>(std::max(std::floor(time_[best] / width_), 0.0)));
+            // The ring ran dry: the buckets are too narrow for the present event rate.
+            tune(time_[best]);
+            if (in_ring_ == 0) start_year(static_cast<std::uint64_t>(std::max(std::floor(time_[best] / width_), 0.0)));
             continue;
         }
         std::uint32_t best = kNil;
@@ -150,20 +152,17 @@ void EventQueue::find_min() {
             last_min_time_ = time_[best];
             return;
         }
-        // Current bucket empty: move on; at the end of a year re-tune if the event rate drifted.
+        // Current bucket empty: move on. At the end of a year, re-tune if the year held far more
+        // or far fewer events than the kPerBucket per bucket the width was chosen for.
         if (++cur_ == year_end_) {
-            const double span = last_min_time_ - year_start_time_;
-            if (pops_in_year_ > 64 && span > 0.0) {
-                const double wanted = kPerBucket * span / static_cast<double>(pops_in_year_);
-                if (wanted > 2.0 * width_ || wanted < 0.5 * width_) {
-                    pops_in_year_ = 0;
-                    year_start_time_ = last_min_time_;
-                    retune(wanted);
-                    continue;
-                }
-            }
+            const double expected = kPerBucket * static_cast<double>(nb_);
+            const auto pops = static_cast<double>(pops_in_year_);
             pops_in_year_ = 0;
             year_start_time_ = last_min_time_;
+            if (pops < 0.25 * expected || pops > 4.0 * expected) {
+                tune(last_min_time_);
+                continue;
+            }
             start_year(cur_);
         }
     }

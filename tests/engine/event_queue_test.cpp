@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "engine/event_queue.hpp"
@@ -31,4 +33,43 @@ TEST(EventQueue, TiesBreakByParticleIndex) {
     q.update(1, 1.0);
     q.update(2, 1.0);
     EXPECT_EQ(q.top(), 1u);
+}
+
+TEST(EventQueue, PopsInTimeOrderWhileTheEventRateChangesByOrdersOfMagnitude) {
+    // Like a cooling gas: the mean time between a slot's events grows 10^4-fold, then a burst of
+    // simultaneous and never-happening (+inf) keys; the calendar must re-tune and stay exact.
+    vg::EventQueue q;
+    const std::uint32_t n = 500;
+    q.reset(n);
+    std::vector<double> key(n);
+    vg::Rng rng(17);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        key[i] = rng.uniform();
+        q.update(i, key[i]);
+    }
+    q.tune(0.0);
+    const double w0 = q.bucket_width();
+    double last = 0.0, scale = 1.0;
+    for (int step = 0; step < 200000; ++step) {
+        const std::uint32_t top = q.top();
+        const auto it = std::min_element(key.begin(), key.end());
+        ASSERT_EQ(key[top], *it) << "step " << step;
+        ASSERT_GE(key[top], last);
+        last = key[top];
+        if (step % 20000 == 19999) scale *= 10.0;
+        double next = last - scale * std::log(rng.uniform_pos());
+        if (step % 997 == 0) next = std::numeric_limits<double>::infinity();
+        if (step % 1013 == 0) next = last;  // simultaneous event
+        key[top] = next;
+        q.update(top, next);
+        if (step % 5003 == 0) {  // a slot that had no event gets one again
+            const auto inf = std::find(key.begin(), key.end(), std::numeric_limits<double>::infinity());
+            if (inf != key.end()) {
+                *inf = last + scale;
+                q.update(static_cast<std::uint32_t>(inf - key.begin()), *inf);
+            }
+        }
+    }
+    EXPECT_TRUE(q.valid());
+    EXPECT_GT(q.bucket_width(), 100.0 * w0);  // re-tuned to the slower rate
 }
