@@ -167,3 +167,26 @@ TEST(VibratedGasObservables, PaperSectionIIIProfilesPressureAndAlpha1dTail) {
     EXPECT_GT(m.fraction_above_one, 0.01);
     EXPECT_NEAR(m.tail.exponent, -2.0, 0.3);
 }
+
+TEST(BinaryMixtureObservables, TableIMidCellTemperatureRatios) {
+    // Paper Table I, first line: N = 500, alpha_ij = 0.85, equimolar, m1 = 3 m2, smooth disks:
+    // gamma = 0.88, gamma_x = 0.92 in the middle of the cell; and gamma_x > gamma > gamma_y (IV.B).
+    // eta0 = 0.015 (the value of Fig. 13, which Table I accompanies).
+    WorldDef d;
+    d.species = {SpeciesDef{"1", 3.0, 1.0, 0, 0.5, 0.5}, SpeciesDef{"2", 1.0, 1.0, 0, 0.5, 0.5}};
+    d.n_total = 500;
+    d.eta0 = 0.015;
+    d.alpha_all = 0.85;
+    d.seed = 8;
+    d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
+    const Measured m = measure(d, 200000, 20000.0, 3.0, 20);
+    const RegionValues& mid = m.regions[0];
+    const double g = mid.at("gamma").value, gx = mid.at("gamma_x").value, gy = mid.at("gamma_y").value;
+    std::printf("Table I (alpha_t = -1): gamma %.4f +- %.4f (paper 0.88), gamma_x %.4f +- %.4f (paper 0.92), "
+                "gamma_y %.4f\n",
+                g, mid.at("gamma").error, gx, mid.at("gamma_x").error, gy);
+    EXPECT_NEAR(g, 0.88, 0.03);
+    EXPECT_NEAR(gx, 0.92, 0.03);
+    EXPECT_GT(gx, g);
+    EXPECT_GT(g, gy);
+}
