@@ -28,3 +28,10 @@ if(benchmark_FOUND)
   target_link_libraries(render_benchmark PRIVATE vibrogas_render benchmark::benchmark vibrogas_warnings)
   target_compile_definitions(render_benchmark PRIVATE ${RENDER_TEST_DEFS})
 endif()
+
+# `vibrogas render` through the app library (needs the run-file loader).
+vibrogas_add_test(render_command_tests
+  SOURCES render_command_test.cpp
+  LIBS vibrogas_app PkgConfig::LIBAV
+  LABELS render)
+target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})
