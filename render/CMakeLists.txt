@@ -1,6 +1,7 @@
 # The offscreen renderer: GL context (OSMesa), disks and plots, PNG and movie sinks.
 # GL entry points come from a glad2 loader generated at build time from Debian's python3-glad;
-# libGL is never linked (it would shadow OSMesa's entry points, see shared STACK.md).
+# libGL is never linked (it would shadow OSMesa's entry points, see shared STACK.md), and libOSMesa
+# is opened at run time (osmesa_context.cpp) so that a machine without it gets a clear error.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -53,8 +54,8 @@ add_library(vibrogas_render STATIC
 target_include_directories(vibrogas_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_render
   PUBLIC vibrogas_engine vibrogas_observables Threads::Threads
-  PRIVATE vibrogas_glad PkgConfig::OSMESA PkgConfig::PNG PkgConfig::LIBAV PkgConfig::IMGUI vibrogas_warnings)
+  PRIVATE vibrogas_glad ${CMAKE_DL_LIBS} PkgConfig::PNG PkgConfig::LIBAV PkgConfig::IMGUI vibrogas_warnings)
 # app/ compiles `vibrogas render` only when the renderer is built.
 target_compile_definitions(vibrogas_render PUBLIC VIBROGAS_HAS_RENDER=1)
 # Third-party headers are system headers: our warning flags stay strict for our own code only.
-target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS})
+target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})

@@ -35,3 +35,9 @@ vibrogas_add_test(render_command_tests
   LIBS vibrogas_app PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})
+
+vibrogas_add_test(render_no_osmesa_tests
+  SOURCES no_osmesa_test.cpp
+  LIBS vibrogas_app
+  LABELS render)
+target_compile_definitions(render_no_osmesa_tests PRIVATE ${RENDER_TEST_DEFS})

@@ -66,7 +66,14 @@ Image frame(int w, int h, int k) {
     return img;
 }
 
-std::string out_path(const std::string& name) { return std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/" + name; }
+// Each file in a folder of its own: ctest runs these tests in parallel processes, and the
+// no-temporaries checks must not see another test's file in progress.
+std::string out_dir(const std::string& name) {
+    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + fs::path(name).stem().string();
+    fs::create_directories(dir);
+    return dir;
+}
+std::string out_path(const std::string& name) { return out_dir(name) + "/" + name; }
 
 bool no_temporaries(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir)) {
@@ -96,7 +103,7 @@ TEST(MovieSink, Mp4HasExactlyTheRequestedFrameCount) {
     EXPECT_EQ(p.width, 320);
     EXPECT_EQ(p.height, 240);
     EXPECT_NEAR(p.seconds, 47.0 / 30.0, 1e-6);  // every frame lasts 1/fps, the last one included
-    EXPECT_TRUE(no_temporaries(VIBROGAS_TEST_OUTPUT_DIR));
+    EXPECT_TRUE(no_temporaries(out_dir("count.mp4")));
 }
 
 TEST(MovieSink, WebmVp9AndGifAlsoKeepEveryFrame) {
@@ -128,7 +135,7 @@ TEST(MovieSink, UnfinishedMovieLeavesNoFile) {
         // destroyed without finish(): e.g. the run failed
     }
     EXPECT_FALSE(fs::exists(path));
-    EXPECT_TRUE(no_temporaries(VIBROGAS_TEST_OUTPUT_DIR));
+    EXPECT_TRUE(no_temporaries(out_dir("abandoned.mp4")));
 }
 
 TEST(MovieSink, BadOptionsAndUnwritablePathsAreRefusedUpFront) {

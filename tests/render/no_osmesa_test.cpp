@@ -1,0 +1,45 @@
+// A machine without OSMesa: the renderer reports it as RenderUnavailable (and `vibrogas render`
+// as one line with exit code 2), never a crash. Its own executable: the library is opened once per
+// process, so the missing library must be chosen before anything else touches the renderer.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "render/gl_context.hpp"
+
+namespace vg::render {
+namespace {
+
+TEST(NoOsMesa, ContextCreationAndTheCommandFailWithOneClearLine) {
+    ::setenv("VIBROGAS_OSMESA_LIBRARY", "libvibrogas-no-such-osmesa.so", 1);
+    try {
+        auto context = create_osmesa_context();
+        FAIL() << "expected RenderUnavailable";
+    } catch (const RenderUnavailable& e) {
+        EXPECT_NE(std::string(e.what()).find("no OSMesa"), std::string::npos) << e.what();
+    }
+
+    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/no_osmesa";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/r.toml") << "[particles]\nn = 20\n";
+    CLI::App cli{"test"};
+    int code = 0;
+    app::add_render_command(cli, code);
+    const std::string rf = dir + "/r.toml", movie = dir + "/m.mp4";
+    const char* argv[] = {"vibrogas", "render", rf.c_str(), "--out", dir.c_str(), "--movie", movie.c_str()};
+    try {
+        cli.parse(7, argv);
+        FAIL() << "expected a usage error";
+    } catch (const app::UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("no offscreen renderer"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(movie));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/final.png"));
+}
+
+}  // namespace
+}  // namespace vg::render
