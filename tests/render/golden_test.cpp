@@ -9,6 +9,7 @@
 // VIBROGAS_UPDATE_GOLDENS=1 rewrites the goldens and MESA_VERSION.txt instead of comparing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,10 @@ protected:
         FrameInfo info;
         info.parameters = "alpha = 0.9  (golden state)";
         renderer.render(testing::fixed_state(), info, panels, image);
+        compare(name, image);
+    }
 
+    void compare(const std::string& name, const Image& image) {
         const std::string golden = std::string(VIBROGAS_GOLDEN_DIR) + "/" + name + ".png";
         if (regenerating()) {
             write_png(golden, image, 9);
@@ -106,6 +110,25 @@ TEST_F(Golden, SpinWithArrows) {
     o.arrows = true;
     check("spin_arrows", o);
 }
+TEST_F(Golden, TrailsAndElasticWalls) {
+    // Four frames of a uniform drift (one crossing x = lx, whose trail must not streak across the
+    // box); the golden is the last frame with the trail of the three before it.
+    SceneOptions o = options(ColorMode::Speed);
+    o.trail = 3;
+    Snapshot s = testing::fixed_state();
+    s.bottom = s.top = WallKind::Elastic;
+    Renderer renderer(o);
+    Image image;
+    for (int k = 0; k < 4; ++k) {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            s.position[i].x = std::fmod(s.position[i].x + 0.5 + 0.1 * s.velocity[i].x + s.lx, s.lx);
+            s.position[i].y += 0.1 * s.velocity[i].y * (s.position[i].y > 2 && s.position[i].y < s.ly - 2 ? 1 : 0);
+        }
+        renderer.render(s, {}, {}, image);
+    }
+    compare("trails_elastic", image);
+}
+
 TEST_F(Golden, PlotsPanel) {
     SceneOptions o = options(ColorMode::Species);
     o.width = 960;
