@@ -172,3 +172,19 @@ TEST(Profiles, TwoSpeciesGiveTemperatureRatios) {
     EXPECT_NE(p.find("P_eq11"), nullptr);
     EXPECT_NEAR(p.at("rho_light").value[0], 0.25, 1e-14);
 }
+
+TEST(Profiles, PeriodicImageSegmentWrapsAcrossTheBoundary) {
+    // y periodic: r_j is the nearest image of its partner, here below y = 0. The segment from
+    // -0.7 to 0.3 lies 0.7 in the top slice [9, 10) and 0.3 in the bottom slice [0, 1).
+    const auto cfg = one_species_config(10, 5.0, 10.0);
+    ProfileAccumulator acc(cfg);
+    CollisionRecord c;
+    c.r_i = {1.0, 0.3};
+    c.r_j = {1.0, -0.7};
+    c.impulse = {0.0, 2.0};
+    acc.on_collision(c);
+    const auto& coll = acc.profiles(1.0).at("P_yy_collisional").value;
+    EXPECT_NEAR(coll[9], 2.0 * 1.0 * 0.7 / 5.0, 1e-12);
+    EXPECT_NEAR(coll[0], 2.0 * 1.0 * 0.3 / 5.0, 1e-12);
+    EXPECT_EQ(coll[1], 0.0);
+}
