@@ -183,7 +183,8 @@ TEST(Profiles, PeriodicImageSegmentWrapsAcrossTheBoundary) {
     c.r_j = {1.0, -0.7};
     c.impulse = {0.0, 2.0};
     acc.on_collision(c);
-    const auto& coll = acc.profiles(1.0).at("P_yy_collisional").value;
+    const Profiles p = acc.profiles(1.0);
+    const auto& coll = p.at("P_yy_collisional").value;
     EXPECT_NEAR(coll[9], 2.0 * 1.0 * 0.7 / 5.0, 1e-12);
     EXPECT_NEAR(coll[0], 2.0 * 1.0 * 0.3 / 5.0, 1e-12);
     EXPECT_EQ(coll[1], 0.0);
