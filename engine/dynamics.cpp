@@ -101,6 +101,26 @@ void predict(WorldState& s, std::uint32_t i) {
     }
 }
 
+// Inelastic collapse (infinitely many collisions in a finite time) shows as a disk colliding
+// again and again with almost no time in between; it never ends by itself, so stop with a message.
+void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
+    const EngineOptions& o = s.def.engine;
+    for (std::uint32_t k : {i, j}) {
+        if (s.now - s.last_collision[k] < o.collapse_dt) {
+            if (++s.streak[k] < o.collapse_streak) continue;
+            std::ostringstream os;
+            os.precision(10);
+            const Particle& a = s.p[k];
+            os << "inelastic collapse at t = " << s.now << ": disk " << a.id << " near (" << a.r.x << ", " << a.r.y
+               << ") collided " << s.streak[k] << " times within " << o.collapse_dt
+               << " of each other (last partner " << s.p[k == i ? j : i].id
+               << "); lower the density or the inelasticity, or enable the TC model (engine.tc > 0)";
+            throw EngineError(os.str());
+        }
+        s.streak[k] = 0;
+    }
+}
+
 void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     Particle& a = s.p[i];
     Particle& b = s.p[j];
@@ -110,12 +130,20 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     const double dist = norm(dr);
     const Vec2 n = (1.0 / dist) * dr;
     const PairTable& pt = s.pair(a.species, b.species);
+    check_collapse(s, i, j);
     // Relative motion is linear, so d(dr.dv)/dt = |dv|^2 > 0: a grazing pair predicted to meet can
     // be found receding at contact by rounding. Such a pair is not collided (no impulse).
     if (dot(a.v - b.v, n) < 0.0) {
         const PairState pre{a.v, b.v, a.w, b.w};
-        const CollisionOutcome out = s.rough ? collide_rough(pre, n, pt.law)
-                                             : collide_smooth(pre, n, pt.law.m1, pt.law.m2, pt.law.alpha);
+        PairParams law = pt.law;
+        const double tc = s.def.engine.tc;
+        if (tc > 0.0 && (s.now - s.last_collision[i] < tc || s.now - s.last_collision[j] < tc)) {
+            law.alpha = 1.0;  // TC model: a disk still "in contact" collides elastically
+            ++s.counters.tc_elastic;
+        }
+        s.last_collision[i] = s.last_collision[j] = s.now;
+        const CollisionOutcome out =
+            s.rough ? collide_rough(pre, n, law) : collide_smooth(pre, n, law.m1, law.m2, law.alpha);
         a.v = out.post.v1;
         b.v = out.post.v2;
         a.w = out.post.w1;
@@ -209,7 +237,51 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     predict(s, i);
 }
 
+// One white-noise kick: a Gaussian velocity change to one disk chosen uniformly, then the next
+// kick after an exponential wait (Poisson kicks at rate N * kick_rate).
+void resolve_kick(WorldState& s) {
+    const DrivingDef& d = s.def.driving;
+    const auto n = static_cast<std::uint32_t>(s.p.size());
+    const std::uint32_t k = static_cast<std::uint32_t>(s.drive_rng.next_u64() % n);
+    Particle& a = s.p[k];
+    drift(a, s.now);
+    const double m = s.species[a.species].mass;
+    double variance = d.strength / d.kick_rate;
+    if (d.convention == NoiseConvention::EqualForce) variance /= m * m;
+    const double sd = std::sqrt(variance);
+    const Vec2 pre = a.v;
+    a.v += Vec2{sd * s.drive_rng.normal(), sd * s.drive_rng.normal()};
+    ++a.count;
+    ++s.counters.kicks;
+    s.counters.energy_driven += 0.5 * m * (norm2(a.v) - norm2(pre));
+    s.ev[k].time = kNever;
+    predict(s, k);
+    if (d.remove_drift && s.periodic_y && s.counters.kicks % n == 0) remove_drift(s);
+    s.next_kick = s.now - std::log(s.drive_rng.uniform_pos()) / (d.kick_rate * n);
+    s.queue.update(s.drive_slot, s.next_kick);
+}
+
 }  // namespace
+
+void remove_drift(WorldState& s) {
+    Vec2 p{};
+    double mass = 0.0, e0 = 0.0, e1 = 0.0;
+    for (const Particle& a : s.p) {
+        const double m = s.species[a.species].mass;
+        p += m * a.v;
+        mass += m;
+        e0 += 0.5 * m * norm2(a.v);
+    }
+    const Vec2 vcm = (1.0 / mass) * p;
+    for (Particle& a : s.p) {
+        drift(a, s.now);
+        a.v -= vcm;
+        ++a.count;
+        e1 += 0.5 * s.species[a.species].mass * norm2(a.v);
+    }
+    s.counters.energy_driven += e1 - e0;
+    predict_all(s);
+}
 
 void predict_all(WorldState& s) {
     for (auto& e : s.ev) e.time = kNever;
@@ -218,6 +290,12 @@ void predict_all(WorldState& s) {
 
 void process_next_event(WorldState& s) {
     const std::uint32_t i = s.queue.top();
+    if (i == s.drive_slot && s.def.driving.kind != Driving::None) {
+        s.now = s.next_kick;
+        ++s.counters.events;
+        resolve_kick(s);
+        return;
+    }
     const Event e = s.ev[i];
     s.now = e.time;
     ++s.counters.events;

@@ -21,6 +21,9 @@ namespace vg {
 // Brings every particle slot into the calendar (after construction or a restore).
 void predict_all(WorldState& s);
 
+// Removes the centre-of-mass velocity (drift of a driven gas) and re-predicts everything.
+void remove_drift(WorldState& s);
+
 // Pops and resolves the earliest event; advances the clock to its time.
 void process_next_event(WorldState& s);
 

@@ -37,7 +37,10 @@ struct Counters {
     std::uint64_t collisions = 0;      // resolved pair collisions
     std::uint64_t wall_hits = 0;
     std::uint64_t cell_crossings = 0;
+    std::uint64_t kicks = 0;           // white-noise driving kicks
+    std::uint64_t tc_elastic = 0;      // collisions made elastic by the TC model
     double energy_injected = 0.0;      // net energy given by the walls
+    double energy_driven = 0.0;        // net energy given by homogeneous driving (kicks, drift removal)
     double energy_dissipated = 0.0;    // lost in pair collisions
     double wall_impulse_y[2] = {0.0, 0.0};  // momentum given by bottom [0] and top [1] walls
     double virial = 0.0;  // sum over collisions (each once) of r_ij . Delta p_i: P V = N T + virial / (2 t) in 2D

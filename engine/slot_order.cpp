@@ -15,14 +15,21 @@ void sort_slots_by_cell(WorldState& s) {
 
     std::vector<Particle> p(n);
     std::vector<Event> ev(n);
-    std::vector<double> keys(n);
+    std::vector<double> keys(s.queue.size());
+    keys[n] = s.queue.time_of(s.drive_slot);  // the driving slot stays after the particles
+    std::vector<double> last(n);
+    std::vector<std::uint32_t> streak(n);
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint32_t k = new_of[i];
         p[k] = s.p[i];
         ev[k] = s.ev[i];
         if (ev[k].kind == EventKind::Collision) ev[k].partner = new_of[ev[k].partner];
         keys[k] = s.queue.time_of(static_cast<std::uint32_t>(i));
+        last[k] = s.last_collision[i];
+        streak[k] = s.streak[i];
     }
+    s.last_collision.swap(last);
+    s.streak.swap(streak);
     s.p.swap(p);
     s.ev.swap(ev);
     s.queue.assign(keys);

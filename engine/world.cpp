@@ -20,7 +20,7 @@ inline void run_event(WorldState& s, std::uint64_t validate_every) {
 }
 
 // Random streams, one per consumer (see derive_seed).
-enum Stream : std::uint64_t { kStreamInitial = 1, kStreamWalls = 2 };
+enum Stream : std::uint64_t { kStreamInitial = 1, kStreamWalls = 2, kStreamDriving = 3 };
 
 void build_tables(WorldState& s) {
     const WorldDef& d = s.def;
@@ -64,6 +64,7 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
 
     Rng init_rng(derive_seed(s.def.seed, kStreamInitial));
     s.wall_rng = Rng(derive_seed(s.def.seed, kStreamWalls));
+    s.drive_rng = Rng(derive_seed(s.def.seed, kStreamDriving));
     InitialState init = make_initial_state(s.def, init_rng);
 
     const std::size_t n = init.position.size();
@@ -84,8 +85,16 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
         a.cell = s.grid.cell_at(a.r);
         s.grid.insert(i, a.cell);
     }
-    s.queue.reset(n);
+    s.last_collision.assign(n, -kNever);
+    s.streak.assign(n, 0);
+    // One extra calendar slot, after the particles, holds the next driving kick.
+    s.drive_slot = static_cast<std::uint32_t>(n);
+    s.queue.reset(n + 1);
     predict_all(s);
+    if (s.def.driving.kind != Driving::None) {
+        s.next_kick = -std::log(s.drive_rng.uniform_pos()) / (s.def.driving.kick_rate * static_cast<double>(n));
+        s.queue.update(s.drive_slot, s.next_kick);
+    }
     s.queue.tune(s.now);
     sort_slots_by_cell(s);
 }

@@ -155,6 +155,18 @@ std::optional<DefinitionError> check(const WorldDef& def) {
     if (!(def.initial.temperature > 0.0 && std::isfinite(def.initial.temperature)))
         return DefinitionError{"initial.temperature",
                                "initial temperature must be > 0, got " + fmt(def.initial.temperature)};
+    if (def.driving.kind == Driving::WhiteNoise) {
+        if (!(def.driving.strength > 0.0 && std::isfinite(def.driving.strength)))
+            return DefinitionError{"driving.strength", "white-noise strength xi0^2 must be > 0, got " +
+                                                           fmt(def.driving.strength)};
+        if (!(def.driving.kick_rate > 0.0 && std::isfinite(def.driving.kick_rate)))
+            return DefinitionError{"driving.kick_rate", "kick rate per disk must be > 0, got " +
+                                                            fmt(def.driving.kick_rate)};
+    }
+    if (!(def.engine.tc >= 0.0 && std::isfinite(def.engine.tc)))
+        return DefinitionError{"engine.tc", "TC-model duration must be >= 0 (0 = off), got " + fmt(def.engine.tc)};
+    if (!(def.engine.collapse_dt >= 0.0) || def.engine.collapse_streak < 2)
+        return DefinitionError{"engine.collapse_streak", "collapse guard needs collapse_dt >= 0 and a streak >= 2"};
     if (!(def.engine.cell_occupancy > 0.0))
         return DefinitionError{"engine.cell_occupancy", "cell occupancy must be > 0"};
     if (!(def.engine.overlap_tolerance >= 0.0 && def.engine.overlap_tolerance < 0.1))

@@ -49,10 +49,42 @@ struct InitialDef {
     VelocityStart velocities = VelocityStart::Gaussian;
 };
 
+// Homogeneous driving ("stochastic thermostat", paper IV.C and its refs. [17], [25]): white-noise
+// accelerations realised as Gaussian velocity kicks given to one disk at a time, at Poisson times.
+enum class Driving { None, WhiteNoise };
+
+enum class NoiseConvention {
+    // Same velocity-kick variance for every species: dv = xi dW with one xi for all, i.e. a random
+    // force proportional to the mass (van Noije & Ernst's stochastic thermostat). The default,
+    // because it is the thermostat of the homogeneously heated mixtures the paper compares with.
+    EqualVelocityKicks,
+    // Same force variance for every species: velocity kicks scale as 1/m.
+    EqualForce,
+};
+
+struct DrivingDef {
+    Driving kind = Driving::None;
+    // xi0^2: velocity variance added per unit time per component to a disk of unit mass (for
+    // EqualVelocityKicks, to every disk). Energy injection per disk of mass m: m xi0^2 (2D).
+    double strength = 1.0;
+    NoiseConvention convention = NoiseConvention::EqualVelocityKicks;
+    // Kicks per disk per unit time; white noise is the limit of a large rate at fixed strength.
+    double kick_rate = 1.0;
+    // Kicks change the total momentum; every N kicks the centre-of-mass velocity is removed.
+    bool remove_drift = true;
+};
+
 struct EngineOptions {
     std::uint64_t validate_every = 0;   // full overlap/cell check every K events (0 = never)
     double overlap_tolerance = 1e-9;    // relative overlap a validation accepts (rounding)
     double cell_occupancy = 2.0;        // target mean number of particles per cell (cells >= sigma_max)
+    // Inelastic collapse guard: a disk colliding `collapse_streak` times in a row, each within
+    // `collapse_dt` of its previous collision, stops the run with EngineError.
+    double collapse_dt = 1e-9;
+    std::uint32_t collapse_streak = 5000;
+    // TC model (Luding & McNamara, Granular Matter 1, 113 (1998)): a collision within tc of either
+    // disk's previous collision is elastic in the normal direction. 0 = off (the default).
+    double tc = 0.0;
 };
 
 struct WorldDef {
@@ -72,6 +104,7 @@ struct WorldDef {
     WallDef bottom{};                       // wall at y = 0
     WallDef top{};                          // wall at y = ly
     InitialDef initial{};
+    DrivingDef driving{};
     EngineOptions engine{};
     std::uint64_t seed = 1;
 };

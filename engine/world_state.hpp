@@ -61,6 +61,12 @@ struct WorldState {
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
+    Rng drive_rng;
+    std::uint32_t drive_slot = 0;        // calendar slot of the driving kicks (= N), if driven
+    double next_kick = 0.0;
+    std::uint64_t kicks = 0;
+    std::vector<double> last_collision;  // per slot: time of the disk's previous collision
+    std::vector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
     double now = 0.0;
     std::uint64_t next_sort_event = 0;  // counters.events at which slots are next sorted by cell
     Counters counters;
