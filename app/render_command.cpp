@@ -58,6 +58,7 @@ struct RenderOptions {
     bool no_plots = false;
     bool drop_frames = false;
     int queue = 4;
+    std::string backend = "osmesa";
 };
 
 #ifdef VIBROGAS_HAS_RENDER
@@ -224,9 +225,11 @@ int run_render(const RenderOptions& o) {
     }
 
     // --- The renderer (GL context on this thread).
+    const auto backend = render::parse_gl_backend(o.backend);
+    if (!backend) throw UsageError("unknown --backend '" + o.backend + "' (choose osmesa or egl)");
     std::unique_ptr<render::GlContext> context;
     try {
-        context = render::create_osmesa_context();
+        context = render::create_context(*backend);
         render::activate(*context);
     } catch (const render::RenderUnavailable& e) {
         throw UsageError(std::string("no offscreen renderer: ") + e.what());
@@ -343,6 +346,7 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_flag("--drop-frames", opts->drop_frames,
                   "never make the engine wait for the renderer: drop frames when the queue is full");
     sub->add_option("--queue", opts->queue, "snapshots buffered between engine and renderer (default 4)");
+    sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl (Mesa surfaceless)");
     sub->callback([opts, &exit_code] { exit_code = run_render(*opts); });
 }
 

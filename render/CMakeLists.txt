@@ -38,6 +38,7 @@ add_library(vibrogas_render STATIC
   ${EMBED_CPP}
   embedded_files.cpp
   osmesa_context.cpp
+  egl_context.cpp
   gl_program.cpp
   colormap.cpp
   color_modes.cpp

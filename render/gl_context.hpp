@@ -5,8 +5,10 @@
 // so a context needs no size of its own.
 
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace vg::render {
 
@@ -30,6 +32,15 @@ public:
 
 // A GL 3.3 core context rendered by Mesa in main memory. Throws RenderUnavailable.
 std::unique_ptr<GlContext> create_osmesa_context();
+
+// A GL 3.3 core context on Mesa's EGL surfaceless platform (no display needed). Throws
+// RenderUnavailable.
+std::unique_ptr<GlContext> create_egl_context();
+
+enum class GlBackend { OsMesa, EglSurfaceless };
+// "osmesa" or "egl".
+std::optional<GlBackend> parse_gl_backend(std::string_view name);
+std::unique_ptr<GlContext> create_context(GlBackend backend);
 
 // Makes `context` current and loads the GL entry points through it (glad2). Throws RenderUnavailable
 // when the loader fails or GL is older than 3.3. Returns e.g. "4.5 (Core Profile) Mesa 22.3.6 / llvmpipe".

@@ -101,6 +101,16 @@ protected:
     std::string why_;
 };
 
+// The same drawing code behind the EGL surfaceless context must match the same goldens.
+class GoldenEgl : public Golden {
+protected:
+    void SetUp() override {
+        context_ = testing::try_context(why_, GlBackend::EglSurfaceless);
+        if (!context_) GTEST_SKIP() << why_;
+        if (regenerating()) GTEST_SKIP() << "goldens are made with OSMesa";
+    }
+};
+
 TEST_F(Golden, SpeciesColours) { check("species", options(ColorMode::Species)); }
 TEST_F(Golden, TemperatureRelativeToLocalMean) { check("temperature", options(ColorMode::Temperature)); }
 TEST_F(Golden, Speed) { check("speed", options(ColorMode::Speed)); }
@@ -130,6 +140,14 @@ TEST_F(Golden, TrailsAndElasticWalls) {
 }
 
 TEST_F(Golden, PlotsPanel) {
+    SceneOptions o = options(ColorMode::Species);
+    o.width = 960;
+    o.height = 400;
+    check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
+}
+
+TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) { check("species", options(ColorMode::Species)); }
+TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) {
     SceneOptions o = options(ColorMode::Species);
     o.width = 960;
     o.height = 400;

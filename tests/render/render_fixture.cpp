@@ -24,9 +24,9 @@ struct Stream {
 
 }  // namespace
 
-std::unique_ptr<GlContext> try_context(std::string& why) {
+std::unique_ptr<GlContext> try_context(std::string& why, GlBackend backend) {
     try {
-        auto context = create_osmesa_context();
+        auto context = create_context(backend);
         activate(*context);
         return context;
     } catch (const RenderUnavailable& e) {

@@ -11,8 +11,9 @@
 
 namespace vg::render::testing {
 
-// An activated OSMesa context, or nullptr with `why` set (the caller skips with that reason).
-std::unique_ptr<GlContext> try_context(std::string& why);
+// An activated context (OSMesa by default), or nullptr with `why` set (the caller skips with that
+// reason).
+std::unique_ptr<GlContext> try_context(std::string& why, GlBackend backend = GlBackend::OsMesa);
 
 // A fixed two-species state in a 40 x 24 box: a jittered lattice of 150 disks (diameters 1 and
 // 1.6), disks across the periodic x edge and touching both walls, vibrating bottom, thermal top.
