@@ -57,7 +57,7 @@ struct ObservablesDef {
     std::pair<double, double> bulk{0.2, 0.8};       // bulk region of P(c_x) and P_yy flatness
     std::pair<double, double> flatness{0.1, 0.9};   // region of the P_yy flatness measure
     std::pair<double, double> fit_window{0.5, 0.8}; // y window of the eq. (8) fit
-    int cy_slices = 5;                              // height slices of P(c_y) over [0, L/2]
+    int cy_slices = 10;                             // height slices of P(c_y) over [0, L/2]
     int cx_slices = 5;                              // height slices of P(c_x) over [0, L/2]
     int pdf_bins = 200;                             // bins of the rescaled velocity PDFs
     double pdf_range = 6.0;                         // |c| range of the velocity PDFs
