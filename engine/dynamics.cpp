@@ -10,8 +10,9 @@
 namespace vg {
 namespace {
 
-inline void drift(Particle& a, double now) {
-    a.r += a.v * (now - a.t);
+inline void drift(const WorldState& s, Particle& a, double now) {
+    a.r = s.position_at(a, now);
+    a.v = s.velocity_at(a, now);
     a.t = now;
 }
 
@@ -38,21 +39,18 @@ Event own_event(const WorldState& s, const Particle& a) {
     } else if (a.v.x < 0.0) {
         e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::MinusX};
     }
-    double ty = kNever;
-    Exit ey = Exit::PlusY;
-    if (a.v.y > 0.0 && (s.periodic_y || cy + 1 < g.ny())) {
-        ty = std::max(0.0, (g.y_hi(cy) - a.r.y) / a.v.y);
-        ey = Exit::PlusY;
-    } else if (a.v.y < 0.0 && (s.periodic_y || cy > 0)) {
-        ty = std::max(0.0, (g.y_lo(cy) - a.r.y) / a.v.y);
-        ey = Exit::MinusY;
-    }
-    if (s.now + ty < e.time) e = {s.now + ty, 0, 0, EventKind::CellCross, ey};
+    // Vertical exits: first passage up to the top of the cell or down to its bottom (parabolic
+    // under gravity); a row bounded by a wall has the wall event instead.
+    const double grav = s.gravity;
+    const double t_up = s.periodic_y || cy + 1 < g.ny() ? time_to_rise(g.y_hi(cy) - a.r.y, a.v.y, grav) : kNever;
+    const double t_down = s.periodic_y || cy > 0 ? time_to_fall(a.r.y - g.y_lo(cy), a.v.y, grav) : kNever;
+    if (s.now + t_up < e.time) e = {s.now + t_up, 0, 0, EventKind::CellCross, Exit::PlusY};
+    if (s.now + t_down < e.time) e = {s.now + t_down, 0, 0, EventKind::CellCross, Exit::MinusY};
     if (!s.periodic_y) {
         const double rad = s.radius_of[a.species];
-        const double tb = bottom_wall_time(a.r.y, a.v.y, rad);
+        const double tb = bottom_wall_time(a.r.y, a.v.y, rad, grav);
         if (s.now + tb < e.time) e = {s.now + tb, 0, 0, EventKind::WallBottom, Exit::MinusY};
-        const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad);
+        const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad, grav);
         if (s.now + tt < e.time) e = {s.now + tt, 0, 0, EventKind::WallTop, Exit::PlusY};
     }
     return e;
@@ -61,7 +59,7 @@ Event own_event(const WorldState& s, const Particle& a) {
 // The hot loop: pair tests against every disk of the 3x3 cells. Written out by hand (periodic
 // images from the cell offsets, the self pair rejected by the approach test since dr = 0) because
 // this is where an event-driven code spends most of its time.
-template <bool kMono>
+template <bool kMono, bool kGravity>
 inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, Event& best) {
     std::uint32_t cells[9];
     Vec2 shift[9];
@@ -75,8 +73,12 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
         for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = s.grid.next(j)) {
             const Particle& b = p[j];
             const double tb = now - b.t;
-            const Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
-            const Vec2 dv = a.v - b.v;
+            Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
+            Vec2 dv = a.v - b.v;
+            if constexpr (kGravity) {
+                dr.y += 0.5 * s.gravity * tb * tb;
+                dv.y += s.gravity * tb;
+            }
             if (dot(dr, dv) >= 0.0) continue;  // receding (or j == i): the common, cheap exit
             const double dt = pair_collision_time(dr, dv, kMono ? sigma_mono : row[b.species].sigma);
             const double tc = now + dt;
@@ -88,10 +90,16 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
 
 void predict(WorldState& s, std::uint32_t i) {
     Particle& a = s.p[i];
-    drift(a, s.now);
+    drift(s, a, s.now);
     Event best = own_event(s, a);
-    if (s.ns == 1) scan_pairs<true>(s, i, a, best);
-    else scan_pairs<false>(s, i, a, best);
+    // Branch once per prediction, not per pair.
+    if (s.gravity > 0.0) {
+        if (s.ns == 1) scan_pairs<true, true>(s, i, a, best);
+        else scan_pairs<false, true>(s, i, a, best);
+    } else {
+        if (s.ns == 1) scan_pairs<true, false>(s, i, a, best);
+        else scan_pairs<false, false>(s, i, a, best);
+    }
     s.ev[i] = best;
     s.queue.update(i, best.time);
     if (best.kind == EventKind::Collision) {
@@ -124,8 +132,8 @@ void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
 void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     Particle& a = s.p[i];
     Particle& b = s.p[j];
-    drift(a, s.now);
-    drift(b, s.now);
+    drift(s, a, s.now);
+    drift(s, b, s.now);
     const Vec2 dr = separation(s, a.r, b.r);
     const double dist = norm(dr);
     const Vec2 n = (1.0 / dist) * dr;
@@ -181,7 +189,7 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
 
 void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     Particle& a = s.p[i];
-    drift(a, s.now);
+    drift(s, a, s.now);
     const SpeciesInfo& sp = s.species[a.species];
     const double rad = s.radius_of[a.species];
     const WallDef& wall = side == WallSide::Bottom ? s.def.bottom : s.def.top;
@@ -211,7 +219,7 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
 
 void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     Particle& a = s.p[i];
-    drift(a, s.now);
+    drift(s, a, s.now);
     const CellGrid& g = s.grid;
     std::uint32_t x = g.cx(a.cell), y = g.cy(a.cell);
     switch (exit) {
@@ -244,7 +252,7 @@ void resolve_kick(WorldState& s) {
     const auto n = static_cast<std::uint32_t>(s.p.size());
     const std::uint32_t k = static_cast<std::uint32_t>(s.drive_rng.next_u64() % n);
     Particle& a = s.p[k];
-    drift(a, s.now);
+    drift(s, a, s.now);
     const double m = s.species[a.species].mass;
     double variance = d.strength / d.kick_rate;
     if (d.convention == NoiseConvention::EqualForce) variance /= m * m;
@@ -274,7 +282,7 @@ void remove_drift(WorldState& s) {
     }
     const Vec2 vcm = (1.0 / mass) * p;
     for (Particle& a : s.p) {
-        drift(a, s.now);
+        drift(s, a, s.now);
         a.v -= vcm;
         ++a.count;
         e1 += 0.5 * s.species[a.species].mass * norm2(a.v);
@@ -328,9 +336,10 @@ void validate_state(const WorldState& s) {
     const double slack_x = 1e-9 * g.cell_width(), slack_y = 1e-9 * g.cell_height();
     for (std::uint32_t i = 0; i < s.p.size(); ++i) {
         const Particle& a = s.p[i];
-        const Vec2 r = a.r + a.v * (s.now - a.t);
+        const Vec2 r = s.position_at(a, s.now);
         const double rad = s.radius_of[a.species];
-        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y))
+        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y) ||
+            !std::isfinite(a.w))
             fail("particle " + std::to_string(a.id) + " has a non-finite position or velocity");
         if (!s.periodic_y && (r.y < rad * (1.0 - tol) - slack_y || r.y > s.ly - rad * (1.0 - tol) + slack_y))
             fail("particle " + std::to_string(a.id) + " is through a wall (y = " + std::to_string(r.y) + ")");
@@ -344,7 +353,7 @@ void validate_state(const WorldState& s) {
             for (std::uint32_t j = g.head(cells[c]); j != CellGrid::kNone; j = g.next(j)) {
                 if (j <= i) continue;
                 const Particle& b = s.p[j];
-                const Vec2 d = separation(s, r, b.r + b.v * (s.now - b.t));
+                const Vec2 d = separation(s, r, s.position_at(b, s.now));
                 const double sigma = s.pair(a.species, b.species).sigma;
                 if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
                     std::ostringstream os;

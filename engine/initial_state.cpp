@@ -119,6 +119,37 @@ void place_lattice(const WorldDef& def, Rng& rng, InitialState& out, double max_
     out.species = species_list(def);
 }
 
+void place_given(const WorldDef& def, InitialState& out) {
+    const GivenState& g = def.initial.given;
+    const std::size_t n = def.n_total;
+    auto bad = [](const std::string& m) { throw std::invalid_argument("initial.given: " + m); };
+    if (g.position.size() != n)
+        bad("has " + std::to_string(g.position.size()) + " positions for " + std::to_string(n) + " particles");
+    if (!g.velocity.empty() && g.velocity.size() != n) bad("needs one velocity per particle or none");
+    if (!g.omega.empty() && g.omega.size() != n) bad("needs one spin per particle or none");
+    out.species = species_list(def);
+    const bool py = is_periodic_y(def);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 r = g.position[i];
+        const double rad = 0.5 * def.species[out.species[i]].diameter;
+        if (!(r.x >= 0.0 && r.x < def.lx) || !(py ? r.y >= 0.0 && r.y < def.ly : r.y >= rad && r.y <= def.ly - rad))
+            bad("particle " + std::to_string(i) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
+                ") is outside the box");
+        // O(N^2): explicit starts are small (tests, hand-made set-ups).
+        for (std::size_t j = 0; j < i; ++j) {
+            double dx = r.x - g.position[j].x, dy = r.y - g.position[j].y;
+            if (dx > 0.5 * def.lx) dx -= def.lx;
+            if (dx < -0.5 * def.lx) dx += def.lx;
+            if (py && dy > 0.5 * def.ly) dy -= def.ly;
+            if (py && dy < -0.5 * def.ly) dy += def.ly;
+            const double s2 = rad + 0.5 * def.species[out.species[j]].diameter;
+            if (dx * dx + dy * dy < s2 * s2)
+                bad("particles " + std::to_string(j) + " and " + std::to_string(i) + " overlap");
+        }
+    }
+    out.position = g.position;
+}
+
 }  // namespace
 
 InitialState make_initial_state(const WorldDef& def, Rng& rng) {
@@ -126,6 +157,7 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
     double max_d = 0.0;
     for (const auto& s : def.species) max_d = std::max(max_d, s.diameter);
     if (def.initial.placement == Placement::Lattice) place_lattice(def, rng, out, max_d);
+    else if (def.initial.placement == Placement::Given) place_given(def, out);
     else place_random(def, rng, out, max_d);
 
     const std::size_t n = out.position.size();
@@ -149,6 +181,13 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
         mass += s.mass;
         if (rough) out.omega[i] = std::sqrt(t0 / (s.inertia_factor * s.mass * s.diameter * s.diameter / 4.0)) * rng.normal();
     }
+    const GivenState& given = def.initial.given;
+    if (def.initial.placement == Placement::Given && !given.velocity.empty()) {
+        out.velocity = given.velocity;
+        if (!given.omega.empty()) out.omega = given.omega;
+        return out;
+    }
+    if (def.initial.placement == Placement::Given && !given.omega.empty()) out.omega = given.omega;
     if (n > 1) {
         // Zero total momentum, then rescale so the kinetic temperature is exactly t0.
         const Vec2 vcm = (1.0 / mass) * p;

@@ -60,6 +60,7 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     s.lx = s.def.lx;
     s.ly = s.def.ly;
     s.periodic_y = is_periodic_y(s.def);
+    s.gravity = s.def.gravity;
     build_tables(s);
 
     Rng init_rng(derive_seed(s.def.seed, kStreamInitial));
@@ -163,7 +164,7 @@ void World::fill_snapshot(Snapshot& out) const {
     out.species_of.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Particle& a = s.p[i];
-        Vec2 r = a.r + a.v * (s.now - a.t);
+        Vec2 r = s.position_at(a, s.now);
         if (r.x < 0.0) r.x += s.lx;
         else if (r.x >= s.lx) r.x -= s.lx;
         if (s.periodic_y) {
@@ -171,7 +172,7 @@ void World::fill_snapshot(Snapshot& out) const {
             else if (r.y >= s.ly) r.y -= s.ly;
         }
         out.position[a.id] = r;
-        out.velocity[a.id] = a.v;
+        out.velocity[a.id] = s.velocity_at(a, s.now);
         out.omega[a.id] = a.w;
         out.species_of[a.id] = a.species;
     }
@@ -181,14 +182,20 @@ double World::kinetic_energy() const {
     double e = 0.0;
     for (const Particle& a : s_->p) {
         const SpeciesInfo& sp = s_->species[a.species];
-        e += 0.5 * (sp.mass * norm2(a.v) + sp.inertia * a.w * a.w);
+        e += 0.5 * (sp.mass * norm2(s_->velocity_at(a, s_->now)) + sp.inertia * a.w * a.w);
     }
+    return e;
+}
+
+double World::potential_energy() const {
+    double e = 0.0;
+    for (const Particle& a : s_->p) e += s_->species[a.species].mass * s_->gravity * s_->position_at(a, s_->now).y;
     return e;
 }
 
 Vec2 World::momentum() const {
     Vec2 p{};
-    for (const Particle& a : s_->p) p += s_->species[a.species].mass * a.v;
+    for (const Particle& a : s_->p) p += s_->species[a.species].mass * s_->velocity_at(a, s_->now);
     return p;
 }
 

@@ -58,6 +58,7 @@ public:
 
     const Counters& counters() const;
     double kinetic_energy() const;            // translational + rotational
+    double potential_energy() const;          // m g y summed (0 without gravity)
     Vec2 momentum() const;
 
     // Full check: no pair overlaps beyond the tolerance, every centre inside the box and in its

@@ -129,6 +129,10 @@ std::optional<DefinitionError> check(const WorldDef& def) {
 
     if ((def.bottom.kind == WallKind::Periodic) != (def.top.kind == WallKind::Periodic))
         return DefinitionError{"walls", "periodic y needs both bottom and top set to periodic"};
+    if (!(def.gravity >= 0.0 && std::isfinite(def.gravity)))
+        return DefinitionError{"gravity", "gravity g must be >= 0 (it points along -y), got " + fmt(def.gravity)};
+    if (def.gravity > 0.0 && def.bottom.kind == WallKind::Periodic)
+        return DefinitionError{"gravity", "gravity needs walls at y = 0 and y = ly (a periodic y has no floor)"};
     std::optional<DefinitionError> err;
     if (!wall_ok(def.bottom, "bottom", err) || !wall_ok(def.top, "top", err)) return err;
 

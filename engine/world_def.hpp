@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/vec2.hpp"
+
 namespace vg {
 
 struct SpeciesDef {
@@ -36,6 +38,14 @@ struct WallDef {
 enum class Placement {
     Random,   // random sequential insertion; fails with a clear error near its packing limit
     Lattice,  // square lattice filling the box, then melted by the dynamics
+    Given,    // positions (and velocities, spins) listed in InitialDef::given
+};
+
+// An explicit start: one entry per particle, in species order (all of species 0 first, ...).
+struct GivenState {
+    std::vector<Vec2> position;
+    std::vector<Vec2> velocity;   // empty = Gaussian at the initial temperature
+    std::vector<double> omega;    // empty = zero (smooth) or Gaussian (rough)
 };
 
 enum class VelocityStart {
@@ -47,6 +57,7 @@ struct InitialDef {
     double temperature = 1.0;  // kinetic temperature of the start, zero total momentum
     Placement placement = Placement::Random;
     VelocityStart velocities = VelocityStart::Gaussian;
+    GivenState given;          // used with Placement::Given
 };
 
 // Homogeneous driving ("stochastic thermostat", paper IV.C and its refs. [17], [25]): white-noise
@@ -101,6 +112,7 @@ struct WorldDef {
     double eta0 = 0.04;                     // mean packing fraction, used when lx, ly are 0
     double aspect = 1.0;                    // ly / lx when derived from eta0
 
+    double gravity = 0.0;                   // g >= 0 along -y (paper: none); needs walls in y
     WallDef bottom{};                       // wall at y = 0
     WallDef top{};                          // wall at y = ly
     InitialDef initial{};

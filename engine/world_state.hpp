@@ -8,6 +8,7 @@
 #include "engine/cell_grid.hpp"
 #include "engine/event_queue.hpp"
 #include "engine/kernels/collision_law.hpp"
+#include "engine/kernels/free_flight.hpp"
 #include "engine/records.hpp"
 #include "engine/rng.hpp"
 #include "engine/snapshot.hpp"
@@ -72,7 +73,12 @@ struct WorldState {
     Counters counters;
     std::vector<EventObserver*> observers;
 
+    double gravity = 0.0;
+
     const PairTable& pair(std::uint32_t si, std::uint32_t sj) const { return pairs[si * ns + sj]; }
+    // A particle's position and velocity at time t >= its own time (free flight, delayed state).
+    Vec2 position_at(const Particle& a, double t) const { return flight_position(a.r, a.v, t - a.t, gravity); }
+    Vec2 velocity_at(const Particle& a, double t) const { return flight_velocity(a.v, t - a.t, gravity); }
 };
 
 }  // namespace vg

@@ -5,23 +5,20 @@
 
 #include <cmath>
 
-#include "engine/kernels/pair_time.hpp"
+#include "engine/kernels/free_flight.hpp"
 #include "engine/rng.hpp"
 #include "engine/vec2.hpp"
 
 namespace vg {
 
-// Time until the centre at height y, moving with vy, reaches the bottom contact height y_contact.
-inline double bottom_wall_time(double y, double vy, double y_contact) {
-    if (vy >= 0.0) return kNever;
-    const double t = (y - y_contact) / -vy;
-    return t > 0.0 ? t : 0.0;
+// Time until the centre at height y, moving with vy (gravity g along -y), reaches the bottom
+// contact height y_contact, and the top one.
+inline double bottom_wall_time(double y, double vy, double y_contact, double g = 0.0) {
+    return time_to_fall(y - y_contact, vy, g);
 }
 
-inline double top_wall_time(double y, double vy, double y_contact) {
-    if (vy <= 0.0) return kNever;
-    const double t = (y_contact - y) / vy;
-    return t > 0.0 ? t : 0.0;
+inline double top_wall_time(double y, double vy, double y_contact, double g = 0.0) {
+    return time_to_rise(y_contact - y, vy, g);
 }
 
 // Specular, elastic reflection.
