@@ -185,6 +185,7 @@ WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fall
     if (s == "elastic") return WallKind::Elastic;
     if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
     if (s == "thermal") return WallKind::Thermal;
+    if (s == "sinusoidal") return WallKind::Sinusoidal;
     fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal)");
 }
 
@@ -325,13 +326,41 @@ void read_world(const TableReader& root, WorldDef& w) {
         else if (!v.empty()) fail(r.ctx(), r.get("velocities"), r.key("velocities"), "unknown velocities '" + v + "' (gaussian, fixed_speed)");
     }
     {
+        const TableReader r = root.sub("driving");
+        r.only({"kind", "strength", "convention", "kick_rate", "remove_drift"});
+        std::string kind;
+        r.read("kind", kind);
+        if (kind == "none") w.driving.kind = Driving::None;
+        else if (kind == "white_noise") w.driving.kind = Driving::WhiteNoise;
+        else if (!kind.empty()) fail(r.ctx(), r.get("kind"), r.key("kind"), "unknown driving '" + kind + "' (none, white_noise)");
+        r.read("strength", w.driving.strength);
+        std::string conv;
+        r.read("convention", conv);
+        if (conv == "equal_velocity_kicks") w.driving.convention = NoiseConvention::EqualVelocityKicks;
+        else if (conv == "equal_force") w.driving.convention = NoiseConvention::EqualForce;
+        else if (!conv.empty()) fail(r.ctx(), r.get("convention"), r.key("convention"), "unknown convention '" + conv + "' (equal_velocity_kicks, equal_force)");
+        r.read("kick_rate", w.driving.kick_rate);
+        r.read("remove_drift", w.driving.remove_drift);
+        r.require(w.driving.strength > 0.0, "strength", "must be > 0");
+        r.require(w.driving.kick_rate > 0.0, "kick_rate", "must be > 0");
+    }
+    {
         const TableReader r = root.sub("engine");
-        r.only({"validate_every", "overlap_tolerance", "cell_occupancy"});
+        r.only({"validate_every", "overlap_tolerance", "cell_occupancy", "collapse_dt", "collapse_streak", "tc"});
         r.read("validate_every", w.engine.validate_every);
         r.read("overlap_tolerance", w.engine.overlap_tolerance);
         r.read("cell_occupancy", w.engine.cell_occupancy);
+        r.read("collapse_dt", w.engine.collapse_dt);
+        {
+            std::int64_t streak = w.engine.collapse_streak;
+            r.read_int("collapse_streak", streak, 2, std::numeric_limits<std::uint32_t>::max());
+            w.engine.collapse_streak = static_cast<std::uint32_t>(streak);
+        }
+        r.read("tc", w.engine.tc);
         r.require(w.engine.overlap_tolerance >= 0.0, "overlap_tolerance", "must be >= 0");
         r.require(w.engine.cell_occupancy > 0.0, "cell_occupancy", "must be > 0");
+        r.require(w.engine.collapse_dt >= 0.0, "collapse_dt", "must be >= 0");
+        r.require(w.engine.tc >= 0.0, "tc", "must be >= 0 (0 = off)");
     }
 }
 
@@ -513,7 +542,7 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     run.path = name;
     run.world.n_total = 500;  // the paper's N when neither [particles] n nor species counts are given
     const TableReader root(ctx, &table, "");
-    root.only({"title", "seed", "box", "particles", "species", "restitution", "walls", "initial", "engine",
+    root.only({"title", "seed", "box", "particles", "species", "restitution", "walls", "initial", "driving", "engine",
                "steady", "average", "observables", "output"});
     root.read("title", run.title);
     read_world(root, run.world);
@@ -556,6 +585,7 @@ const char* to_string(WallKind kind) {
         case WallKind::Elastic: return "elastic";
         case WallKind::Sawtooth: return "sawtooth";
         case WallKind::Thermal: return "thermal";
+        case WallKind::Sinusoidal: return "sinusoidal";
     }
     return "?";
 }
@@ -596,8 +626,15 @@ nlohmann::json to_json(const RunFile& run) {
     j["initial"] = {{"temperature", w.initial.temperature},
                     {"placement", w.initial.placement == Placement::Random ? "random" : "lattice"},
                     {"velocities", w.initial.velocities == VelocityStart::Gaussian ? "gaussian" : "fixed_speed"}};
+    j["driving"] = {{"kind", w.driving.kind == Driving::None ? "none" : "white_noise"},
+                    {"strength", w.driving.strength},
+                    {"convention", w.driving.convention == NoiseConvention::EqualVelocityKicks ? "equal_velocity_kicks"
+                                                                                              : "equal_force"},
+                    {"kick_rate", w.driving.kick_rate},
+                    {"remove_drift", w.driving.remove_drift}};
     j["engine"] = {{"validate_every", w.engine.validate_every}, {"overlap_tolerance", w.engine.overlap_tolerance},
-                   {"cell_occupancy", w.engine.cell_occupancy}};
+                   {"cell_occupancy", w.engine.cell_occupancy}, {"collapse_dt", w.engine.collapse_dt},
+                   {"collapse_streak", w.engine.collapse_streak}, {"tc", w.engine.tc}};
     j["steady"] = {{"window_time", run.steady.window_time}, {"windows", run.steady.windows},
                    {"tolerance", run.steady.tolerance}, {"min_time", run.steady.min_time},
                    {"max_time", run.steady.max_time}};

@@ -11,7 +11,9 @@
 //   [walls]        kind, velocity, temperature, redraw_tangential   (both walls)
 //   [walls.bottom] / [walls.top]  the same keys, overriding [walls] for one side
 //   [initial]      temperature, placement ("random" | "lattice"), velocities ("gaussian" | "fixed_speed")
-//   [engine]       validate_every, overlap_tolerance, cell_occupancy
+//   [driving]      kind ("none" | "white_noise"), strength, convention ("equal_velocity_kicks" |
+//                  "equal_force"), kick_rate, remove_drift   (homogeneous white-noise heating)
+//   [engine]       validate_every, overlap_tolerance, cell_occupancy, collapse_dt, collapse_streak, tc
 //   [steady]       window_time, windows, tolerance, min_time, max_time
 //   [average]      time, collisions, sample_interval, blocks
 //   [observables]  bins, mid_cell, bulk, fit_window, cy_slices, gx, gx_halfwidth, ...

@@ -75,10 +75,19 @@ velocity = 1.5
 temperature = 0.5
 placement = "lattice"
 velocities = "fixed_speed"
+[driving]
+kind = "white_noise"
+strength = 0.5
+convention = "equal_force"
+kick_rate = 4.0
+remove_drift = false
 [engine]
 validate_every = 1000
 overlap_tolerance = 1e-8
 cell_occupancy = 3.0
+collapse_dt = 1e-10
+collapse_streak = 100
+tc = 1e-6
 )",
                                     "full.toml", {});
     const auto& w = run.world;
@@ -105,6 +114,14 @@ cell_occupancy = 3.0
     EXPECT_EQ(w.engine.validate_every, 1000u);
     EXPECT_DOUBLE_EQ(w.engine.overlap_tolerance, 1e-8);
     EXPECT_DOUBLE_EQ(w.engine.cell_occupancy, 3.0);
+    EXPECT_DOUBLE_EQ(w.engine.collapse_dt, 1e-10);
+    EXPECT_EQ(w.engine.collapse_streak, 100u);
+    EXPECT_DOUBLE_EQ(w.engine.tc, 1e-6);
+    EXPECT_EQ(w.driving.kind, vg::Driving::WhiteNoise);
+    EXPECT_DOUBLE_EQ(w.driving.strength, 0.5);
+    EXPECT_EQ(w.driving.convention, vg::NoiseConvention::EqualForce);
+    EXPECT_DOUBLE_EQ(w.driving.kick_rate, 4.0);
+    EXPECT_FALSE(w.driving.remove_drift);
 }
 
 TEST(RunFile, UnknownKeyNamesFileLineAndKey) {
