@@ -185,7 +185,6 @@ WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fall
     if (s == "elastic") return WallKind::Elastic;
     if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
     if (s == "thermal") return WallKind::Thermal;
-    if (s == "sinusoidal") return WallKind::Sinusoidal;
     fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal)");
 }
 
@@ -585,7 +584,6 @@ const char* to_string(WallKind kind) {
         case WallKind::Elastic: return "elastic";
         case WallKind::Sawtooth: return "sawtooth";
         case WallKind::Thermal: return "thermal";
-        case WallKind::Sinusoidal: return "sinusoidal";
     }
     return "?";
 }
