@@ -7,6 +7,8 @@
 // frames, so --fps 30 --duration 20 is exactly 600 frames whatever the simulation costs.
 // Bad input (unknown colour mode, impossible size, unwritable output, no renderer) is one line on
 // stderr and exit code 2; outputs are written under temporary names and renamed when complete.
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -289,7 +291,13 @@ int run_render(const RenderOptions& o) {
     std::uint64_t rendered = 0;
     double last_rate = -1.0;
     double last_time = 0.0;
+    const bool progress = ::isatty(STDERR_FILENO) == 1;
+    auto last_progress = std::chrono::steady_clock::now();
     while (auto frame = stream.next()) {
+        if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
+            last_progress = std::chrono::steady_clock::now();
+            std::cerr << "\rvibrogas render: frame " << rendered << " / " << frame_count << std::flush;
+        }
         if (frame->collisions_per_second >= 0) last_rate = frame->collisions_per_second;
         render::FrameInfo info{last_rate, parameters};
         renderer.render(frame->snapshot, info, frame->plots, image);
@@ -298,6 +306,7 @@ int run_render(const RenderOptions& o) {
         last_time = frame->snapshot.time;
         ++rendered;
     }
+    if (progress) std::cerr << "\r\033[K" << std::flush;
     if (movie_sink) movie_sink->finish();
     if (png_sink) png_sink->finish();
     const std::string final_png = (out_dir / "final.png").string();

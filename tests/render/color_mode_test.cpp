@@ -87,3 +87,32 @@ TEST(ColorMode, SpeciesUsesThePaletteAndNamesCategories) {
 
 }  // namespace
 }  // namespace vg::render
+
+// Shaders are embedded at build time; VIBROGAS_SHADER_DIR swaps in a live copy for development.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "render/embedded_files.hpp"
+
+namespace vg::render {
+namespace {
+
+TEST(EmbeddedShaders, EmbeddedByDefaultAndLiveCopyOnRequest) {
+    ::unsetenv("VIBROGAS_SHADER_DIR");
+    const std::string embedded = shader_source("disk.frag");
+    EXPECT_NE(embedded.find("#version 330 core"), std::string::npos);
+    EXPECT_THROW(shader_source("no-such.frag"), std::runtime_error);
+
+    const std::string dir = std::filesystem::temp_directory_path() / "vibrogas-shader-test";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/disk.frag") << "#version 330 core\n// live copy\n";
+    ::setenv("VIBROGAS_SHADER_DIR", dir.c_str(), 1);
+    EXPECT_EQ(shader_source("disk.frag"), "#version 330 core\n// live copy\n");
+    EXPECT_THROW(shader_source("line.frag"), std::runtime_error);  // set but missing: said, not silent
+    ::unsetenv("VIBROGAS_SHADER_DIR");
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vg::render
