@@ -185,6 +185,7 @@ WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fall
     if (s == "elastic") return WallKind::Elastic;
     if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
     if (s == "thermal") return WallKind::Thermal;
+    if (s == "sinusoidal") return WallKind::Sinusoidal;
     fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal)");
 }
 
@@ -308,16 +309,40 @@ void read_world(const TableReader& root, WorldDef& w) {
                  "periodic in y needs both walls periodic");
         }
     }
+    root.read("gravity", w.gravity);
+    root.require(w.gravity >= 0.0 && std::isfinite(w.gravity), "gravity", "must be >= 0 (acceleration along -y)");
     {
         const TableReader r = root.sub("initial");
-        r.only({"temperature", "placement", "velocities"});
+        r.only({"temperature", "placement", "velocities", "given"});
         r.read("temperature", w.initial.temperature);
         r.require(w.initial.temperature > 0.0, "temperature", "must be > 0");
         std::string p;
         r.read("placement", p);
         if (p == "random") w.initial.placement = Placement::Random;
         else if (p == "lattice") w.initial.placement = Placement::Lattice;
-        else if (!p.empty()) fail(r.ctx(), r.get("placement"), r.key("placement"), "unknown placement '" + p + "' (random, lattice)");
+        else if (p == "given") w.initial.placement = Placement::Given;
+        else if (!p.empty()) fail(r.ctx(), r.get("placement"), r.key("placement"), "unknown placement '" + p + "' (random, lattice, given)");
+        // [initial.given] position = [[x, y], ...], velocity = [[vx, vy], ...], omega = [w, ...]
+        const TableReader g = r.sub("given");
+        g.only({"position", "velocity", "omega"});
+        auto read_vecs = [&](std::string_view k, std::vector<Vec2>& out) {
+            const toml::node* n = g.get(k);
+            if (n == nullptr) return;
+            const toml::array* a = n->as_array();
+            if (a == nullptr) fail(g.ctx(), n, g.key(k), "expected an array of [x, y] pairs");
+            out.clear();
+            for (const auto& e : *a) {
+                const toml::array* xy = e.as_array();
+                if (xy == nullptr || xy->size() != 2) fail(g.ctx(), &e, g.key(k), "expected an array of [x, y] pairs");
+                out.push_back({g.as_double(*xy->get(0), g.key(k)), g.as_double(*xy->get(1), g.key(k))});
+            }
+        };
+        read_vecs("position", w.initial.given.position);
+        read_vecs("velocity", w.initial.given.velocity);
+        g.read("omega", w.initial.given.omega);
+        if (w.initial.placement == Placement::Given && w.initial.given.position.empty()) {
+            fail(r.ctx(), r.get("placement"), r.key("placement"), "placement = \"given\" needs [initial.given] position");
+        }
         std::string v;
         r.read("velocities", v);
         if (v == "gaussian") w.initial.velocities = VelocityStart::Gaussian;
@@ -541,7 +566,7 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     run.path = name;
     run.world.n_total = 500;  // the paper's N when neither [particles] n nor species counts are given
     const TableReader root(ctx, &table, "");
-    root.only({"title", "seed", "box", "particles", "species", "restitution", "walls", "initial", "driving", "engine",
+    root.only({"title", "seed", "gravity", "box", "particles", "species", "restitution", "walls", "initial", "driving", "engine",
                "steady", "average", "observables", "output"});
     root.read("title", run.title);
     read_world(root, run.world);
@@ -584,6 +609,7 @@ const char* to_string(WallKind kind) {
         case WallKind::Elastic: return "elastic";
         case WallKind::Sawtooth: return "sawtooth";
         case WallKind::Thermal: return "thermal";
+        case WallKind::Sinusoidal: return "sinusoidal";
     }
     return "?";
 }
@@ -615,6 +641,7 @@ nlohmann::json to_json(const RunFile& run) {
     nlohmann::json j;
     j["title"] = run.title;
     j["seed"] = w.seed;
+    j["gravity"] = w.gravity;
     j["box"] = {{"lx", w.lx}, {"ly", w.ly}, {"eta0", w.eta0}, {"aspect", w.aspect}};
     j["particles"] = {{"n", w.n_total}};
     j["species"] = species;
@@ -622,7 +649,10 @@ nlohmann::json to_json(const RunFile& run) {
                         {"alpha_t", w.alpha_t.empty() ? nlohmann::json(w.alpha_t_all) : nlohmann::json(w.alpha_t)}};
     j["walls"] = {{"bottom", wall_json(w.bottom)}, {"top", wall_json(w.top)}};
     j["initial"] = {{"temperature", w.initial.temperature},
-                    {"placement", w.initial.placement == Placement::Random ? "random" : "lattice"},
+                    {"placement", w.initial.placement == Placement::Random    ? "random"
+                                  : w.initial.placement == Placement::Lattice ? "lattice"
+                                                                              : "given"},
+                    {"given_particles", w.initial.given.position.size()},
                     {"velocities", w.initial.velocities == VelocityStart::Gaussian ? "gaussian" : "fixed_speed"}};
     j["driving"] = {{"kind", w.driving.kind == Driving::None ? "none" : "white_noise"},
                     {"strength", w.driving.strength},

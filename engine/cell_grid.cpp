@@ -14,9 +14,12 @@ std::uint32_t cells_along(double length, double side_min, double side_target, st
 
 }  // namespace
 
-void CellGrid::build(double lx, double ly, bool periodic_y, double side_min, double side_target, std::size_t n) {
+void CellGrid::build(double lx, double y_min, double y_max, bool periodic_y, double side_min, double side_target,
+                     std::size_t n) {
+    const double ly = y_max - y_min;
     lx_ = lx;
     ly_ = ly;
+    y0_ = y_min;
     periodic_y_ = periodic_y;
     // Periodic directions need three distinct cells so the 3x3 neighbourhood has no repeats.
     nx_ = cells_along(lx, side_min, side_target, 3);
@@ -30,7 +33,7 @@ void CellGrid::build(double lx, double ly, bool periodic_y, double side_min, dou
 
 std::uint32_t CellGrid::cell_at(Vec2 r) const {
     auto x = static_cast<std::int64_t>(std::floor(r.x / cw_));
-    auto y = static_cast<std::int64_t>(std::floor(r.y / ch_));
+    auto y = static_cast<std::int64_t>(std::floor((r.y - y0_) / ch_));
     x = std::clamp<std::int64_t>(x, 0, nx_ - 1);
     y = std::clamp<std::int64_t>(y, 0, ny_ - 1);
     return index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));

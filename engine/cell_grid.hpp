@@ -22,8 +22,10 @@ class CellGrid {
 public:
     static constexpr std::uint32_t kNone = 0xffffffffu;
 
-    // side_min: smallest allowed cell side (largest diameter); side_target: wanted side.
-    void build(double lx, double ly, bool periodic_y, double side_min, double side_target, std::size_t n);
+    // Cells cover [0, lx) x [y_min, y_max); side_min: smallest allowed cell side (largest
+    // diameter); side_target: wanted side. A moving wall can dip below y = 0, hence y_min.
+    void build(double lx, double y_min, double y_max, bool periodic_y, double side_min, double side_target,
+               std::size_t n);
 
     std::uint32_t nx() const { return nx_; }
     std::uint32_t ny() const { return ny_; }
@@ -35,8 +37,8 @@ public:
     std::uint32_t index(std::uint32_t x, std::uint32_t y) const { return y * nx_ + x; }
     double x_lo(std::uint32_t x) const { return x * cw_; }
     double x_hi(std::uint32_t x) const { return x + 1 == nx_ ? lx_ : (x + 1) * cw_; }
-    double y_lo(std::uint32_t y) const { return y * ch_; }
-    double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? ly_ : (y + 1) * ch_; }
+    double y_lo(std::uint32_t y) const { return y0_ + y * ch_; }
+    double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? y0_ + ly_ : y0_ + (y + 1) * ch_; }
 
     void clear();  // empties every cell (before a re-insertion of all particles)
     void insert(std::uint32_t id, std::uint32_t cell);
@@ -50,7 +52,7 @@ public:
     int neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const;
 
 private:
-    double lx_ = 0, ly_ = 0, cw_ = 0, ch_ = 0;
+    double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;
     std::uint32_t nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> head_, next_, prev_;

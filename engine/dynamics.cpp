@@ -29,6 +29,27 @@ inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
     return d;
 }
 
+// Wall events when at least one wall moves: fixed walls as usual, sinusoidal ones by the root search
+// of moving_wall.hpp up to the particle's other events, or 16 wall periods ahead (then a Recheck).
+void moving_wall_events(const WorldState& s, const Particle& a, double rad, Event& e) {
+    const EventKind kinds[2] = {EventKind::WallBottom, EventKind::WallTop};
+    const Exit exits[2] = {Exit::MinusY, Exit::PlusY};
+    for (int side = 0; side < 2; ++side) {
+        double t;
+        if (s.wall(side).kind == WallKind::Sinusoidal) {
+            const double horizon = s.now + 16.0 / s.sine[side].frequency;  // searched ahead at most
+            const double limit = std::min(e.time, horizon);
+            t = sine_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sine[side], side == 0 ? 1.0 : -1.0, limit);
+            if (t == kNever && e.time > horizon) e = {horizon, 0, 0, EventKind::Recheck, Exit::MinusX};
+            if (t != kNever) t -= s.now;
+        } else {
+            t = side == 0 ? bottom_wall_time(a.r.y, a.v.y, rad, s.gravity)
+                          : top_wall_time(a.r.y, a.v.y, s.ly - rad, s.gravity);
+        }
+        if (s.now + t < e.time) e = {s.now + t, 0, 0, kinds[side], exits[side]};
+    }
+}
+
 // Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time.
 Event own_event(const WorldState& s, const Particle& a) {
     Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
@@ -48,10 +69,14 @@ Event own_event(const WorldState& s, const Particle& a) {
     if (s.now + t_down < e.time) e = {s.now + t_down, 0, 0, EventKind::CellCross, Exit::MinusY};
     if (!s.periodic_y) {
         const double rad = s.radius_of[a.species];
-        const double tb = bottom_wall_time(a.r.y, a.v.y, rad, grav);
-        if (s.now + tb < e.time) e = {s.now + tb, 0, 0, EventKind::WallBottom, Exit::MinusY};
-        const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad, grav);
-        if (s.now + tt < e.time) e = {s.now + tt, 0, 0, EventKind::WallTop, Exit::PlusY};
+        if (s.moving_walls) {
+            moving_wall_events(s, a, rad, e);
+        } else {
+            const double tb = bottom_wall_time(a.r.y, a.v.y, rad, grav);
+            if (s.now + tb < e.time) e = {s.now + tb, 0, 0, EventKind::WallBottom, Exit::MinusY};
+            const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad, grav);
+            if (s.now + tt < e.time) e = {s.now + tt, 0, 0, EventKind::WallTop, Exit::PlusY};
+        }
     }
     return e;
 }
@@ -194,9 +219,11 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     const double rad = s.radius_of[a.species];
     const WallDef& wall = side == WallSide::Bottom ? s.def.bottom : s.def.top;
     const double direction = side == WallSide::Bottom ? 1.0 : -1.0;  // into the gas
-    a.r.y = side == WallSide::Bottom ? rad : s.ly - rad;             // exactly at contact
+    const int k = static_cast<int>(side);
+    a.r.y = s.wall_y(k, s.now) + direction * rad;                   // exactly at contact
     const Vec2 pre = a.v;
     switch (wall.kind) {
+        case WallKind::Sinusoidal: a.v = sawtooth_wall(a.v, s.sine[k].v(s.now)); break;  // elastic, wall frame
         case WallKind::Elastic: a.v = elastic_wall(a.v); break;
         case WallKind::Sawtooth: a.v = sawtooth_wall(a.v, direction * wall.velocity); break;
         case WallKind::Thermal:
@@ -319,6 +346,7 @@ void process_next_event(WorldState& s) {
         case EventKind::WallBottom: resolve_wall(s, i, WallSide::Bottom); break;
         case EventKind::WallTop: resolve_wall(s, i, WallSide::Top); break;
         case EventKind::CellCross: resolve_crossing(s, i, e.exit); break;
+        case EventKind::Recheck: predict(s, i); break;
         case EventKind::None: break;
     }
 }
@@ -341,7 +369,8 @@ void validate_state(const WorldState& s) {
         if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y) ||
             !std::isfinite(a.w))
             fail("particle " + std::to_string(a.id) + " has a non-finite position or velocity");
-        if (!s.periodic_y && (r.y < rad * (1.0 - tol) - slack_y || r.y > s.ly - rad * (1.0 - tol) + slack_y))
+        if (!s.periodic_y && (r.y < s.wall_y(0, s.now) + rad * (1.0 - tol) - slack_y ||
+                              r.y > s.wall_y(1, s.now) - rad * (1.0 - tol) + slack_y))
             fail("particle " + std::to_string(a.id) + " is through a wall (y = " + std::to_string(r.y) + ")");
         const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
         if (r.x < g.x_lo(cx) - slack_x || r.x > g.x_hi(cx) + slack_x || r.y < g.y_lo(cy) - slack_y ||

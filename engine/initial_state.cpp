@@ -55,7 +55,8 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
     const bool py = is_periodic_y(def);
     Placer pl{def, py, {}, {}, {}};
     const std::size_t n = def.n_total;
-    pl.grid.build(def.lx, def.ly, py, max_d, max_d, n);
+    pl.grid.build(def.lx, 0.0, def.ly, py, max_d, max_d, n);
+    const double lo = wall_reach(def.bottom), hi = def.ly - wall_reach(def.top);  // clear of moving walls
     pl.pos.reserve(n);
     pl.radius.reserve(n);
     // Largest disks first: they are the hard ones to fit.
@@ -76,7 +77,7 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
                         " (random sequential insertion jams near " + std::to_string(kRsaJamming) +
                         " in 2D); lower eta0 or set initial.placement = \"lattice\"");
                 const double x = rng.uniform() * def.lx;
-                const double y = py ? rng.uniform() * def.ly : rad + rng.uniform() * (def.ly - 2.0 * rad);
+                const double y = py ? rng.uniform() * def.ly : lo + rad + rng.uniform() * (hi - lo - 2.0 * rad);
                 if (!pl.fits({x, y}, rad)) continue;
                 const auto id = static_cast<std::uint32_t>(pl.pos.size());
                 pl.pos.push_back({x, y});
@@ -93,7 +94,8 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
 void place_lattice(const WorldDef& def, Rng& rng, InitialState& out, double max_d) {
     const bool py = is_periodic_y(def);
     const std::size_t n = def.n_total;
-    const double usable_h = py ? def.ly : def.ly - max_d;
+    const double lo = wall_reach(def.bottom), hi = def.ly - wall_reach(def.top);
+    const double usable_h = py ? def.ly : hi - lo - max_d;
     auto cols = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n) * def.lx / usable_h)));
     cols = std::max<std::size_t>(cols, 1);
     const std::size_t rows = (n + cols - 1) / cols;
@@ -103,7 +105,7 @@ void place_lattice(const WorldDef& def, Rng& rng, InitialState& out, double max_
         throw std::invalid_argument("eta0: a square lattice of " + std::to_string(n) + " disks of diameter " +
                                     std::to_string(max_d) + " does not fit in the box (spacing " +
                                     std::to_string(std::min(dx, dy)) + "); lower eta0");
-    const double y0 = py ? 0.5 * dy : 0.5 * max_d + 0.5 * dy;
+    const double y0 = py ? 0.5 * dy : lo + 0.5 * max_d + 0.5 * dy;
     std::vector<Vec2> sites;
     sites.reserve(rows * cols);
     for (std::size_t r = 0; r < rows; ++r)
@@ -132,7 +134,7 @@ void place_given(const WorldDef& def, InitialState& out) {
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 r = g.position[i];
         const double rad = 0.5 * def.species[out.species[i]].diameter;
-        if (!(r.x >= 0.0 && r.x < def.lx) || !(py ? r.y >= 0.0 && r.y < def.ly : r.y >= rad && r.y <= def.ly - rad))
+        if (!(r.x >= 0.0 && r.x < def.lx) || !(py ? r.y >= 0.0 && r.y < def.ly : r.y >= wall_reach(def.bottom) + rad && r.y <= def.ly - wall_reach(def.top) - rad))
             bad("particle " + std::to_string(i) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
                 ") is outside the box");
         // O(N^2): explicit starts are small (tests, hand-made set-ups).

@@ -23,6 +23,7 @@ struct Snapshot {
     double time = 0.0;
     double lx = 0.0, ly = 0.0;
     WallKind bottom = WallKind::Sawtooth, top = WallKind::Sawtooth;
+    double wall_y[2] = {0.0, 0.0};            // current wall surfaces (moving walls move)
     std::vector<SpeciesInfo> species;
     // One entry per particle, positions wrapped into [0, lx) x [0, ly).
     std::vector<Vec2> position;

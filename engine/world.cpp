@@ -72,7 +72,14 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     double max_d = 0.0;
     for (const auto& sp : s.species) max_d = std::max(max_d, sp.diameter);
     const double density = static_cast<double>(n) / (s.lx * s.ly);
-    s.grid.build(s.lx, s.ly, s.periodic_y, max_d, std::sqrt(s.def.engine.cell_occupancy / density), n);
+    for (int side = 0; side < 2; ++side) {
+        const WallDef& w = side == 0 ? s.def.bottom : s.def.top;
+        s.sine[side] = {side == 0 ? 0.0 : s.ly, w.amplitude, w.frequency, w.phase};
+        s.moving_walls = s.moving_walls || w.kind == WallKind::Sinusoidal;
+    }
+    // A moving wall dips below its rest position: the cells cover its whole reach.
+    s.grid.build(s.lx, -wall_reach(s.def.bottom), s.ly + wall_reach(s.def.top), s.periodic_y, max_d,
+                 std::sqrt(s.def.engine.cell_occupancy / density), n);
 
     s.p.resize(n);
     s.ev.assign(n, Event{});
@@ -155,6 +162,8 @@ void World::fill_snapshot(Snapshot& out) const {
     out.ly = s.ly;
     out.bottom = s.def.bottom.kind;
     out.top = s.def.top.kind;
+    out.wall_y[0] = s.periodic_y ? 0.0 : s.wall_y(0, s.now);
+    out.wall_y[1] = s.periodic_y ? s.ly : s.wall_y(1, s.now);
     out.species = s.species;
     out.counters = s.counters;
     const std::size_t n = s.p.size();

@@ -53,6 +53,20 @@ bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>&
                               "thermal wall temperature T0 must be > 0, got " + fmt(w.temperature)};
         return false;
     }
+    if (w.kind == WallKind::Sinusoidal) {
+        if (!(w.amplitude > 0.0 && std::isfinite(w.amplitude))) {
+            err = DefinitionError{key + ".amplitude", "sinusoidal wall amplitude A must be > 0, got " + fmt(w.amplitude)};
+            return false;
+        }
+        if (!(w.frequency > 0.0 && std::isfinite(w.frequency))) {
+            err = DefinitionError{key + ".frequency", "sinusoidal wall frequency f must be > 0, got " + fmt(w.frequency)};
+            return false;
+        }
+        if (!std::isfinite(w.phase)) {
+            err = DefinitionError{key + ".phase", "sinusoidal wall phase must be finite"};
+            return false;
+        }
+    }
     return true;
 }
 
@@ -149,9 +163,11 @@ std::optional<DefinitionError> check(const WorldDef& def) {
     if (r.lx < 3.0 * max_d)
         return DefinitionError{"lx", "box width lx = " + fmt(r.lx) + " must be at least 3 largest diameters (" +
                                          fmt(3.0 * max_d) + ") for the periodic cell list"};
-    if (is_periodic_y(r) ? r.ly < 3.0 * max_d : r.ly <= max_d)
+    if (is_periodic_y(r) ? r.ly < 3.0 * max_d : r.ly - wall_reach(r.bottom) - wall_reach(r.top) <= max_d)
         return DefinitionError{"ly", "box height ly = " + fmt(r.ly) + " is too small for a disk of diameter " +
-                                         fmt(max_d) + (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)" : "")};
+                                         fmt(max_d) +
+                                         (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)"
+                                                           : " between the walls' reach (amplitudes included)")};
     const double eta = packing_fraction(r);
     if (!(eta < kClosePacking))
         return DefinitionError{"eta0", "packing fraction " + fmt(eta) + " is at or beyond close packing (" +

@@ -26,6 +26,7 @@ enum class WallKind {
     Elastic,   // specular reflection, v_y' = -v_y
     Sawtooth,  // vibrating wall of paper III.A(2): fixed position, v_y' = +-2 v0 - v_y
     Thermal,   // thermal wall of paper III.A(1), outgoing normal speed from the flux Maxwellian
+    Sinusoidal,  // finite-amplitude vibrating wall y_w(t) = rest + A sin(2 pi f t + phase), elastic
 };
 
 struct WallDef {
@@ -33,7 +34,13 @@ struct WallDef {
     double velocity = 1.0;      // v0 of a sawtooth wall (> 0; the sign is set by the side)
     double temperature = 1.0;   // T0 of a thermal wall
     bool redraw_tangential = false;  // thermal wall: also draw v_x from the Gaussian at T0
+    double amplitude = 0.0;     // sinusoidal wall: A (> 0)
+    double frequency = 0.0;     // sinusoidal wall: f (> 0); peak wall speed 2 pi f A
+    double phase = 0.0;         // sinusoidal wall: phase at t = 0, radians
 };
+
+// How far a wall can reach into the box from its rest position (A for a sinusoidal wall).
+inline double wall_reach(const WallDef& w) { return w.kind == WallKind::Sinusoidal ? w.amplitude : 0.0; }
 
 enum class Placement {
     Random,   // random sequential insertion; fails with a clear error near its packing limit

@@ -9,6 +9,7 @@
 #include "engine/event_queue.hpp"
 #include "engine/kernels/collision_law.hpp"
 #include "engine/kernels/free_flight.hpp"
+#include "engine/kernels/moving_wall.hpp"
 #include "engine/records.hpp"
 #include "engine/rng.hpp"
 #include "engine/snapshot.hpp"
@@ -29,7 +30,14 @@ struct Particle {
     std::uint32_t id = 0;         // the particle's public index (slots are re-sorted by cell)
 };
 
-enum class EventKind : std::uint8_t { None, Collision, WallBottom, WallTop, CellCross };
+enum class EventKind : std::uint8_t {
+    None,
+    Collision,
+    WallBottom,
+    WallTop,
+    CellCross,
+    Recheck,  // look again later (a moving wall beyond the search horizon)
+};
 
 // Directions of a cell crossing.
 enum class Exit : std::uint8_t { MinusX, PlusX, MinusY, PlusY };
@@ -74,11 +82,19 @@ struct WorldState {
     std::vector<EventObserver*> observers;
 
     double gravity = 0.0;
+    SineWall sine[2];        // bottom, top (used when that wall is Sinusoidal)
+    bool moving_walls = false;
 
     const PairTable& pair(std::uint32_t si, std::uint32_t sj) const { return pairs[si * ns + sj]; }
     // A particle's position and velocity at time t >= its own time (free flight, delayed state).
     Vec2 position_at(const Particle& a, double t) const { return flight_position(a.r, a.v, t - a.t, gravity); }
     Vec2 velocity_at(const Particle& a, double t) const { return flight_velocity(a.v, t - a.t, gravity); }
+    const WallDef& wall(int side) const { return side == 0 ? def.bottom : def.top; }
+    // Height of a wall's surface at time t (fixed walls at 0 and ly).
+    double wall_y(int side, double t) const {
+        if (wall(side).kind == WallKind::Sinusoidal) return sine[side].y(t);
+        return side == 0 ? 0.0 : ly;
+    }
 };
 
 }  // namespace vg

@@ -9,11 +9,12 @@ namespace {
 constexpr int wall_code(WallKind kind) {
     switch (kind) {
         case WallKind::Sawtooth: return 0;
+        case WallKind::Sinusoidal: return 0;
         case WallKind::Thermal: return 1;
         case WallKind::Elastic: return 2;
         case WallKind::Periodic: return 3;
+        default: return 0;  // other moving walls: drawn as vibrating
     }
-    return 2;
 }
 
 void set_box_uniforms(const Program& p, const BoxLayout& box, int width, int height) {

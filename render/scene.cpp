@@ -24,11 +24,12 @@ constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 std::string wall_name(WallKind k) {
     switch (k) {
         case WallKind::Sawtooth: return "vibrating";
+        case WallKind::Sinusoidal: return "sinusoidal";
         case WallKind::Thermal: return "thermal";
         case WallKind::Elastic: return "elastic";
         case WallKind::Periodic: return "periodic";
+        default: return "moving";
     }
-    return "?";
 }
 
 std::string header_text(const Snapshot& s, const FrameInfo& info) {

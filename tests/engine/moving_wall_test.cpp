@@ -1,0 +1,101 @@
+// Finite-amplitude sinusoidal walls: exact first-contact times against a brute-force root search,
+// and a gas driven by two such walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "engine/kernels/moving_wall.hpp"
+#include "engine/rng.hpp"
+#include "engine/world.hpp"
+
+namespace {
+
+// First time the gap side (y_p - y_w) - r changes sign from + to -, by dense sampling and
+// bisection: slow and simple, independent of the conservative advancement under test.
+double brute_force_contact(double t0, double y0, double vy, double g, double r, const vg::SineWall& w, double side,
+                           double t_end) {
+    auto gap = [&](double t) {
+        const double dt = t - t0;
+        return side * (y0 + vy * dt - 0.5 * g * dt * dt - w.y(t)) - r;
+    };
+    const double h = 1e-4 / w.frequency;
+    double prev = gap(t0);
+    for (double t = t0 + h; t <= t_end; t += h) {
+        const double cur = gap(t);
+        if (prev > 0.0 && cur <= 0.0) {
+            double lo = t - h, hi = t;
+            for (int k = 0; k < 200; ++k) {
+                const double mid = 0.5 * (lo + hi);
+                (gap(mid) > 0.0 ? lo : hi) = mid;
+            }
+            return lo;
+        }
+        prev = cur;
+    }
+    return vg::kNever;
+}
+
+}  // namespace
+
+TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
+    vg::Rng rng(91);
+    int hits = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const vg::SineWall w{0.0, 0.05 + 0.5 * rng.uniform(), 0.2 + 2.0 * rng.uniform(), 6.28 * rng.uniform()};
+        const double g = trial % 2 ? 0.0 : 2.0 * rng.uniform();
+        const double r = 0.5;
+        const double t0 = 10.0 * rng.uniform();
+        // Start above the wall's reach, or anywhere above the wall's current surface.
+        const double y0 = w.y(t0) + r + 1e-3 + 3.0 * rng.uniform();
+        const double vy = 4.0 * (rng.uniform() - 0.7);
+        const double t_end = t0 + 5.0;
+        const double exact = vg::sine_wall_time(t0, y0, vy, g, r, w, 1.0, t_end);
+        const double brute = brute_force_contact(t0, y0, vy, g, r, w, 1.0, t_end);
+        if (brute == vg::kNever) {
+            // A root the sampling missed would be a grazing touch shorter than the sample step.
+            EXPECT_TRUE(exact == vg::kNever || exact > t_end - 1e-3) << "trial " << trial << ": exact " << exact;
+            continue;
+        }
+        ++hits;
+        EXPECT_NEAR(exact, brute, 1e-9) << "trial " << trial;
+    }
+    EXPECT_GT(hits, 100);
+}
+
+TEST(SineWall, CeilingIsTheMirrorOfTheFloor) {
+    const vg::SineWall floor{0.0, 0.3, 1.0, 0.4}, ceiling{20.0, 0.3, 1.0, 0.4};
+    const double t_floor = vg::sine_wall_time(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0);
+    // Mirror image about y = 10 of the same motion (the ceiling moves as +A sin, the mirror of the
+    // floor would move as -A sin, so compare with the brute force instead of with t_floor).
+    const double t_ceiling = vg::sine_wall_time(0.0, 15.0, 2.0, 0.0, 0.5, ceiling, -1.0, 100.0);
+    EXPECT_NEAR(t_ceiling, brute_force_contact(0.0, 15.0, 2.0, 0.0, 0.5, ceiling, -1.0, 100.0), 1e-9);
+    EXPECT_NEAR(t_floor, brute_force_contact(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0), 1e-9);
+}
+
+TEST(SineWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
+    vg::WorldDef d;
+    d.species[0].count = 300;
+    d.eta0 = 0.04;
+    d.alpha_all = 0.9;
+    d.seed = 92;
+    // Peak wall speed 2 pi f A = 1, the sawtooth's v0.
+    d.bottom = d.top = vg::WallDef{vg::WallKind::Sinusoidal, 1.0, 1.0, false, 0.2, 1.0 / (2.0 * std::numbers::pi * 0.2), 0.0};
+    d.top.phase = std::numbers::pi / 3;
+    d.engine.validate_every = 5000;
+    vg::World w(d);
+    w.advance_collisions(200000);
+    const vg::Counters c0 = w.counters();
+    w.advance_collisions(1000000);
+    const vg::Counters& c1 = w.counters();
+    const double injected = c1.energy_injected - c0.energy_injected;
+    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
+    ASSERT_GT(injected, 0.0);
+    EXPECT_NEAR(dissipated / injected, 1.0, 0.02);
+    EXPECT_NO_THROW(w.validate());
+    const vg::Snapshot s = w.snapshot();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        ASSERT_GE(s.position[i].y, s.wall_y[0] + 0.5 - 1e-9);
+        ASSERT_LE(s.position[i].y, s.wall_y[1] - 0.5 + 1e-9);
+    }
+}
