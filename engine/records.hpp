@@ -29,6 +29,7 @@ struct WallRecord {
     Vec2 v_pre, v_post;
     double energy_change = 0.0;      // energy given to the particle by the wall (may be < 0)
     double impulse_y = 0.0;          // momentum given to the particle, m (v'_y - v_y)
+    double impulse_x = 0.0;          // m (v'_x - v_x): non-zero only for a thermal wall redrawing v_x
 };
 
 struct Counters {
