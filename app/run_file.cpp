@@ -186,7 +186,7 @@ WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fall
     if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
     if (s == "thermal") return WallKind::Thermal;
     if (s == "sinusoidal") return WallKind::Sinusoidal;
-    fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal)");
+    fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal, sinusoidal)");
 }
 
 void read_wall(const TableReader& r, WallDef& wall) {
@@ -194,8 +194,14 @@ void read_wall(const TableReader& r, WallDef& wall) {
     r.read("velocity", wall.velocity);
     r.read("temperature", wall.temperature);
     r.read("redraw_tangential", wall.redraw_tangential);
+    r.read("amplitude", wall.amplitude);
+    r.read("frequency", wall.frequency);
+    r.read("phase", wall.phase);
     r.require(std::isfinite(wall.velocity) && wall.velocity > 0.0, "velocity", "must be > 0");
     r.require(std::isfinite(wall.temperature) && wall.temperature > 0.0, "temperature", "must be > 0");
+    r.require(std::isfinite(wall.amplitude) && wall.amplitude >= 0.0, "amplitude", "must be >= 0");
+    r.require(std::isfinite(wall.frequency) && wall.frequency >= 0.0, "frequency", "must be >= 0");
+    r.require(std::isfinite(wall.phase), "phase", "must be finite");
 }
 
 // alpha = 0.9 or alpha = [[0.9, 0.8], [0.8, 0.7]] (symmetric, ns x ns).
@@ -293,16 +299,17 @@ void read_world(const TableReader& root, WorldDef& w) {
     }
     {
         const TableReader r = root.sub("walls");
-        r.only({"kind", "velocity", "temperature", "redraw_tangential", "bottom", "top"});
+        r.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase", "bottom",
+                "top"});
         WallDef both = w.bottom;
         read_wall(r, both);
         w.bottom = both;
         w.top = both;
         const TableReader b = r.sub("bottom");
-        b.only({"kind", "velocity", "temperature", "redraw_tangential"});
+        b.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase"});
         read_wall(b, w.bottom);
         const TableReader t = r.sub("top");
-        t.only({"kind", "velocity", "temperature", "redraw_tangential"});
+        t.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase"});
         read_wall(t, w.top);
         if ((w.bottom.kind == WallKind::Periodic) != (w.top.kind == WallKind::Periodic)) {
             fail(r.ctx(), r.get("bottom") ? r.get("bottom") : r.get("top"), "walls",
@@ -617,7 +624,8 @@ const char* to_string(WallKind kind) {
 namespace {
 nlohmann::json wall_json(const WallDef& w) {
     return {{"kind", to_string(w.kind)}, {"velocity", w.velocity}, {"temperature", w.temperature},
-            {"redraw_tangential", w.redraw_tangential}};
+            {"redraw_tangential", w.redraw_tangential}, {"amplitude", w.amplitude}, {"frequency", w.frequency},
+            {"phase", w.phase}};
 }
 nlohmann::json pair_json(std::pair<double, double> p) { return nlohmann::json::array({p.first, p.second}); }
 const char* to_string(ProgressMode m) {

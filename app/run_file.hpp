@@ -3,14 +3,16 @@
 // state, how long to average, what to measure, where to write), turned into typed definitions.
 //
 // Layout (every key optional; assets/presets/default.toml shows them all with their defaults):
-//   seed = 1                      title = "..."
+//   seed = 1                      title = "..."       gravity = 0.0 (g along -y)
 //   [box]          lx, ly | eta0, aspect
 //   [particles]    n                              (total, used with species fractions; default 500)
 //   [[species]]    name, mass, diameter, count | fraction, inertia_factor
 //   [restitution]  alpha, alpha_t                 (scalar, or an ns x ns array of arrays)
-//   [walls]        kind, velocity, temperature, redraw_tangential   (both walls)
+//   [walls]        kind ("periodic" | "elastic" | "sawtooth" | "thermal" | "sinusoidal"), velocity,
+//                  temperature, redraw_tangential, amplitude, frequency, phase   (both walls)
 //   [walls.bottom] / [walls.top]  the same keys, overriding [walls] for one side
-//   [initial]      temperature, placement ("random" | "lattice"), velocities ("gaussian" | "fixed_speed")
+//   [initial]      temperature, placement ("random" | "lattice" | "given"), velocities ("gaussian" |
+//                  "fixed_speed"); [initial.given] position = [[x, y], ...], velocity, omega
 //   [driving]      kind ("none" | "white_noise"), strength, convention ("equal_velocity_kicks" |
 //                  "equal_force"), kick_rate, remove_drift   (homogeneous white-noise heating)
 //   [engine]       validate_every, overlap_tolerance, cell_occupancy, collapse_dt, collapse_streak, tc

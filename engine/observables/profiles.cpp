@@ -378,8 +378,10 @@ void ProfileAccumulator::on_collision(const CollisionRecord& c) {
 void ProfileAccumulator::on_wall(const WallRecord& w) {
     const int side = w.side == WallSide::Bottom ? 0 : 1;
     const double y_wall = side == 0 ? 0.0 : config_.ly;
-    // The wall acts at the contact point below (above) the centre: the segment wall -> centre.
-    deposit_segment(y_wall, w.r.y, 0.0, w.impulse_y, 0.0, w.r.y - y_wall);
+    // The wall acts at the contact point below (above) the centre: the segment wall -> centre. For
+    // a moving (sinusoidal) wall the segment starts at the rest position 0 or ly, so lines inside
+    // the wall's reach are given the wall's momentum flux by convention; above it nothing changes.
+    deposit_segment(y_wall, w.r.y, w.impulse_x, w.impulse_y, 0.0, w.r.y - y_wall);
     open_.wall_impulse[side] += w.impulse_y;
     open_.energy_injected += w.energy_change;
     ++open_.wall_hits;

@@ -69,8 +69,11 @@ kind = "thermal"
 temperature = 2.0
 redraw_tangential = true
 [walls.top]
-kind = "sawtooth"
+kind = "sinusoidal"
 velocity = 1.5
+amplitude = 0.2
+frequency = 0.5
+phase = 1.0
 [initial]
 temperature = 0.5
 placement = "lattice"
@@ -105,8 +108,11 @@ tc = 1e-6
     EXPECT_EQ(w.bottom.kind, vg::WallKind::Thermal);
     EXPECT_DOUBLE_EQ(w.bottom.temperature, 2.0);
     EXPECT_TRUE(w.bottom.redraw_tangential);
-    EXPECT_EQ(w.top.kind, vg::WallKind::Sawtooth);
+    EXPECT_EQ(w.top.kind, vg::WallKind::Sinusoidal);
     EXPECT_DOUBLE_EQ(w.top.velocity, 1.5);
+    EXPECT_DOUBLE_EQ(w.top.amplitude, 0.2);
+    EXPECT_DOUBLE_EQ(w.top.frequency, 0.5);
+    EXPECT_DOUBLE_EQ(w.top.phase, 1.0);
     EXPECT_DOUBLE_EQ(w.top.temperature, 2.0);  // inherited from [walls]
     EXPECT_DOUBLE_EQ(w.initial.temperature, 0.5);
     EXPECT_EQ(w.initial.placement, vg::Placement::Lattice);
@@ -122,6 +128,30 @@ tc = 1e-6
     EXPECT_EQ(w.driving.convention, vg::NoiseConvention::EqualForce);
     EXPECT_DOUBLE_EQ(w.driving.kick_rate, 4.0);
     EXPECT_FALSE(w.driving.remove_drift);
+}
+
+TEST(RunFile, GravityAndGivenInitialState) {
+    const auto run = parse_run_file(R"(
+gravity = 0.25
+[particles]
+n = 2
+[box]
+lx = 10.0
+ly = 10.0
+[initial]
+placement = "given"
+[initial.given]
+position = [[1.0, 2.0], [5.0, 5.5]]
+velocity = [[0.1, -0.2], [0.0, 1.0]]
+)",
+                                    "given.toml", {});
+    EXPECT_DOUBLE_EQ(run.world.gravity, 0.25);
+    EXPECT_EQ(run.world.initial.placement, vg::Placement::Given);
+    ASSERT_EQ(run.world.initial.given.position.size(), 2u);
+    EXPECT_DOUBLE_EQ(run.world.initial.given.position[1].y, 5.5);
+    EXPECT_DOUBLE_EQ(run.world.initial.given.velocity[0].y, -0.2);
+    EXPECT_NE(error_of("[initial]\nplacement = \"given\"\n").find("needs [initial.given]"), std::string::npos);
+    EXPECT_NE(error_of("gravity = -1.0\n").find("test.toml:1"), std::string::npos);
 }
 
 TEST(RunFile, UnknownKeyNamesFileLineAndKey) {
