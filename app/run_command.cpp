@@ -124,7 +124,8 @@ private:
 // --- derived settings ----------------------------------------------------------------------------
 
 // Mean free time estimate of the start: lambda = 1 / (2 sqrt 2 rho sigma) (paper (C7), d = 2) over
-// the speed scale of the driving (v0 of a sawtooth wall, sqrt(T0) of a thermal one).
+// the speed scale of the driving (v0 of a sawtooth wall, sqrt(T0) of a thermal one, the peak speed
+// 2 pi f A of a sinusoidal one).
 double mean_free_time(const WorldDef& r) {
     double n = 0.0, sig = 0.0;
     for (const auto& s : r.species) {
@@ -137,6 +138,7 @@ double mean_free_time(const WorldDef& r) {
     for (const WallDef* w : {&r.bottom, &r.top}) {
         if (w->kind == WallKind::Sawtooth) v = std::max(v, w->velocity);
         if (w->kind == WallKind::Thermal) v = std::max(v, std::sqrt(w->temperature));
+        if (w->kind == WallKind::Sinusoidal) v = std::max(v, 2.0 * std::numbers::pi * w->frequency * w->amplitude);
     }
     return lambda / v;
 }
