@@ -190,3 +190,34 @@ TEST(BinaryMixtureObservables, TableIMidCellTemperatureRatios) {
     EXPECT_GT(gx, g);
     EXPECT_GT(g, gy);
 }
+
+TEST(ElasticGasObservables, MeasuredPressureObeysHydrostaticBalanceUnderGravity) {
+    // Elastic disks under gravity g between elastic walls: the momentum balance is
+    // dP_yy/dy = -m g rho(y) (no flow), so the wall forces differ by the weight per unit length,
+    // P_bottom - P_top = m g N / lx, and P_yy decreases with height as the weight above.
+    WorldDef d;
+    d.species[0].count = 200;
+    d.eta0 = 0.05;
+    d.alpha_all = 1.0;
+    d.gravity = 0.01;
+    d.seed = 12;
+    d.bottom = d.top = WallDef{WallKind::Elastic, 1.0, 1.0, false};
+    const Measured m = measure(d, 50000, 3000.0, 0.2, 10);
+    const Profiles& p = m.profiles;
+    const double weight = d.gravity * 200.0 / p.lx;
+    std::printf("gravity: P_bottom - P_top = %.5f, weight per length %.5f\n", m.wall[0].value - m.wall[1].value,
+                weight);
+    EXPECT_NEAR((m.wall[0].value - m.wall[1].value) / weight, 1.0, 0.02);
+    // Slice by slice: P_yy(b) - P_yy(b+1) = m g * (mass per length between the slice centres),
+    // the latter from the density profile (trapezoid rule), within 1.5% of the weight per length.
+    const auto& pyy = p.at("P_yy_measured").value;
+    const auto& rho = p.at("rho").value;
+    double worst = 0.0;
+    for (std::size_t b = 0; b + 1 < p.y.size(); ++b) {
+        const double drop = pyy[b] - pyy[b + 1];
+        const double expected = d.gravity * 0.5 * (rho[b] + rho[b + 1]) * p.dy;
+        worst = std::max(worst, std::abs(drop - expected) / weight);
+        EXPECT_NEAR(drop, expected, 0.015 * weight) << "between slices " << b << " and " << b + 1;
+    }
+    std::printf("gravity: worst slice-to-slice deviation %.4f of the weight per length\n", worst);
+}
