@@ -17,7 +17,6 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -68,12 +67,15 @@ struct RenderOptions {
 namespace fs = std::filesystem;
 
 std::pair<int, int> parse_size(const std::string& text) {
-    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-    std::smatch m;
-    if (!std::regex_match(text, m, pattern)) {
+    // Digits, 'x', digits (at most 5 each, so no overflow).
+    const auto x = text.find('x');
+    auto digits = [](const std::string& t) {
+        return !t.empty() && t.size() <= 5 && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1))) {
         throw UsageError("--size must be WIDTHxHEIGHT in pixels (e.g. 1280x720), got '" + text + "'");
     }
-    const int w = std::stoi(m[1].str()), h = std::stoi(m[2].str());
+    const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
     if (w < render::kMinFrameSide || h < render::kMinFrameSide || w > render::kMaxFrameSide ||
         h > render::kMaxFrameSide) {
         throw UsageError("--size " + text + " is impossible: each side must be " +

@@ -88,9 +88,16 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     const std::string movie = out + "/movie.mp4";
     fs::create_directories(out);
     testing::internal::CaptureStdout();
-    const int code = run({rf, "--out", out, "--size", "320x240", "--fps", "10", "--duration", "1.5", "--frame-dt",
-                          "0.2", "--movie", movie, "--frames", "--color", "speed"});
-    const std::string said = testing::internal::GetCapturedStdout();
+    int code = -1;
+    std::string error;
+    try {
+        code = run({rf, "--out", out, "--size", "320x240", "--fps", "10", "--duration", "1.5", "--frame-dt", "0.2",
+                    "--movie", movie, "--frames", "--color", "speed"});
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    const std::string said = testing::internal::GetCapturedStdout();  // always release stdout
+    ASSERT_TRUE(error.empty()) << error;
     ASSERT_EQ(code, kExitOk);
     EXPECT_NE(said.find("15 frames"), std::string::npos) << said;
     const render::Image final_png = render::read_png(out + "/final.png");
