@@ -57,8 +57,8 @@ Image frame(int w, int h, int k) {
         for (int x = 0; x < w; ++x) {
             std::uint8_t* p = img.at(x, y);
             const bool bar = std::abs(x - (k * 7) % w) < 10;
-            p[0] = bar ? 230 : static_cast<std::uint8_t>(x * 255 / w);
-            p[1] = bar ? 40 : static_cast<std::uint8_t>(y * 255 / h);
+            p[0] = static_cast<std::uint8_t>(bar ? 230 : x * 255 / w);
+            p[1] = static_cast<std::uint8_t>(bar ? 40 : y * 255 / h);
             p[2] = 90;
             p[3] = 255;
         }
