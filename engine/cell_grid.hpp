@@ -4,9 +4,10 @@
 // Design note. The box is cut into nx x ny cells no smaller than the largest diameter, so a
 // particle can only touch particles in its own and the 8 surrounding cells before it leaves its
 // cell; leaving is itself an event (a cell crossing) after which its neighbourhood is rescanned.
-// In dilute gases (the paper's eta0 = 0.015-0.04) crossings would outnumber collisions if cells
-// were one diameter wide, so the side is chosen for a target mean occupancy (a few particles per
-// cell): fewer crossings for a few more pair tests, which are much cheaper than events. Cells hold
+// In dilute gases (the paper's eta0 = 0.015-0.04) one-diameter cells would make crossings outnumber
+// collisions many times over, so the side is chosen for a target mean occupancy instead. Measured
+// (bench, N = 500 vibrated, 10^4 at eta 0.05 and 0.3): about half a disk per cell is best; more
+// occupancy saves crossings but costs more in pair tests, which dominate the profile. Cells hold
 // intrusive doubly linked lists so insertion and removal are O(1) with no allocation. x is always
 // periodic; y is periodic or bounded by walls. Membership is decided by the crossing events, never
 // recomputed from positions, so rounding cannot make a particle disappear from its neighbourhood.
@@ -45,6 +46,7 @@ public:
     void remove(std::uint32_t id, std::uint32_t cell);
     std::uint32_t head(std::uint32_t cell) const { return head_[cell]; }
     std::uint32_t next(std::uint32_t id) const { return next_[id]; }
+    const std::uint32_t* next_data() const { return next_.data(); }
 
     // The up-to-9 distinct cells around `cell` (itself included); returns how many. With `shift`,
     // also the periodic offset to add to a position in each of them to get its image next to `cell`.

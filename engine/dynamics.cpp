@@ -91,26 +91,35 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
     const int nc = s.grid.neighbourhood(a.cell, cells, shift);
     const PairTable* row = &s.pairs[a.species * s.ns];
     const double sigma_mono = row[0].sigma;
-    const double now = s.now;
+    const double now = s.now, g = s.gravity;
+    // Locals, not members: the stores to the result below must not force reloads of these.
     const Particle* p = s.p.data();
+    const Event* ev = s.ev.data();
+    const std::uint32_t* next = s.grid.next_data();
+    const Vec2 va = a.v;
+    double best_t = best.time;
+    std::uint32_t best_j = CellGrid::kNone;
     for (int c = 0; c < nc; ++c) {
         const double ax = a.r.x - shift[c].x, ay = a.r.y - shift[c].y;
-        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = s.grid.next(j)) {
+        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = next[j]) {
             const Particle& b = p[j];
             const double tb = now - b.t;
             Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
-            Vec2 dv = a.v - b.v;
+            Vec2 dv = va - b.v;
             if constexpr (kGravity) {
-                dr.y += 0.5 * s.gravity * tb * tb;
-                dv.y += s.gravity * tb;
+                dr.y += 0.5 * g * tb * tb;
+                dv.y += g * tb;
             }
             if (dot(dr, dv) >= 0.0) continue;  // receding (or j == i): the common, cheap exit
             const double dt = pair_collision_time(dr, dv, kMono ? sigma_mono : row[b.species].sigma);
             const double tc = now + dt;
-            if (tc < best.time && tc < s.ev[j].time && j != i)
-                best = {tc, j, b.count, EventKind::Collision, Exit::MinusX};
+            if (tc < best_t && tc < ev[j].time && j != i) {
+                best_t = tc;
+                best_j = j;
+            }
         }
     }
+    if (best_j != CellGrid::kNone) best = {best_t, best_j, p[best_j].count, EventKind::Collision, Exit::MinusX};
 }
 
 void predict(WorldState& s, std::uint32_t i) {

@@ -95,7 +95,7 @@ struct DrivingDef {
 struct EngineOptions {
     std::uint64_t validate_every = 0;   // full overlap/cell check every K events (0 = never)
     double overlap_tolerance = 1e-9;    // relative overlap a validation accepts (rounding)
-    double cell_occupancy = 2.0;        // target mean number of particles per cell (cells >= sigma_max)
+    double cell_occupancy = 0.5;        // target mean number of particles per cell (cells >= sigma_max)
     // Inelastic collapse guard: a disk colliding `collapse_streak` times in a row, each within
     // `collapse_dt` of its previous collision, stops the run with EngineError.
     double collapse_dt = 1e-9;

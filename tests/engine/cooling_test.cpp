@@ -46,24 +46,33 @@ TEST(FreeCooling, SmoothDisksFollowHaffsLaw) {
     // where a2 is the cooling state's first Sonine coefficient (van Noije & Ernst, Granular
     // Matter 1, 57 (1998)): a2 = 16 (1 - a)(1 - 2a^2) / (25 + 24 d - a (57 - 8 d) - 2 (1 - a) a^2).
     const double alpha = 0.9, eta = 0.05, d = 2.0;
-    const std::size_t n = 4000;
-    vg::World w(cooling_gas(n, eta, alpha, -1.0, 61));
-    const double rho = static_cast<double>(n) / (w.lx() * w.ly());
     const double a2 = 16 * (1 - alpha) * (1 - 2 * alpha * alpha) /
                       (25 + 24 * d - alpha * (57 - 8 * d) - 2 * (1 - alpha) * alpha * alpha);
-    w.advance_to(2.0);  // let the start (Maxwellian) settle into the cooling state
-    double t0, tr;
-    temperatures(w, t0, tr);
-    const double start = w.time();
-    const double inv_t0 = (1.0 - alpha * alpha) * rho * henderson_chi(eta) * std::sqrt(std::numbers::pi * t0) *
-                          (1.0 + 3.0 * a2 / 16.0) / 2.0;
-    for (double f : {0.5, 1.0, 2.0}) {
-        w.advance_to(start + f / inv_t0);
-        double t;
-        temperatures(w, t, tr);
-        const double haff = t0 / ((1.0 + f) * (1.0 + f));
-        std::printf("t = %.1f t0: T / T_Haff = %.4f\n", f, t / haff);
-        EXPECT_NEAR(t / haff, 1.0, 0.03) << "at t = " << f << " t0";
+    // One cooling gas fluctuates by ~2% at t = 2 t0 (the long-wavelength modes of the cooling
+    // state grow from random seeds), so the ratio is averaged over independent gases.
+    const double fractions[3] = {0.5, 1.0, 2.0};
+    double ratio[3] = {0, 0, 0};
+    const int gases = 6;
+    for (int k = 0; k < gases; ++k) {
+        const std::size_t n = 2000;
+        vg::World w(cooling_gas(n, eta, alpha, -1.0, 61 + static_cast<std::uint64_t>(k)));
+        const double rho = static_cast<double>(n) / (w.lx() * w.ly());
+        w.advance_to(2.0);  // let the start (Maxwellian) settle into the cooling state
+        double t0, tr;
+        temperatures(w, t0, tr);
+        const double start = w.time();
+        const double inv_t0 = (1.0 - alpha * alpha) * rho * henderson_chi(eta) * std::sqrt(std::numbers::pi * t0) *
+                              (1.0 + 3.0 * a2 / 16.0) / 2.0;
+        for (int m = 0; m < 3; ++m) {
+            w.advance_to(start + fractions[m] / inv_t0);
+            double t;
+            temperatures(w, t, tr);
+            ratio[m] += t * (1.0 + fractions[m]) * (1.0 + fractions[m]) / t0 / gases;
+        }
+    }
+    for (int m = 0; m < 3; ++m) {
+        std::printf("t = %.1f t0: T / T_Haff = %.4f (mean of %d gases)\n", fractions[m], ratio[m], gases);
+        EXPECT_NEAR(ratio[m], 1.0, 0.03) << "at t = " << fractions[m] << " t0";
     }
 }
 
