@@ -9,7 +9,7 @@ namespace {
 constexpr int wall_code(WallKind kind) {
     switch (kind) {
         case WallKind::Sawtooth: return 0;
-        case WallKind::Sinusoidal: return 0;
+        case WallKind::Sinusoidal: return 4;
         case WallKind::Thermal: return 1;
         case WallKind::Elastic: return 2;
         case WallKind::Periodic: return 3;
@@ -166,10 +166,13 @@ void DiskRenderer::draw_walls(const Snapshot& s, const BoxLayout& box, int width
     walls_.use();
     glUniform2f(walls_.uniform("u_viewport"), static_cast<float>(width), static_cast<float>(height));
     glBindVertexArray(empty_vao_);
+    // Fixed walls sit at y = 0 and y = ly; a sinusoidal wall is drawn where it is now (wall_y).
+    const double bottom_y = s.bottom == WallKind::Sinusoidal ? s.wall_y[0] : 0.0;
+    const double top_y = s.top == WallKind::Sinusoidal ? s.wall_y[1] : s.ly;
     const auto x0 = static_cast<float>(std::lround(box.gl_origin_x()));
     const auto x1 = static_cast<float>(std::lround(box.gl_origin_x() + box.width_px()));
-    const auto y0 = static_cast<float>(std::lround(box.gl_origin_y()));
-    const auto y1 = static_cast<float>(std::lround(box.gl_origin_y() + box.height_px()));
+    const auto y0 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * bottom_y));
+    const auto y1 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * top_y));
     const auto t = static_cast<float>(box.wall_px);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

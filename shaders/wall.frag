@@ -3,7 +3,8 @@
 //   0 vibrating (sawtooth): orange band whose teeth point into the box;
 //   1 thermal: red and pink diagonal hatching;
 //   2 elastic: plain grey band;
-//   3 periodic: a dashed grey line at the box edge.
+//   3 periodic: a dashed grey line at the box edge;
+//   4 sinusoidal (moving, finite amplitude): blue band with a wavy edge, drawn where the wall is now.
 uniform vec4 u_rect;
 uniform int u_kind;
 uniform float u_inward;    // +1: the box lies above the band (bottom wall), -1: below (top wall)
@@ -24,6 +25,10 @@ void main() {
         frag = stripe ? vec4(0.75, 0.13, 0.13, 1.0) : vec4(0.97, 0.72, 0.72, 1.0);
     } else if (u_kind == 2) {
         frag = vec4(0.35, 0.35, 0.38, 1.0);
+    } else if (u_kind == 4) {
+        float wave = 0.6 * thickness * (0.5 + 0.5 * sin(6.2831853 * u / (2.0 * thickness)));
+        if (v < wave) discard;
+        frag = vec4(0.16, 0.42, 0.72, 1.0);
     } else {
         if (v > 2.0 || fract(u / 10.0) > 0.5) discard;
         frag = vec4(0.45, 0.45, 0.45, 1.0);

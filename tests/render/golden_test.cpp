@@ -139,6 +139,17 @@ TEST_F(Golden, TrailsAndElasticWalls) {
     compare("trails_elastic", image);
 }
 
+TEST_F(Golden, SinusoidalWallsDrawnWhereTheyAre) {
+    Snapshot s = testing::fixed_state();
+    s.bottom = s.top = WallKind::Sinusoidal;
+    s.wall_y[0] = -0.4;         // bottom wall below its rest position
+    s.wall_y[1] = s.ly + 0.3;   // top wall above it
+    Renderer renderer(options(ColorMode::Species));
+    Image image;
+    renderer.render(s, {}, {}, image);
+    compare("walls_sinusoidal", image);
+}
+
 TEST_F(Golden, PlotsPanel) {
     SceneOptions o = options(ColorMode::Species);
     o.width = 960;
