@@ -13,25 +13,37 @@ void sort_slots_by_cell(WorldState& s) {
     std::vector<std::uint32_t> new_of(n);
     for (std::size_t i = 0; i < n; ++i) new_of[i] = start[s.p[i].cell]++;
 
-    std::vector<Particle> p(n);
-    std::vector<Event> ev(n);
+    // Partners name old slots: renumber them first, then move every per-slot record along the
+    // permutation's cycles in place (no second copy of the particles: peak memory stays low).
     std::vector<double> keys(s.queue.size());
-    keys[n] = s.queue.time_of(s.drive_slot);  // the driving slot stays after the particles
-    std::vector<double> last(n);
-    std::vector<std::uint32_t> streak(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t k = new_of[i];
-        p[k] = s.p[i];
-        ev[k] = s.ev[i];
-        if (ev[k].kind == EventKind::Collision) ev[k].partner = new_of[ev[k].partner];
-        keys[k] = s.queue.time_of(static_cast<std::uint32_t>(i));
-        last[k] = s.last_collision[i];
-        streak[k] = s.streak[i];
+    for (std::uint32_t k = 0; k < keys.size(); ++k) keys[k] = s.queue.time_of(k);  // slot n: driving
+    for (Event& e : s.ev)
+        if (e.kind == EventKind::Collision) e.partner = new_of[e.partner];
+    constexpr std::uint32_t kDone = 0x80000000u;  // N < 2^31 (checked by the definition)
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (new_of[i] & kDone) continue;
+        Particle p = s.p[i];
+        Event e = s.ev[i];
+        double key = keys[i], last = s.last_collision[i];
+        std::uint32_t streak = s.streak[i];
+        std::uint32_t j = new_of[i];
+        new_of[i] |= kDone;
+        while (j != i) {
+            std::swap(p, s.p[j]);
+            std::swap(e, s.ev[j]);
+            std::swap(key, keys[j]);
+            std::swap(last, s.last_collision[j]);
+            std::swap(streak, s.streak[j]);
+            const std::uint32_t next = new_of[j] & ~kDone;
+            new_of[j] |= kDone;
+            j = next;
+        }
+        s.p[i] = p;
+        s.ev[i] = e;
+        keys[i] = key;
+        s.last_collision[i] = last;
+        s.streak[i] = streak;
     }
-    s.last_collision.swap(last);
-    s.streak.swap(streak);
-    s.p.swap(p);
-    s.ev.swap(ev);
     s.queue.assign(keys);
     s.grid.clear();
     // Insert from the back so each cell's list runs in increasing slot order.
