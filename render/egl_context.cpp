@@ -64,6 +64,9 @@ public:
         if (display_ == EGL_NO_DISPLAY || !api_.initialize(display_, &major, &minor)) {
             throw RenderUnavailable("EGL: the surfaceless Mesa platform is not available");
         }
+        // glvnd loads Mesa's vendor library on demand; pin it so that GL entry points (and the
+        // driver's allocations) stay mapped even if glvnd would unload it.
+        dlopen("libEGL_mesa.so.0", RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
         if (!api_.bind_api(EGL_OPENGL_API)) throw RenderUnavailable("EGL: desktop OpenGL is not available");
         const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
                                          EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};

@@ -6,7 +6,7 @@ set(RENDER_TEST_DEFS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(render_image_tests
-  SOURCES golden_test.cpp orientation_test.cpp render_fixture.cpp
+  SOURCES golden_test.cpp orientation_test.cpp render_fixture.cpp lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render)
 target_compile_definitions(render_image_tests PRIVATE ${RENDER_TEST_DEFS})
@@ -31,7 +31,7 @@ endif()
 
 # `vibrogas render` through the app library (needs the run-file loader).
 vibrogas_add_test(render_command_tests
-  SOURCES render_command_test.cpp
+  SOURCES render_command_test.cpp lsan_suppressions.cpp
   LIBS vibrogas_app PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})
