@@ -88,7 +88,8 @@ public:
     ~EglContext() override {
         api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         api_.destroy_context(display_, context_);
-        api_.terminate(display_);
+        // No eglTerminate: it unloads Mesa's DRI driver, whose per-process allocations then show
+        // as leaks of an unknown module; the display is process-wide and reused by the next context.
     }
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;
