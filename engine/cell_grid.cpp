@@ -26,9 +26,7 @@ void CellGrid::build(double lx, double y_min, double y_max, bool periodic_y, dou
     ny_ = cells_along(ly, side_min, side_target, periodic_y ? 3 : 1);
     cw_ = lx / nx_;
     ch_ = ly / ny_;
-    head_.assign(static_cast<std::size_t>(nx_) * ny_, kNone);
-    next_.assign(n, kNone);
-    prev_.assign(n, kNone);
+    lists_.reset(static_cast<std::size_t>(nx_) * ny_, n);
 }
 
 std::uint32_t CellGrid::cell_at(Vec2 r) const {
@@ -37,23 +35,6 @@ std::uint32_t CellGrid::cell_at(Vec2 r) const {
     x = std::clamp<std::int64_t>(x, 0, nx_ - 1);
     y = std::clamp<std::int64_t>(y, 0, ny_ - 1);
     return index(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
-}
-
-void CellGrid::clear() { std::fill(head_.begin(), head_.end(), kNone); }
-
-void CellGrid::insert(std::uint32_t id, std::uint32_t cell) {
-    const std::uint32_t h = head_[cell];
-    next_[id] = h;
-    prev_[id] = kNone;
-    if (h != kNone) prev_[h] = id;
-    head_[cell] = id;
-}
-
-void CellGrid::remove(std::uint32_t id, std::uint32_t cell) {
-    const std::uint32_t p = prev_[id], q = next_[id];
-    if (p != kNone) next_[p] = q;
-    else head_[cell] = q;
-    if (q != kNone) prev_[q] = p;
 }
 
 int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const {

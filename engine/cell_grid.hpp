@@ -15,13 +15,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/intrusive_lists.hpp"
 #include "engine/vec2.hpp"
 
 namespace vg {
 
 class CellGrid {
 public:
-    static constexpr std::uint32_t kNone = 0xffffffffu;
+    static constexpr std::uint32_t kNone = IntrusiveLists::kNone;
 
     // Cells cover [0, lx) x [y_min, y_max); side_min: smallest allowed cell side (largest
     // diameter); side_target: wanted side. A moving wall can dip below y = 0, hence y_min.
@@ -41,12 +42,12 @@ public:
     double y_lo(std::uint32_t y) const { return y0_ + y * ch_; }
     double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? y0_ + ly_ : y0_ + (y + 1) * ch_; }
 
-    void clear();  // empties every cell (before a re-insertion of all particles)
-    void insert(std::uint32_t id, std::uint32_t cell);
-    void remove(std::uint32_t id, std::uint32_t cell);
-    std::uint32_t head(std::uint32_t cell) const { return head_[cell]; }
-    std::uint32_t next(std::uint32_t id) const { return next_[id]; }
-    const std::uint32_t* next_data() const { return next_.data(); }
+    void clear() { lists_.clear(); }  // empties every cell (before a re-insertion of all particles)
+    void insert(std::uint32_t id, std::uint32_t cell) { lists_.push_front(id, cell); }
+    void remove(std::uint32_t id, std::uint32_t cell) { lists_.remove(id, cell); }
+    std::uint32_t head(std::uint32_t cell) const { return lists_.head(cell); }
+    std::uint32_t next(std::uint32_t id) const { return lists_.next(id); }
+    const std::uint32_t* next_data() const { return lists_.next_data(); }
 
     // The up-to-9 distinct cells around `cell` (itself included); returns how many. With `shift`,
     // also the periodic offset to add to a position in each of them to get its image next to `cell`.
@@ -57,7 +58,7 @@ private:
     double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;
     std::uint32_t nx_ = 0, ny_ = 0;
-    std::vector<std::uint32_t> head_, next_, prev_;
+    IntrusiveLists lists_;
 };
 
 }  // namespace vg

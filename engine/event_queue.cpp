@@ -12,11 +12,9 @@ constexpr double kPerBucket = 3.0;
 
 void EventQueue::reset(std::size_t n) {
     time_.assign(n, kInf);
-    next_.assign(n, kNil);
-    prev_.assign(n, kNil);
     where_.assign(n, kNil);
     nb_ = static_cast<std::uint32_t>(std::max<std::size_t>(n, 16));
-    head_.assign(nb_ + 1, kNil);
+    buckets_.reset(nb_ + 1, n);
     width_ = 1.0;
     cur_ = 0;
     year_end_ = nb_;
@@ -36,20 +34,14 @@ std::uint32_t EventQueue::bucket_for(double t) const {
 }
 
 void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
-    const std::uint32_t h = head_[bucket];
-    next_[id] = h;
-    prev_[id] = kNil;
-    if (h != kNil) prev_[h] = id;
-    head_[bucket] = id;
+    buckets_.push_front(id, bucket);
     where_[id] = bucket;
     if (bucket != nb_) ++in_ring_;
 }
 
 void EventQueue::unlink(std::uint32_t id) {
-    const std::uint32_t b = where_[id], p = prev_[id], q = next_[id];
-    if (p != kNil) next_[p] = q;
-    else head_[b] = q;
-    if (q != kNil) prev_[q] = p;
+    const std::uint32_t b = where_[id];
+    buckets_.remove(id, b);
     if (b != nb_) --in_ring_;
 }
 
@@ -82,7 +74,7 @@ void EventQueue::tune(double now) {
 
 void EventQueue::assign(const std::vector<double>& keys) {
     time_ = keys;
-    std::fill(head_.begin(), head_.end(), kNil);
+    buckets_.clear();
     in_ring_ = 0;
     for (std::uint32_t id = 0; id < time_.size(); ++id) link(id, bucket_for(time_[id]));
     min_valid_ = false;
@@ -92,9 +84,9 @@ void EventQueue::start_year(std::uint64_t first_bucket) {
     cur_ = first_bucket;
     year_end_ = cur_ + nb_;
     // Pull every overflow entry that now falls inside the ring.
-    std::uint32_t id = head_[nb_];
+    std::uint32_t id = buckets_.head(nb_);
     while (id != kNil) {
-        const std::uint32_t nxt = next_[id];
+        const std::uint32_t nxt = buckets_.next(id);
         const std::uint32_t b = bucket_for(time_[id]);
         if (b != nb_) {
             unlink(id);
@@ -106,7 +98,7 @@ void EventQueue::start_year(std::uint64_t first_bucket) {
 
 void EventQueue::retune(double width) {
     width_ = width;
-    std::fill(head_.begin(), head_.end(), kNil);
+    buckets_.clear();
     in_ring_ = 0;
     const double q = std::floor(last_min_time_ / width_);
     cur_ = static_cast<std::uint64_t>(std::max(q, 0.0));
@@ -119,7 +111,7 @@ void EventQueue::find_min() {
         if (in_ring_ == 0) {
             // Nothing inside the ring: jump straight to the earliest overflow entry.
             std::uint32_t best = kNil;
-            for (std::uint32_t id = head_[nb_]; id != kNil; id = next_[id])
+            for (std::uint32_t id = buckets_.head(nb_); id != kNil; id = buckets_.next(id))
                 if (best == kNil || before(id, best)) best = id;
             if (best == kNil || time_[best] == kInf) {
                 min_id_ = best == kNil ? 0 : best;
@@ -134,7 +126,7 @@ void EventQueue::find_min() {
         std::uint32_t best = kNil;
         std::size_t count = 0;
         double latest = -kInf;
-        for (std::uint32_t id = head_[cur_ % nb_]; id != kNil; id = next_[id], ++count) {
+        for (std::uint32_t id = buckets_.head(static_cast<std::uint32_t>(cur_ % nb_)); id != kNil; id = buckets_.next(id), ++count) {
             if (best == kNil || before(id, best)) best = id;
             latest = std::max(latest, time_[id]);
         }
@@ -172,8 +164,8 @@ bool EventQueue::valid() const {
     std::size_t ring = 0;
     std::vector<char> seen(time_.size(), 0);
     for (std::uint32_t b = 0; b <= nb_; ++b)
-        for (std::uint32_t id = head_[b], prev = kNil; id != kNil; prev = id, id = next_[id]) {
-            if (id >= time_.size() || seen[id] || where_[id] != b || prev_[id] != prev) return false;
+        for (std::uint32_t id = buckets_.head(b), prev = kNil; id != kNil; prev = id, id = buckets_.next(id)) {
+            if (id >= time_.size() || seen[id] || where_[id] != b || buckets_.prev(id) != prev) return false;
             seen[id] = 1;
             if (b != nb_) ++ring;
         }

@@ -21,6 +21,8 @@
 #include <limits>
 #include <vector>
 
+#include "engine/intrusive_lists.hpp"
+
 namespace vg {
 
 class EventQueue {
@@ -41,7 +43,7 @@ public:
     double bucket_width() const { return width_; }
 
 private:
-    static constexpr std::uint32_t kNil = 0xffffffffu;
+    static constexpr std::uint32_t kNil = IntrusiveLists::kNone;
     bool before(std::uint32_t a, std::uint32_t b) const {
         return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
     }
@@ -53,8 +55,8 @@ private:
     void retune(double width);
 
     std::vector<double> time_;
-    std::vector<std::uint32_t> next_, prev_, where_;
-    std::vector<std::uint32_t> head_;  // nb_ ring buckets + 1 overflow
+    IntrusiveLists buckets_;            // nb_ ring buckets + 1 overflow list
+    std::vector<std::uint32_t> where_;  // slot -> its bucket
     std::uint32_t nb_ = 1;
     double width_ = 1.0;
     std::uint64_t cur_ = 0;            // absolute index of the current bucket

@@ -7,19 +7,16 @@
 #include <numbers>
 
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
-double henderson_chi(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
+using vg::test::henderson_chi;
+using vg::test::periodic_gas;
 
 vg::WorldDef cooling_gas(std::size_t n, double eta, double alpha, double alpha_t, std::uint64_t seed) {
-    vg::WorldDef d;
-    d.species[0].count = n;
-    d.eta0 = eta;
-    d.alpha_all = alpha;
+    vg::WorldDef d = periodic_gas(n, eta, alpha, seed);
     d.alpha_t_all = alpha_t;
-    d.seed = seed;
-    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
     return d;
 }
 

@@ -7,10 +7,12 @@
 #include <numbers>
 
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
-double henderson_chi(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
+using vg::test::henderson_chi;
+using vg::test::periodic_gas;
 
 // van Noije & Ernst, Granular Matter 1, 57 (1998), white-noise heating in d dimensions:
 // a2 = 16 (1 - a)(1 - 2 a^2) / (9 + 24 d - a (41 - 8 d) + 30 (1 - a) a^2).
@@ -19,12 +21,7 @@ double sonine_a2_white_noise(double a, double d) {
 }
 
 vg::WorldDef driven_gas(std::size_t n, double eta, double alpha, std::uint64_t seed) {
-    vg::WorldDef d;
-    d.species[0].count = n;
-    d.eta0 = eta;
-    d.alpha_all = alpha;
-    d.seed = seed;
-    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
+    vg::WorldDef d = periodic_gas(n, eta, alpha, seed);
     d.driving.kind = vg::Driving::WhiteNoise;
     d.driving.strength = 1.0;
     d.driving.kick_rate = 5.0;

@@ -7,22 +7,12 @@
 #include <numbers>
 
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
-vg::WorldDef elastic_box(std::size_t n, double eta, std::uint64_t seed) {
-    vg::WorldDef d;
-    d.species[0].count = n;
-    d.eta0 = eta;
-    d.alpha_all = 1.0;
-    d.seed = seed;
-    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
-    if (eta > 0.35) d.initial.placement = vg::Placement::Lattice;
-    return d;
-}
-
-// Henderson's contact value for hard disks, chi = (1 - 7 eta / 16) / (1 - eta)^2 (paper ref. [31]).
-double henderson_chi(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
+using vg::test::henderson_chi;
+using vg::test::periodic_gas;
 
 // <v^4> / <v^2>^2 over all particles of a snapshot.
 void accumulate_moments(const vg::Snapshot& s, double& m2, double& m4) {
@@ -36,7 +26,7 @@ void accumulate_moments(const vg::Snapshot& s, double& m2, double& m4) {
 }  // namespace
 
 TEST(ElasticEquilibrium, MillionCollisionsConserveEnergyAndMomentumAndRelaxToMaxwellian) {
-    auto d = elastic_box(2000, 0.2, 21);
+    auto d = periodic_gas(2000, 0.2, 1.0, 21);
     d.initial.velocities = vg::VelocityStart::FixedSpeed;  // kurtosis 1 at t = 0
     d.engine.validate_every = 100000;
     vg::World w(d);
@@ -70,7 +60,7 @@ class EnskogEquilibrium : public ::testing::TestWithParam<double> {};
 TEST_P(EnskogEquilibrium, CollisionRateAndVirialPressureMatchHendersonChi) {
     const double eta = GetParam();
     const std::size_t n = 1000;
-    vg::World w(elastic_box(n, eta, 31));
+    vg::World w(periodic_gas(n, eta, 1.0, 31));
     w.advance_collisions(300000);  // melt the start and forget it
     const vg::Counters c0 = w.counters();
     const double t0 = w.time();

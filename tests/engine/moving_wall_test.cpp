@@ -8,6 +8,7 @@
 #include "engine/kernels/moving_wall.hpp"
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
@@ -84,14 +85,7 @@ TEST(SineWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
     d.top.phase = std::numbers::pi / 3;
     d.engine.validate_every = 5000;
     vg::World w(d);
-    w.advance_collisions(200000);
-    const vg::Counters c0 = w.counters();
-    w.advance_collisions(1000000);
-    const vg::Counters& c1 = w.counters();
-    const double injected = c1.energy_injected - c0.energy_injected;
-    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
-    ASSERT_GT(injected, 0.0);
-    EXPECT_NEAR(dissipated / injected, 1.0, 0.02);
+    EXPECT_NEAR(vg::test::dissipated_over_injected(w, 200000, 1000000), 1.0, 0.02);
     EXPECT_NO_THROW(w.validate());
     const vg::Snapshot s = w.snapshot();
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
@@ -24,15 +25,10 @@ vg::WorldDef paper_gas(std::uint64_t seed) {
 
 TEST(VibratedGas, SteadyStateBalancesWallInjectionAndCollisionalDissipation) {
     vg::World w(paper_gas(41));
-    w.advance_collisions(500000);  // transient: ~2000 collisions per disk
-    const vg::Counters c0 = w.counters();
-    w.advance_collisions(3000000);
-    const vg::Counters& c1 = w.counters();
-    const double injected = c1.energy_injected - c0.energy_injected;
-    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
-    ASSERT_GT(injected, 0.0);
-    EXPECT_NEAR(dissipated / injected, 1.0, 0.01);
-    std::printf("sawtooth walls: dissipated / injected = %.5f\n", dissipated / injected);
+    // Transient of ~2000 collisions per disk, then 3 10^6 collisions of steady state.
+    const double ratio = vg::test::dissipated_over_injected(w, 500000, 3000000);
+    EXPECT_NEAR(ratio, 1.0, 0.01);
+    std::printf("sawtooth walls: dissipated / injected = %.5f\n", ratio);
     EXPECT_NO_THROW(w.validate());
 }
 
@@ -40,14 +36,7 @@ TEST(VibratedGas, ThermalWallsAlsoReachABalancedSteadyState) {
     auto d = paper_gas(42);
     d.bottom = d.top = vg::WallDef{vg::WallKind::Thermal, 1.0, 1.0, false};
     vg::World w(d);
-    w.advance_collisions(300000);
-    const vg::Counters c0 = w.counters();
-    w.advance_collisions(2000000);
-    const vg::Counters& c1 = w.counters();
-    const double injected = c1.energy_injected - c0.energy_injected;
-    const double dissipated = c1.energy_dissipated - c0.energy_dissipated;
-    ASSERT_GT(injected, 0.0);
-    EXPECT_NEAR(dissipated / injected, 1.0, 0.01);
+    EXPECT_NEAR(vg::test::dissipated_over_injected(w, 300000, 2000000), 1.0, 0.01);
 }
 
 TEST(VibratedGas, PinnedStateHashGuardsBitExactDeterminism) {

@@ -4,18 +4,11 @@
 #include <cmath>
 
 #include "engine/world.hpp"
+#include "test_worlds.hpp"
 
 namespace {
 
-vg::WorldDef periodic_gas(std::size_t n, double eta, double alpha, std::uint64_t seed) {
-    vg::WorldDef d;
-    d.species[0].count = n;
-    d.eta0 = eta;
-    d.alpha_all = alpha;
-    d.seed = seed;
-    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
-    return d;
-}
+using vg::test::periodic_gas;
 
 struct Recorder : vg::EventObserver {
     std::uint64_t collisions = 0, walls = 0;
