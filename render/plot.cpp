@@ -100,7 +100,7 @@ std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target
     const double decade = std::pow(10.0, std::floor(std::log10(raw)));
     double step = 10 * decade;
     for (double m : {1.0, 2.0, 5.0}) {
-        if (m * decade >= raw) {
+        if (m * decade >= raw / 1.5) {  // the nice step nearest the raw one, up to 1.5x more ticks
             step = m * decade;
             break;
         }
@@ -194,10 +194,10 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
     if (!plot.y.label.empty() && !layout.y_range) top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
     if (!top.empty()) text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
 
-    // Legend in the top-right corner.
-    if (!legend.empty()) {
-        float w = 0;
-        for (const auto& [label, col] : legend) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+    // Legend in the top-right corner, unless the panel is too narrow to hold it.
+    float w = 0;
+    for (const auto& [label, col] : legend) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+    if (!legend.empty() && w + 32 <= r.x1 - r.x0) {
         const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
         list.AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + line_h * static_cast<float>(legend.size()) + 4),
                            IM_COL32(255, 255, 255, 220));

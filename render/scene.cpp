@@ -138,7 +138,7 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 list.AddText(font, fs, ImVec2(cx1 + 4, y), kInk, scale_.categories[k].c_str());
                 y += 18;
             }
-            list.AddText(font, fs, ImVec2(cx0, cy1 + 12), kInk, scale_.label.c_str());
+            list.AddText(font, fs, ImVec2(cx0, cy0 - fs - 2), kInk, scale_.label.c_str());
         } else {
             const Colormap& map = colormap(scale_.map);
             const int steps = std::max(1, static_cast<int>(cy1 - cy0));
@@ -154,38 +154,51 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 const std::string l = tick_label(t);
                 list.AddText(font, fs, ImVec2(cx1 + 6, std::round(py - 0.5f * fs)), kInk, l.c_str());
             }
-            list.AddText(font, fs, ImVec2(cx0, cy1 + 12), kInk, scale_.label.c_str());
+            list.AddText(font, fs, ImVec2(cx0, cy0 - fs - 2), kInk, scale_.label.c_str());
         }
         cursor += kColourBarPx;
     }
 
     // Plots: profiles share the box's height axis; the others fill a column on the right.
     if (!plots.empty()) {
+        // Narrow frames: drop the distribution column first, then the profiles, rather than draw
+        // panels too thin to read.
         const float right_edge = static_cast<float>(W) - kMargin;
-        const float others_w = plots.others.empty() ? 0.0f : std::max(160.0f, 0.24f * static_cast<float>(W));
-        const float profiles_x1 = right_edge - (plots.others.empty() ? 0.0f : others_w + 12.0f);
-        if (!plots.profiles.empty()) {
-            const auto n = static_cast<float>(plots.profiles.size());
-            const float gap = 14.0f;
-            const float w = (profiles_x1 - cursor - gap * (n - 1)) / n;
+        const float gap = 14.0f;
+        auto profile_width = [&](bool with_others) {
+            const float others = with_others ? std::max(160.0f, 0.24f * static_cast<float>(W)) + 12.0f : 0.0f;
+            const auto n = static_cast<float>(std::max<std::size_t>(plots.profiles.size(), 1));
+            return (right_edge - others - cursor - gap * (n - 1)) / n;
+        };
+        bool show_others = !plots.others.empty();
+        if (show_others && !plots.profiles.empty() && profile_width(true) < 50.0f) show_others = false;
+        const bool show_profiles = !plots.profiles.empty() && profile_width(show_others) >= 30.0f;
+        if (!show_profiles && show_others && right_edge - cursor < 160.0f + kAxisPx) {
+            show_others = false;
+        }
+        const float others_w = show_others ? std::max(160.0f, 0.24f * static_cast<float>(W)) : 0.0f;
+        if (show_profiles) {
+            const float w = profile_width(show_others);
             for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
                 PlotLayout pl;
                 const float x0 = std::round(cursor + static_cast<float>(k) * (w + gap));
                 pl.data = {x0, by0, std::round(x0 + w), by1};
                 pl.y_tick_labels = false;
                 pl.y_range = std::make_pair(0.0, s.ly);
-                if (w > 20) draw_plot(list, font, fs, plots.profiles[k], pl);
+                draw_plot(list, font, fs, plots.profiles[k], pl);
             }
         }
-        if (!plots.others.empty()) {
-            const float x0 = right_edge - others_w + kAxisPx, x1 = right_edge;
+        if (show_others) {
+            const float x0 = show_profiles ? right_edge - others_w + kAxisPx : cursor + kAxisPx;
+            const float x1 = right_edge;
             const float top = by0, bottom = static_cast<float>(H) - kBottomPx;
             const auto n = static_cast<float>(plots.others.size());
             const float h = (bottom - top) / n;
             for (std::size_t k = 0; k < plots.others.size(); ++k) {
                 PlotLayout pl;
+                // Room below each plot for its tick labels and x label, above the next for its title.
                 const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? fs + 8 : 0.0f));
-                pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (fs + 12))};
+                pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (2 * fs + 12))};
                 if (pl.data.y1 - pl.data.y0 > 20) draw_plot(list, font, fs, plots.others[k], pl);
             }
         }

@@ -152,7 +152,7 @@ TEST_F(Golden, SinusoidalWallsDrawnWhereTheyAre) {
 
 TEST_F(Golden, PlotsPanel) {
     SceneOptions o = options(ColorMode::Species);
-    o.width = 960;
+    o.width = 1200;
     o.height = 400;
     check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
 }
@@ -160,7 +160,7 @@ TEST_F(Golden, PlotsPanel) {
 TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) { check("species", options(ColorMode::Species)); }
 TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) {
     SceneOptions o = options(ColorMode::Species);
-    o.width = 960;
+    o.width = 1200;
     o.height = 400;
     check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
 }
