@@ -178,14 +178,12 @@ private:
     double eta0_;
 };
 
+// The header's parameter list (N, box and walls are drawn from the snapshot itself).
 std::string key_parameters(const WorldDef& d) {
     char buf[160];
     const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
-    std::size_t n = 0;
-    for (const auto& s : d.species) n += s.count;
-    std::snprintf(buf, sizeof buf, "eta0 = %.3g   alpha = %.3g%s   seed = %llu", packing_fraction(d), alpha,
-                  d.species.size() > 1 ? " (11)" : "", static_cast<unsigned long long>(d.seed));
-    (void)n;
+    std::snprintf(buf, sizeof buf, "eta0 = %.3g   %s = %.3g   seed = %llu", packing_fraction(d),
+                  d.species.size() > 1 ? "alpha_11" : "alpha", alpha, static_cast<unsigned long long>(d.seed));
     return buf;
 }
 
