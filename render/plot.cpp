@@ -134,7 +134,16 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
     const Mapping my{ylo, yhi, layout.y_range ? AxisScale::Linear : plot.y.scale, r.y1, r.y0};
 
     list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
-    const auto xt = axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)));
+    auto xt = axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)));
+    // Thin the x ticks until their labels fit side by side (narrow profile panels).
+    for (;;) {
+        float total = 0;
+        for (double t : xt) total += font->CalcTextSizeA(fs, 1e9f, 0.0f, tick_label(t).c_str()).x + 6.0f;
+        if (xt.size() <= 2 || total <= r.x1 - r.x0) break;
+        std::vector<double> kept;
+        for (std::size_t k = 0; k < xt.size(); k += 2) kept.push_back(xt[k]);
+        xt = kept;
+    }
     const auto yt = axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
     for (double t : xt) {
         const float px = std::round(mx(t)) + 0.5f;

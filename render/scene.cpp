@@ -58,7 +58,7 @@ struct Renderer::Impl {
     Impl(int w, int h) : target(w, h) {}
 };
 
-BoxLayout layout_box(const SceneOptions& o, double lx, double ly, bool with_plots) {
+BoxLayout layout_box(const SceneOptions& o, double lx, double ly, const PlotPanels& plots) {
     BoxLayout b;
     b.lx = lx;
     b.ly = ly;
@@ -68,7 +68,8 @@ BoxLayout layout_box(const SceneOptions& o, double lx, double ly, bool with_plot
     const double avail_h = o.height - top - b.wall_px - kBottomPx;
     const double right = o.colour_bar ? kColourBarPx : kMargin;
     const double width = o.width;
-    const double avail_w = with_plots ? 0.42 * width : width - kAxisPx - right;
+    const double share = plots.profiles.size() > 4 ? 0.36 : 0.42;
+    const double avail_w = !plots.empty() ? share * width : width - kAxisPx - right;
     double scale = std::min(avail_h / std::max(ly, 1e-9), avail_w / std::max(lx, 1e-9));
     if (!(scale > 0)) scale = 1.0;
     b.scale = scale;
@@ -91,7 +92,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
     const int W = options_.width, H = options_.height;
-    box_ = layout_box(options_, s.lx, s.ly, !plots.empty());
+    box_ = layout_box(options_, s.lx, s.ly, plots);
     scale_ = color_particles(s, options_.color, options_.range, impl_->colours);
 
     impl_->target.bind();

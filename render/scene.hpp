@@ -63,8 +63,8 @@ private:
     ColorScale scale_;
 };
 
-// Lays the box out in a frame: header on top, the box on the left at the largest integer-aligned
-// size that leaves room for the colour bar and, when `with_plots`, for the plot panels.
-BoxLayout layout_box(const SceneOptions& options, double lx, double ly, bool with_plots);
+// Lays the box out in a frame: header on top, the box on the left at the largest size that leaves
+// room for the colour bar and the plot panels (a smaller share when there are many panels).
+BoxLayout layout_box(const SceneOptions& options, double lx, double ly, const PlotPanels& plots);
 
 }  // namespace vg::render
