@@ -10,7 +10,7 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)" --target vibrogas
 out="$root/out/default"
 "$root/build/app/vibrogas" run assets/presets/default.toml --out "$out"
-"$root/build/app/vibrogas" render assets/presets/default.toml --out "$out" --movie "$out/movie.mp4" --duration 10
+"$root/build/app/vibrogas" render assets/presets/default.toml --out "$out" --movie "$out/movie.mp4" --duration 10 --start 2000
 echo
 echo "default job done: measurements in $out (run.json, profiles.csv, distributions/, summary.json),"
 echo "                  movie $out/movie.mp4 and last frame $out/final.png"
