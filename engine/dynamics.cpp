@@ -175,7 +175,9 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     check_collapse(s, i, j);
     // Relative motion is linear, so d(dr.dv)/dt = |dv|^2 > 0: a grazing pair predicted to meet can
     // be found receding at contact by rounding. Such a pair is not collided (no impulse).
-    if (dot(a.v - b.v, n) < 0.0) {
+    // Approach tested exactly as the predictor tests it (the sign of dr . dv), so the two never
+    // disagree about the same pair.
+    if (dot(dr, a.v - b.v) < 0.0) {
         const PairState pre{a.v, b.v, a.w, b.w};
         PairParams law = pt.law;
         const double tc = s.def.engine.tc;
@@ -305,6 +307,25 @@ void resolve_kick(WorldState& s) {
     s.queue.update(s.drive_slot, s.next_kick);
 }
 
+// Events that no longer move the clock (a disk resting on a floor under gravity, bouncing at zero
+// height; a grazing pair rounding both ways) would repeat forever: stop with a message instead.
+void check_clock_advances(WorldState& s, double t, std::uint32_t slot) {
+    if (t > s.now) {
+        s.events_at_same_time = 0;
+        return;
+    }
+    if (++s.events_at_same_time < 1000 + 10 * static_cast<std::uint64_t>(s.p.size())) return;
+    std::ostringstream os;
+    os.precision(17);
+    const Particle& a = s.p[slot];
+    os << "the clock stopped at t = " << s.now << ": " << s.events_at_same_time
+       << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y
+       << "); a disk resting on a floor under gravity, or an inelastic collapse at a wall, cannot be "
+          "followed by hard-disk dynamics (give it a bounce velocity, use a vibrating floor, or lower "
+          "the inelasticity)";
+    throw EngineError(os.str());
+}
+
 }  // namespace
 
 void remove_drift(WorldState& s) {
@@ -341,6 +362,7 @@ void process_next_event(WorldState& s) {
         return;
     }
     const Event e = s.ev[i];
+    check_clock_advances(s, e.time, i);
     s.now = e.time;
     ++s.counters.events;
     switch (e.kind) {

@@ -97,7 +97,9 @@ void EventQueue::start_year(std::uint64_t first_bucket) {
 }
 
 void EventQueue::retune(double width) {
-    width_ = width;
+    // Keep time / width below 2^45 so bucket numbers stay exact in a double (and far from the
+    // uint64 range): with buckets any narrower, simultaneous-looking events just share one.
+    width_ = std::max(width, std::max(std::abs(last_min_time_), 1.0) * 0x1p-45);
     buckets_.clear();
     in_ring_ = 0;
     const double q = std::floor(last_min_time_ / width_);

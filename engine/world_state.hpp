@@ -77,7 +77,8 @@ struct WorldState {
     std::vector<double> last_collision;  // per slot: time of the disk's previous collision
     std::vector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
     double now = 0.0;
-    std::uint64_t next_sort_event = 0;  // counters.events at which slots are next sorted by cell
+    std::uint64_t next_sort_event = 0;
+    std::uint64_t events_at_same_time = 0;  // consecutive events that did not advance the clock  // counters.events at which slots are next sorted by cell
     Counters counters;
     std::vector<EventObserver*> observers;
 

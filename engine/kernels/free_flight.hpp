@@ -27,7 +27,7 @@ inline double time_to_rise(double h, double vy, double g) {
 
 // Time until the height has dropped by h >= 0.
 inline double time_to_fall(double h, double vy, double g) {
-    if (h <= 0.0) return vy < 0.0 || (vy == 0.0 && g > 0.0) ? 0.0 : (g > 0.0 ? 2.0 * vy / g : kNever);
+    if (h <= 0.0) return vy < 0.0 || (vy == 0.0 && g > 0.0) ? 0.0 : (g > 0.0 ? 2.0 * vy / g : kNever);  // at rest on it: 0, forever (the World stops on a stalled clock)
     if (g == 0.0) return vy < 0.0 ? h / -vy : kNever;
     const double root = std::sqrt(vy * vy + 2.0 * g * h);
     return vy <= 0.0 ? 2.0 * h / (root - vy) : (vy + root) / g;  // both forms free of cancellation

@@ -50,8 +50,11 @@ inline double sine_wall_time(double t0, double y0, double vy0, double g, double 
             // The gap cannot be resolved finer than the motion over one representable time step.
             const double tol_t = std::max(tol, 4.0 * std::abs(fp) * std::abs(t) * 2.3e-16);
             if (f <= tol_t && fp < 0.0) return t;
-            if (fp < 0.0) {
-                // Newton from the safe side, then bisect the bracket [t, tn] if it overshot.
+            // Newton from the safe side, then bisect the bracket [t, tn] if it overshot; only
+            // where the gap is sure to keep closing, f'(t + s) <= fp + K s < 0 for s < |fp| / K,
+            // so the bracket holds the first root and nothing before tn is skipped.
+            const double curvature = g + w.amplitude * w.omega() * w.omega();
+            if (fp < 0.0 && (t - f / fp) - t < -fp / curvature) {
                 double tn = t - f / fp;
                 if (!(tn > t)) return t;  // at the resolution of t already
                 if (gap(tn) >= 0.0 && gap(tn) <= tol_t) return tn <= t_limit ? tn : kNever;

@@ -65,3 +65,22 @@ TEST(Gravity, ElasticGasUnderGravityConservesTotalEnergy) {
     EXPECT_NEAR(w.kinetic_energy() + w.potential_energy(), e0, 1e-9 * e0);
     EXPECT_NO_THROW(w.validate());
 }
+
+TEST(Gravity, DiskRestingOnAnElasticFloorStopsWithAClearErrorInsteadOfHanging) {
+    // Found in review: at floor contact with v_y = 0 the next wall hit is at once, forever (hard
+    // disks cannot rest); the run must stop with a message, not spin at one instant.
+    auto d = box_with_gravity(1.0);
+    d.species[0].count = 1;
+    d.lx = 10.0;
+    d.ly = 10.0;
+    d.initial.placement = vg::Placement::Given;
+    d.initial.given.position = {{5.0, 0.5}};
+    d.initial.given.velocity = {{0.3, 0.0}};
+    vg::World w(d);
+    try {
+        w.advance_to(1.0);
+        FAIL() << "expected an EngineError";
+    } catch (const vg::EngineError& e) {
+        EXPECT_NE(std::string(e.what()).find("clock stopped"), std::string::npos) << e.what();
+    }
+}

@@ -64,6 +64,21 @@ TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
     EXPECT_GT(hits, 100);
 }
 
+TEST(SineWall, SlowlyClosingTinyGapIsNotSkippedByTheNewtonStep) {
+    // Found in review: a disk 5e-10 above a plate at its lowest point, closing at 5e-10 / T, has its
+    // first contact at ~5e-6 (the plate accelerates up into it); an unguarded Newton step aimed at
+    // t ~ T skipped that contact (and for large T missed the wall altogether).
+    const vg::SineWall w{0.0, 1.0, 1.0, -std::numbers::pi / 2};
+    const double r = 0.5, y0 = w.y(0.0) + r + 5e-10;
+    for (double target : {4.0, 16.0, 512.0}) {
+        const double vy0 = -5e-10 / target + w.v(0.0);
+        const double t = vg::sine_wall_time(0.0, y0, vy0, 0.0, r, w, 1.0, 20.0);
+        const double brute = brute_force_contact(0.0, y0, vy0, 0.0, r, w, 1.0, 1e-3);
+        ASSERT_NE(brute, vg::kNever);
+        EXPECT_NEAR(t, brute, 1e-9) << "Newton target " << target;
+    }
+}
+
 TEST(SineWall, CeilingIsTheMirrorOfTheFloor) {
     const vg::SineWall floor{0.0, 0.3, 1.0, 0.4}, ceiling{20.0, 0.3, 1.0, 0.4};
     const double t_floor = vg::sine_wall_time(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0);
