@@ -249,7 +249,7 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     s.counters.energy_injected += de;
     s.counters.wall_impulse_y[static_cast<int>(side)] += dpy;
     if (!s.observers.empty()) {
-        const WallRecord rec{s.now, a.id, side, a.r, pre, a.v, de, dpy, sp.mass * (a.v.x - pre.x)};
+        const WallRecord rec{s.now, a.id, side, a.r, pre, a.v, de, dpy, sp.mass * (a.v.x - pre.x), s.wall_y(k, s.now)};
         for (EventObserver* o : s.observers) o->on_wall(rec);
     }
     predict(s, i);

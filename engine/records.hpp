@@ -30,6 +30,7 @@ struct WallRecord {
     double energy_change = 0.0;      // energy given to the particle by the wall (may be < 0)
     double impulse_y = 0.0;          // momentum given to the particle, m (v'_y - v_y)
     double impulse_x = 0.0;          // m (v'_x - v_x): non-zero only for a thermal wall redrawing v_x
+    double wall_y = 0.0;             // height of the wall surface at contact (moves for sinusoidal walls)
 };
 
 struct Counters {

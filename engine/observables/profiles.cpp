@@ -377,11 +377,9 @@ void ProfileAccumulator::on_collision(const CollisionRecord& c) {
 
 void ProfileAccumulator::on_wall(const WallRecord& w) {
     const int side = w.side == WallSide::Bottom ? 0 : 1;
-    const double y_wall = side == 0 ? 0.0 : config_.ly;
-    // The wall acts at the contact point below (above) the centre: the segment wall -> centre. For
-    // a moving (sinusoidal) wall the segment starts at the rest position 0 or ly, so lines inside
-    // the wall's reach are given the wall's momentum flux by convention; above it nothing changes.
-    deposit_segment(y_wall, w.r.y, w.impulse_x, w.impulse_y, 0.0, w.r.y - y_wall);
+    // The wall acts at the contact point below (above) the centre: the segment from the wall's
+    // surface at that moment (0 or ly for fixed walls; where a sinusoidal wall is) to the centre.
+    deposit_segment(w.wall_y, w.r.y, w.impulse_x, w.impulse_y, 0.0, w.r.y - w.wall_y);
     open_.wall_impulse[side] += w.impulse_y;
     open_.energy_injected += w.energy_change;
     ++open_.wall_hits;

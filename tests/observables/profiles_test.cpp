@@ -124,6 +124,7 @@ TEST(Profiles, BouncingParticleGivesFlatMeasuredPressureEqualToWallForce) {
             WallRecord w;
             w.side = WallSide::Top;
             w.r = {0.3, ly - 0.5};
+            w.wall_y = ly;
             w.impulse_y = -2.0 * v;
             acc.on_wall(w);
             next_bounce_top += period;
