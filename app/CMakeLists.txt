@@ -9,6 +9,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
   bench_command.cpp
+  observable_configs.cpp
   run_file.cpp
   render_command.cpp
   run_command.cpp

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/observable_configs.hpp"
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/run_file.hpp"
@@ -110,7 +111,7 @@ class LiveObservables {
 public:
     LiveObservables(const RunFile& run, const World& world, const Snapshot& first)
         : profiles_(profile_config(run, world, first)),
-          pdfs_(pdf_config(run, world, first)),
+          pdfs_(velocity_pdf_config(run, world, first)),
           restitution_(restitution_config(run)),
           eta0_(packing_fraction(world.definition())) {
         profiles_.start(first.time);
@@ -142,36 +143,6 @@ public:
     }
 
 private:
-    static obs::ProfileConfig profile_config(const RunFile& run, const World& world, const Snapshot& s) {
-        obs::ProfileConfig c;
-        c.bins = run.observables.bins;
-        c.lx = world.lx();
-        c.ly = world.ly();
-        c.species = s.species;
-        c.alpha = world.definition().alpha;
-        return c;
-    }
-    static obs::VelocityPdfConfig pdf_config(const RunFile& run, const World& world, const Snapshot& s) {
-        obs::VelocityPdfConfig c;
-        c.ly = world.ly();
-        c.species = s.species;
-        c.bulk = run.observables.bulk;
-        c.cx_slices = run.observables.cx_slices;
-        c.cy_slices = run.observables.cy_slices;
-        c.bins = run.observables.pdf_bins;
-        c.range = run.observables.pdf_range;
-        return c;
-    }
-    static obs::RestitutionConfig restitution_config(const RunFile& run) {
-        obs::RestitutionConfig c;
-        c.alpha1d_range = run.observables.alpha1d_range;
-        c.tail_range = run.observables.tail_range;
-        c.beta_range = run.observables.beta_range;
-        c.gx = run.observables.gx;
-        c.gx_halfwidth = run.observables.gx_halfwidth;
-        return c;
-    }
-
     obs::ProfileAccumulator profiles_;
     obs::VelocityPdfAccumulator pdfs_;
     obs::RestitutionAccumulator restitution_;

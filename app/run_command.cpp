@@ -18,6 +18,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
 #include "app/version.hpp"
 #include "engine/observables/block_average.hpp"
@@ -143,7 +144,6 @@ double mean_free_time(const WorldDef& r) {
     return lambda / v;
 }
 
-std::vector<SpeciesInfo> species_info(const Snapshot& s) { return s.species; }
 
 // --- summary helpers -----------------------------------------------------------------------------
 
@@ -291,14 +291,7 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     auto stopped = [] { return g_stop_signal != 0; };
 
     // --- 1. equilibration ----------------------------------------------------------------------
-    obs::ProfileConfig pcfg;
-    pcfg.bins = run.observables.bins;
-    pcfg.lx = lx;
-    pcfg.ly = ly;
-    pcfg.species = species_info(snap);
-    pcfg.alpha = resolved.alpha;
-    pcfg.regions = {{"mid_cell", run.observables.mid_cell.first, run.observables.mid_cell.second},
-                    {"bulk", run.observables.bulk.first, run.observables.bulk.second}};
+    const obs::ProfileConfig pcfg = profile_config(run, world, snap);
     obs::ProfileAccumulator reference(pcfg);
     obs::SteadyStateDetector detector(run.steady.windows, run.steady.tolerance);
     std::string start_reason = "max_time";
@@ -347,21 +340,9 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     // --- 2. averaging ----------------------------------------------------------------------------
     obs::ProfileAccumulator profiles(pcfg);
     profiles.start(t_avg0);
-    obs::VelocityPdfConfig vcfg;
-    vcfg.ly = ly;
-    vcfg.species = pcfg.species;
-    vcfg.bulk = run.observables.bulk;
-    vcfg.cx_slices = run.observables.cx_slices;
-    vcfg.cy_slices = run.observables.cy_slices;
-    vcfg.bins = run.observables.pdf_bins;
-    vcfg.range = run.observables.pdf_range;
+    const obs::VelocityPdfConfig vcfg = velocity_pdf_config(run, world, snap);
     obs::VelocityPdfAccumulator velocities(vcfg);
-    obs::RestitutionConfig rcfg;
-    rcfg.alpha1d_range = run.observables.alpha1d_range;
-    rcfg.tail_range = run.observables.tail_range;
-    rcfg.beta_range = run.observables.beta_range;
-    rcfg.gx = run.observables.gx;
-    rcfg.gx_halfwidth = run.observables.gx_halfwidth;
+    const obs::RestitutionConfig rcfg = restitution_config(run);
     obs::RestitutionAccumulator restitution(rcfg);
     {
         const obs::TemperatureField field = obs::temperature_field(reference.profiles(t_avg0));
