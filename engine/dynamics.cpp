@@ -173,10 +173,8 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     const Vec2 n = (1.0 / dist) * dr;
     const PairTable& pt = s.pair(a.species, b.species);
     check_collapse(s, i, j);
-    // Relative motion is linear, so d(dr.dv)/dt = |dv|^2 > 0: a grazing pair predicted to meet can
-    // be found receding at contact by rounding. Such a pair is not collided (no impulse).
-    // Approach tested exactly as the predictor tests it (the sign of dr . dv), so the two never
-    // disagree about the same pair.
+    // A grazing pair predicted to meet can be found receding at contact by rounding; it gets no
+    // impulse. Approach is tested exactly as the predictor tests it (the sign of dr . dv).
     if (dot(dr, a.v - b.v) < 0.0) {
         const PairState pre{a.v, b.v, a.w, b.w};
         PairParams law = pt.law;

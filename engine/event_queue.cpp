@@ -20,7 +20,6 @@ void EventQueue::reset(std::size_t n) {
     year_end_ = nb_;
     in_ring_ = 0;
     pops_in_year_ = 0;
-    year_start_time_ = 0.0;
     last_min_time_ = 0.0;
     for (std::uint32_t id = 0; id < n; ++id) link(id, nb_);
     min_valid_ = false;
@@ -64,7 +63,6 @@ void EventQueue::tune(double now) {
             ++finite;
         }
     last_min_time_ = now;
-    year_start_time_ = now;
     pops_in_year_ = 0;
     const double mean_ahead = finite ? sum / static_cast<double>(finite) : 0.0;
     const double w = mean_ahead > 0.0 ? kPerBucket * mean_ahead / static_cast<double>(finite) : 1.0;
@@ -152,7 +150,6 @@ void EventQueue::find_min() {
             const double expected = kPerBucket * static_cast<double>(nb_);
             const auto pops = static_cast<double>(pops_in_year_);
             pops_in_year_ = 0;
-            year_start_time_ = last_min_time_;
             if (pops < 0.25 * expected || pops > 4.0 * expected) {
                 tune(last_min_time_);
                 continue;

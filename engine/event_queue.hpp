@@ -63,7 +63,6 @@ private:
     std::uint64_t year_end_ = 0;       // first absolute bucket beyond the ring
     std::size_t in_ring_ = 0;          // entries in ring buckets (not in overflow)
     std::uint64_t pops_in_year_ = 0;
-    double year_start_time_ = 0.0;
     double last_min_time_ = 0.0;
     bool min_valid_ = false;
     std::uint32_t min_id_ = 0;

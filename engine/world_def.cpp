@@ -70,6 +70,14 @@ bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>&
     return true;
 }
 
+// Total area of the disks of a definition whose counts are resolved.
+double disk_area(const WorldDef& r) {
+    double area = 0.0;
+    for (const auto& s : r.species)
+        area += static_cast<double>(s.count) * std::numbers::pi * s.diameter * s.diameter / 4.0;
+    return area;
+}
+
 std::vector<std::size_t> resolve_counts(const WorldDef& def) {
     std::vector<std::size_t> counts(def.species.size(), 0);
     bool by_fraction = false;
@@ -168,7 +176,7 @@ std::optional<DefinitionError> check(const WorldDef& def) {
                                          fmt(max_d) +
                                          (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)"
                                                            : " between the walls' reach (amplitudes included)")};
-    const double eta = packing_fraction(r);
+    const double eta = r.eta0;  // resolve() sets it to the actual packing fraction
     if (!(eta < kClosePacking))
         return DefinitionError{"eta0", "packing fraction " + fmt(eta) + " is at or beyond close packing (" +
                                            fmt(kClosePacking) + ")"};
@@ -208,10 +216,7 @@ WorldDef resolve(const WorldDef& def) {
     if (r.alpha.empty()) r.alpha.assign(ns * ns, def.alpha_all);
     if (r.alpha_t.empty()) r.alpha_t.assign(ns * ns, def.alpha_t_all);
     if (r.lx == 0.0 && r.ly == 0.0) {
-        double area = 0.0;
-        for (const auto& s : r.species)
-            area += static_cast<double>(s.count) * std::numbers::pi * s.diameter * s.diameter / 4.0;
-        const double box = area / def.eta0;
+        const double box = disk_area(r) / def.eta0;
         r.lx = std::sqrt(box / def.aspect);
         r.ly = def.aspect * r.lx;
     }
@@ -219,11 +224,6 @@ WorldDef resolve(const WorldDef& def) {
     return r;
 }
 
-double packing_fraction(const WorldDef& r) {
-    double area = 0.0;
-    for (const auto& s : r.species)
-        area += static_cast<double>(s.count) * std::numbers::pi * s.diameter * s.diameter / 4.0;
-    return area / (r.lx * r.ly);
-}
+double packing_fraction(const WorldDef& r) { return disk_area(r) / (r.lx * r.ly); }
 
 }  // namespace vg

@@ -7,5 +7,5 @@ vibrogas_add_test(engine_unit_tests
 vibrogas_add_test(engine_physics_tests
   SOURCES equilibrium_test.cpp vibrated_test.cpp driven_test.cpp cooling_test.cpp collapse_test.cpp
           gravity_test.cpp moving_wall_test.cpp
-  LIBS vibrogas_engine
+  LIBS vibrogas_engine vibrogas_observables
   LABELS physics)

@@ -30,17 +30,23 @@ vg::WorldDef box_with_gravity(double g) {
     return d;
 }
 
+// One disk of diameter 1 started at `r` with velocity `v` in an lx x ly box.
+vg::WorldDef single_disk(double g, double lx, double ly, vg::Vec2 r, vg::Vec2 v) {
+    auto d = box_with_gravity(g);
+    d.species[0].count = 1;
+    d.lx = lx;
+    d.ly = ly;
+    d.initial.placement = vg::Placement::Given;
+    d.initial.given.position = {r};
+    d.initial.given.velocity = {v};
+    return d;
+}
+
 }  // namespace
 
 TEST(Gravity, SingleDiskBouncingOnAnElasticFloorReturnsToItsHeight) {
-    auto d = box_with_gravity(2.0);
-    d.species[0].count = 1;
-    d.lx = 10.0;
-    d.ly = 50.0;
-    d.initial.placement = vg::Placement::Given;
     const double h = 12.0;  // height of the centre above its floor contact (y = 0.5)
-    d.initial.given.position = {{3.0, 0.5 + h}};
-    d.initial.given.velocity = {{0.7, 0.0}};
+    const auto d = single_disk(2.0, 10.0, 50.0, {3.0, 0.5 + h}, {0.7, 0.0});
     vg::World w(d);
     const double period = 2.0 * std::sqrt(2.0 * h / d.gravity);  // fall and rise back
     for (int k = 1; k <= 20; ++k) {
@@ -69,14 +75,7 @@ TEST(Gravity, ElasticGasUnderGravityConservesTotalEnergy) {
 TEST(Gravity, DiskRestingOnAnElasticFloorStopsWithAClearErrorInsteadOfHanging) {
     // Found in review: at floor contact with v_y = 0 the next wall hit is at once, forever (hard
     // disks cannot rest); the run must stop with a message, not spin at one instant.
-    auto d = box_with_gravity(1.0);
-    d.species[0].count = 1;
-    d.lx = 10.0;
-    d.ly = 10.0;
-    d.initial.placement = vg::Placement::Given;
-    d.initial.given.position = {{5.0, 0.5}};
-    d.initial.given.velocity = {{0.3, 0.0}};
-    vg::World w(d);
+    vg::World w(single_disk(1.0, 10.0, 10.0, {5.0, 0.5}, {0.3, 0.0}));
     try {
         w.advance_to(1.0);
         FAIL() << "expected an EngineError";

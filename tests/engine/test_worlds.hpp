@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "engine/observables/eos.hpp"
 #include "engine/world.hpp"
 
 namespace vg::test {
@@ -19,8 +20,9 @@ inline WorldDef periodic_gas(std::size_t n, double eta, double alpha, std::uint6
     return d;
 }
 
-// Henderson's contact value for hard disks, chi = (1 - 7 eta / 16) / (1 - eta)^2 (paper ref. [31]).
-inline double henderson_chi(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
+// Henderson's contact value for hard disks, chi = (1 - 7 eta / 16) / (1 - eta)^2 (paper ref. [31]),
+// itself unit-tested in tests/observables/eos_test.cpp.
+using obs::henderson_chi;
 
 // Energy dissipated in collisions over energy injected at the walls, over `window` collisions
 // after a transient of `transient` collisions. 1 in a steady state.
