@@ -42,38 +42,65 @@ int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const {
     return neighbourhood(cell, out, unused);
 }
 
-int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const {
+CellGrid::Axes CellGrid::axes(std::uint32_t cell) const {
     const std::uint32_t x = cx(cell), y = cy(cell);
-    const std::uint32_t xs[3] = {x == 0 ? nx_ - 1 : x - 1, x, x + 1 == nx_ ? 0 : x + 1};
-    const double sx[3] = {x == 0 ? -lx_ : 0.0, 0.0, x + 1 == nx_ ? lx_ : 0.0};
-    std::uint32_t ys[3];
-    double sy[3];
-    int nyn = 0;
+    Axes a{};
+    a.xs[0] = x == 0 ? nx_ - 1 : x - 1;
+    a.xs[1] = x;
+    a.xs[2] = x + 1 == nx_ ? 0 : x + 1;
+    a.sx[0] = x == 0 ? -lx_ : 0.0;
+    a.sx[1] = 0.0;
+    a.sx[2] = x + 1 == nx_ ? lx_ : 0.0;
+    a.ys[1] = y;
+    a.sy[1] = 0.0;
+    a.row_ok[1] = true;
     if (periodic_y_) {
-        ys[nyn] = y == 0 ? ny_ - 1 : y - 1;
-        sy[nyn++] = y == 0 ? -ly_ : 0.0;
-        ys[nyn] = y;
-        sy[nyn++] = 0.0;
-        ys[nyn] = y + 1 == ny_ ? 0 : y + 1;
-        sy[nyn++] = y + 1 == ny_ ? ly_ : 0.0;
+        a.ys[0] = y == 0 ? ny_ - 1 : y - 1;
+        a.sy[0] = y == 0 ? -ly_ : 0.0;
+        a.ys[2] = y + 1 == ny_ ? 0 : y + 1;
+        a.sy[2] = y + 1 == ny_ ? ly_ : 0.0;
+        a.row_ok[0] = a.row_ok[2] = true;
     } else {
-        if (y > 0) {
-            ys[nyn] = y - 1;
-            sy[nyn++] = 0.0;
-        }
-        ys[nyn] = y;
-        sy[nyn++] = 0.0;
-        if (y + 1 < ny_) {
-            ys[nyn] = y + 1;
-            sy[nyn++] = 0.0;
+        a.ys[0] = y - 1;  // unused when y == 0
+        a.ys[2] = y + 1;
+        a.sy[0] = a.sy[2] = 0.0;
+        a.row_ok[0] = y > 0;
+        a.row_ok[2] = y + 1 < ny_;
+    }
+    return a;
+}
+
+int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const {
+    const Axes a = axes(cell);
+    int k = 0;
+    for (int r = 0; r < 3; ++r) {
+        if (!a.row_ok[r]) continue;
+        for (int c = 0; c < 3; ++c) {
+            shift[k] = {a.sx[c], a.sy[r]};
+            out[k++] = index(a.xs[c], a.ys[r]);
         }
     }
+    return k;
+}
+
+int CellGrid::entering(std::uint32_t cell, int dx, int dy, std::uint32_t out[3], Vec2 shift[3]) const {
+    const Axes a = axes(cell);
     int k = 0;
-    for (int a = 0; a < nyn; ++a)
-        for (int b = 0; b < 3; ++b) {
-            shift[k] = {sx[b], sy[a]};
-            out[k++] = index(xs[b], ys[a]);
+    if (dx != 0) {
+        const int c = dx > 0 ? 2 : 0;
+        for (int r = 0; r < 3; ++r) {
+            if (!a.row_ok[r]) continue;
+            shift[k] = {a.sx[c], a.sy[r]};
+            out[k++] = index(a.xs[c], a.ys[r]);
         }
+    } else {
+        const int r = dy > 0 ? 2 : 0;
+        if (!a.row_ok[r]) return 0;
+        for (int c = 0; c < 3; ++c) {
+            shift[k] = {a.sx[c], a.sy[r]};
+            out[k++] = index(a.xs[c], a.ys[r]);
+        }
+    }
     return k;
 }
 

@@ -53,8 +53,22 @@ public:
     // also the periodic offset to add to a position in each of them to get its image next to `cell`.
     int neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const;
     int neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const;
+    // The cells (with their offsets) that a particle just arrived in `cell` has newly in reach:
+    // the far column (dx = +1 or -1, dy = 0) or far row (dx = 0, dy = +1 or -1) of its 3x3
+    // neighbourhood, as seen from `cell`. Up to 3; none beyond a wall. Taken per periodic image,
+    // this is exact for any grid size: the neighbourhood moved by one column or row.
+    int entering(std::uint32_t cell, int dx, int dy, std::uint32_t out[3], Vec2 shift[3]) const;
 
 private:
+    // The 3 columns and up-to-3 rows of the neighbourhood of (x, y), with their periodic offsets;
+    // row_ok[k] is false for a row beyond a wall.
+    struct Axes {
+        std::uint32_t xs[3], ys[3];
+        double sx[3], sy[3];
+        bool row_ok[3];
+    };
+    Axes axes(std::uint32_t cell) const;
+
     double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;
     std::uint32_t nx_ = 0, ny_ = 0;

@@ -50,8 +50,41 @@ void moving_wall_events(const WorldState& s, const Particle& a, double rad, Even
     }
 }
 
+// own_event without gravity and with fixed walls, the common case: straight flight, so at most one
+// exit per axis, and a fixed wall can only be met from the row next to it (cells are at least a
+// diameter high, so the contact height of a disk lies in that row).
+Event own_event_straight(const WorldState& s, const Particle& a) {
+    Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
+    const CellGrid& g = s.grid;
+    const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
+    if (a.v.x > 0.0) {
+        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
+    } else if (a.v.x < 0.0) {
+        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::MinusX};
+    }
+    if (a.v.y > 0.0) {
+        if (s.periodic_y || cy + 1 < g.ny()) {
+            const double t = s.now + std::max(0.0, (g.y_hi(cy) - a.r.y) / a.v.y);
+            if (t < e.time) e = {t, 0, 0, EventKind::CellCross, Exit::PlusY};
+        } else {
+            const double t = s.now + std::max(0.0, (s.ly - s.radius_of[a.species] - a.r.y) / a.v.y);
+            if (t < e.time) e = {t, 0, 0, EventKind::WallTop, Exit::PlusY};
+        }
+    } else if (a.v.y < 0.0) {
+        if (s.periodic_y || cy > 0) {
+            const double t = s.now + std::max(0.0, (g.y_lo(cy) - a.r.y) / a.v.y);
+            if (t < e.time) e = {t, 0, 0, EventKind::CellCross, Exit::MinusY};
+        } else {
+            const double t = s.now + std::max(0.0, (s.radius_of[a.species] - a.r.y) / a.v.y);
+            if (t < e.time) e = {t, 0, 0, EventKind::WallBottom, Exit::MinusY};
+        }
+    }
+    return e;
+}
+
 // Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time.
 Event own_event(const WorldState& s, const Particle& a) {
+    if (s.gravity == 0.0 && !s.moving_walls) return own_event_straight(s, a);
     Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
     const CellGrid& g = s.grid;
     const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
@@ -81,14 +114,14 @@ Event own_event(const WorldState& s, const Particle& a) {
     return e;
 }
 
-// The hot loop: pair tests against every disk of the 3x3 cells. Written out by hand (periodic
+// The hot loop: pair tests against every disk of the given cells. Written out by hand (periodic
 // images from the cell offsets, the self pair rejected by the approach test since dr = 0) because
-// this is where an event-driven code spends most of its time.
+// this is where an event-driven code spends most of its time. A pair is kept only if it precedes
+// the partner's own next event, unless that event is a cell crossing: a crossing rescans only the
+// cells that come into reach, so it would not find this pair again (see dynamics.hpp).
 template <bool kMono, bool kGravity>
-inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, Event& best) {
-    std::uint32_t cells[9];
-    Vec2 shift[9];
-    const int nc = s.grid.neighbourhood(a.cell, cells, shift);
+inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, const std::uint32_t* cells,
+                       const Vec2* shift, int nc, PairCandidate& best) {
     const PairTable* row = &s.pairs[a.species * s.ns];
     const double sigma_mono = row[0].sigma;
     const double now = s.now, g = s.gravity;
@@ -113,34 +146,57 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
             if (dot(dr, dv) >= 0.0) continue;  // receding (or j == i): the common, cheap exit
             const double dt = pair_collision_time(dr, dv, kMono ? sigma_mono : row[b.species].sigma);
             const double tc = now + dt;
-            if (tc < best_t && tc < ev[j].time && j != i) {
+            if (tc < best_t && (tc < ev[j].time || ev[j].kind == EventKind::CellCross) && j != i) {
                 best_t = tc;
                 best_j = j;
             }
         }
     }
-    if (best_j != CellGrid::kNone) best = {best_t, best_j, p[best_j].count, EventKind::Collision, Exit::MinusX};
+    if (best_j != CellGrid::kNone) best = {best_t, best_j, p[best_j].count};
 }
 
+// Branch once per scan, not per pair.
+void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, const Vec2* shift, int nc,
+          PairCandidate& best) {
+    const Particle& a = s.p[i];
+    if (s.gravity > 0.0) {
+        if (s.ns == 1) scan_pairs<true, true>(s, i, a, cells, shift, nc, best);
+        else scan_pairs<false, true>(s, i, a, cells, shift, nc, best);
+    } else {
+        if (s.ns == 1) scan_pairs<true, false>(s, i, a, cells, shift, nc, best);
+        else scan_pairs<false, false>(s, i, a, cells, shift, nc, best);
+    }
+}
+
+// Stores i's next event, the earlier of its own (cell, wall) event and its pair candidate; a
+// collision is also written into the partner's slot when it precedes the partner's own event.
+void schedule(WorldState& s, std::uint32_t i, const Event& own, const PairCandidate& best) {
+    s.cand[i] = best;
+    if (!(best.time < own.time)) {
+        s.ev[i] = own;
+        s.queue.update(i, own.time);
+        return;
+    }
+    s.ev[i] = {best.time, best.partner, best.partner_count, EventKind::Collision, Exit::MinusX};
+    s.queue.update(i, best.time);
+    const std::uint32_t j = best.partner;
+    if (best.time < s.ev[j].time) {
+        s.ev[j] = {best.time, i, s.p[i].count, EventKind::Collision, Exit::MinusX};
+        s.queue.update(j, best.time);
+    }
+}
+
+// Full prediction: own events and every pair of the 3x3 neighbourhood.
 void predict(WorldState& s, std::uint32_t i) {
     Particle& a = s.p[i];
     drift(s, a, s.now);
-    Event best = own_event(s, a);
-    // Branch once per prediction, not per pair.
-    if (s.gravity > 0.0) {
-        if (s.ns == 1) scan_pairs<true, true>(s, i, a, best);
-        else scan_pairs<false, true>(s, i, a, best);
-    } else {
-        if (s.ns == 1) scan_pairs<true, false>(s, i, a, best);
-        else scan_pairs<false, false>(s, i, a, best);
-    }
-    s.ev[i] = best;
-    s.queue.update(i, best.time);
-    if (best.kind == EventKind::Collision) {
-        const std::uint32_t j = best.partner;
-        s.ev[j] = {best.time, i, a.count, EventKind::Collision, Exit::MinusX};
-        s.queue.update(j, best.time);
-    }
+    const Event own = own_event(s, a);
+    std::uint32_t cells[9];
+    Vec2 shift[9];
+    const int nc = s.grid.neighbourhood(a.cell, cells, shift);
+    PairCandidate best;
+    scan(s, i, cells, shift, nc, best);
+    schedule(s, i, own, best);
 }
 
 // Inelastic collapse (infinitely many collisions in a finite time) shows as a disk colliding
@@ -278,7 +334,22 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     a.cell = g.index(x, y);
     s.grid.insert(i, a.cell);
     ++s.counters.cell_crossings;
-    predict(s, i);
+    // The trajectory is unchanged, so the pairs of the cells still in reach were all tested at the
+    // last scan, and the best of them is the stored candidate, as long as its partner has not
+    // changed course since. Then only the cells coming into reach need testing.
+    const PairCandidate kept = s.cand[i];
+    if (kept.partner != PairCandidate::kNoPartner && s.p[kept.partner].count != kept.partner_count) {
+        predict(s, i);
+        return;
+    }
+    const int dx = exit == Exit::PlusX ? 1 : exit == Exit::MinusX ? -1 : 0;
+    const int dy = exit == Exit::PlusY ? 1 : exit == Exit::MinusY ? -1 : 0;
+    std::uint32_t cells[3];
+    Vec2 shift[3];
+    const int nc = g.entering(a.cell, dx, dy, cells, shift);
+    PairCandidate best = kept;
+    scan(s, i, cells, shift, nc, best);
+    schedule(s, i, own_event(s, a), best);
 }
 
 // One white-noise kick: a Gaussian velocity change to one disk chosen uniformly, then the next

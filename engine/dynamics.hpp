@@ -1,17 +1,27 @@
 #pragma once
 // The event loop on a WorldState: prediction, and resolution of the next event. Internal.
 //
-// Design note (one future event per particle, lazy invalidation). Each particle i holds one
-// event ev[i] (the earliest thing it will do given everyone's current trajectories), and the
-// calendar is keyed by these times. Prediction of i scans its 3x3 cells; a pair collision with j
-// is only taken if it precedes j's own next event, and then it is written into both slots (the
-// partner's old event, if any, is left to go stale). A collision event stores the partner's
-// collision counter; when popped with a changed counter it is stale and the particle is simply
-// re-predicted. This is exact because a particle's stored event time is a lower bound of
-// everything it can do that nobody else has reported: its own wall and cell times were candidates
-// when it was predicted, and any particle whose trajectory changes re-predicts and overrides its
-// neighbours' events when it finds an earlier collision with them.
-
+// Design note (one future event per particle, lazy invalidation, partial rescans). Each particle i
+// holds one event ev[i] (the earliest thing it will do given everyone's current trajectories) and
+// the calendar is keyed by these times. A full prediction of i scans its 3x3 cells. A pair with j
+// is kept only if it precedes j's own next event or j's next event is a cell crossing; the best
+// kept pair is remembered as i's candidate, and when it precedes i's own cell/wall event it becomes
+// ev[i] and is also written into j's slot if earlier than j's event (j's old event is left to go
+// stale). A collision event stores the partner's collision counter; popped with a changed counter
+// it is stale and the particle is re-predicted in full.
+//
+// A cell crossing does not change the trajectory, so it rescans only the row or column of cells
+// that comes into reach and keeps the candidate, unless the candidate's partner has changed course
+// (then it rescans in full). Why no collision is lost, for the earliest contact (i, j) at t*: take
+// the later of (a) the last velocity change of i or j and (b) the last time they came into each
+// other's reach. At that moment the particle that changed course, or the one that crossed into
+// reach, tested the pair with both final trajectories. It either kept the pair (so its candidate,
+// and its event, are at most t*) or rejected it because the other's next event, before t*, is not
+// a crossing: then the other rescans in full before t* and the argument repeats. A kept candidate
+// survives partial rescans; if its partner changes course, the candidate's event is stale or the
+// next crossing sees the changed counter, and both rescan in full before t*. Pair rejection against
+// a crossing is what the partial rescan must never rely on: the crossing would not look again.
+//
 #include <cstdint>
 
 #include "engine/world_state.hpp"

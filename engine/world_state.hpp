@@ -10,6 +10,7 @@
 #include "engine/kernels/collision_law.hpp"
 #include "engine/kernels/free_flight.hpp"
 #include "engine/kernels/moving_wall.hpp"
+#include "engine/kernels/pair_time.hpp"
 #include "engine/records.hpp"
 #include "engine/rng.hpp"
 #include "engine/snapshot.hpp"
@@ -50,6 +51,16 @@ struct Event {
     Exit exit = Exit::MinusX;
 };
 
+// The earliest pair collision a particle found in its last scan of its neighbourhood (kept even
+// when a cell crossing comes first), so that the scan after a crossing need only look at the
+// cells that just came into reach. Valid while the partner's collision counter is unchanged.
+struct PairCandidate {
+    double time = kNever;
+    std::uint32_t partner = kNoPartner;
+    std::uint32_t partner_count = 0;
+    static constexpr std::uint32_t kNoPartner = 0xffffffffu;
+};
+
 struct PairTable {
     double sigma = 1.0;        // (sigma_i + sigma_j) / 2
     PairParams law;
@@ -67,6 +78,7 @@ struct WorldState {
 
     std::vector<Particle> p;
     std::vector<Event> ev;
+    std::vector<PairCandidate> cand;     // per slot, see PairCandidate
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
@@ -77,8 +89,8 @@ struct WorldState {
     std::vector<double> last_collision;  // per slot: time of the disk's previous collision
     std::vector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
     double now = 0.0;
-    std::uint64_t next_sort_event = 0;
-    std::uint64_t events_at_same_time = 0;  // consecutive events that did not advance the clock  // counters.events at which slots are next sorted by cell
+    std::uint64_t next_sort_event = 0;      // counters.events at which slots are next sorted by cell
+    std::uint64_t events_at_same_time = 0;  // consecutive events that did not advance the clock
     Counters counters;
     std::vector<EventObserver*> observers;
 
