@@ -11,10 +11,9 @@ constexpr double kPerBucket = 3.0;
 }  // namespace
 
 void EventQueue::reset(std::size_t n) {
-    time_.assign(n, kInf);
-    where_.assign(n, kNil);
+    node_.assign(n, Node{});
     nb_ = static_cast<std::uint32_t>(std::max<std::size_t>(n, 16));
-    buckets_.reset(nb_ + 1, n);
+    head_.assign(nb_ + 1, kNil);
     width_ = 1.0;
     cur_ = 0;
     year_end_ = nb_;
@@ -33,20 +32,27 @@ std::uint32_t EventQueue::bucket_for(double t) const {
 }
 
 void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
-    buckets_.push_front(id, bucket);
-    where_[id] = bucket;
+    Node& e = node_[id];
+    const std::uint32_t h = head_[bucket];
+    e.next = h;
+    e.prev = kNil;
+    e.bucket = bucket;
+    if (h != kNil) node_[h].prev = id;
+    head_[bucket] = id;
     if (bucket != nb_) ++in_ring_;
 }
 
 void EventQueue::unlink(std::uint32_t id) {
-    const std::uint32_t b = where_[id];
-    buckets_.remove(id, b);
-    if (b != nb_) --in_ring_;
+    const Node& e = node_[id];
+    if (e.prev != kNil) node_[e.prev].next = e.next;
+    else head_[e.bucket] = e.next;
+    if (e.next != kNil) node_[e.next].prev = e.prev;
+    if (e.bucket != nb_) --in_ring_;
 }
 
 void EventQueue::update(std::uint32_t id, double time) {
     unlink(id);
-    time_[id] = time;
+    node_[id].time = time;
     link(id, bucket_for(time));
     if (!min_valid_) return;
     if (id == min_id_) min_valid_ = false;  // the minimum's key changed (usually it grew)
@@ -57,8 +63,8 @@ void EventQueue::tune(double now) {
     // Mean time ahead of the finite keys = N / (event rate): choose w for kPerBucket per bucket.
     double sum = 0.0;
     std::size_t finite = 0;
-    for (double t : time_)
-        if (t < kInf) {
+    for (const Node& e : node_)
+        if (const double t = e.time; t < kInf) {
             sum += t - now;
             ++finite;
         }
@@ -71,10 +77,8 @@ void EventQueue::tune(double now) {
 }
 
 void EventQueue::assign(const std::vector<double>& keys) {
-    time_ = keys;
-    buckets_.clear();
-    in_ring_ = 0;
-    for (std::uint32_t id = 0; id < time_.size(); ++id) link(id, bucket_for(time_[id]));
+    for (std::size_t id = 0; id < node_.size(); ++id) node_[id].time = keys[id];
+    relink_all();
     min_valid_ = false;
 }
 
@@ -82,10 +86,10 @@ void EventQueue::start_year(std::uint64_t first_bucket) {
     cur_ = first_bucket;
     year_end_ = cur_ + nb_;
     // Pull every overflow entry that now falls inside the ring.
-    std::uint32_t id = buckets_.head(nb_);
+    std::uint32_t id = head_[nb_];
     while (id != kNil) {
-        const std::uint32_t nxt = buckets_.next(id);
-        const std::uint32_t b = bucket_for(time_[id]);
+        const std::uint32_t nxt = node_[id].next;
+        const std::uint32_t b = bucket_for(node_[id].time);
         if (b != nb_) {
             unlink(id);
             link(id, b);
@@ -98,12 +102,16 @@ void EventQueue::retune(double width) {
     // Keep time / width below 2^45 so bucket numbers stay exact in a double (and far from the
     // uint64 range): with buckets any narrower, simultaneous-looking events just share one.
     width_ = std::max(width, std::max(std::abs(last_min_time_), 1.0) * 0x1p-45);
-    buckets_.clear();
-    in_ring_ = 0;
     const double q = std::floor(last_min_time_ / width_);
     cur_ = static_cast<std::uint64_t>(std::max(q, 0.0));
     year_end_ = cur_ + nb_;
-    for (std::uint32_t id = 0; id < time_.size(); ++id) link(id, bucket_for(time_[id]));
+    relink_all();
+}
+
+void EventQueue::relink_all() {
+    std::fill(head_.begin(), head_.end(), kNil);
+    in_ring_ = 0;
+    for (std::uint32_t id = 0; id < node_.size(); ++id) link(id, bucket_for(node_[id].time));
 }
 
 void EventQueue::find_min() {
@@ -111,37 +119,38 @@ void EventQueue::find_min() {
         if (in_ring_ == 0) {
             // Nothing inside the ring: jump straight to the earliest overflow entry.
             std::uint32_t best = kNil;
-            for (std::uint32_t id = buckets_.head(nb_); id != kNil; id = buckets_.next(id))
+            for (std::uint32_t id = head_[nb_]; id != kNil; id = node_[id].next)
                 if (best == kNil || before(id, best)) best = id;
-            if (best == kNil || time_[best] == kInf) {
+            if (best == kNil || node_[best].time == kInf) {
                 min_id_ = best == kNil ? 0 : best;
                 min_valid_ = true;
                 return;
             }
             // The ring ran dry: the buckets are too narrow for the present event rate.
-            tune(time_[best]);
-            if (in_ring_ == 0) start_year(static_cast<std::uint64_t>(std::max(std::floor(time_[best] / width_), 0.0)));
+            const double t_best = node_[best].time;
+            tune(t_best);
+            if (in_ring_ == 0) start_year(static_cast<std::uint64_t>(std::max(std::floor(t_best / width_), 0.0)));
             continue;
         }
         std::uint32_t best = kNil;
         std::size_t count = 0;
         double latest = -kInf;
-        for (std::uint32_t id = buckets_.head(static_cast<std::uint32_t>(cur_ % nb_)); id != kNil; id = buckets_.next(id), ++count) {
+        for (std::uint32_t id = head_[cur_ % nb_]; id != kNil; id = node_[id].next, ++count) {
             if (best == kNil || before(id, best)) best = id;
-            latest = std::max(latest, time_[id]);
+            latest = std::max(latest, node_[id].time);
         }
         // Only when the entries are spread in time: narrowing cannot split simultaneous events.
-        if (static_cast<double>(count) > 16.0 * kPerBucket && latest - time_[best] > 1e-3 * width_) {
+        if (static_cast<double>(count) > 16.0 * kPerBucket && latest - node_[best].time > 1e-3 * width_) {
             // Far too full (the rate rose sharply): narrow the buckets now rather than at year end.
-            last_min_time_ = time_[best];
+            last_min_time_ = node_[best].time;
             retune(width_ * kPerBucket / static_cast<double>(count));
             continue;
         }
         if (best != kNil) {
             min_id_ = best;
             min_valid_ = true;
-            if (time_[best] != last_min_time_) ++pops_in_year_;
-            last_min_time_ = time_[best];
+            if (node_[best].time != last_min_time_) ++pops_in_year_;
+            last_min_time_ = node_[best].time;
             return;
         }
         // Current bucket empty: move on. At the end of a year, re-tune if the year held far more
@@ -161,10 +170,10 @@ void EventQueue::find_min() {
 
 bool EventQueue::valid() const {
     std::size_t ring = 0;
-    std::vector<char> seen(time_.size(), 0);
+    std::vector<char> seen(node_.size(), 0);
     for (std::uint32_t b = 0; b <= nb_; ++b)
-        for (std::uint32_t id = buckets_.head(b), prev = kNil; id != kNil; prev = id, id = buckets_.next(id)) {
-            if (id >= time_.size() || seen[id] || where_[id] != b || buckets_.prev(id) != prev) return false;
+        for (std::uint32_t id = head_[b], prev = kNil; id != kNil; prev = id, id = node_[id].next) {
+            if (id >= node_.size() || seen[id] || node_[id].bucket != b || node_[id].prev != prev) return false;
             seen[id] = 1;
             if (b != nb_) ++ring;
         }

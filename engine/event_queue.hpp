@@ -13,6 +13,9 @@
 // grow with N. Ties are broken by particle index, so the order of simultaneous events is
 // deterministic.
 //
+// Each slot's key, bucket and list links sit together in one 32-byte node, so an update touches
+// one cache line for the slot and one per list neighbour (separate arrays cost four).
+//
 // Contract: reset(n) gives n slots at +infinity; update(i, t) sets slot i's key (t >= the time of
 // the last popped minimum); top() is the slot with the smallest (time, index); tune(now) picks the
 // bucket width from the keys present (call it after filling the calendar).
@@ -21,7 +24,6 @@
 #include <limits>
 #include <vector>
 
-#include "engine/intrusive_lists.hpp"
 
 namespace vg {
 
@@ -36,16 +38,22 @@ public:
         if (!min_valid_) find_min();
         return min_id_;
     }
-    double top_time() { return time_[top()]; }
-    double time_of(std::uint32_t id) const { return time_[id]; }
-    std::size_t size() const { return time_.size(); }
+    double top_time() { return node_[top()].time; }
+    double time_of(std::uint32_t id) const { return node_[id].time; }
+    std::size_t size() const { return node_.size(); }
     bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
     double bucket_width() const { return width_; }
 
 private:
-    static constexpr std::uint32_t kNil = IntrusiveLists::kNone;
+    static constexpr std::uint32_t kNil = 0xffffffffu;
+    struct alignas(32) Node {
+        double time = std::numeric_limits<double>::infinity();
+        std::uint32_t next = kNil, prev = kNil;  // neighbours in the bucket's list
+        std::uint32_t bucket = kNil;             // ring index, or nb_ for overflow
+    };
     bool before(std::uint32_t a, std::uint32_t b) const {
-        return time_[a] < time_[b] || (time_[a] == time_[b] && a < b);
+        const double ta = node_[a].time, tb = node_[b].time;
+        return ta < tb || (ta == tb && a < b);
     }
     std::uint32_t bucket_for(double t) const;  // ring index, or nb_ for overflow
     void link(std::uint32_t id, std::uint32_t bucket);
@@ -53,10 +61,10 @@ private:
     void find_min();
     void start_year(std::uint64_t first_bucket);
     void retune(double width);
+    void relink_all();  // every slot into the bucket of its key
 
-    std::vector<double> time_;
-    IntrusiveLists buckets_;            // nb_ ring buckets + 1 overflow list
-    std::vector<std::uint32_t> where_;  // slot -> its bucket
+    std::vector<Node> node_;            // per slot
+    std::vector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list
     std::uint32_t nb_ = 1;
     double width_ = 1.0;
     std::uint64_t cur_ = 0;            // absolute index of the current bucket
