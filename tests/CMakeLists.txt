@@ -13,6 +13,7 @@ function(vibrogas_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(benchmarks)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/observables/CMakeLists.txt)
   add_subdirectory(observables)
 endif()
