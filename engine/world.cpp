@@ -94,6 +94,7 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
         a.cell = s.grid.cell_at(a.r);
         s.grid.insert(i, a.cell);
     }
+    init = InitialState{};  // release the start's arrays before the calendar and sort allocate theirs
     s.last_collision.assign(n, -kNever);
     s.streak.assign(n, 0);
     // One extra calendar slot, after the particles, holds the next driving kick.
