@@ -38,12 +38,11 @@ std::uint32_t CellGrid::cell_at(Vec2 r) const {
 }
 
 int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const {
-    Vec2 unused[9];
+    CellOffset unused[9];
     return neighbourhood(cell, out, unused);
 }
 
-CellGrid::Axes CellGrid::axes(std::uint32_t cell) const {
-    const std::uint32_t x = cx(cell), y = cy(cell);
+CellGrid::Axes CellGrid::axes(std::uint32_t x, std::uint32_t y) const {
     Axes a{};
     a.xs[0] = x == 0 ? nx_ - 1 : x - 1;
     a.xs[1] = x;
@@ -70,8 +69,22 @@ CellGrid::Axes CellGrid::axes(std::uint32_t cell) const {
     return a;
 }
 
-int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const {
-    const Axes a = axes(cell);
+int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], CellOffset shift[9]) const {
+    return neighbourhood(cx(cell), cy(cell), out, shift);
+}
+
+int CellGrid::neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[9], CellOffset shift[9]) const {
+    if (x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_) {  // interior: no wrap, no wall, no offsets
+        const std::uint32_t c = index(x, y);
+        const std::uint32_t rows[3] = {c - nx_, c, c + nx_};
+        for (int r = 0; r < 3; ++r)
+            for (int d = 0; d < 3; ++d) {
+                out[3 * r + d] = rows[r] + static_cast<std::uint32_t>(d) - 1;
+                shift[3 * r + d] = {0.0, 0.0};
+            }
+        return 9;
+    }
+    const Axes a = axes(x, y);
     int k = 0;
     for (int r = 0; r < 3; ++r) {
         if (!a.row_ok[r]) continue;
@@ -83,8 +96,20 @@ int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift
     return k;
 }
 
-int CellGrid::entering(std::uint32_t cell, int dx, int dy, std::uint32_t out[3], Vec2 shift[3]) const {
-    const Axes a = axes(cell);
+int CellGrid::entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::uint32_t out[3],
+                       CellOffset shift[3]) const {
+    if (x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_) {  // interior: no wrap, no wall, no offsets
+        const std::uint32_t c = index(x, y);
+        // The far column (x + dx, rows y-1..y+1) or the far row (y + dy, columns x-1..x+1).
+        const std::uint32_t centre = dx != 0 ? c + static_cast<std::uint32_t>(dx) : c + (dy > 0 ? nx_ : 0u - nx_);
+        const std::uint32_t step = dx != 0 ? nx_ : 1u;
+        for (int k = 0; k < 3; ++k) {
+            out[k] = centre + static_cast<std::uint32_t>(k - 1) * step;
+            shift[k] = {0.0, 0.0};
+        }
+        return 3;
+    }
+    const Axes a = axes(x, y);
     int k = 0;
     if (dx != 0) {
         const int c = dx > 0 ? 2 : 0;

@@ -20,6 +20,12 @@
 
 namespace vg {
 
+// Periodic offset of a neighbour cell: add it to a position there to get the image next to the
+// centre cell. No default member values, so the per-event arrays of them cost no stores.
+struct CellOffset {
+    double x, y;
+};
+
 class CellGrid {
 public:
     static constexpr std::uint32_t kNone = IntrusiveLists::kNone;
@@ -52,12 +58,14 @@ public:
     // The up-to-9 distinct cells around `cell` (itself included); returns how many. With `shift`,
     // also the periodic offset to add to a position in each of them to get its image next to `cell`.
     int neighbourhood(std::uint32_t cell, std::uint32_t out[9]) const;
-    int neighbourhood(std::uint32_t cell, std::uint32_t out[9], Vec2 shift[9]) const;
-    // The cells (with their offsets) that a particle just arrived in `cell` has newly in reach:
+    int neighbourhood(std::uint32_t cell, std::uint32_t out[9], CellOffset shift[9]) const;
+    // The same for the cell at column x, row y (the event loop has them at hand: no division).
+    int neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[9], CellOffset shift[9]) const;
+    // The cells (with their offsets) that a particle just arrived in cell (x, y) has newly in reach:
     // the far column (dx = +1 or -1, dy = 0) or far row (dx = 0, dy = +1 or -1) of its 3x3
     // neighbourhood, as seen from `cell`. Up to 3; none beyond a wall. Taken per periodic image,
     // this is exact for any grid size: the neighbourhood moved by one column or row.
-    int entering(std::uint32_t cell, int dx, int dy, std::uint32_t out[3], Vec2 shift[3]) const;
+    int entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::uint32_t out[3], CellOffset shift[3]) const;
 
 private:
     // The 3 columns and up-to-3 rows of the neighbourhood of (x, y), with their periodic offsets;
@@ -67,7 +75,7 @@ private:
         double sx[3], sy[3];
         bool row_ok[3];
     };
-    Axes axes(std::uint32_t cell) const;
+    Axes axes(std::uint32_t x, std::uint32_t y) const;
 
     double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;

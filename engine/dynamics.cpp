@@ -53,10 +53,9 @@ void moving_wall_events(const WorldState& s, const Particle& a, double rad, Even
 // own_event without gravity and with fixed walls, the common case: straight flight, so at most one
 // exit per axis, and a fixed wall can only be met from the row next to it (cells are at least a
 // diameter high, so the contact height of a disk lies in that row).
-Event own_event_straight(const WorldState& s, const Particle& a) {
+inline Event own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
     Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
     const CellGrid& g = s.grid;
-    const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
     if (a.v.x > 0.0) {
         e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
     } else if (a.v.x < 0.0) {
@@ -82,12 +81,11 @@ Event own_event_straight(const WorldState& s, const Particle& a) {
     return e;
 }
 
-// Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time.
-Event own_event(const WorldState& s, const Particle& a) {
-    if (s.gravity == 0.0 && !s.moving_walls) return own_event_straight(s, a);
+// own_event under gravity or with a moving wall.
+[[gnu::noinline]] Event own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
+                                         std::uint32_t cy) {
     Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
     const CellGrid& g = s.grid;
-    const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
     if (a.v.x > 0.0) {
         e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
     } else if (a.v.x < 0.0) {
@@ -114,6 +112,13 @@ Event own_event(const WorldState& s, const Particle& a) {
     return e;
 }
 
+// Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time;
+// (cx, cy) is its cell.
+inline Event own_event(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
+    if (s.gravity == 0.0 && !s.moving_walls) return own_event_straight(s, a, cx, cy);
+    return own_event_curved(s, a, cx, cy);
+}
+
 // The hot loop: pair tests against every disk of the given cells. Written out by hand (periodic
 // images from the cell offsets, the self pair rejected by the approach test since dr = 0) because
 // this is where an event-driven code spends most of its time. A pair is kept only if it precedes
@@ -121,7 +126,7 @@ Event own_event(const WorldState& s, const Particle& a) {
 // cells that come into reach, so it would not find this pair again (see dynamics.hpp).
 template <bool kMono, bool kGravity>
 inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, const std::uint32_t* cells,
-                       const Vec2* shift, int nc, PairCandidate& best) {
+                       const CellOffset* shift, int nc, PairCandidate& best) {
     const PairTable* row = &s.pairs[a.species * s.ns];
     const double sigma_mono = row[0].sigma;
     const double now = s.now, g = s.gravity;
@@ -156,7 +161,7 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
 }
 
 // Branch once per scan, not per pair.
-void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, const Vec2* shift, int nc,
+void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, const CellOffset* shift, int nc,
           PairCandidate& best) {
     const Particle& a = s.p[i];
     if (s.gravity > 0.0) {
@@ -190,10 +195,11 @@ void schedule(WorldState& s, std::uint32_t i, const Event& own, const PairCandid
 void predict(WorldState& s, std::uint32_t i) {
     Particle& a = s.p[i];
     drift(s, a, s.now);
-    const Event own = own_event(s, a);
+    const std::uint32_t cx = s.grid.cx(a.cell), cy = s.grid.cy(a.cell);
+    const Event own = own_event(s, a, cx, cy);
     std::uint32_t cells[9];
-    Vec2 shift[9];
-    const int nc = s.grid.neighbourhood(a.cell, cells, shift);
+    CellOffset shift[9];
+    const int nc = s.grid.neighbourhood(cx, cy, cells, shift);
     PairCandidate best;
     scan(s, i, cells, shift, nc, best);
     schedule(s, i, own, best);
@@ -345,11 +351,11 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     const int dx = exit == Exit::PlusX ? 1 : exit == Exit::MinusX ? -1 : 0;
     const int dy = exit == Exit::PlusY ? 1 : exit == Exit::MinusY ? -1 : 0;
     std::uint32_t cells[3];
-    Vec2 shift[3];
-    const int nc = g.entering(a.cell, dx, dy, cells, shift);
+    CellOffset shift[3];
+    const int nc = g.entering(x, y, dx, dy, cells, shift);
     PairCandidate best = kept;
     scan(s, i, cells, shift, nc, best);
-    schedule(s, i, own_event(s, a), best);
+    schedule(s, i, own_event(s, a, x, y), best);
 }
 
 // One white-noise kick: a Gaussian velocity change to one disk chosen uniformly, then the next
@@ -378,11 +384,7 @@ void resolve_kick(WorldState& s) {
 
 // Events that no longer move the clock (a disk resting on a floor under gravity, bouncing at zero
 // height; a grazing pair rounding both ways) would repeat forever: stop with a message instead.
-void check_clock_advances(WorldState& s, double t, std::uint32_t slot) {
-    if (t > s.now) {
-        s.events_at_same_time = 0;
-        return;
-    }
+[[gnu::noinline, gnu::cold]] void clock_did_not_advance(WorldState& s, std::uint32_t slot) {
     if (++s.events_at_same_time < 1000 + 10 * static_cast<std::uint64_t>(s.p.size())) return;
     std::ostringstream os;
     os.precision(17);
@@ -393,6 +395,11 @@ void check_clock_advances(WorldState& s, double t, std::uint32_t slot) {
           "followed by hard-disk dynamics (give it a bounce velocity, use a vibrating floor, or lower "
           "the inelasticity)";
     throw EngineError(os.str());
+}
+
+inline void check_clock_advances(WorldState& s, double t, std::uint32_t slot) {
+    if (t > s.now) s.events_at_same_time = 0;
+    else clock_did_not_advance(s, slot);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "engine/event_queue.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace vg {
@@ -12,9 +13,9 @@ constexpr double kPerBucket = 3.0;
 
 void EventQueue::reset(std::size_t n) {
     node_.assign(n, Node{});
-    nb_ = static_cast<std::uint32_t>(std::max<std::size_t>(n, 16));
+    nb_ = std::bit_ceil(static_cast<std::uint32_t>(std::max<std::size_t>(n, 16)));  // a mask, not a division
     head_.assign(nb_ + 1, kNil);
-    width_ = 1.0;
+    width_ = inv_width_ = 1.0;
     cur_ = 0;
     year_end_ = nb_;
     in_ring_ = 0;
@@ -25,10 +26,10 @@ void EventQueue::reset(std::size_t n) {
 }
 
 std::uint32_t EventQueue::bucket_for(double t) const {
-    const double q = std::floor(t / width_);
+    const double q = bucket_number(t);
     if (!(q < static_cast<double>(year_end_))) return nb_;  // later than the ring (or infinite)
     const auto b = std::max(static_cast<std::uint64_t>(std::max(q, 0.0)), cur_);
-    return static_cast<std::uint32_t>(b % nb_);
+    return static_cast<std::uint32_t>(b & (nb_ - 1));
 }
 
 void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
@@ -102,7 +103,8 @@ void EventQueue::retune(double width) {
     // Keep time / width below 2^45 so bucket numbers stay exact in a double (and far from the
     // uint64 range): with buckets any narrower, simultaneous-looking events just share one.
     width_ = std::max(width, std::max(std::abs(last_min_time_), 1.0) * 0x1p-45);
-    const double q = std::floor(last_min_time_ / width_);
+    inv_width_ = 1.0 / width_;
+    const double q = bucket_number(last_min_time_);
     cur_ = static_cast<std::uint64_t>(std::max(q, 0.0));
     year_end_ = cur_ + nb_;
     relink_all();
@@ -129,13 +131,13 @@ void EventQueue::find_min() {
             // The ring ran dry: the buckets are too narrow for the present event rate.
             const double t_best = node_[best].time;
             tune(t_best);
-            if (in_ring_ == 0) start_year(static_cast<std::uint64_t>(std::max(std::floor(t_best / width_), 0.0)));
+            if (in_ring_ == 0) start_year(static_cast<std::uint64_t>(std::max(bucket_number(t_best), 0.0)));
             continue;
         }
         std::uint32_t best = kNil;
         std::size_t count = 0;
         double latest = -kInf;
-        for (std::uint32_t id = head_[cur_ % nb_]; id != kNil; id = node_[id].next, ++count) {
+        for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != kNil; id = node_[id].next, ++count) {
             if (best == kNil || before(id, best)) best = id;
             latest = std::max(latest, node_[id].time);
         }

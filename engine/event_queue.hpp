@@ -20,6 +20,7 @@
 // the last popped minimum); top() is the slot with the smallest (time, index); tune(now) picks the
 // bucket width from the keys present (call it after filling the calendar).
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -56,6 +57,9 @@ private:
         return ta < tb || (ta == tb && a < b);
     }
     std::uint32_t bucket_for(double t) const;  // ring index, or nb_ for overflow
+    // Absolute bucket number of a time. Every bucket decision goes through this one function, so
+    // it is monotonic in t, which is all the calendar's ordering needs.
+    double bucket_number(double t) const { return std::floor(t * inv_width_); }
     void link(std::uint32_t id, std::uint32_t bucket);
     void unlink(std::uint32_t id);
     void find_min();
@@ -65,8 +69,9 @@ private:
 
     std::vector<Node> node_;            // per slot
     std::vector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list
-    std::uint32_t nb_ = 1;
+    std::uint32_t nb_ = 1;             // ring size, a power of two
     double width_ = 1.0;
+    double inv_width_ = 1.0;
     std::uint64_t cur_ = 0;            // absolute index of the current bucket
     std::uint64_t year_end_ = 0;       // first absolute bucket beyond the ring
     std::size_t in_ring_ = 0;          // entries in ring buckets (not in overflow)
