@@ -173,8 +173,7 @@ void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, cons
     }
 }
 
-// Stores i's next event, the earlier of its own (cell, wall) event and its pair candidate; a
-// collision is also written into the partner's slot when it precedes the partner's own event.
+// Stores i's next event, the earlier of its own (cell, wall) event and its pair candidate.
 void schedule(WorldState& s, std::uint32_t i, const Event& own, const PairCandidate& best) {
     s.cand[i] = best;
     if (!(best.time < own.time)) {
@@ -184,11 +183,6 @@ void schedule(WorldState& s, std::uint32_t i, const Event& own, const PairCandid
     }
     s.ev[i] = {best.time, best.partner, best.partner_count, EventKind::Collision, Exit::MinusX};
     s.queue.update(i, best.time);
-    const std::uint32_t j = best.partner;
-    if (best.time < s.ev[j].time) {
-        s.ev[j] = {best.time, i, s.p[i].count, EventKind::Collision, Exit::MinusX};
-        s.queue.update(j, best.time);
-    }
 }
 
 // Full prediction: own events and every pair of the 3x3 neighbourhood.

@@ -6,9 +6,10 @@
 // the calendar is keyed by these times. A full prediction of i scans its 3x3 cells. A pair with j
 // is kept only if it precedes j's own next event or j's next event is a cell crossing; the best
 // kept pair is remembered as i's candidate, and when it precedes i's own cell/wall event it becomes
-// ev[i] and is also written into j's slot if earlier than j's event (j's old event is left to go
-// stale). A collision event stores the partner's collision counter; popped with a changed counter
-// it is stale and the particle is re-predicted in full.
+// ev[i]. Nothing is written into j's slot: when i's event comes, the collision re-predicts both
+// (writing it there too was measured to cost 4-6% of the instructions for no fewer stale events).
+// A collision event stores the partner's collision counter; popped with a changed counter it is
+// stale and the particle is re-predicted in full.
 //
 // A cell crossing does not change the trajectory, so it rescans only the row or column of cells
 // that comes into reach and keeps the candidate, unless the candidate's partner has changed course
