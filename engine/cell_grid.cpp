@@ -21,7 +21,9 @@ void CellGrid::build(double lx, double y_min, double y_max, bool periodic_y, dou
     ly_ = ly;
     y0_ = y_min;
     periodic_y_ = periodic_y;
-    // Periodic directions need three distinct cells so the 3x3 neighbourhood has no repeats.
+    // Periodic directions get three cells where they fit, so a neighbourhood seldom holds a cell twice.
+    // Fewer (a box 3 diameters wide can round down to 2 cells) are still exact: neighbourhoods and
+    // the entering row are built per periodic image, so a cell met twice is met at two offsets.
     nx_ = cells_along(lx, side_min, side_target, 3);
     ny_ = cells_along(ly, side_min, side_target, periodic_y ? 3 : 1);
     cw_ = lx / nx_;
