@@ -25,6 +25,8 @@
 #include <limits>
 #include <vector>
 
+#include "engine/huge_page_allocator.hpp"
+
 
 namespace vg {
 
@@ -67,8 +69,8 @@ private:
     void retune(double width);
     void relink_all();  // every slot into the bucket of its key
 
-    std::vector<Node> node_;            // per slot
-    std::vector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list
+    BigVector<Node> node_;            // per slot
+    BigVector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list
     std::uint32_t nb_ = 1;             // ring size, a power of two
     double width_ = 1.0;
     double inv_width_ = 1.0;

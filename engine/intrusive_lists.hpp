@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/huge_page_allocator.hpp"
+
 namespace vg {
 
 class IntrusiveLists {
@@ -41,7 +43,7 @@ public:
     const std::uint32_t* next_data() const { return next_.data(); }
 
 private:
-    std::vector<std::uint32_t> head_, next_, prev_;
+    BigVector<std::uint32_t> head_, next_, prev_;
 };
 
 }  // namespace vg

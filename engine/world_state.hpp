@@ -7,6 +7,7 @@
 
 #include "engine/cell_grid.hpp"
 #include "engine/event_queue.hpp"
+#include "engine/huge_page_allocator.hpp"
 #include "engine/kernels/collision_law.hpp"
 #include "engine/kernels/free_flight.hpp"
 #include "engine/kernels/moving_wall.hpp"
@@ -76,9 +77,9 @@ struct WorldState {
     std::vector<PairTable> pairs;       // ns x ns
     std::size_t ns = 1;
 
-    std::vector<Particle> p;
-    std::vector<Event> ev;
-    std::vector<PairCandidate> cand;     // per slot, see PairCandidate
+    BigVector<Particle> p;
+    BigVector<Event> ev;
+    BigVector<PairCandidate> cand;     // per slot, see PairCandidate
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
@@ -86,8 +87,8 @@ struct WorldState {
     std::uint32_t drive_slot = 0;        // calendar slot of the driving kicks (= N), if driven
     double next_kick = 0.0;
     std::uint64_t kicks = 0;
-    std::vector<double> last_collision;  // per slot: time of the disk's previous collision
-    std::vector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
+    BigVector<double> last_collision;  // per slot: time of the disk's previous collision
+    BigVector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
     double now = 0.0;
     std::uint64_t next_sort_event = 0;      // counters.events at which slots are next sorted by cell
     std::uint64_t events_at_same_time = 0;  // consecutive events that did not advance the clock
