@@ -31,7 +31,7 @@ inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
 
 // Wall events when at least one wall moves: fixed walls as usual, sinusoidal ones by the root search
 // of moving_wall.hpp up to the particle's other events, or 16 wall periods ahead (then a Recheck).
-void moving_wall_events(const WorldState& s, const Particle& a, double rad, Event& e) {
+void moving_wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e) {
     const EventKind kinds[2] = {EventKind::WallBottom, EventKind::WallTop};
     const Exit exits[2] = {Exit::MinusY, Exit::PlusY};
     for (int side = 0; side < 2; ++side) {
@@ -40,73 +40,73 @@ void moving_wall_events(const WorldState& s, const Particle& a, double rad, Even
             const double horizon = s.now + 16.0 / s.sine[side].frequency;  // searched ahead at most
             const double limit = std::min(e.time, horizon);
             t = sine_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sine[side], side == 0 ? 1.0 : -1.0, limit);
-            if (t == kNever && e.time > horizon) e = {horizon, 0, 0, EventKind::Recheck, Exit::MinusX};
+            if (t == kNever && e.time > horizon) e = {horizon, EventKind::Recheck, Exit::MinusX};
             if (t != kNever) t -= s.now;
         } else {
             t = side == 0 ? bottom_wall_time(a.r.y, a.v.y, rad, s.gravity)
                           : top_wall_time(a.r.y, a.v.y, s.ly - rad, s.gravity);
         }
-        if (s.now + t < e.time) e = {s.now + t, 0, 0, kinds[side], exits[side]};
+        if (s.now + t < e.time) e = {s.now + t, kinds[side], exits[side]};
     }
 }
 
 // own_event without gravity and with fixed walls, the common case: straight flight, so at most one
 // exit per axis, and a fixed wall can only be met from the row next to it (cells are at least a
 // diameter high, so the contact height of a disk lies in that row).
-inline Event own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
-    Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
+inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
+    OwnEvent e{kNever, EventKind::None, Exit::MinusX};
     const CellGrid& g = s.grid;
     if (a.v.x > 0.0) {
-        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
+        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::PlusX};
     } else if (a.v.x < 0.0) {
-        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::MinusX};
+        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::MinusX};
     }
     if (a.v.y > 0.0) {
         if (s.periodic_y || cy + 1 < g.ny()) {
             const double t = s.now + std::max(0.0, (g.y_hi(cy) - a.r.y) / a.v.y);
-            if (t < e.time) e = {t, 0, 0, EventKind::CellCross, Exit::PlusY};
+            if (t < e.time) e = {t, EventKind::CellCross, Exit::PlusY};
         } else {
             const double t = s.now + std::max(0.0, (s.ly - s.radius_of[a.species] - a.r.y) / a.v.y);
-            if (t < e.time) e = {t, 0, 0, EventKind::WallTop, Exit::PlusY};
+            if (t < e.time) e = {t, EventKind::WallTop, Exit::PlusY};
         }
     } else if (a.v.y < 0.0) {
         if (s.periodic_y || cy > 0) {
             const double t = s.now + std::max(0.0, (g.y_lo(cy) - a.r.y) / a.v.y);
-            if (t < e.time) e = {t, 0, 0, EventKind::CellCross, Exit::MinusY};
+            if (t < e.time) e = {t, EventKind::CellCross, Exit::MinusY};
         } else {
             const double t = s.now + std::max(0.0, (s.radius_of[a.species] - a.r.y) / a.v.y);
-            if (t < e.time) e = {t, 0, 0, EventKind::WallBottom, Exit::MinusY};
+            if (t < e.time) e = {t, EventKind::WallBottom, Exit::MinusY};
         }
     }
     return e;
 }
 
 // own_event under gravity or with a moving wall.
-[[gnu::noinline]] Event own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
+[[gnu::noinline]] OwnEvent own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
                                          std::uint32_t cy) {
-    Event e{kNever, 0, 0, EventKind::None, Exit::MinusX};
+    OwnEvent e{kNever, EventKind::None, Exit::MinusX};
     const CellGrid& g = s.grid;
     if (a.v.x > 0.0) {
-        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::PlusX};
+        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::PlusX};
     } else if (a.v.x < 0.0) {
-        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), 0, 0, EventKind::CellCross, Exit::MinusX};
+        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::MinusX};
     }
     // Vertical exits: first passage up to the top of the cell or down to its bottom (parabolic
     // under gravity); a row bounded by a wall has the wall event instead.
     const double grav = s.gravity;
     const double t_up = s.periodic_y || cy + 1 < g.ny() ? time_to_rise(g.y_hi(cy) - a.r.y, a.v.y, grav) : kNever;
     const double t_down = s.periodic_y || cy > 0 ? time_to_fall(a.r.y - g.y_lo(cy), a.v.y, grav) : kNever;
-    if (s.now + t_up < e.time) e = {s.now + t_up, 0, 0, EventKind::CellCross, Exit::PlusY};
-    if (s.now + t_down < e.time) e = {s.now + t_down, 0, 0, EventKind::CellCross, Exit::MinusY};
+    if (s.now + t_up < e.time) e = {s.now + t_up, EventKind::CellCross, Exit::PlusY};
+    if (s.now + t_down < e.time) e = {s.now + t_down, EventKind::CellCross, Exit::MinusY};
     if (!s.periodic_y) {
         const double rad = s.radius_of[a.species];
         if (s.moving_walls) {
             moving_wall_events(s, a, rad, e);
         } else {
             const double tb = bottom_wall_time(a.r.y, a.v.y, rad, grav);
-            if (s.now + tb < e.time) e = {s.now + tb, 0, 0, EventKind::WallBottom, Exit::MinusY};
+            if (s.now + tb < e.time) e = {s.now + tb, EventKind::WallBottom, Exit::MinusY};
             const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad, grav);
-            if (s.now + tt < e.time) e = {s.now + tt, 0, 0, EventKind::WallTop, Exit::PlusY};
+            if (s.now + tt < e.time) e = {s.now + tt, EventKind::WallTop, Exit::PlusY};
         }
     }
     return e;
@@ -114,7 +114,7 @@ inline Event own_event_straight(const WorldState& s, const Particle& a, std::uin
 
 // Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time;
 // (cx, cy) is its cell.
-inline Event own_event(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
+inline OwnEvent own_event(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
     if (s.gravity == 0.0 && !s.moving_walls) return own_event_straight(s, a, cx, cy);
     return own_event_curved(s, a, cx, cy);
 }
@@ -174,15 +174,19 @@ void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, cons
 }
 
 // Stores i's next event, the earlier of its own (cell, wall) event and its pair candidate.
-void schedule(WorldState& s, std::uint32_t i, const Event& own, const PairCandidate& best) {
-    s.cand[i] = best;
-    if (!(best.time < own.time)) {
-        s.ev[i] = own;
-        s.queue.update(i, own.time);
-        return;
+void schedule(WorldState& s, std::uint32_t i, const OwnEvent& own, const PairCandidate& best) {
+    Event& e = s.ev[i];
+    e.cand = best;
+    if (best.time < own.time) {
+        e.time = best.time;
+        e.kind = EventKind::Collision;
+        e.exit = Exit::MinusX;
+    } else {
+        e.time = own.time;
+        e.kind = own.kind;
+        e.exit = own.exit;
     }
-    s.ev[i] = {best.time, best.partner, best.partner_count, EventKind::Collision, Exit::MinusX};
-    s.queue.update(i, best.time);
+    s.queue.update(i, e.time);
 }
 
 // Full prediction: own events and every pair of the 3x3 neighbourhood.
@@ -190,7 +194,7 @@ void predict(WorldState& s, std::uint32_t i) {
     Particle& a = s.p[i];
     drift(s, a, s.now);
     const std::uint32_t cx = s.grid.cx(a.cell), cy = s.grid.cy(a.cell);
-    const Event own = own_event(s, a, cx, cy);
+    const OwnEvent own = own_event(s, a, cx, cy);
     std::uint32_t cells[9];
     CellOffset shift[9];
     const int nc = s.grid.neighbourhood(cx, cy, cells, shift);
@@ -337,7 +341,7 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     // The trajectory is unchanged, so the pairs of the cells still in reach were all tested at the
     // last scan, and the best of them is the stored candidate, as long as its partner has not
     // changed course since. Then only the cells coming into reach need testing.
-    const PairCandidate kept = s.cand[i];
+    const PairCandidate kept = s.ev[i].cand;
     if (kept.partner != PairCandidate::kNoPartner && s.p[kept.partner].count != kept.partner_count) {
         predict(s, i);
         return;
@@ -437,11 +441,11 @@ void process_next_event(WorldState& s) {
     ++s.counters.events;
     switch (e.kind) {
         case EventKind::Collision:
-            if (s.p[e.partner].count != e.partner_count) {
+            if (s.p[e.cand.partner].count != e.cand.partner_count) {
                 ++s.counters.stale_events;
                 predict(s, i);
             } else {
-                resolve_collision(s, i, e.partner);
+                resolve_collision(s, i, e.cand.partner);
             }
             break;
         case EventKind::WallBottom: resolve_wall(s, i, WallSide::Bottom); break;

@@ -18,15 +18,12 @@ void sort_slots_by_cell(WorldState& s) {
     std::vector<double> keys(s.queue.size());
     for (std::uint32_t k = 0; k < keys.size(); ++k) keys[k] = s.queue.time_of(k);  // slot n: driving
     for (Event& e : s.ev)
-        if (e.kind == EventKind::Collision) e.partner = new_of[e.partner];
-    for (PairCandidate& c : s.cand)
-        if (c.partner != PairCandidate::kNoPartner) c.partner = new_of[c.partner];
+        if (e.cand.partner != PairCandidate::kNoPartner) e.cand.partner = new_of[e.cand.partner];
     constexpr std::uint32_t kDone = 0x80000000u;  // N < 2^31 (checked by the definition)
     for (std::uint32_t i = 0; i < n; ++i) {
         if (new_of[i] & kDone) continue;
         Particle p = s.p[i];
         Event e = s.ev[i];
-        PairCandidate c = s.cand[i];
         double key = keys[i], last = s.last_collision[i];
         std::uint32_t streak = s.streak[i];
         std::uint32_t j = new_of[i];
@@ -34,7 +31,6 @@ void sort_slots_by_cell(WorldState& s) {
         while (j != i) {
             std::swap(p, s.p[j]);
             std::swap(e, s.ev[j]);
-            std::swap(c, s.cand[j]);
             std::swap(key, keys[j]);
             std::swap(last, s.last_collision[j]);
             std::swap(streak, s.streak[j]);
@@ -44,7 +40,6 @@ void sort_slots_by_cell(WorldState& s) {
         }
         s.p[i] = p;
         s.ev[i] = e;
-        s.cand[i] = c;
         keys[i] = key;
         s.last_collision[i] = last;
         s.streak[i] = streak;

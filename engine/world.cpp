@@ -83,7 +83,6 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
 
     s.p.resize(n);
     s.ev.assign(n, Event{});
-    s.cand.assign(n, PairCandidate{});
     for (std::uint32_t i = 0; i < n; ++i) {
         Particle& a = s.p[i];
         a.r = init.position[i];

@@ -44,14 +44,6 @@ enum class EventKind : std::uint8_t {
 // Directions of a cell crossing.
 enum class Exit : std::uint8_t { MinusX, PlusX, MinusY, PlusY };
 
-struct Event {
-    double time = 0.0;
-    std::uint32_t partner = 0;
-    std::uint32_t partner_count = 0;
-    EventKind kind = EventKind::None;
-    Exit exit = Exit::MinusX;
-};
-
 // The earliest pair collision a particle found in its last scan of its neighbourhood (kept even
 // when a cell crossing comes first), so that the scan after a crossing need only look at the
 // cells that just came into reach. Valid while the partner's collision counter is unchanged.
@@ -60,6 +52,23 @@ struct PairCandidate {
     std::uint32_t partner = kNoPartner;
     std::uint32_t partner_count = 0;
     static constexpr std::uint32_t kNoPartner = 0xffffffffu;
+};
+
+// What a disk does next by itself: leave its cell, meet a wall, or look again later.
+struct OwnEvent {
+    double time = kNever;
+    EventKind kind = EventKind::None;
+    Exit exit = Exit::MinusX;
+};
+
+// A slot's next event, with the pair candidate of its last scan (32 bytes, one array: the event
+// popped and the candidate a crossing keeps sit in the same cache line). For kind == Collision the
+// partner is cand.partner, and time == cand.time.
+struct Event {
+    double time = kNever;
+    EventKind kind = EventKind::None;
+    Exit exit = Exit::MinusX;
+    PairCandidate cand;
 };
 
 struct PairTable {
@@ -78,8 +87,7 @@ struct WorldState {
     std::size_t ns = 1;
 
     BigVector<Particle> p;
-    BigVector<Event> ev;
-    BigVector<PairCandidate> cand;     // per slot, see PairCandidate
+    BigVector<Event> ev;                 // per slot
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
