@@ -76,7 +76,7 @@ int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], CellOffset
 }
 
 int CellGrid::neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[9], CellOffset shift[9]) const {
-    if (x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_) {  // interior: no wrap, no wall, no offsets
+    if (interior(x, y)) {
         const std::uint32_t c = index(x, y);
         const std::uint32_t rows[3] = {c - nx_, c, c + nx_};
         for (int r = 0; r < 3; ++r)
@@ -100,7 +100,7 @@ int CellGrid::neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[
 
 int CellGrid::entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::uint32_t out[3],
                        CellOffset shift[3]) const {
-    if (x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_) {  // interior: no wrap, no wall, no offsets
+    if (interior(x, y)) {
         const std::uint32_t c = index(x, y);
         // The far column (x + dx, rows y-1..y+1) or the far row (y + dy, columns x-1..x+1).
         const std::uint32_t centre = dx != 0 ? c + static_cast<std::uint32_t>(dx) : c + (dy > 0 ? nx_ : 0u - nx_);

@@ -3,11 +3,12 @@
 //
 // Design note. The box is cut into nx x ny cells no smaller than the largest diameter, so a
 // particle can only touch particles in its own and the 8 surrounding cells before it leaves its
-// cell; leaving is itself an event (a cell crossing) after which its neighbourhood is rescanned.
+// cell; leaving is itself an event (a cell crossing), after which the row or column of cells that
+// comes into reach is scanned (entering(); dynamics.hpp says why that suffices).
 // In dilute gases (the paper's eta0 = 0.015-0.04) one-diameter cells would make crossings outnumber
 // collisions many times over, so the side is chosen for a target mean occupancy instead. Measured
 // (bench, N = 500 vibrated, 10^4 at eta 0.05 and 0.3): about half a disk per cell is best; more
-// occupancy saves crossings but costs more in pair tests, which dominate the profile. Cells hold
+// occupancy saves crossings but costs more in pair tests (re-measured with partial rescans: still best). Cells hold
 // intrusive doubly linked lists so insertion and removal are O(1) with no allocation. x is always
 // periodic; y is periodic or bounded by walls. Membership is decided by the crossing events, never
 // recomputed from positions, so rounding cannot make a particle disappear from its neighbourhood.
@@ -76,6 +77,8 @@ private:
         bool row_ok[3];
     };
     Axes axes(std::uint32_t x, std::uint32_t y) const;
+    // No neighbour wraps around or lies beyond a wall: neighbours are plain index offsets.
+    bool interior(std::uint32_t x, std::uint32_t y) const { return x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_; }
 
     double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;

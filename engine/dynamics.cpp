@@ -29,9 +29,10 @@ inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
     return d;
 }
 
-// Wall events when at least one wall moves: fixed walls as usual, sinusoidal ones by the root search
-// of moving_wall.hpp up to the particle's other events, or 16 wall periods ahead (then a Recheck).
-void moving_wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e) {
+// Wall events on curved paths or with moving walls: fixed walls by the free-flight kernels,
+// sinusoidal ones by the root search of moving_wall.hpp up to the particle's other events, or 16
+// wall periods ahead (then a Recheck).
+void wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e) {
     const EventKind kinds[2] = {EventKind::WallBottom, EventKind::WallTop};
     const Exit exits[2] = {Exit::MinusY, Exit::PlusY};
     for (int side = 0; side < 2; ++side) {
@@ -50,31 +51,40 @@ void moving_wall_events(const WorldState& s, const Particle& a, double rad, OwnE
     }
 }
 
+// Time of reaching a level `distance` away at constant `velocity` (same sign), from now; rounding
+// that puts the disk already past it gives now.
+inline double straight_arrival(const WorldState& s, double distance, double velocity) {
+    return s.now + std::max(0.0, distance / velocity);
+}
+
+// Exit through the left or right side of cell column cx (x motion is straight, gravity or not).
+inline OwnEvent x_exit(const WorldState& s, const Particle& a, std::uint32_t cx) {
+    const CellGrid& g = s.grid;
+    if (a.v.x > 0.0) return {straight_arrival(s, g.x_hi(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::PlusX};
+    if (a.v.x < 0.0) return {straight_arrival(s, g.x_lo(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::MinusX};
+    return {};
+}
+
 // own_event without gravity and with fixed walls, the common case: straight flight, so at most one
 // exit per axis, and a fixed wall can only be met from the row next to it (cells are at least a
 // diameter high, so the contact height of a disk lies in that row).
 inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
-    OwnEvent e{kNever, EventKind::None, Exit::MinusX};
+    OwnEvent e = x_exit(s, a, cx);
     const CellGrid& g = s.grid;
-    if (a.v.x > 0.0) {
-        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::PlusX};
-    } else if (a.v.x < 0.0) {
-        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::MinusX};
-    }
     if (a.v.y > 0.0) {
         if (s.periodic_y || cy + 1 < g.ny()) {
-            const double t = s.now + std::max(0.0, (g.y_hi(cy) - a.r.y) / a.v.y);
+            const double t = straight_arrival(s, g.y_hi(cy) - a.r.y, a.v.y);
             if (t < e.time) e = {t, EventKind::CellCross, Exit::PlusY};
         } else {
-            const double t = s.now + std::max(0.0, (s.ly - s.radius_of[a.species] - a.r.y) / a.v.y);
+            const double t = straight_arrival(s, s.ly - s.radius_of[a.species] - a.r.y, a.v.y);
             if (t < e.time) e = {t, EventKind::WallTop, Exit::PlusY};
         }
     } else if (a.v.y < 0.0) {
         if (s.periodic_y || cy > 0) {
-            const double t = s.now + std::max(0.0, (g.y_lo(cy) - a.r.y) / a.v.y);
+            const double t = straight_arrival(s, g.y_lo(cy) - a.r.y, a.v.y);
             if (t < e.time) e = {t, EventKind::CellCross, Exit::MinusY};
         } else {
-            const double t = s.now + std::max(0.0, (s.radius_of[a.species] - a.r.y) / a.v.y);
+            const double t = straight_arrival(s, s.radius_of[a.species] - a.r.y, a.v.y);
             if (t < e.time) e = {t, EventKind::WallBottom, Exit::MinusY};
         }
     }
@@ -84,13 +94,8 @@ inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::
 // own_event under gravity or with a moving wall.
 [[gnu::noinline]] OwnEvent own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
                                          std::uint32_t cy) {
-    OwnEvent e{kNever, EventKind::None, Exit::MinusX};
+    OwnEvent e = x_exit(s, a, cx);
     const CellGrid& g = s.grid;
-    if (a.v.x > 0.0) {
-        e = {s.now + std::max(0.0, (g.x_hi(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::PlusX};
-    } else if (a.v.x < 0.0) {
-        e = {s.now + std::max(0.0, (g.x_lo(cx) - a.r.x) / a.v.x), EventKind::CellCross, Exit::MinusX};
-    }
     // Vertical exits: first passage up to the top of the cell or down to its bottom (parabolic
     // under gravity); a row bounded by a wall has the wall event instead.
     const double grav = s.gravity;
@@ -98,17 +103,7 @@ inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::
     const double t_down = s.periodic_y || cy > 0 ? time_to_fall(a.r.y - g.y_lo(cy), a.v.y, grav) : kNever;
     if (s.now + t_up < e.time) e = {s.now + t_up, EventKind::CellCross, Exit::PlusY};
     if (s.now + t_down < e.time) e = {s.now + t_down, EventKind::CellCross, Exit::MinusY};
-    if (!s.periodic_y) {
-        const double rad = s.radius_of[a.species];
-        if (s.moving_walls) {
-            moving_wall_events(s, a, rad, e);
-        } else {
-            const double tb = bottom_wall_time(a.r.y, a.v.y, rad, grav);
-            if (s.now + tb < e.time) e = {s.now + tb, EventKind::WallBottom, Exit::MinusY};
-            const double tt = top_wall_time(a.r.y, a.v.y, s.ly - rad, grav);
-            if (s.now + tt < e.time) e = {s.now + tt, EventKind::WallTop, Exit::PlusY};
-        }
-    }
+    if (!s.periodic_y) wall_events(s, a, s.radius_of[a.species], e);
     return e;
 }
 
@@ -275,7 +270,8 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
             for (EventObserver* o : s.observers) o->on_collision(rec);
         }
     }
-    s.ev[i].time = kNever;
+    // j's calendar entry is this collision: without the reset, i's scan would reject the pair
+    // (i, j) against it. (i's own entry is never read by i's scan.)
     s.ev[j].time = kNever;
     predict(s, i);
     predict(s, j);
@@ -373,7 +369,6 @@ void resolve_kick(WorldState& s) {
     ++a.count;
     ++s.counters.kicks;
     s.counters.energy_driven += 0.5 * m * (norm2(a.v) - norm2(pre));
-    s.ev[k].time = kNever;
     predict(s, k);
     if (d.remove_drift && s.periodic_y && s.counters.kicks % n == 0) remove_drift(s);
     s.next_kick = s.now - std::log(s.drive_rng.uniform_pos()) / (d.kick_rate * n);
@@ -464,7 +459,10 @@ void validate_state(const WorldState& s) {
         os << "engine validation failed at t = " << s.now << " after " << s.counters.events << " events: " << what;
         throw EngineError(os.str());
     };
-    if (!s.queue.valid()) fail("event calendar heap is inconsistent");
+    if (!s.queue.valid()) fail("event calendar is inconsistent");
+    for (std::uint32_t i = 0; i < s.p.size(); ++i)
+        if (s.queue.time_of(i) != s.ev[i].time)
+            fail("calendar key of particle " + std::to_string(s.p[i].id) + " differs from its event's time");
     const CellGrid& g = s.grid;
     const double slack_x = 1e-9 * g.cell_width(), slack_y = 1e-9 * g.cell_height();
     for (std::uint32_t i = 0; i < s.p.size(); ++i) {

@@ -1,7 +1,8 @@
 #pragma once
 // Many doubly linked lists threaded through per-element index arrays: each element is in at most
 // one list at a time; push_front and remove are O(1) and never allocate. The cell list (one list
-// per cell) and the calendar queue (one list per time bucket) are both built on it.
+// per cell) is built on it. The calendar queue threads the same kind of lists through its own
+// nodes instead, so that a slot's key and links share a cache line (event_queue.hpp).
 
 #include <algorithm>
 #include <cstdint>

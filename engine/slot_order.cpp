@@ -15,8 +15,6 @@ void sort_slots_by_cell(WorldState& s) {
 
     // Partners name old slots: renumber them first, then move every per-slot record along the
     // permutation's cycles in place (no second copy of the particles: peak memory stays low).
-    std::vector<double> keys(s.queue.size());
-    for (std::uint32_t k = 0; k < keys.size(); ++k) keys[k] = s.queue.time_of(k);  // slot n: driving
     for (Event& e : s.ev)
         if (e.cand.partner != PairCandidate::kNoPartner) e.cand.partner = new_of[e.cand.partner];
     constexpr std::uint32_t kDone = 0x80000000u;  // N < 2^31 (checked by the definition)
@@ -24,14 +22,13 @@ void sort_slots_by_cell(WorldState& s) {
         if (new_of[i] & kDone) continue;
         Particle p = s.p[i];
         Event e = s.ev[i];
-        double key = keys[i], last = s.last_collision[i];
+        double last = s.last_collision[i];
         std::uint32_t streak = s.streak[i];
         std::uint32_t j = new_of[i];
         new_of[i] |= kDone;
         while (j != i) {
             std::swap(p, s.p[j]);
             std::swap(e, s.ev[j]);
-            std::swap(key, keys[j]);
             std::swap(last, s.last_collision[j]);
             std::swap(streak, s.streak[j]);
             const std::uint32_t next = new_of[j] & ~kDone;
@@ -40,10 +37,13 @@ void sort_slots_by_cell(WorldState& s) {
         }
         s.p[i] = p;
         s.ev[i] = e;
-        keys[i] = key;
         s.last_collision[i] = last;
         s.streak[i] = streak;
     }
+    // A particle slot's calendar key is its event's time (validate_state checks it); slot n, if
+    // any, is the driving kick, which does not move.
+    std::vector<double> keys(s.queue.size());
+    for (std::uint32_t k = 0; k < keys.size(); ++k) keys[k] = k < n ? s.ev[k].time : s.queue.time_of(k);
     s.queue.assign(keys);
     s.grid.clear();
     // Insert from the back so each cell's list runs in increasing slot order.
