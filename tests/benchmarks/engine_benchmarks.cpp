@@ -13,6 +13,7 @@
 #include "engine/kernels/pair_time.hpp"
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
+#include "tests/engine/test_worlds.hpp"
 
 namespace {
 
@@ -89,18 +90,9 @@ void run_world(benchmark::State& state, const vg::WorldDef& def) {
     state.counters["events_per_collision"] = static_cast<double>(c1.events - c0.events) / collisions;
 }
 
-vg::WorldDef periodic(std::size_t n, double eta) {
-    vg::WorldDef d;
-    d.species[0].count = n;
-    d.eta0 = eta;
-    d.alpha_all = 1.0;
-    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
-    if (eta > 0.35) d.initial.placement = vg::Placement::Lattice;
-    return d;
-}
-
 void BM_WorldPeriodicElastic(benchmark::State& state) {
-    run_world(state, periodic(static_cast<std::size_t>(state.range(0)), static_cast<double>(state.range(1)) / 100.0));
+    run_world(state, vg::test::periodic_gas(static_cast<std::size_t>(state.range(0)),
+                                            static_cast<double>(state.range(1)) / 100.0, 1.0, 1));
 }
 // (N, 100 eta): the targets are (1e5, 0.3), (1e4, 0.05) and the growth from 1e4 to 1e6 at 0.3.
 BENCHMARK(BM_WorldPeriodicElastic)
