@@ -16,16 +16,10 @@ inline void drift(const WorldState& s, Particle& a, double now) {
     a.t = now;
 }
 
-inline double wrap_delta(double d, double l) {
-    if (d > 0.5 * l) return d - l;
-    if (d < -0.5 * l) return d + l;
-    return d;
-}
-
 inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
     Vec2 d = ri - rj;
-    d.x = wrap_delta(d.x, s.lx);
-    if (s.periodic_y) d.y = wrap_delta(d.y, s.ly);
+    d.x = min_image(d.x, s.lx);
+    if (s.periodic_y) d.y = min_image(d.y, s.ly);
     return d;
 }
 

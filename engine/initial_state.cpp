@@ -23,12 +23,6 @@ struct Placer {
     std::vector<Vec2> pos;
     std::vector<double> radius;
 
-    double min_image(double d, double l) const {
-        if (d > 0.5 * l) return d - l;
-        if (d < -0.5 * l) return d + l;
-        return d;
-    }
-
     bool fits(Vec2 r, double rad) const {
         std::uint32_t cells[9];
         const int k = grid.neighbourhood(grid.cell_at(r), cells);
@@ -139,11 +133,8 @@ void place_given(const WorldDef& def, InitialState& out) {
                 ") is outside the box");
         // O(N^2): explicit starts are small (tests, hand-made set-ups).
         for (std::size_t j = 0; j < i; ++j) {
-            double dx = r.x - g.position[j].x, dy = r.y - g.position[j].y;
-            if (dx > 0.5 * def.lx) dx -= def.lx;
-            if (dx < -0.5 * def.lx) dx += def.lx;
-            if (py && dy > 0.5 * def.ly) dy -= def.ly;
-            if (py && dy < -0.5 * def.ly) dy += def.ly;
+            const double dx = min_image(r.x - g.position[j].x, def.lx);
+            const double dy = py ? min_image(r.y - g.position[j].y, def.ly) : r.y - g.position[j].y;
             const double s2 = rad + 0.5 * def.species[out.species[j]].diameter;
             if (dx * dx + dy * dy < s2 * s2)
                 bad("particles " + std::to_string(j) + " and " + std::to_string(i) + " overlap");
@@ -183,13 +174,15 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
         mass += s.mass;
         if (rough) out.omega[i] = std::sqrt(t0 / (s.inertia_factor * s.mass * s.diameter * s.diameter / 4.0)) * rng.normal();
     }
+    // An explicit start keeps what it lists (its velocities as given, not re-centred or rescaled).
     const GivenState& given = def.initial.given;
-    if (def.initial.placement == Placement::Given && !given.velocity.empty()) {
-        out.velocity = given.velocity;
+    if (def.initial.placement == Placement::Given) {
         if (!given.omega.empty()) out.omega = given.omega;
-        return out;
+        if (!given.velocity.empty()) {
+            out.velocity = given.velocity;
+            return out;
+        }
     }
-    if (def.initial.placement == Placement::Given && !given.omega.empty()) out.omega = given.omega;
     if (n > 1) {
         // Zero total momentum, then rescale so the kinetic temperature is exactly t0.
         const Vec2 vcm = (1.0 / mass) * p;

@@ -16,6 +16,13 @@ struct Vec2 {
     friend constexpr bool operator==(Vec2, Vec2) = default;
 };
 
+// Minimum-image separation along a periodic axis of length l (|d| < 1.5 l assumed).
+constexpr double min_image(double d, double l) {
+    if (d > 0.5 * l) return d - l;
+    if (d < -0.5 * l) return d + l;
+    return d;
+}
+
 constexpr Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
 constexpr Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 constexpr Vec2 operator-(Vec2 a) { return {-a.x, -a.y}; }

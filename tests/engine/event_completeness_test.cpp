@@ -31,12 +31,6 @@ struct FirstContact : vg::EventObserver {
     }
 };
 
-double wrap(double d, double l) {
-    if (d > 0.5 * l) return d - l;
-    if (d < -0.5 * l) return d + l;
-    return d;
-}
-
 // The earliest future contact, and the grazing ones before it. A pair that passes at a distance
 // within rounding of sigma (disc <= 1e-10 b^2 in pair_time.hpp's terms) may meet or not depending
 // on the last bit of a position, and the engine computes positions from each disk's own last event:
@@ -69,8 +63,8 @@ Forecast brute_force_next_contact(const vg::Snapshot& s, const vg::WorldDef& d, 
     auto radius = [&](std::size_t i) { return 0.5 * s.species[s.species_of[i]].diameter; };
     auto nearest = [&](std::size_t i, std::size_t j) {
         vg::Vec2 dr = s.position[i] - s.position[j];
-        dr.x = wrap(dr.x, s.lx);
-        if (periodic_y) dr.y = wrap(dr.y, s.ly);
+        dr.x = vg::min_image(dr.x, s.lx);
+        if (periodic_y) dr.y = vg::min_image(dr.y, s.ly);
         return dr;
     };
     for (std::size_t i = 0; i < n; ++i) {
@@ -395,7 +389,7 @@ TEST(EventCompleteness, SimultaneousContactsAndCrossingsInRows) {
             bool free = true;
             for (std::size_t k = 0; k < given.position.size(); ++k)
                 free = free &&
-                       (given.position[k].y != y || std::abs(wrap(x - given.position[k].x, 16.0)) >= 1.25);
+                       (given.position[k].y != y || std::abs(vg::min_image(x - given.position[k].x, 16.0)) >= 1.25);
             if (!free) continue;
             given.position.push_back({x, y});
             given.velocity.push_back({static_cast<double>(gen() % 3) - 1.0, 0.0});
@@ -416,7 +410,7 @@ TEST(EventCompleteness, SimultaneousContactsAndCrossingsOnALattice) {
         bool free = true;
         for (const vg::Vec2& q : given.position)
             free = free &&
-                   std::pow(wrap(r.x - q.x, 16.0), 2) + std::pow(wrap(r.y - q.y, 16.0), 2) >= 1.25 * 1.25;
+                   std::pow(vg::min_image(r.x - q.x, 16.0), 2) + std::pow(vg::min_image(r.y - q.y, 16.0), 2) >= 1.25 * 1.25;
         if (!free) continue;
         given.position.push_back(r);
         given.velocity.push_back(dirs[gen() % 4]);
