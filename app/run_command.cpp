@@ -83,8 +83,7 @@ public:
         const double since = std::chrono::duration<double>(now - last_).count();
         const double every = mode_ == ProgressMode::Bar ? 0.2 : interval_;
         if (!force && since < every) return;
-        const double dt = std::chrono::duration<double>(now - last_).count();
-        const double rate = dt > 0.0 ? static_cast<double>(collisions - last_collisions_) / dt : 0.0;
+        const double rate = since > 0.0 ? static_cast<double>(collisions - last_collisions_) / since : 0.0;
         last_ = now;
         last_collisions_ = collisions;
         std::ostringstream line;
@@ -171,11 +170,13 @@ Flatness flatness(const obs::Profiles& p, const std::string& c, std::pair<double
 
 // Max relative deviation of column a from column b over the window.
 double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::string& b, std::pair<double, double> window) {
+    const auto& va = p.at(a).value;
+    const auto& vb = p.at(b).value;
     double m = 0.0;
     bool any = false;
     for (std::size_t k = 0; k < p.y.size(); ++k) {
         const double u = p.y[k] / p.ly;
-        const double x = p.at(a).value[k], y = p.at(b).value[k];
+        const double x = va[k], y = vb[k];
         if (u < window.first || u > window.second || !std::isfinite(x) || !std::isfinite(y) || y == 0.0) continue;
         m = std::max(m, std::abs(x - y) / std::abs(y));
         any = true;
@@ -183,12 +184,11 @@ double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::str
     return any ? m : kNaN;
 }
 
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json scalar_json(const obs::Scalar& s) {
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     return {{"value", num(s.value)}, {"error", num(s.error)}};
 }
-
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 nlohmann::json counters_json(const Counters& c) {
     return {{"events", c.events},
@@ -421,9 +421,10 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
 
     const fs::path dist = fs::path(out_dir) / "distributions";
     fs::create_directories(dist);
-    for (const obs::PdfTable& t : {velocities.cx(), velocities.cx_slices(), velocities.cy_slices(),
-                                   velocities.omega(), restitution.alpha1d(), restitution.alpha1d_tail(),
-                                   restitution.alpha1d_given_gx(), restitution.beta()}) {
+    const obs::PdfTable cx = velocities.cx();
+    for (const obs::PdfTable& t :
+         {cx, velocities.cx_slices(), velocities.cy_slices(), velocities.omega(), restitution.alpha1d(),
+          restitution.alpha1d_tail(), restitution.alpha1d_given_gx(), restitution.beta()}) {
         write_file_atomic((dist / (t.name + ".csv")).string(), pdf_csv(t));
     }
 
@@ -493,12 +494,9 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
         summary["P_yy_flatness"] = num(fl.max_rel_dev);
     }
     summary["energy_balance_residual"] = num(profiles.energy_balance_residual());
-    {
-        const auto cx = velocities.cx();
-        summary["cx_bulk"] = {{"a2", num(cx.stat("P_all.a2").value)},
-                              {"kurtosis", num(cx.stat("P_all.kurtosis").value)},
-                              {"c2", num(cx.stat("P_all.c2").value)}};
-    }
+    summary["cx_bulk"] = {{"a2", num(cx.stat("P_all.a2").value)},
+                          {"kurtosis", num(cx.stat("P_all.kurtosis").value)},
+                          {"c2", num(cx.stat("P_all.c2").value)}};
     write_json((fs::path(out_dir) / "summary.json").string(), summary);
 
     const Counters& c = world.counters();

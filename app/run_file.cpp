@@ -177,20 +177,62 @@ private:
 // ---------------------------------------------------------------------------------------------
 // The world.
 
-WallKind parse_wall_kind(const TableReader& r, std::string_view k, WallKind fallback) {
+// Named values of a run-file string key. The first name of a value is the one written to the
+// manifest and listed in messages; later names of the same value are accepted aliases.
+template <class E>
+struct Choice {
+    std::string_view name;
+    E value;
+};
+
+constexpr Choice<WallKind> kWallKinds[] = {
+    {"periodic", WallKind::Periodic},  {"elastic", WallKind::Elastic}, {"sawtooth", WallKind::Sawtooth},
+    {"vibrating", WallKind::Sawtooth}, {"thermal", WallKind::Thermal}, {"sinusoidal", WallKind::Sinusoidal}};
+constexpr Choice<Placement> kPlacements[] = {
+    {"random", Placement::Random}, {"lattice", Placement::Lattice}, {"given", Placement::Given}};
+constexpr Choice<VelocityStart> kVelocityStarts[] = {{"gaussian", VelocityStart::Gaussian},
+                                                     {"fixed_speed", VelocityStart::FixedSpeed}};
+constexpr Choice<Driving> kDrivings[] = {{"none", Driving::None}, {"white_noise", Driving::WhiteNoise}};
+constexpr Choice<NoiseConvention> kConventions[] = {
+    {"equal_velocity_kicks", NoiseConvention::EqualVelocityKicks},
+    {"equal_force", NoiseConvention::EqualForce}};
+constexpr Choice<ProgressMode> kProgressModes[] = {{"auto", ProgressMode::Auto},
+                                                   {"bar", ProgressMode::Bar},
+                                                   {"lines", ProgressMode::Lines},
+                                                   {"none", ProgressMode::None}};
+
+template <class E, std::size_t N>
+const char* name_of(const Choice<E> (&choices)[N], E value) {
+    for (const auto& c : choices)
+        if (c.value == value) return c.name.data();  // string literals: NUL-terminated
+    return "?";
+}
+
+// Reads string key k into out when present and not empty; any other name fails with
+// "unknown <what> '<name>' (<the names>)".
+template <class E, std::size_t N>
+void read_choice(const TableReader& r, std::string_view k, std::string_view what,
+                 const Choice<E> (&choices)[N], E& out) {
     std::string s;
     r.read(k, s);
-    if (s.empty()) return fallback;
-    if (s == "periodic") return WallKind::Periodic;
-    if (s == "elastic") return WallKind::Elastic;
-    if (s == "sawtooth" || s == "vibrating") return WallKind::Sawtooth;
-    if (s == "thermal") return WallKind::Thermal;
-    if (s == "sinusoidal") return WallKind::Sinusoidal;
-    fail(r.ctx(), r.get(k), r.key(k), "unknown wall kind '" + s + "' (periodic, elastic, sawtooth, thermal, sinusoidal)");
+    if (s.empty()) return;
+    for (const auto& c : choices) {
+        if (c.name == s) {
+            out = c.value;
+            return;
+        }
+    }
+    std::string list;
+    for (const auto& c : choices) {
+        if (c.name != name_of(choices, c.value)) continue;  // an alias
+        if (!list.empty()) list += ", ";
+        list += c.name;
+    }
+    fail(r.ctx(), r.get(k), r.key(k), "unknown " + std::string(what) + " '" + s + "' (" + list + ")");
 }
 
 void read_wall(const TableReader& r, WallDef& wall) {
-    wall.kind = parse_wall_kind(r, "kind", wall.kind);
+    read_choice(r, "kind", "wall kind", kWallKinds, wall.kind);
     r.read("velocity", wall.velocity);
     r.read("temperature", wall.temperature);
     r.read("redraw_tangential", wall.redraw_tangential);
@@ -323,12 +365,7 @@ void read_world(const TableReader& root, WorldDef& w) {
         r.only({"temperature", "placement", "velocities", "given"});
         r.read("temperature", w.initial.temperature);
         r.require(w.initial.temperature > 0.0, "temperature", "must be > 0");
-        std::string p;
-        r.read("placement", p);
-        if (p == "random") w.initial.placement = Placement::Random;
-        else if (p == "lattice") w.initial.placement = Placement::Lattice;
-        else if (p == "given") w.initial.placement = Placement::Given;
-        else if (!p.empty()) fail(r.ctx(), r.get("placement"), r.key("placement"), "unknown placement '" + p + "' (random, lattice, given)");
+        read_choice(r, "placement", "placement", kPlacements, w.initial.placement);
         // [initial.given] position = [[x, y], ...], velocity = [[vx, vy], ...], omega = [w, ...]
         const TableReader g = r.sub("given");
         g.only({"position", "velocity", "omega"});
@@ -350,26 +387,14 @@ void read_world(const TableReader& root, WorldDef& w) {
         if (w.initial.placement == Placement::Given && w.initial.given.position.empty()) {
             fail(r.ctx(), r.get("placement"), r.key("placement"), "placement = \"given\" needs [initial.given] position");
         }
-        std::string v;
-        r.read("velocities", v);
-        if (v == "gaussian") w.initial.velocities = VelocityStart::Gaussian;
-        else if (v == "fixed_speed") w.initial.velocities = VelocityStart::FixedSpeed;
-        else if (!v.empty()) fail(r.ctx(), r.get("velocities"), r.key("velocities"), "unknown velocities '" + v + "' (gaussian, fixed_speed)");
+        read_choice(r, "velocities", "velocities", kVelocityStarts, w.initial.velocities);
     }
     {
         const TableReader r = root.sub("driving");
         r.only({"kind", "strength", "convention", "kick_rate", "remove_drift"});
-        std::string kind;
-        r.read("kind", kind);
-        if (kind == "none") w.driving.kind = Driving::None;
-        else if (kind == "white_noise") w.driving.kind = Driving::WhiteNoise;
-        else if (!kind.empty()) fail(r.ctx(), r.get("kind"), r.key("kind"), "unknown driving '" + kind + "' (none, white_noise)");
+        read_choice(r, "kind", "driving", kDrivings, w.driving.kind);
         r.read("strength", w.driving.strength);
-        std::string conv;
-        r.read("convention", conv);
-        if (conv == "equal_velocity_kicks") w.driving.convention = NoiseConvention::EqualVelocityKicks;
-        else if (conv == "equal_force") w.driving.convention = NoiseConvention::EqualForce;
-        else if (!conv.empty()) fail(r.ctx(), r.get("convention"), r.key("convention"), "unknown convention '" + conv + "' (equal_velocity_kicks, equal_force)");
+        read_choice(r, "convention", "convention", kConventions, w.driving.convention);
         r.read("kick_rate", w.driving.kick_rate);
         r.read("remove_drift", w.driving.remove_drift);
         r.require(w.driving.strength > 0.0, "strength", "must be > 0");
@@ -462,13 +487,7 @@ void read_run_control(const TableReader& root, RunFile& run) {
         const TableReader r = root.sub("output");
         r.only({"dir", "progress", "progress_interval"});
         r.read("dir", run.output.dir);
-        std::string p;
-        r.read("progress", p);
-        if (p == "auto") run.output.progress = ProgressMode::Auto;
-        else if (p == "bar") run.output.progress = ProgressMode::Bar;
-        else if (p == "lines") run.output.progress = ProgressMode::Lines;
-        else if (p == "none") run.output.progress = ProgressMode::None;
-        else if (!p.empty()) fail(r.ctx(), r.get("progress"), r.key("progress"), "unknown progress mode '" + p + "' (auto, bar, lines, none)");
+        read_choice(r, "progress", "progress mode", kProgressModes, run.output.progress);
         r.read("progress_interval", run.output.progress_interval);
         r.require(run.output.progress_interval > 0.0, "progress_interval", "must be > 0");
         r.require(!run.output.dir.empty(), "dir", "must not be empty");
@@ -611,14 +630,7 @@ RunFile load_run_file(const std::string& path, const std::vector<std::string>& s
 }
 
 const char* to_string(WallKind kind) {
-    switch (kind) {
-        case WallKind::Periodic: return "periodic";
-        case WallKind::Elastic: return "elastic";
-        case WallKind::Sawtooth: return "sawtooth";
-        case WallKind::Thermal: return "thermal";
-        case WallKind::Sinusoidal: return "sinusoidal";
-    }
-    return "?";
+    return name_of(kWallKinds, kind);
 }
 
 namespace {
@@ -627,15 +639,8 @@ nlohmann::json wall_json(const WallDef& w) {
             {"redraw_tangential", w.redraw_tangential}, {"amplitude", w.amplitude}, {"frequency", w.frequency},
             {"phase", w.phase}};
 }
-nlohmann::json pair_json(std::pair<double, double> p) { return nlohmann::json::array({p.first, p.second}); }
-const char* to_string(ProgressMode m) {
-    switch (m) {
-        case ProgressMode::Auto: return "auto";
-        case ProgressMode::Bar: return "bar";
-        case ProgressMode::Lines: return "lines";
-        case ProgressMode::None: return "none";
-    }
-    return "?";
+nlohmann::json pair_json(std::pair<double, double> p) {
+    return nlohmann::json::array({p.first, p.second});
 }
 }  // namespace
 
@@ -657,15 +662,12 @@ nlohmann::json to_json(const RunFile& run) {
                         {"alpha_t", w.alpha_t.empty() ? nlohmann::json(w.alpha_t_all) : nlohmann::json(w.alpha_t)}};
     j["walls"] = {{"bottom", wall_json(w.bottom)}, {"top", wall_json(w.top)}};
     j["initial"] = {{"temperature", w.initial.temperature},
-                    {"placement", w.initial.placement == Placement::Random    ? "random"
-                                  : w.initial.placement == Placement::Lattice ? "lattice"
-                                                                              : "given"},
+                    {"placement", name_of(kPlacements, w.initial.placement)},
                     {"given_particles", w.initial.given.position.size()},
-                    {"velocities", w.initial.velocities == VelocityStart::Gaussian ? "gaussian" : "fixed_speed"}};
-    j["driving"] = {{"kind", w.driving.kind == Driving::None ? "none" : "white_noise"},
+                    {"velocities", name_of(kVelocityStarts, w.initial.velocities)}};
+    j["driving"] = {{"kind", name_of(kDrivings, w.driving.kind)},
                     {"strength", w.driving.strength},
-                    {"convention", w.driving.convention == NoiseConvention::EqualVelocityKicks ? "equal_velocity_kicks"
-                                                                                              : "equal_force"},
+                    {"convention", name_of(kConventions, w.driving.convention)},
                     {"kick_rate", w.driving.kick_rate},
                     {"remove_drift", w.driving.remove_drift}};
     j["engine"] = {{"validate_every", w.engine.validate_every}, {"overlap_tolerance", w.engine.overlap_tolerance},
@@ -683,7 +685,8 @@ nlohmann::json to_json(const RunFile& run) {
                         {"pdf_range", o.pdf_range}, {"gx", o.gx}, {"gx_halfwidth", o.gx_halfwidth},
                         {"alpha1d_range", pair_json(o.alpha1d_range)}, {"tail_range", pair_json(o.tail_range)},
                         {"beta_range", pair_json(o.beta_range)}};
-    j["output"] = {{"dir", run.output.dir}, {"progress", to_string(run.output.progress)},
+    j["output"] = {{"dir", run.output.dir},
+                   {"progress", name_of(kProgressModes, run.output.progress)},
                    {"progress_interval", run.output.progress_interval}};
     return j;
 }

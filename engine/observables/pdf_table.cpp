@@ -1,6 +1,7 @@
 #include "engine/observables/pdf_table.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace vg::obs {
 
@@ -14,6 +15,15 @@ const Scalar& PdfTable::stat(std::string_view key) const {
     for (const auto& s : stats)
         if (s.name == key) return s;
     throw std::out_of_range("pdf statistic '" + std::string(key) + "' not in " + name);
+}
+
+PdfTable pdf_axis(std::string name, std::string x_name, std::string description, const Histogram& h) {
+    PdfTable t;
+    t.name = std::move(name);
+    t.x_name = std::move(x_name);
+    t.description = std::move(description);
+    for (std::size_t k = 0; k < h.size(); ++k) t.x.push_back(h.center(k));
+    return t;
 }
 
 Column density_column(const std::string& name, const Histogram& h) {

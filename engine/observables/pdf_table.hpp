@@ -2,6 +2,7 @@
 // A table of probability densities sharing one x axis (one CSV file per table): the output type of
 // the distribution accumulators, also what the renderer plots.
 
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,7 +24,19 @@ struct PdfTable {
     const Scalar& stat(std::string_view key) const;
 };
 
+// A table with no columns yet whose x axis is the bin centres of h.
+PdfTable pdf_axis(std::string name, std::string x_name, std::string description, const Histogram& h);
+
 // Column of densities of h (same binning as the table's x), Poisson errors.
 Column density_column(const std::string& name, const Histogram& h);
+
+// Reference curve f(x) over the table's x axis (error NaN).
+template <class F>
+Column curve_column(const std::string& name, const std::vector<double>& x, F f) {
+    Column c{name, {}, std::vector<double>(x.size(), std::numeric_limits<double>::quiet_NaN())};
+    c.value.reserve(x.size());
+    for (double v : x) c.value.push_back(f(v));
+    return c;
+}
 
 }  // namespace vg::obs

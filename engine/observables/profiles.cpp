@@ -28,13 +28,13 @@ const Scalar& RegionValues::at(std::string_view key) const {
     throw std::out_of_range("region value '" + std::string(key) + "' not present in " + name);
 }
 
+std::string species_label(const std::vector<SpeciesInfo>& species, std::size_t s) {
+    return species[s].name.empty() ? std::to_string(s + 1) : species[s].name;
+}
+
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string species_label(const std::vector<SpeciesInfo>& sp, std::size_t s) {
-    return sp[s].name.empty() ? std::to_string(s + 1) : sp[s].name;
-}
 
 // "T" + "_" + label, built by appends (GCC 12 at -O3 warns falsely on operator+ chains here).
 std::string suffixed(std::string_view base, const std::string& label) {
@@ -46,39 +46,38 @@ std::string suffixed(std::string_view base, const std::string& label) {
     return out;
 }
 
+// The per-slice and per-region arrays of ProfileSums, by length: ns * bins, bins, regions * ns.
+using SumArray = std::vector<double> ProfileSums::*;
+constexpr SumArray kSpeciesSliceArrays[] = {&ProfileSums::n,     &ProfileSums::mvx2, &ProfileSums::mvy2,
+                                            &ProfileSums::mvxvy, &ProfileSums::iw2,  &ProfileSums::vy};
+constexpr SumArray kSliceArrays[] = {&ProfileSums::coll_xx, &ProfileSums::coll_yy, &ProfileSums::coll_xy};
+constexpr SumArray kRegionArrays[] = {&ProfileSums::rn, &ProfileSums::rmvx2, &ProfileSums::rmvy2,
+                                      &ProfileSums::riw2};
+
 void resize_sums(ProfileSums& s, std::size_t ns, std::size_t bins, std::size_t regions) {
     s = ProfileSums{};
-    for (auto* v : {&s.n, &s.mvx2, &s.mvy2, &s.mvxvy, &s.iw2, &s.vy}) v->assign(ns * bins, 0.0);
-    for (auto* v : {&s.coll_xx, &s.coll_yy, &s.coll_xy}) v->assign(bins, 0.0);
-    for (auto* v : {&s.rn, &s.rmvx2, &s.rmvy2, &s.riw2}) v->assign(regions * ns, 0.0);
+    for (SumArray v : kSpeciesSliceArrays) (s.*v).assign(ns * bins, 0.0);
+    for (SumArray v : kSliceArrays) (s.*v).assign(bins, 0.0);
+    for (SumArray v : kRegionArrays) (s.*v).assign(regions * ns, 0.0);
 }
 
 void add_sums(ProfileSums& a, const ProfileSums& b) {
     a.samples += b.samples;
     a.duration += b.duration;
-    auto add = [](std::vector<double>& x, const std::vector<double>& y) {
+    auto add = [&](SumArray v) {
+        std::vector<double>& x = a.*v;
+        const std::vector<double>& y = b.*v;
         for (std::size_t k = 0; k < x.size(); ++k) x[k] += y[k];
     };
-    add(a.n, b.n);
-    add(a.mvx2, b.mvx2);
-    add(a.mvy2, b.mvy2);
-    add(a.mvxvy, b.mvxvy);
-    add(a.iw2, b.iw2);
-    add(a.vy, b.vy);
-    add(a.coll_xx, b.coll_xx);
-    add(a.coll_yy, b.coll_yy);
-    add(a.coll_xy, b.coll_xy);
-    add(a.rn, b.rn);
-    add(a.rmvx2, b.rmvx2);
-    add(a.rmvy2, b.rmvy2);
-    add(a.riw2, b.riw2);
+    for (SumArray v : kSpeciesSliceArrays) add(v);
+    for (SumArray v : kSliceArrays) add(v);
+    for (SumArray v : kRegionArrays) add(v);
     a.wall_impulse[0] += b.wall_impulse[0];
     a.wall_impulse[1] += b.wall_impulse[1];
     a.energy_injected += b.energy_injected;
     a.energy_dissipated += b.energy_dissipated;
     a.collisions += b.collisions;
     a.wall_hits += b.wall_hits;
-    a.region_samples += b.region_samples;
 }
 
 double ratio(double a, double b) { return b > 0.0 ? a / b : kNaN; }
@@ -258,7 +257,7 @@ std::vector<Scalar> compute_region(const ProfileConfig& cfg, const ProfileSums& 
         tt[sp] = temps(s.rn[k], s.rmvx2[k], s.rmvy2[k], s.riw2[k]);
     }
     const Temps all = temps(n, x, y, w);
-    const double samples = s.region_samples;
+    const double samples = static_cast<double>(s.samples);
     put("rho", ratio(n, samples * area));
     put("T", all.t);
     put("Tx", all.tx);
@@ -310,7 +309,6 @@ int ProfileAccumulator::bin_of(double y) const {
 void ProfileAccumulator::sample(const Snapshot& snap) {
     const std::size_t nb = static_cast<std::size_t>(config_.bins);
     ++open_.samples;
-    open_.region_samples += 1.0;
     for (std::size_t p = 0; p < snap.size(); ++p) {
         const std::size_t sp = snap.species_of[p];
         const double m = config_.species[sp].mass;
@@ -318,21 +316,22 @@ void ProfileAccumulator::sample(const Snapshot& snap) {
         const Vec2 v = snap.velocity[p];
         const double w = snap.omega.empty() ? 0.0 : snap.omega[p];
         const double y = snap.position[p].y;
+        const double mvx2 = m * v.x * v.x, mvy2 = m * v.y * v.y, iw2 = inertia * w * w;
         const std::size_t k = sp * nb + static_cast<std::size_t>(bin_of(y));
         open_.n[k] += 1.0;
-        open_.mvx2[k] += m * v.x * v.x;
-        open_.mvy2[k] += m * v.y * v.y;
+        open_.mvx2[k] += mvx2;
+        open_.mvy2[k] += mvy2;
         open_.mvxvy[k] += m * v.x * v.y;
-        open_.iw2[k] += inertia * w * w;
+        open_.iw2[k] += iw2;
         open_.vy[k] += v.y;
         for (std::size_t r = 0; r < config_.regions.size(); ++r) {
             const auto& reg = config_.regions[r];
             if (y >= reg.lo * config_.ly && y < reg.hi * config_.ly) {
                 const std::size_t q = r * ns_ + sp;
                 open_.rn[q] += 1.0;
-                open_.rmvx2[q] += m * v.x * v.x;
-                open_.rmvy2[q] += m * v.y * v.y;
-                open_.riw2[q] += inertia * w * w;
+                open_.rmvx2[q] += mvx2;
+                open_.rmvy2[q] += mvy2;
+                open_.riw2[q] += iw2;
             }
         }
     }

@@ -95,10 +95,12 @@ struct ProfileSums {
     double wall_impulse[2] = {0.0, 0.0};   // momentum given by bottom / top walls (top < 0)
     double energy_injected = 0.0, energy_dissipated = 0.0;
     std::uint64_t collisions = 0, wall_hits = 0;
-    // Per region and species, index r * ns + s.
+    // Per region and species, index r * ns + s (over the same `samples` ticks).
     std::vector<double> rn, rmvx2, rmvy2, riw2;
-    double region_samples = 0.0;
 };
+
+// "<name>" of species s, or its 1-based index when it has no name: the suffix of per-species columns.
+std::string species_label(const std::vector<SpeciesInfo>& species, std::size_t s);
 
 // Accumulates profiles. Feed it snapshots with sample() at fixed sim-time intervals and register it
 // as an EventObserver for the collisional and wall-contact stress; end_block() closes a block.

@@ -95,21 +95,10 @@ double RestitutionAccumulator::fraction_above_one() const {
                         : std::numeric_limits<double>::quiet_NaN();
 }
 
-namespace {
-PdfTable axis(const std::string& name, const std::string& x_name, const std::string& description, const Histogram& h) {
-    PdfTable t;
-    t.name = name;
-    t.x_name = x_name;
-    t.description = description;
-    for (std::size_t k = 0; k < h.size(); ++k) t.x.push_back(h.center(k));
-    return t;
-}
-}  // namespace
-
 PdfTable RestitutionAccumulator::alpha1d() const {
-    PdfTable t = axis("alpha1d", "alpha_1d",
-                      "mu(alpha_1d), alpha_1d = -v'_12,x / v_12,x (eq. 9 with the sign making head-on = alpha)",
-                      alpha1d_);
+    PdfTable t = pdf_axis(
+        "alpha1d", "alpha_1d",
+        "mu(alpha_1d), alpha_1d = -v'_12,x / v_12,x (eq. 9 with the sign making head-on = alpha)", alpha1d_);
     t.columns.push_back(density_column("mu", alpha1d_));
     const PowerLawFit f = tail_fit();
     t.stats.push_back({"collisions", static_cast<double>(collisions_), 0.0});
@@ -120,16 +109,13 @@ PdfTable RestitutionAccumulator::alpha1d() const {
 }
 
 PdfTable RestitutionAccumulator::alpha1d_tail() const {
-    PdfTable t = axis("alpha1d_tail", "alpha_1d", "mu(alpha_1d) on log bins for the tail, with the fit C alpha_1d^p", tail_);
+    PdfTable t = pdf_axis("alpha1d_tail", "alpha_1d",
+                          "mu(alpha_1d) on log bins for the tail, with the fit C alpha_1d^p", tail_);
     // Densities normalised over all collisions, like mu(alpha_1d).
     t.columns.push_back(density_column("mu", tail_));
     const PowerLawFit f = tail_fit();
-    Column fit{"fit", {}, {}};
-    for (double x : t.x) {
-        fit.value.push_back(f.prefactor * std::pow(x, f.exponent));
-        fit.error.push_back(std::numeric_limits<double>::quiet_NaN());
-    }
-    t.columns.push_back(fit);
+    t.columns.push_back(
+        curve_column("fit", t.x, [&](double x) { return f.prefactor * std::pow(x, f.exponent); }));
     t.stats.push_back({"tail_exponent", f.exponent, f.exponent_error});
     t.stats.push_back({"tail_prefactor", f.prefactor, 0.0});
     t.stats.push_back({"tail_samples", f.samples, 0.0});
@@ -137,10 +123,11 @@ PdfTable RestitutionAccumulator::alpha1d_tail() const {
 }
 
 PdfTable RestitutionAccumulator::alpha1d_given_gx() const {
-    PdfTable t = axis("alpha1d_given_gx", "alpha_1d",
-                      "mu(alpha_1d | g_x), g = v_12 / sqrt(2 T(y)) with local total T; window |g_x| within "
-                      "(1 +- halfwidth) g_k; each column normalised over its window",
-                      alpha1d_);
+    PdfTable t =
+        pdf_axis("alpha1d_given_gx", "alpha_1d",
+                 "mu(alpha_1d | g_x), g = v_12 / sqrt(2 T(y)) with local total T; window |g_x| within "
+                 "(1 +- halfwidth) g_k; each column normalised over its window",
+                 alpha1d_);
     for (std::size_t k = 0; k < config_.gx.size(); ++k) {
         char buf[48];
         std::snprintf(buf, sizeof buf, "mu_gx%g", config_.gx[k]);
@@ -152,15 +139,16 @@ PdfTable RestitutionAccumulator::alpha1d_given_gx() const {
 }
 
 PdfTable RestitutionAccumulator::beta() const {
-    PdfTable t = axis("beta", "beta", "rho(beta), beta = |v'_12| / |v_12| (eq. 10)", beta_);
+    PdfTable t = pdf_axis("beta", "beta", "rho(beta), beta = |v'_12| / |v_12| (eq. 10)", beta_);
     t.columns.push_back(density_column("rho", beta_));
     t.stats.push_back({"mean", beta_moments_.mean(), 0.0});
-    t.stats.push_back({"fraction_above_1", std::numeric_limits<double>::quiet_NaN(), 0.0});
     double above = 0.0;
     for (std::size_t k = 0; k < beta_.size(); ++k)
         if (beta_.edge(k) >= 1.0) above += beta_.count(k);
     above += beta_.overflow();
-    t.stats.back().value = beta_.total() > 0.0 ? above / beta_.total() : std::numeric_limits<double>::quiet_NaN();
+    t.stats.push_back({"fraction_above_1",
+                       beta_.total() > 0.0 ? above / beta_.total() : std::numeric_limits<double>::quiet_NaN(),
+                       0.0});
     return t;
 }
 

@@ -90,41 +90,32 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
                 omega_[ns_].add(cw);
             }
         }
+        // Slice of the folded height y' = min(y, L - y) among n over [0, L/2].
         const double folded = std::min(y, ly - y);
-        const auto sx = static_cast<std::size_t>(
-            std::clamp(static_cast<int>(folded / (0.5 * ly) * config_.cx_slices), 0, config_.cx_slices - 1));
-        const auto sy = static_cast<std::size_t>(
-            std::clamp(static_cast<int>(folded / (0.5 * ly) * config_.cy_slices), 0, config_.cy_slices - 1));
+        auto slice = [&](int n) {
+            return static_cast<std::size_t>(std::clamp(static_cast<int>(folded / (0.5 * ly) * n), 0, n - 1));
+        };
         if (ok_x) {
-            cx_slice_[s * config_.cx_slices + sx].add(cx);
-            cx_slice_[ns_ * config_.cx_slices + sx].add(cx);
+            const std::size_t n = static_cast<std::size_t>(config_.cx_slices), i = slice(config_.cx_slices);
+            cx_slice_[s * n + i].add(cx);
+            cx_slice_[ns_ * n + i].add(cx);
         }
         if (ok_y) {
-            cy_slice_[s * config_.cy_slices + sy].add(cy);
-            cy_slice_[ns_ * config_.cy_slices + sy].add(cy);
+            const std::size_t n = static_cast<std::size_t>(config_.cy_slices), i = slice(config_.cy_slices);
+            cy_slice_[s * n + i].add(cy);
+            cy_slice_[ns_ * n + i].add(cy);
         }
     }
 }
 
 std::string VelocityPdfAccumulator::label(std::size_t s) const {
-    if (s == ns_) return "all";
-    return config_.species[s].name.empty() ? std::to_string(s + 1) : config_.species[s].name;
+    return s == ns_ ? "all" : species_label(config_.species, s);
 }
 
 PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::string& x_name,
                                        const std::string& description,
                                        const std::vector<std::pair<std::string, const Dist*>>& dists) const {
-    PdfTable t;
-    t.name = name;
-    t.x_name = x_name;
-    t.description = description;
-    const Histogram& h0 = dists.front().second->h;
-    for (std::size_t k = 0; k < h0.size(); ++k) t.x.push_back(h0.center(k));
-    Column gauss{"gaussian", {}, {}};
-    for (double x : t.x) {
-        gauss.value.push_back(std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi));
-        gauss.error.push_back(std::numeric_limits<double>::quiet_NaN());
-    }
+    PdfTable t = pdf_axis(name, x_name, description, dists.front().second->h);
     for (const auto& [col, d] : dists) {
         t.columns.push_back(density_column(col, d->h));
         t.stats.push_back(Scalar{col + ".samples", static_cast<double>(d->m.count()), 0.0});
@@ -132,54 +123,60 @@ PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::strin
         t.stats.push_back(Scalar{col + ".kurtosis", d->m.kurtosis(), 0.0});
         t.stats.push_back(Scalar{col + ".a2", d->m.sonine_a2(), 0.0});
     }
-    t.columns.push_back(gauss);
+    t.columns.push_back(curve_column("gaussian", t.x, [](double x) {
+        return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
+    }));
     return t;
 }
 
-PdfTable VelocityPdfAccumulator::cx() const {
+PdfTable VelocityPdfAccumulator::bulk_table(const std::string& name, const std::string& x_name,
+                                            const std::string& description,
+                                            const std::vector<Dist>& dists) const {
     std::vector<std::pair<std::string, const Dist*>> d;
-    d.emplace_back("P_all", &cx_[ns_]);
+    d.emplace_back("P_all", &dists[ns_]);
     if (ns_ > 1)
-        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &cx_[s]);
-    return table("cx", "c_x", "P(c_x), c_x = v_x / sqrt(Tx_s(y) / m_s) with local Tx, bulk particles only", d);
+        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &dists[s]);
+    return table(name, x_name, description, d);
+}
+
+PdfTable VelocityPdfAccumulator::slice_table(const std::string& name, const std::string& x_name,
+                                             const std::string& description, const std::vector<Dist>& dists,
+                                             int slices) const {
+    std::vector<std::pair<std::string, const Dist*>> d;
+    const double h = 0.5 / slices;
+    for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
+        for (int k = 0; k < slices; ++k) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
+            d.emplace_back(buf, &dists[s * static_cast<std::size_t>(slices) + static_cast<std::size_t>(k)]);
+        }
+    }
+    return table(name, x_name, description, d);
+}
+
+PdfTable VelocityPdfAccumulator::cx() const {
+    return bulk_table("cx", "c_x",
+                      "P(c_x), c_x = v_x / sqrt(Tx_s(y) / m_s) with local Tx, bulk particles only", cx_);
 }
 
 PdfTable VelocityPdfAccumulator::omega() const {
-    std::vector<std::pair<std::string, const Dist*>> d;
-    d.emplace_back("P_all", &omega_[ns_]);
-    if (ns_ > 1)
-        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &omega_[s]);
-    return table("omega", "c_w", "P(c_w), c_w = w / sqrt(Tr_s(y) / I_s) with local Tr, bulk particles only", d);
+    return bulk_table("omega", "c_w",
+                      "P(c_w), c_w = w / sqrt(Tr_s(y) / I_s) with local Tr, bulk particles only", omega_);
 }
 
 PdfTable VelocityPdfAccumulator::cx_slices() const {
-    std::vector<std::pair<std::string, const Dist*>> d;
-    const double h = 0.5 / config_.cx_slices;
-    for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
-        for (int k = 0; k < config_.cx_slices; ++k) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
-            d.emplace_back(buf, &cx_slice_[s * config_.cx_slices + static_cast<std::size_t>(k)]);
-        }
-    }
-    return table("cx_slices", "c_x",
-                 "P(c_x) in height slices of the folded cell, y' = min(y, L - y), slice bounds in units of L", d);
+    return slice_table(
+        "cx_slices", "c_x",
+        "P(c_x) in height slices of the folded cell, y' = min(y, L - y), slice bounds in units of L",
+        cx_slice_, config_.cx_slices);
 }
 
 PdfTable VelocityPdfAccumulator::cy_slices() const {
-    std::vector<std::pair<std::string, const Dist*>> d;
-    const double h = 0.5 / config_.cy_slices;
-    for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
-        for (int k = 0; k < config_.cy_slices; ++k) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
-            d.emplace_back(buf, &cy_slice_[s * config_.cy_slices + static_cast<std::size_t>(k)]);
-        }
-    }
-    return table("cy_slices", "c_y",
-                 "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s), in height slices of the folded cell, y' = min(y, L - y), "
-                 "bounds in units of L",
-                 d);
+    return slice_table(
+        "cy_slices", "c_y",
+        "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s), in height slices of the folded cell, y' = min(y, L - y), "
+        "bounds in units of L",
+        cy_slice_, config_.cy_slices);
 }
 
 }  // namespace vg::obs

@@ -78,6 +78,12 @@ private:
     Dist make() const;
     PdfTable table(const std::string& name, const std::string& x_name, const std::string& description,
                    const std::vector<std::pair<std::string, const Dist*>>& dists) const;
+    // All species together ("P_all"), then each species when there are several.
+    PdfTable bulk_table(const std::string& name, const std::string& x_name, const std::string& description,
+                        const std::vector<Dist>& dists) const;
+    // Per species (when several) and all, one column per height slice.
+    PdfTable slice_table(const std::string& name, const std::string& x_name, const std::string& description,
+                         const std::vector<Dist>& dists, int slices) const;
     std::string label(std::size_t s) const;
 
     VelocityPdfConfig config_;

@@ -21,6 +21,12 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
     return "";
 }
 
+// Success when `error` contains `part`; the failure message shows the whole error.
+::testing::AssertionResult mentions(const std::string& error, const std::string& part) {
+    if (error.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "error \"" << error << "\" does not mention \"" << part << "\"";
+}
+
 }  // namespace
 
 TEST(RunFile, DefaultPresetLoadsWithThePaperParameters) {
@@ -150,47 +156,47 @@ velocity = [[0.1, -0.2], [0.0, 1.0]]
     ASSERT_EQ(run.world.initial.given.position.size(), 2u);
     EXPECT_DOUBLE_EQ(run.world.initial.given.position[1].y, 5.5);
     EXPECT_DOUBLE_EQ(run.world.initial.given.velocity[0].y, -0.2);
-    EXPECT_NE(error_of("[initial]\nplacement = \"given\"\n").find("needs [initial.given]"), std::string::npos);
-    EXPECT_NE(error_of("gravity = -1.0\n").find("test.toml:1"), std::string::npos);
+    EXPECT_TRUE(mentions(error_of("[initial]\nplacement = \"given\"\n"), "needs [initial.given]"));
+    EXPECT_TRUE(mentions(error_of("gravity = -1.0\n"), "test.toml:1"));
 }
 
 TEST(RunFile, UnknownKeyNamesFileLineAndKey) {
     const std::string e = error_of("[box]\neta0 = 0.04\nlz = 3.0\n");
-    EXPECT_NE(e.find("test.toml:3"), std::string::npos) << e;
-    EXPECT_NE(e.find("box.lz"), std::string::npos) << e;
-    EXPECT_NE(error_of("[boxx]\n").find("unknown key 'boxx'"), std::string::npos);
+    EXPECT_TRUE(mentions(e, "test.toml:3"));
+    EXPECT_TRUE(mentions(e, "box.lz"));
+    EXPECT_TRUE(mentions(error_of("[boxx]\n"), "unknown key 'boxx'"));
 }
 
 TEST(RunFile, WrongTypeNamesFileLineAndKey) {
     const std::string e = error_of("[restitution]\n\nalpha = \"high\"\n");
-    EXPECT_NE(e.find("test.toml:3"), std::string::npos) << e;
-    EXPECT_NE(e.find("restitution.alpha"), std::string::npos) << e;
-    EXPECT_NE(error_of("[observables]\nbins = 2.5\n").find("expected an integer"), std::string::npos);
+    EXPECT_TRUE(mentions(e, "test.toml:3"));
+    EXPECT_TRUE(mentions(e, "restitution.alpha"));
+    EXPECT_TRUE(mentions(error_of("[observables]\nbins = 2.5\n"), "expected an integer"));
 }
 
 TEST(RunFile, OutOfRangeValuesAreRefused) {
-    EXPECT_NE(error_of("[restitution]\nalpha = 1.2\n").find("test.toml:2"), std::string::npos);
-    EXPECT_NE(error_of("[box]\neta0 = -0.1\n").find("box.eta0"), std::string::npos);
-    EXPECT_NE(error_of("[walls]\nkind = \"sawtoth\"\n").find("unknown wall kind"), std::string::npos);
-    EXPECT_NE(error_of("[average]\nblocks = 1\n").find("average.blocks"), std::string::npos);
-    EXPECT_NE(error_of("[observables]\nmid_cell = [0.6, 0.4]\n").find("lo < hi"), std::string::npos);
+    EXPECT_TRUE(mentions(error_of("[restitution]\nalpha = 1.2\n"), "test.toml:2"));
+    EXPECT_TRUE(mentions(error_of("[box]\neta0 = -0.1\n"), "box.eta0"));
+    EXPECT_TRUE(mentions(error_of("[walls]\nkind = \"sawtoth\"\n"), "unknown wall kind"));
+    EXPECT_TRUE(mentions(error_of("[average]\nblocks = 1\n"), "average.blocks"));
+    EXPECT_TRUE(mentions(error_of("[observables]\nmid_cell = [0.6, 0.4]\n"), "lo < hi"));
 }
 
 TEST(RunFile, MalformedTomlNamesTheLine) {
     const std::string e = error_of("seed = 1\n[box\neta0 = 0.1\n");
-    EXPECT_NE(e.find("test.toml:2"), std::string::npos) << e;
-    EXPECT_NE(e.find("malformed TOML"), std::string::npos) << e;
+    EXPECT_TRUE(mentions(e, "test.toml:2"));
+    EXPECT_TRUE(mentions(e, "malformed TOML"));
     EXPECT_EQ(e.find('\n'), std::string::npos) << "one line";
 }
 
 TEST(RunFile, EngineCheckErrorsNameTheParameter) {
     // Two species with counts and a 1x1 alpha matrix mismatch, caught before the engine.
     const std::string e = error_of("[[species]]\ncount = 10\n[[species]]\ncount = 10\n[restitution]\nalpha = [[0.9]]\n");
-    EXPECT_NE(e.find("restitution.alpha"), std::string::npos) << e;
+    EXPECT_TRUE(mentions(e, "restitution.alpha"));
     // A box too narrow for the cell list: refused by vg::check(), reported at the key's line.
     const std::string narrow = error_of("[box]\nlx = 2.0\nly = 100.0\n");
-    EXPECT_NE(narrow.find("test.toml:2: key 'box.lx'"), std::string::npos) << narrow;
-    EXPECT_NE(narrow.find("parameter lx"), std::string::npos) << narrow;
+    EXPECT_TRUE(mentions(narrow, "test.toml:2: key 'box.lx'"));
+    EXPECT_TRUE(mentions(narrow, "parameter lx"));
 }
 
 TEST(RunFile, SetOverridesUseDottedKeys) {
@@ -207,7 +213,7 @@ TEST(RunFile, SetOverridesUseDottedKeys) {
 
 TEST(RunFile, BadSetOverridesNameTheOverride) {
     const std::string e = error_of("", {"box.eta1=0.1"});
-    EXPECT_NE(e.find("--set box.eta1"), std::string::npos) << e;
-    EXPECT_NE(error_of("", {"restitution.alpha=2.0"}).find("--set restitution.alpha"), std::string::npos);
-    EXPECT_NE(error_of("", {"noequals"}).find("key=value"), std::string::npos);
+    EXPECT_TRUE(mentions(e, "--set box.eta1"));
+    EXPECT_TRUE(mentions(error_of("", {"restitution.alpha=2.0"}), "--set restitution.alpha"));
+    EXPECT_TRUE(mentions(error_of("", {"noequals"}), "key=value"));
 }

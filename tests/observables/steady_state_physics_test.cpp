@@ -70,6 +70,17 @@ Measured measure(const WorldDef& def, std::uint64_t transient, double time, doub
     return m;
 }
 
+// n unit disks at packing fraction eta0 between two walls of one kind (v0 = T0 = 1).
+WorldDef walled_gas(std::size_t n, double eta0, double alpha, std::uint64_t seed, WallKind walls) {
+    WorldDef d;
+    d.species[0].count = n;
+    d.eta0 = eta0;
+    d.alpha_all = alpha;
+    d.seed = seed;
+    d.bottom = d.top = WallDef{walls, 1.0, 1.0, false};
+    return d;
+}
+
 bool in_window(const Profiles& p, std::size_t b, double lo, double hi) {
     const double u = p.y[b] / p.ly;
     return u >= lo && u <= hi;
@@ -82,13 +93,7 @@ TEST(ElasticGasObservables, FlatProfilesAndMeasuredPressureFollowsHendersonEos) 
     // rho(y) flat away from the wall layers (a few sigma: walls order a dense fluid), and the
     // measured P_yy equal to eq. (7) with alpha = 1 and Henderson's chi at the bulk density:
     // P = rho T (1 + 2 eta chi).
-    WorldDef d;
-    d.species[0].count = 400;
-    d.eta0 = 0.2;
-    d.alpha_all = 1.0;
-    d.seed = 5;
-    d.bottom = d.top = WallDef{WallKind::Elastic, 1.0, 1.0, false};
-    const Measured m = measure(d, 100000, 1500.0, 0.1, 8);
+    const Measured m = measure(walled_gas(400, 0.2, 1.0, 5, WallKind::Elastic), 100000, 1500.0, 0.1, 8);
     const Profiles& p = m.profiles;
     const auto& T = p.at("T");
     const auto& rho = p.at("rho");
@@ -116,13 +121,7 @@ TEST(ElasticGasObservables, FlatProfilesAndMeasuredPressureFollowsHendersonEos) 
 }
 
 TEST(VibratedGasObservables, PaperSectionIIIProfilesPressureAndAlpha1dTail) {
-    WorldDef d;
-    d.species[0].count = 500;
-    d.eta0 = 0.04;
-    d.alpha_all = 0.9;
-    d.seed = 3;
-    d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
-    const Measured m = measure(d, 300000, 40000.0, 1.7, 50);
+    const Measured m = measure(walled_gas(500, 0.04, 0.9, 3, WallKind::Sawtooth), 300000, 40000.0, 1.7, 50);
     const Profiles& p = m.profiles;
     const std::size_t nb = p.y.size(), mid = nb / 2;
     const auto& rho = p.at("rho").value;
@@ -172,13 +171,9 @@ TEST(BinaryMixtureObservables, TableIMidCellTemperatureRatios) {
     // Paper Table I, first line: N = 500, alpha_ij = 0.85, equimolar, m1 = 3 m2, smooth disks:
     // gamma = 0.88, gamma_x = 0.92 in the middle of the cell; and gamma_x > gamma > gamma_y (IV.B).
     // eta0 = 0.015 (the value of Fig. 13, which Table I accompanies).
-    WorldDef d;
+    WorldDef d = walled_gas(0, 0.015, 0.85, 8, WallKind::Sawtooth);
     d.species = {SpeciesDef{"1", 3.0, 1.0, 0, 0.5, 0.5}, SpeciesDef{"2", 1.0, 1.0, 0, 0.5, 0.5}};
     d.n_total = 500;
-    d.eta0 = 0.015;
-    d.alpha_all = 0.85;
-    d.seed = 8;
-    d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
     const Measured m = measure(d, 200000, 20000.0, 3.0, 20);
     const RegionValues& mid = m.regions[0];
     const double g = mid.at("gamma").value, gx = mid.at("gamma_x").value, gy = mid.at("gamma_y").value;
@@ -195,13 +190,8 @@ TEST(ElasticGasObservables, MeasuredPressureObeysHydrostaticBalanceUnderGravity)
     // Elastic disks under gravity g between elastic walls: the momentum balance is
     // dP_yy/dy = -m g rho(y) (no flow), so the wall forces differ by the weight per unit length,
     // P_bottom - P_top = m g N / lx, and P_yy decreases with height as the weight above.
-    WorldDef d;
-    d.species[0].count = 200;
-    d.eta0 = 0.05;
-    d.alpha_all = 1.0;
+    WorldDef d = walled_gas(200, 0.05, 1.0, 12, WallKind::Elastic);
     d.gravity = 0.01;
-    d.seed = 12;
-    d.bottom = d.top = WallDef{WallKind::Elastic, 1.0, 1.0, false};
     const Measured m = measure(d, 50000, 3000.0, 0.2, 10);
     const Profiles& p = m.profiles;
     const double weight = d.gravity * 200.0 / p.lx;
