@@ -48,6 +48,8 @@ add_library(vibrogas_render STATIC
   scene.cpp
   image.cpp
   png_io.cpp
+  atomic_file.cpp
+  frame_worker.cpp
   png_sink.cpp
   movie_sink.cpp
   obs_plots.cpp

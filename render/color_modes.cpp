@@ -60,23 +60,25 @@ double nice_ceiling(double v) {
 ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range, std::vector<Rgba8>& out) {
     const std::size_t n = s.size();
     ColorScale scale;
+    if (mode == ColorMode::Species) {
+        scale.map = ColormapId::Tab10;
+        scale.label = "species";
+        for (std::size_t k = 0; k < s.species.size(); ++k) {
+            scale.categories.push_back(s.species[k].name.empty() ? std::to_string(k + 1) : s.species[k].name);
+        }
+        scale.lo = 0;
+        scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));
+        const Colormap& palette = colormap(ColormapId::Tab10);
+        out.resize(n);
+        for (std::size_t i = 0; i < n; ++i) out[i] = palette.category(s.species_of[i]);
+        return scale;
+    }
+
+    // The other modes: one scalar per particle through a continuous map.
     std::vector<double> value(n);
     auto mass = [&](std::size_t i) { return s.species.empty() ? 1.0 : s.species[s.species_of[i]].mass; };
-
     switch (mode) {
-        case ColorMode::Species: {
-            scale.map = ColormapId::Tab10;
-            scale.label = "species";
-            for (std::size_t k = 0; k < s.species.size(); ++k) {
-                scale.categories.push_back(s.species[k].name.empty() ? std::to_string(k + 1) : s.species[k].name);
-            }
-            scale.lo = 0;
-            scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));
-            const Colormap& palette = colormap(ColormapId::Tab10);
-            out.resize(n);
-            for (std::size_t i = 0; i < n; ++i) out[i] = palette.category(s.species_of[i]);
-            return scale;
-        }
+        case ColorMode::Species: break;  // handled above
         case ColorMode::Temperature: {
             // e_i / <e>(slab of y_i): 1 is a particle as hot as its surroundings.
             const int slabs = temperature_slabs(n);

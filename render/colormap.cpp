@@ -13,9 +13,11 @@ namespace {
 
 std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
-Colormap parse(std::string_view file) {
+// The table of `id` is assets/colormaps/<name>.csv.
+Colormap parse(ColormapId id) {
+    const std::string file = std::string(colormap_name(id)) + ".csv";
     const auto text = embedded_file(file);
-    if (!text) throw std::runtime_error("colormap table " + std::string(file) + " was not embedded");
+    if (!text) throw std::runtime_error("colormap table " + file + " was not embedded");
     std::istringstream in{std::string(*text)};
     std::vector<Rgba8> table;
     for (std::string line; std::getline(in, line);) {
@@ -23,10 +25,10 @@ Colormap parse(std::string_view file) {
         double r = 0, g = 0, b = 0;
         char c1 = 0, c2 = 0;
         std::istringstream fields(line);
-        if (!(fields >> r >> c1 >> g >> c2 >> b)) throw std::runtime_error("bad line in " + std::string(file) + ": " + line);
+        if (!(fields >> r >> c1 >> g >> c2 >> b)) throw std::runtime_error("bad line in " + file + ": " + line);
         table.push_back({to_byte(r), to_byte(g), to_byte(b), 255});
     }
-    if (table.empty()) throw std::runtime_error("colormap table " + std::string(file) + " is empty");
+    if (table.empty()) throw std::runtime_error("colormap table " + file + " is empty");
     return Colormap(std::move(table));
 }
 
@@ -57,17 +59,10 @@ std::string_view colormap_name(ColormapId id) {
 }
 
 const Colormap& colormap(ColormapId id) {
-    static const Colormap viridis = parse("viridis.csv");
-    static const Colormap magma = parse("magma.csv");
-    static const Colormap coolwarm = parse("coolwarm.csv");
-    static const Colormap tab10 = parse("tab10.csv");
-    switch (id) {
-        case ColormapId::Viridis: return viridis;
-        case ColormapId::Magma: return magma;
-        case ColormapId::Coolwarm: return coolwarm;
-        case ColormapId::Tab10: return tab10;
-    }
-    return viridis;
+    // In ColormapId order.
+    static const Colormap maps[] = {parse(ColormapId::Viridis), parse(ColormapId::Magma), parse(ColormapId::Coolwarm),
+                                    parse(ColormapId::Tab10)};
+    return maps[static_cast<std::size_t>(id)];
 }
 
 }  // namespace vg::render

@@ -13,8 +13,8 @@ constexpr int wall_code(WallKind kind) {
         case WallKind::Thermal: return 1;
         case WallKind::Elastic: return 2;
         case WallKind::Periodic: return 3;
-        default: return 0;  // other moving walls: drawn as vibrating
     }
+    return 0;
 }
 
 void set_box_uniforms(const Program& p, const BoxLayout& box, int width, int height) {
@@ -31,25 +31,16 @@ DiskRenderer::DiskRenderer()
     glBindVertexArray(disk_buffers_.vao);
     glBindBuffer(GL_ARRAY_BUFFER, disk_buffers_.vbo);
     const auto stride = static_cast<GLsizei>(sizeof(Instance));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, x)));
-    glVertexAttribDivisor(0, 1);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Instance, r)));
-    glVertexAttribDivisor(1, 1);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(Instance, colour)));
-    glVertexAttribDivisor(2, 1);
+    vertex_attribute(0, 2, GL_FLOAT, stride, offsetof(Instance, x), 1);
+    vertex_attribute(1, 1, GL_FLOAT, stride, offsetof(Instance, r), 1);
+    vertex_attribute(2, 4, GL_UNSIGNED_BYTE, stride, offsetof(Instance, colour), 1);
 
     line_buffers_.create(false);
     glBindVertexArray(line_buffers_.vao);
     glBindBuffer(GL_ARRAY_BUFFER, line_buffers_.vbo);
     const auto line_stride = static_cast<GLsizei>(sizeof(LineVertex));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, line_stride, reinterpret_cast<void*>(offsetof(LineVertex, x)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, line_stride,
-                          reinterpret_cast<void*>(offsetof(LineVertex, colour)));
+    vertex_attribute(0, 2, GL_FLOAT, line_stride, offsetof(LineVertex, x));
+    vertex_attribute(1, 4, GL_UNSIGNED_BYTE, line_stride, offsetof(LineVertex, colour));
 
     glGenVertexArrays(1, &empty_vao_);
     glBindVertexArray(0);
@@ -64,19 +55,17 @@ DiskRenderer::~DiskRenderer() {
 
 void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, const BoxLayout& box, int width,
                         int height, const BoxDrawOptions& options) {
-    // Box background and walls.
-    const auto bx0 = static_cast<GLint>(std::lround(box.gl_origin_x()));
-    const auto by0 = static_cast<GLint>(std::lround(box.gl_origin_y()));
-    const auto bw = static_cast<GLsizei>(std::lround(box.width_px()));
-    const auto bh = static_cast<GLsizei>(std::lround(box.height_px()));
+    // Box background (scissored to the box) and walls (outside it).
+    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())), static_cast<GLint>(std::lround(box.gl_origin_y())),
+              static_cast<GLsizei>(std::lround(box.width_px())), static_cast<GLsizei>(std::lround(box.height_px())));
     glEnable(GL_SCISSOR_TEST);
-    glScissor(bx0, by0, bw, bh);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
+    enable_alpha_blending();
     draw_walls(s, box, width, height);
 
-    // Disks and their periodic images across x; the scissor cuts them at x = 0 and x = lx.
+    // Disks and their periodic images across x; the same scissor cuts them at x = 0 and x = lx.
     instances_.clear();
     instances_.reserve(s.size() + s.size() / 8);
     const bool periodic_x = s.lx > 0;
@@ -84,18 +73,14 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
         const double r = 0.5 * (s.species.empty() ? 1.0 : s.species[s.species_of[i]].diameter);
         const Vec2 p = s.position[i];
         const Rgba8 c = i < colours.size() ? colours[i] : Rgba8{128, 128, 128, 255};
-        instances_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(r), c});
-        if (periodic_x && p.x < r) {
-            instances_.push_back({static_cast<float>(p.x + s.lx), static_cast<float>(p.y), static_cast<float>(r), c});
-        }
-        if (periodic_x && p.x > s.lx - r) {
-            instances_.push_back({static_cast<float>(p.x - s.lx), static_cast<float>(p.y), static_cast<float>(r), c});
-        }
+        auto add = [&](double x) {
+            instances_.push_back({static_cast<float>(x), static_cast<float>(p.y), static_cast<float>(r), c});
+        };
+        add(p.x);
+        if (periodic_x && p.x < r) add(p.x + s.lx);
+        if (periodic_x && p.x > s.lx - r) add(p.x - s.lx);
     }
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(bx0, by0, bw, bh);
     disks_.use();
     set_box_uniforms(disks_, box, width, height);
     glBindVertexArray(disk_buffers_.vao);
@@ -106,50 +91,52 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
 
     // Trails (oldest faintest) and velocity arrows.
     line_vertices_.clear();
-    if (options.trail > 0) {
-        history_.push_back(s.position);
-        while (history_.size() > static_cast<std::size_t>(options.trail) + 1) history_.pop_front();
-        for (std::size_t h = 1; h < history_.size(); ++h) {
-            const auto& a = history_[h - 1];
-            const auto& b = history_[h];
-            if (a.size() != b.size()) continue;
-            const auto alpha = static_cast<std::uint8_t>(40 + 160 * h / history_.size());
-            for (std::size_t i = 0; i < b.size(); ++i) {
-                if (std::fabs(b[i].x - a[i].x) > 0.5 * s.lx) continue;  // wrapped across x
-                line_vertices_.push_back({static_cast<float>(a[i].x), static_cast<float>(a[i].y), {40, 40, 40, alpha}});
-                line_vertices_.push_back({static_cast<float>(b[i].x), static_cast<float>(b[i].y), {40, 40, 40, alpha}});
-            }
-        }
-    }
-    if (options.arrows && s.size() > 0) {
-        double v2 = 0;
-        for (const Vec2& v : s.velocity) v2 += norm2(v);
-        const double vrms = std::sqrt(v2 / static_cast<double>(s.size()));
-        const double k = vrms > 0 ? 1.5 / vrms : 0.0;  // an rms-speed arrow is 1.5 diameters long
-        const Rgba8 ink{20, 20, 20, 230};
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            const Vec2 a = s.position[i];
-            const Vec2 d = k * s.velocity[i];
-            const Vec2 b = a + d;
-            const double len = norm(d);
-            line_vertices_.push_back({static_cast<float>(a.x), static_cast<float>(a.y), ink});
-            line_vertices_.push_back({static_cast<float>(b.x), static_cast<float>(b.y), ink});
-            if (len > 0) {
-                // Arrow head: two strokes of 30% length at +-25 degrees.
-                const Vec2 u = (-0.3) * d;
-                const double c = std::cos(0.436), sn = std::sin(0.436);
-                for (double sgn : {1.0, -1.0}) {
-                    const Vec2 h{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y};
-                    line_vertices_.push_back({static_cast<float>(b.x), static_cast<float>(b.y), ink});
-                    line_vertices_.push_back({static_cast<float>(b.x + h.x), static_cast<float>(b.y + h.y), ink});
-                }
-            }
-        }
-    }
+    if (options.trail > 0) add_trails(s, options.trail);
+    if (options.arrows && s.size() > 0) add_arrows(s);
     if (!line_vertices_.empty()) draw_lines(box, width, height);
     glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
     check_gl("DiskRenderer::draw");
+}
+
+void DiskRenderer::add_line(Vec2 a, Vec2 b, Rgba8 colour) {
+    line_vertices_.push_back({static_cast<float>(a.x), static_cast<float>(a.y), colour});
+    line_vertices_.push_back({static_cast<float>(b.x), static_cast<float>(b.y), colour});
+}
+
+void DiskRenderer::add_trails(const Snapshot& s, int trail) {
+    history_.push_back(s.position);
+    while (history_.size() > static_cast<std::size_t>(trail) + 1) history_.pop_front();
+    for (std::size_t h = 1; h < history_.size(); ++h) {
+        const auto& a = history_[h - 1];
+        const auto& b = history_[h];
+        if (a.size() != b.size()) continue;
+        const Rgba8 ink{40, 40, 40, static_cast<std::uint8_t>(40 + 160 * h / history_.size())};
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            if (std::fabs(b[i].x - a[i].x) > 0.5 * s.lx) continue;  // wrapped across x
+            add_line(a[i], b[i], ink);
+        }
+    }
+}
+
+void DiskRenderer::add_arrows(const Snapshot& s) {
+    double v2 = 0;
+    for (const Vec2& v : s.velocity) v2 += norm2(v);
+    const double vrms = std::sqrt(v2 / static_cast<double>(s.size()));
+    const double k = vrms > 0 ? 1.5 / vrms : 0.0;  // an rms-speed arrow is 1.5 diameters long
+    const Rgba8 ink{20, 20, 20, 230};
+    // Arrow head: two strokes of 30% length at +-25 degrees.
+    const double c = std::cos(0.436), sn = std::sin(0.436);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const Vec2 a = s.position[i];
+        const Vec2 d = k * s.velocity[i];
+        const Vec2 b = a + d;
+        add_line(a, b, ink);
+        if (norm(d) > 0) {
+            const Vec2 u = (-0.3) * d;
+            for (double sgn : {1.0, -1.0}) add_line(b, b + Vec2{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y}, ink);
+        }
+    }
 }
 
 void DiskRenderer::draw_lines(const BoxLayout& box, int width, int height) {
@@ -174,8 +161,6 @@ void DiskRenderer::draw_walls(const Snapshot& s, const BoxLayout& box, int width
     const auto y0 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * bottom_y));
     const auto y1 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * top_y));
     const auto t = static_cast<float>(box.wall_px);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     auto band = [&](WallKind kind, float ya, float yb, float inward) {
         glUniform4f(walls_.uniform("u_rect"), x0, ya, x1, yb);
         glUniform1i(walls_.uniform("u_kind"), wall_code(kind));

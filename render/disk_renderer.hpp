@@ -39,6 +39,10 @@ private:
         Rgba8 colour;
     };
     void draw_walls(const Snapshot& s, const BoxLayout& box, int width, int height);
+    // Line segments in box coordinates, collected into line_vertices_ and drawn by draw_lines().
+    void add_line(Vec2 a, Vec2 b, Rgba8 colour);
+    void add_trails(const Snapshot& s, int trail);
+    void add_arrows(const Snapshot& s);
     void draw_lines(const BoxLayout& box, int width, int height);
 
     Program disks_, walls_, lines_;

@@ -4,15 +4,12 @@
 // finish() waits for the worker and reports its first error; a sink destroyed without finish()
 // leaves no partial output behind.
 
-#include <atomic>
 #include <cstdint>
-#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
-#include "render/bounded_queue.hpp"
+#include "render/frame_worker.hpp"
 #include "render/image.hpp"
 
 namespace vg::render {
@@ -21,30 +18,20 @@ namespace vg::render {
 class PngSequenceSink {
 public:
     explicit PngSequenceSink(std::string directory, std::size_t queue_capacity = 4);
-    ~PngSequenceSink();
     PngSequenceSink(const PngSequenceSink&) = delete;
     PngSequenceSink& operator=(const PngSequenceSink&) = delete;
 
-    void push(Image frame);  // throws the worker's error, if it has failed
-    void finish();           // waits for every frame to be on disk; throws the first error
-    std::uint64_t written() const { return written_; }
+    void push(Image frame) { worker_.push(std::move(frame)); }  // throws the worker's error, if it has failed
+    void finish() { worker_.finish(); }  // waits for every frame to be on disk; throws the first error
+    std::uint64_t written() const { return worker_.written(); }
 
 private:
-    void run();
     std::string directory_;
-    BoundedQueue<Image> queue_;
-    std::thread worker_;
-    std::exception_ptr error_;
-    std::atomic<std::uint64_t> written_{0};
-    std::atomic<bool> failed_{false};
+    FrameWorker worker_;
 };
 
 // The path of frame `index` in a sequence folder: "DIR/000042.png".
 std::string frame_path(const std::string& directory, std::uint64_t index);
-
-}  // namespace vg::render
-
-namespace vg::render {
 
 enum class MovieFormat {
     Mp4H264,   // H.264 (libx264) in MP4, yuv420p: the default
@@ -75,20 +62,15 @@ public:
     MovieSink(const MovieSink&) = delete;
     MovieSink& operator=(const MovieSink&) = delete;
 
-    void push(Image frame);   // throws the encoder's error, if it has failed
+    void push(Image frame) { worker_.push(std::move(frame)); }  // throws the encoder's error, if it has failed
     void finish();            // flushes the encoder, writes the trailer, renames; throws on failure
-    std::uint64_t frames_encoded() const { return encoded_; }
+    std::uint64_t frames_encoded() const { return worker_.written(); }
 
 private:
     struct Encoder;
-    void run();
     std::string path_;
     std::unique_ptr<Encoder> encoder_;
-    BoundedQueue<Image> queue_;
-    std::thread worker_;
-    std::exception_ptr error_;
-    std::atomic<std::uint64_t> encoded_{0};
-    std::atomic<bool> failed_{false};
+    FrameWorker worker_;  // after encoder_: stopped before the encoder is destroyed
     bool finished_ = false;
 };
 

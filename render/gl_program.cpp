@@ -1,8 +1,9 @@
 #include "render/gl_program.hpp"
 
-#include <cstring>
+#include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <stdexcept>
-#include <vector>
 
 #include "render/embedded_files.hpp"
 #include "render/gl_context.hpp"
@@ -10,9 +11,20 @@
 namespace vg::render {
 namespace {
 
-
 GLADapiproc load_proc(void* user, const char* name) {
     return reinterpret_cast<GLADapiproc>(static_cast<GlContext*>(user)->get_proc_address(name));
+}
+
+// The info log of a shader or program whose `status` (compile or link) is false; nothing when it is
+// true. `get` and `get_log` are the shader or the program variants of glGet*iv and glGet*InfoLog.
+template <class Get, class GetLog>
+std::optional<std::string> failure_log(GLuint id, GLenum status, Get get, GetLog get_log) {
+    GLint ok = 0;
+    get(id, status, &ok);
+    if (ok) return std::nullopt;
+    char log[2048] = {};
+    get_log(id, sizeof log, nullptr, log);
+    return std::string(log);
 }
 
 GLuint compile(GLenum kind, std::string_view file) {
@@ -22,13 +34,9 @@ GLuint compile(GLenum kind, std::string_view file) {
     const char* text = source.c_str();
     glShaderSource(shader, 1, &text, nullptr);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    if (const auto log = failure_log(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog)) {
         glDeleteShader(shader);
-        throw std::runtime_error("shader " + std::string(file) + " does not compile: " + log);
+        throw std::runtime_error("shader " + std::string(file) + " does not compile: " + *log);
     }
     return shader;
 }
@@ -53,8 +61,23 @@ std::string gl_version_string() {
 
 void check_gl(const char* where) {
     if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-        throw std::runtime_error(std::string("GL error 0x") + std::to_string(e) + " in " + where);
+        char code[16];
+        std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(e));
+        throw std::runtime_error(std::string("GL error ") + code + " in " + where);
     }
+}
+
+void enable_alpha_blending() {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
+
+void vertex_attribute(GLuint index, GLint components, GLenum type, GLsizei stride, std::size_t offset,
+                      GLuint divisor) {
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, components, type, type == GL_UNSIGNED_BYTE ? GL_TRUE : GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offset));
+    if (divisor != 0) glVertexAttribDivisor(index, divisor);
 }
 
 Program::Program(std::string_view vertex, std::string_view fragment) {
@@ -66,13 +89,9 @@ Program::Program(std::string_view vertex, std::string_view fragment) {
     glLinkProgram(id_);
     glDeleteShader(vs);
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[2048] = {};
-        glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+    if (const auto log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
         throw std::runtime_error("shaders " + std::string(vertex) + " + " + std::string(fragment) +
-                                 " do not link: " + log);
+                                 " do not link: " + *log);
     }
 }
 
@@ -120,12 +139,10 @@ void Framebuffer::read(Image& out) const {
     out.resize(width_, height_);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> bottom_up(out.rgba.size());
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-    const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y) {
-        std::memcpy(out.rgba.data() + static_cast<std::size_t>(y) * row,
-                    bottom_up.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    // GL's row 0 is the bottom one: flip in place (no second frame-sized buffer per frame).
+    for (int y = 0; y < height_ / 2; ++y) {
+        std::swap_ranges(out.at(0, y), out.at(0, y + 1), out.at(0, height_ - 1 - y));
     }
 }
 

@@ -2,6 +2,7 @@
 // Internal GL helpers: shader programs built from embedded sources, an offscreen framebuffer,
 // and RAII names for buffers and vertex arrays. Requires a current context (see gl_context.hpp).
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -59,5 +60,15 @@ private:
 
 // Throws std::runtime_error naming `where` when glGetError reports a problem.
 void check_gl(const char* where);
+
+// The blending every layer uses: straight alpha for colour, and alpha that stays 255 on an opaque
+// background at anti-aliased edges (PNG alpha).
+void enable_alpha_blending();
+
+// Enables vertex attribute `index` of the bound vertex array, read from the bound GL_ARRAY_BUFFER
+// at `offset` bytes into each `stride`-byte record: floats as they are, unsigned bytes normalised
+// to [0, 1] (colours). A non-zero `divisor` makes it per instance.
+void vertex_attribute(GLuint index, GLint components, GLenum type, GLsizei stride, std::size_t offset,
+                      GLuint divisor = 0);
 
 }  // namespace vg::render

@@ -36,12 +36,9 @@ ImGuiLayer::ImGuiLayer() : program_("imgui.vert", "imgui.frag") {
     glBindBuffer(GL_ARRAY_BUFFER, buffers_.vbo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_.ibo);
     const auto stride = static_cast<GLsizei>(sizeof(ImDrawVert));
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ImDrawVert, pos)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(ImDrawVert, uv)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(ImDrawVert, col)));
+    vertex_attribute(0, 2, GL_FLOAT, stride, offsetof(ImDrawVert, pos));
+    vertex_attribute(1, 2, GL_FLOAT, stride, offsetof(ImDrawVert, uv));
+    vertex_attribute(2, 4, GL_UNSIGNED_BYTE, stride, offsetof(ImDrawVert, col));
     glBindVertexArray(0);
     check_gl("ImGuiLayer setup");
     if (previous != nullptr) ImGui::SetCurrentContext(previous);
@@ -71,8 +68,7 @@ void ImGuiLayer::end() {
     ImGui::SetCurrentContext(context_);
     ImGui::Render();
     const ImDrawData* data = ImGui::GetDrawData();
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    enable_alpha_blending();
     glEnable(GL_SCISSOR_TEST);
     program_.use();
     glUniform2f(program_.uniform("u_viewport"), static_cast<float>(width_), static_cast<float>(height_));

@@ -191,37 +191,14 @@ struct MovieSink::Encoder {
 MovieSink::MovieSink(std::string path, const MovieOptions& options, std::size_t queue_capacity)
     : path_(std::move(path)),
       encoder_(std::make_unique<Encoder>(path_, options)),
-      queue_(queue_capacity, FullQueue::Block),
-      worker_([this] { run(); }) {}
+      worker_(queue_capacity, [this](const Image& frame) { encoder_->encode(frame); }) {}
 
-MovieSink::~MovieSink() {
-    queue_.close();
-    if (worker_.joinable()) worker_.join();
-    // Without finish() the encoder's destructor removes the temporary file: no half-written movie.
-}
-
-void MovieSink::run() {
-    while (auto frame = queue_.pop()) {
-        if (failed_) continue;
-        try {
-            encoder_->encode(*frame);
-            ++encoded_;
-        } catch (...) {
-            error_ = std::current_exception();
-            failed_ = true;
-        }
-    }
-}
-
-void MovieSink::push(Image frame) {
-    if (failed_) finish();
-    queue_.push(std::move(frame));
-}
+// The worker stops first; without finish() the encoder's destructor then removes the temporary
+// file: no half-written movie.
+MovieSink::~MovieSink() = default;
 
 void MovieSink::finish() {
-    queue_.close();
-    if (worker_.joinable()) worker_.join();
-    if (error_) std::rethrow_exception(error_);
+    worker_.finish();
     if (!finished_) {
         finished_ = true;
         encoder_->finish(path_);

@@ -19,6 +19,8 @@ Series profile_series(const obs::Profiles& p, const obs::Column& c, const std::s
 
 Axis linear(const std::string& label) { return Axis{label, AxisScale::Linear, {}, {}}; }
 Axis from_zero(const std::string& label) { return Axis{label, AxisScale::Linear, 0.0, {}}; }
+// An unlabelled log axis from `min` (the decades that hold data, not the empty far tails).
+Axis log_from(double min) { return Axis{"", AxisScale::Log, min, {}}; }
 
 }  // namespace
 
@@ -50,22 +52,19 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
         if (!pyy.series.empty()) panels.profiles.push_back(std::move(pyy));
     }
     if (cx != nullptr && !cx->x.empty()) {
-        PlotData d{"P(c_x), bulk", linear(cx->x_name.empty() ? "c_x" : cx->x_name), Axis{"", AxisScale::Log, {}, {}}, {}};
+        PlotData d{"P(c_x), bulk", linear(cx->x_name.empty() ? "c_x" : cx->x_name), log_from(1e-4), {}};
         for (const obs::Column& c : cx->columns) {
             if (c.name == "P_all") d.series.push_back({"measured", cx->x, c.value, 0, false, true, false});
             if (c.name == "gaussian") d.series.push_back({"Gaussian", cx->x, c.value, 0x555555, true, false, true});
         }
-        // Show the decades that hold data, not the empty far tails.
-        d.y.min = 1e-4;
         if (!d.series.empty()) panels.others.push_back(std::move(d));
     }
     if (alpha1d != nullptr && !alpha1d->x.empty()) {
         PlotData d{"mu(alpha_1d)", Axis{alpha1d->x_name.empty() ? "alpha_1d" : alpha1d->x_name, AxisScale::Linear, -1.0, 3.0},
-                   Axis{"", AxisScale::Log, {}, {}}, {}};
+                   log_from(1e-3), {}};
         for (const obs::Column& c : alpha1d->columns) {
             if (c.name == "mu") d.series.push_back({"", alpha1d->x, c.value, 0, true, false, false});
         }
-        d.y.min = 1e-3;
         if (!d.series.empty()) panels.others.push_back(std::move(d));
     }
     return panels;

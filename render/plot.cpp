@@ -65,13 +65,13 @@ struct Mapping {
     }
 };
 
-void text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y) {
+}  // namespace
+
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y) {
     const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str());
     list.AddText(font, size, ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
                  s.c_str());
 }
-
-}  // namespace
 
 std::uint32_t series_colour(std::size_t k) {
     const Rgba8 c = colormap(ColormapId::Tab10).category(k);
@@ -149,13 +149,13 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         const float px = std::round(mx(t)) + 0.5f;
         list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
         list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
-        text(list, font, fs, ImVec2(px, r.y1 + 5), tick_label(t), 0.5f, 0.0f);
+        draw_text(list, font, fs, ImVec2(px, r.y1 + 5), tick_label(t), 0.5f, 0.0f);
     }
     for (double t : yt) {
         const float py = std::round(my(t)) + 0.5f;
         list.AddLine(ImVec2(r.x0, py), ImVec2(r.x1, py), kGrid);
         list.AddLine(ImVec2(r.x0 - 4, py), ImVec2(r.x0, py), kInk);
-        if (layout.y_tick_labels) text(list, font, fs, ImVec2(r.x0 - 6, py), tick_label(t), 1.0f, 0.5f);
+        if (layout.y_tick_labels) draw_text(list, font, fs, ImVec2(r.x0 - 6, py), tick_label(t), 1.0f, 0.5f);
     }
 
     // Series, clipped to the data area.
@@ -196,22 +196,21 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
     // Axis labels and title.
     if (!plot.x.label.empty()) {
         list.PushClipRect(ImVec2(r.x0, r.y1), ImVec2(r.x1, r.y1 + 8 + 2 * fs), true);
-        text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
+        draw_text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
         list.PopClipRect();
     }
     std::string top = plot.title;
     if (!plot.y.label.empty() && !layout.y_range) top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
-    if (!top.empty()) text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
+    if (!top.empty()) draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
 
     // Legend in the top-right corner, unless the panel is too narrow to hold it.
     float w = 0;
     for (const auto& [label, col] : legend) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
     if (!legend.empty() && w + 32 <= r.x1 - r.x0) {
         const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
-        list.AddRectFilled(ImVec2(x0, y0), ImVec2(x1, y0 + line_h * static_cast<float>(legend.size()) + 4),
-                           IM_COL32(255, 255, 255, 220));
-        list.AddRect(ImVec2(x0, y0), ImVec2(x1, y0 + line_h * static_cast<float>(legend.size()) + 4),
-                     IM_COL32(160, 160, 160, 255));
+        const ImVec2 corner(x1, y0 + line_h * static_cast<float>(legend.size()) + 4);
+        list.AddRectFilled(ImVec2(x0, y0), corner, IM_COL32(255, 255, 255, 220));
+        list.AddRect(ImVec2(x0, y0), corner, IM_COL32(160, 160, 160, 255));
         float y = y0 + 2;
         for (const auto& [label, col] : legend) {
             list.AddLine(ImVec2(x0 + 4, y + 0.5f * line_h), ImVec2(x0 + 18, y + 0.5f * line_h), col, 2.0f);

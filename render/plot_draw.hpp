@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "render/plot.hpp"
@@ -24,6 +25,10 @@ struct PlotLayout {
 // Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
 // `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
 void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot, const PlotLayout& layout);
+
+// `s` in the ink colour, placed so that the point (align_x, align_y) of its extent (0 = left/top,
+// 1 = right/bottom) lands on `at`, rounded to whole pixels.
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y);
 
 // The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
 std::uint32_t series_colour(std::size_t k);

@@ -1,9 +1,7 @@
 #include "render/png_io.hpp"
 
 #include <png.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -27,27 +25,6 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 }
 
 }  // namespace
-
-std::string temporary_name_for(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
-    const std::filesystem::path p(path);
-    std::string name(1, '.');
-    name.append(p.filename().string());
-    name.append(".tmp-");
-    name.append(std::to_string(::getpid()));
-    name.push_back('-');
-    name.append(std::to_string(counter.fetch_add(1)));
-    return (p.parent_path() / name).string();
-}
-
-void commit_file(const std::string& temporary, const std::string& path) {
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::filesystem::remove(temporary, ec);
-        throw std::runtime_error("cannot rename " + temporary + " to " + path);
-    }
-}
 
 // libpng reports errors by longjmp: this function keeps no C++ objects with destructors alive
 // across png_* calls that may jump (the rows vector is built before setjmp).

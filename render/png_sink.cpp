@@ -1,4 +1,3 @@
-#include <atomic>
 #include <cstdio>
 
 #include "render/frame_sinks.hpp"
@@ -13,36 +12,9 @@ std::string frame_path(const std::string& directory, std::uint64_t index) {
 }
 
 PngSequenceSink::PngSequenceSink(std::string directory, std::size_t queue_capacity)
-    : directory_(std::move(directory)), queue_(queue_capacity, FullQueue::Block), worker_([this] { run(); }) {}
-
-PngSequenceSink::~PngSequenceSink() {
-    queue_.close();
-    if (worker_.joinable()) worker_.join();
-}
-
-void PngSequenceSink::run() {
-    std::uint64_t index = 0;
-    while (auto frame = queue_.pop()) {
-        if (failed_) continue;  // drain so that the producer never blocks forever
-        try {
-            write_png(frame_path(directory_, index++), *frame, kFastPngLevel);
-            ++written_;
-        } catch (...) {
-            error_ = std::current_exception();
-            failed_ = true;
-        }
-    }
-}
-
-void PngSequenceSink::push(Image frame) {
-    if (failed_) finish();
-    queue_.push(std::move(frame));
-}
-
-void PngSequenceSink::finish() {
-    queue_.close();
-    if (worker_.joinable()) worker_.join();
-    if (error_) std::rethrow_exception(error_);
-}
+    : directory_(std::move(directory)),
+      worker_(queue_capacity, [this, index = std::uint64_t{0}](const Image& frame) mutable {
+          write_png(frame_path(directory_, index++), frame, kFastPngLevel);
+      }) {}
 
 }  // namespace vg::render

@@ -115,9 +115,7 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
     for (double t : axis_ticks(0.0, s.ly, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)))) {
         const float py = std::round(static_cast<float>(box_.pixel_row(t))) + 0.5f;
         list.AddLine(ImVec2(bx0 - 12, py), ImVec2(bx0 - 8, py), kInk);
-        const std::string l = tick_label(t);
-        const ImVec2 e = font->CalcTextSizeA(fs, 1e9f, 0.0f, l.c_str());
-        list.AddText(font, fs, ImVec2(bx0 - 14 - e.x, std::round(py - 0.5f * e.y)), kInk, l.c_str());
+        draw_text(list, font, fs, ImVec2(bx0 - 14, py), tick_label(t), 1.0f, 0.5f);
     }
     {
         char buf[96];
@@ -139,7 +137,6 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 list.AddText(font, fs, ImVec2(cx1 + 4, y), kInk, scale_.categories[k].c_str());
                 y += 18;
             }
-            list.AddText(font, fs, ImVec2(cx0, cy0 - fs - 2), kInk, scale_.label.c_str());
         } else {
             const Colormap& map = colormap(scale_.map);
             const int steps = std::max(1, static_cast<int>(cy1 - cy0));
@@ -155,8 +152,8 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 const std::string l = tick_label(t);
                 list.AddText(font, fs, ImVec2(cx1 + 6, std::round(py - 0.5f * fs)), kInk, l.c_str());
             }
-            list.AddText(font, fs, ImVec2(cx0, cy0 - fs - 2), kInk, scale_.label.c_str());
         }
+        list.AddText(font, fs, ImVec2(cx0, cy0 - fs - 2), kInk, scale_.label.c_str());
         cursor += kColourBarPx;
     }
 
@@ -166,8 +163,9 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
         // panels too thin to read.
         const float right_edge = static_cast<float>(W) - kMargin;
         const float gap = 14.0f;
+        const float others_column = std::max(160.0f, 0.24f * static_cast<float>(W));
         auto profile_width = [&](bool with_others) {
-            const float others = with_others ? std::max(160.0f, 0.24f * static_cast<float>(W)) + 12.0f : 0.0f;
+            const float others = with_others ? others_column + 12.0f : 0.0f;
             const auto n = static_cast<float>(std::max<std::size_t>(plots.profiles.size(), 1));
             return (right_edge - others - cursor - gap * (n - 1)) / n;
         };
@@ -177,7 +175,6 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
         if (!show_profiles && show_others && right_edge - cursor < 160.0f + kAxisPx) {
             show_others = false;
         }
-        const float others_w = show_others ? std::max(160.0f, 0.24f * static_cast<float>(W)) : 0.0f;
         if (show_profiles) {
             const float w = profile_width(show_others);
             for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
@@ -190,7 +187,7 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
             }
         }
         if (show_others) {
-            const float x0 = show_profiles ? right_edge - others_w + kAxisPx : cursor + kAxisPx;
+            const float x0 = show_profiles ? right_edge - others_column + kAxisPx : cursor + kAxisPx;
             const float x1 = right_edge;
             const float top = by0, bottom = static_cast<float>(H) - kBottomPx;
             const auto n = static_cast<float>(plots.others.size());

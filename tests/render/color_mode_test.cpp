@@ -1,7 +1,12 @@
-// Colour modes and colormaps: names, ranges, the local-mean temperature colouring.
+// Colour modes and colormaps: names, ranges, the local-mean temperature colouring; embedded shaders.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include "render/color_modes.hpp"
+#include "render/embedded_files.hpp"
 
 namespace vg::render {
 namespace {
@@ -85,19 +90,7 @@ TEST(ColorMode, SpeciesUsesThePaletteAndNamesCategories) {
     EXPECT_EQ(colours[0], colormap(ColormapId::Tab10).category(0));
 }
 
-}  // namespace
-}  // namespace vg::render
-
 // Shaders are embedded at build time; VIBROGAS_SHADER_DIR swaps in a live copy for development.
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-
-#include "render/embedded_files.hpp"
-
-namespace vg::render {
-namespace {
-
 TEST(EmbeddedShaders, EmbeddedByDefaultAndLiveCopyOnRequest) {
     ::unsetenv("VIBROGAS_SHADER_DIR");
     const std::string embedded = shader_source("disk.frag");

@@ -97,6 +97,14 @@ protected:
         return o;
     }
 
+    // The plots panel beside the box: a wider frame and the synthetic panels of the fixture.
+    void check_plots(const std::string& name) {
+        SceneOptions o = options(ColorMode::Species);
+        o.width = 1200;
+        o.height = 400;
+        check(name, o, testing::fixed_panels(testing::fixed_state().ly));
+    }
+
     std::unique_ptr<GlContext> context_;
     std::string why_;
 };
@@ -150,20 +158,10 @@ TEST_F(Golden, SinusoidalWallsDrawnWhereTheyAre) {
     compare("walls_sinusoidal", image);
 }
 
-TEST_F(Golden, PlotsPanel) {
-    SceneOptions o = options(ColorMode::Species);
-    o.width = 1200;
-    o.height = 400;
-    check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
-}
+TEST_F(Golden, PlotsPanel) { check_plots("plots"); }
 
 TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) { check("species", options(ColorMode::Species)); }
-TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) {
-    SceneOptions o = options(ColorMode::Species);
-    o.width = 1200;
-    o.height = 400;
-    check("plots", o, testing::fixed_panels(testing::fixed_state().ly));
-}
+TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) { check_plots("plots"); }
 
 }  // namespace
 }  // namespace vg::render

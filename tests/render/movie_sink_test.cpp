@@ -2,51 +2,24 @@
 // the right codec; failures leave no file and no temporary behind.
 #include <gtest/gtest.h>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-}
-
 #include <filesystem>
 
+#include "movie_probe.hpp"
 #include "render/frame_sinks.hpp"
 
 namespace vg::render {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::probe_movie;
 
-struct Probe {
-    int packets = 0;
-    AVCodecID codec = AV_CODEC_ID_NONE;
-    int width = 0, height = 0;
-    double seconds = 0;
-};
-
-Probe probe(const std::string& path) {
-    Probe p;
-    AVFormatContext* ctx = nullptr;
-    if (avformat_open_input(&ctx, path.c_str(), nullptr, nullptr) < 0) return p;
-    avformat_find_stream_info(ctx, nullptr);
-    const int video = av_find_best_stream(ctx, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    if (video >= 0) {
-        p.codec = ctx->streams[video]->codecpar->codec_id;
-        p.width = ctx->streams[video]->codecpar->width;
-        p.height = ctx->streams[video]->codecpar->height;
-        AVPacket* pkt = av_packet_alloc();
-        std::int64_t end = 0;
-        while (av_read_frame(ctx, pkt) >= 0) {
-            if (pkt->stream_index == video) {
-                ++p.packets;
-                end = std::max(end, pkt->pts + pkt->duration);
-            }
-            av_packet_unref(pkt);
-        }
-        av_packet_free(&pkt);
-        p.seconds = static_cast<double>(end) * av_q2d(ctx->streams[video]->time_base);
-    }
-    avformat_close_input(&ctx);
-    return p;
+MovieOptions options(int width, int height, int fps = 30, MovieFormat format = MovieFormat::Mp4H264) {
+    MovieOptions o;
+    o.width = width;
+    o.height = height;
+    o.fps = fps;
+    o.format = format;
+    return o;
 }
 
 // A moving bar, so that the encoder has real motion to code.
@@ -92,12 +65,8 @@ void encode(const std::string& path, MovieOptions o, int frames) {
 TEST(MovieSink, Mp4HasExactlyTheRequestedFrameCount) {
     const std::string path = out_path("count.mp4");
     fs::remove(path);
-    MovieOptions o;
-    o.width = 320;
-    o.height = 240;
-    o.fps = 30;
-    encode(path, o, 47);
-    const Probe p = probe(path);
+    encode(path, options(320, 240, 30), 47);
+    const auto p = probe_movie(path);
     EXPECT_EQ(p.codec, AV_CODEC_ID_H264);
     EXPECT_EQ(p.packets, 47);
     EXPECT_EQ(p.width, 320);
@@ -107,18 +76,14 @@ TEST(MovieSink, Mp4HasExactlyTheRequestedFrameCount) {
 }
 
 TEST(MovieSink, WebmVp9AndGifAlsoKeepEveryFrame) {
-    MovieOptions o;
-    o.width = 160;
-    o.height = 120;
-    o.fps = 25;
-    o.format = MovieFormat::WebmVp9;
+    MovieOptions o = options(160, 120, 25, MovieFormat::WebmVp9);
     encode(out_path("count.webm"), o, 12);
-    Probe p = probe(out_path("count.webm"));
+    auto p = probe_movie(out_path("count.webm"));
     EXPECT_EQ(p.codec, AV_CODEC_ID_VP9);
     EXPECT_EQ(p.packets, 12);
     o.format = MovieFormat::Gif;
     encode(out_path("count.gif"), o, 12);
-    p = probe(out_path("count.gif"));
+    p = probe_movie(out_path("count.gif"));
     EXPECT_EQ(p.codec, AV_CODEC_ID_GIF);
     EXPECT_EQ(p.packets, 12);
 }
@@ -127,10 +92,7 @@ TEST(MovieSink, UnfinishedMovieLeavesNoFile) {
     const std::string path = out_path("abandoned.mp4");
     fs::remove(path);
     {
-        MovieOptions o;
-        o.width = 160;
-        o.height = 120;
-        MovieSink sink(path, o);
+        MovieSink sink(path, options(160, 120));
         for (int k = 0; k < 5; ++k) sink.push(frame(160, 120, k));
         // destroyed without finish(): e.g. the run failed
     }
@@ -139,9 +101,7 @@ TEST(MovieSink, UnfinishedMovieLeavesNoFile) {
 }
 
 TEST(MovieSink, BadOptionsAndUnwritablePathsAreRefusedUpFront) {
-    MovieOptions o;
-    o.width = 321;  // odd: yuv420p cannot hold it
-    o.height = 240;
+    MovieOptions o = options(321, 240);  // odd width: yuv420p cannot hold it
     EXPECT_FALSE(check_movie_options(o).empty());
     EXPECT_THROW(MovieSink(out_path("odd.mp4"), o), std::invalid_argument);
     o.width = 320;
@@ -156,10 +116,7 @@ TEST(MovieSink, BadOptionsAndUnwritablePathsAreRefusedUpFront) {
 }
 
 TEST(MovieSink, FrameOfTheWrongSizeIsAnError) {
-    MovieOptions o;
-    o.width = 160;
-    o.height = 120;
-    MovieSink sink(out_path("wrong_size.mp4"), o);
+    MovieSink sink(out_path("wrong_size.mp4"), options(160, 120));
     sink.push(frame(160, 120, 0));
     sink.push(frame(320, 240, 1));
     EXPECT_THROW(sink.finish(), std::runtime_error);

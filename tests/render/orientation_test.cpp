@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "render/scene.hpp"
 #include "render_fixture.hpp"
@@ -14,31 +15,43 @@ bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
     return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
 }
 
-TEST(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) GTEST_SKIP() << why;
-
+// A 20 x 10 box between elastic walls holding disks of `species` at rest at `positions`.
+Snapshot resting_disks(std::vector<SpeciesInfo> species, std::vector<Vec2> positions,
+                       std::vector<std::uint32_t> species_of) {
     Snapshot s;
     s.lx = 20;
     s.ly = 10;
-    s.bottom = WallKind::Elastic;
-    s.top = WallKind::Elastic;
-    s.species = {SpeciesInfo{"a", 1, 4.0, 0.5}, SpeciesInfo{"b", 1, 2.0, 0.5}};
-    s.position = {{5.0, 2.5}, {15.0, 7.5}};  // species a low left, species b high right
-    s.velocity = {{0, 0}, {0, 0}};
-    s.omega = {0, 0};
-    s.species_of = {0, 1};
+    s.bottom = s.top = WallKind::Elastic;
+    s.species = std::move(species);
+    s.velocity.assign(positions.size(), Vec2{0, 0});
+    s.omega.assign(positions.size(), 0.0);
+    s.position = std::move(positions);
+    s.species_of = std::move(species_of);
+    return s;
+}
 
+// The box alone (no header, colour bar or plots) in a 640 x 400 frame; returns where it was drawn.
+BoxLayout render_box_only(const Snapshot& s, Image& image) {
     SceneOptions o;
     o.width = 640;
     o.height = 400;
     o.header = false;
     o.colour_bar = false;
     Renderer renderer(o);
-    Image image;
     renderer.render(s, {}, {}, image);
-    const BoxLayout& box = renderer.box_layout();
+    return renderer.box_layout();
+}
+
+TEST(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
+    std::string why;
+    auto context = testing::try_context(why);
+    if (!context) GTEST_SKIP() << why;
+
+    // Species a low left, species b high right.
+    const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}, SpeciesInfo{"b", 1, 2.0, 0.5}},
+                                     {{5.0, 2.5}, {15.0, 7.5}}, {0, 1});
+    Image image;
+    const BoxLayout box = render_box_only(s, image);
     ASSERT_GT(box.scale, 10.0);
     const Rgba8 a = colormap(ColormapId::Tab10).category(0);
     const Rgba8 b = colormap(ColormapId::Tab10).category(1);
@@ -73,24 +86,10 @@ TEST(Orientation, PeriodicImageAppearsAcrossTheRightEdge) {
     std::string why;
     auto context = testing::try_context(why);
     if (!context) GTEST_SKIP() << why;
-    Snapshot s;
-    s.lx = 20;
-    s.ly = 10;
-    s.bottom = s.top = WallKind::Elastic;
-    s.species = {SpeciesInfo{"a", 1, 4.0, 0.5}};
-    s.position = {{0.5, 5.0}};  // overlaps x = 0: 1.5 units of it show at the right edge
-    s.velocity = {{0, 0}};
-    s.omega = {0};
-    s.species_of = {0};
-    SceneOptions o;
-    o.width = 640;
-    o.height = 400;
-    o.header = false;
-    o.colour_bar = false;
-    Renderer renderer(o);
+    // Overlaps x = 0: 1.5 units of it show at the right edge.
+    const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}}, {{0.5, 5.0}}, {0});
     Image image;
-    renderer.render(s, {}, {}, image);
-    const BoxLayout& box = renderer.box_layout();
+    const BoxLayout box = render_box_only(s, image);
     const Rgba8 a = colormap(ColormapId::Tab10).category(0);
     const int row = static_cast<int>(box.pixel_row(5.0));
     EXPECT_TRUE(is_colour(image.at(static_cast<int>(box.pixel_x(19.5)), row), a));

@@ -12,13 +12,17 @@ namespace {
 
 using namespace vg::render;
 
-void BM_DrawAndReadback(benchmark::State& state) {
+// An activated GL context, or nullptr after marking the benchmark skipped with the reason.
+std::unique_ptr<GlContext> context_or_skip(benchmark::State& state) {
     std::string why;
     auto context = testing::try_context(why);
-    if (!context) {
-        state.SkipWithError(why.c_str());
-        return;
-    }
+    if (!context) state.SkipWithError(why.c_str());
+    return context;
+}
+
+void BM_DrawAndReadback(benchmark::State& state) {
+    const auto context = context_or_skip(state);
+    if (!context) return;
     const vg::Snapshot s = testing::dense_state(static_cast<std::size_t>(state.range(0)), 0.3);
     SceneOptions o;
     o.width = 1280;
@@ -36,12 +40,8 @@ BENCHMARK(BM_DrawAndReadback)->Args({10000, 0})->Args({100000, 0})->Args({10000,
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PlotsPanel(benchmark::State& state) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) {
-        state.SkipWithError(why.c_str());
-        return;
-    }
+    const auto context = context_or_skip(state);
+    if (!context) return;
     const vg::Snapshot s = testing::fixed_state();
     const PlotPanels panels = testing::fixed_panels(s.ly);
     SceneOptions o;
@@ -53,12 +53,8 @@ void BM_PlotsPanel(benchmark::State& state) {
 BENCHMARK(BM_PlotsPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_PngFast(benchmark::State& state) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) {
-        state.SkipWithError(why.c_str());
-        return;
-    }
+    const auto context = context_or_skip(state);
+    if (!context) return;
     SceneOptions o;
     Renderer renderer(o);
     Image image;
@@ -69,12 +65,8 @@ void BM_PngFast(benchmark::State& state) {
 BENCHMARK(BM_PngFast)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Mp4_720p_100Frames(benchmark::State& state) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) {
-        state.SkipWithError(why.c_str());
-        return;
-    }
+    const auto context = context_or_skip(state);
+    if (!context) return;
     SceneOptions o;
     Renderer renderer(o);
     vg::Snapshot s = testing::dense_state(500, 0.04);

@@ -2,15 +2,12 @@
 // a short good run writes final.png and a movie with exactly fps x duration frames.
 #include <gtest/gtest.h>
 
-extern "C" {
-#include <libavformat/avformat.h>
-}
-
 #include <filesystem>
 #include <fstream>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "movie_probe.hpp"
 #include "render/png_io.hpp"
 
 namespace vg::app {
@@ -51,21 +48,6 @@ void expect_usage_error(std::vector<std::string> args, const std::string& fragme
     }
 }
 
-int frames_in(const std::string& path) {
-    AVFormatContext* ctx = nullptr;
-    if (avformat_open_input(&ctx, path.c_str(), nullptr, nullptr) < 0) return -1;
-    avformat_find_stream_info(ctx, nullptr);
-    int n = 0;
-    AVPacket* pkt = av_packet_alloc();
-    while (av_read_frame(ctx, pkt) >= 0) {
-        n += pkt->stream_index == 0 ? 1 : 0;
-        av_packet_unref(pkt);
-    }
-    av_packet_free(&pkt);
-    avformat_close_input(&ctx);
-    return n;
-}
-
 TEST(RenderCommand, BadInputIsOneLineUsageError) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/bad";
@@ -103,7 +85,7 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     const render::Image final_png = render::read_png(out + "/final.png");
     EXPECT_EQ(final_png.width, 320);
     EXPECT_EQ(final_png.height, 240);
-    EXPECT_EQ(frames_in(movie), 15);
+    EXPECT_EQ(render::testing::probe_movie(movie).packets, 15);
     EXPECT_TRUE(fs::exists(out + "/frames/000014.png"));
     EXPECT_FALSE(fs::exists(out + "/frames/000015.png"));
 }
