@@ -112,7 +112,8 @@ inline OwnEvent own_event(const WorldState& s, const Particle& a, std::uint32_t 
 // images from the cell offsets, the self pair rejected by the approach test since dr = 0) because
 // this is where an event-driven code spends most of its time. A pair is kept only if it precedes
 // the partner's own next event, unless that event is a cell crossing: a crossing rescans only the
-// cells that come into reach, so it would not find this pair again (see dynamics.hpp).
+// cells that come into reach, so it would not find this pair again (see dynamics.hpp). The
+// partner's horizon says both at once.
 template <bool kMono, bool kGravity>
 inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, const std::uint32_t* cells,
                        const CellOffset* shift, int nc, PairCandidate& best) {
@@ -121,7 +122,6 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
     const double now = s.now, g = s.gravity;
     // Locals, not members: the stores to the result below must not force reloads of these.
     const Particle* p = s.p.data();
-    const Event* ev = s.ev.data();
     const std::uint32_t* next = s.grid.next_data();
     const Vec2 va = a.v;
     double best_t = best.time;
@@ -140,7 +140,7 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
             if (dot(dr, dv) >= 0.0) continue;  // receding (or j == i): the common, cheap exit
             const double dt = pair_collision_time(dr, dv, kMono ? sigma_mono : row[b.species].sigma);
             const double tc = now + dt;
-            if (tc < best_t && (tc < ev[j].time || ev[j].kind == EventKind::CellCross) && j != i) {
+            if (tc < best_t && tc < b.horizon && j != i) {
                 best_t = tc;
                 best_j = j;
             }
@@ -175,6 +175,7 @@ void schedule(WorldState& s, std::uint32_t i, const OwnEvent& own, const PairCan
         e.kind = own.kind;
         e.exit = own.exit;
     }
+    s.p[i].horizon = e.kind == EventKind::CellCross ? kNever : e.time;
     s.queue.update(i, e.time);
 }
 
@@ -225,7 +226,9 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     // A grazing pair predicted to meet can be found receding at contact by rounding; it gets no
     // impulse. Approach is tested exactly as the predictor tests it (the sign of dr . dv).
     if (dot(dr, a.v - b.v) < 0.0) {
-        const PairState pre{a.v, b.v, a.w, b.w};
+        double& wa = s.spin[i];
+        double& wb = s.spin[j];
+        const PairState pre{a.v, b.v, wa, wb};
         PairParams law = pt.law;
         const double tc = s.def.engine.tc;
         if (tc > 0.0 && (s.now - s.last_collision[i] < tc || s.now - s.last_collision[j] < tc)) {
@@ -237,8 +240,8 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
             s.rough ? collide_rough(pre, n, law) : collide_smooth(pre, n, law.m1, law.m2, law.alpha);
         a.v = out.post.v1;
         b.v = out.post.v2;
-        a.w = out.post.w1;
-        b.w = out.post.w2;
+        wa = out.post.w1;
+        wb = out.post.w2;
         ++a.count;
         ++b.count;
         ++s.counters.collisions;
@@ -257,16 +260,16 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
             rec.v_j_post = b.v;
             rec.w_i_pre = pre.w1;
             rec.w_j_pre = pre.w2;
-            rec.w_i_post = a.w;
-            rec.w_j_post = b.w;
+            rec.w_i_post = wa;
+            rec.w_j_post = wb;
             rec.impulse = out.impulse;
             rec.energy_loss = out.energy_loss;
             for (EventObserver* o : s.observers) o->on_collision(rec);
         }
     }
-    // j's calendar entry is this collision: without the reset, i's scan would reject the pair
-    // (i, j) against it. (i's own entry is never read by i's scan.)
-    s.ev[j].time = kNever;
+    // j's horizon is this collision: without the reset, i's scan would reject the pair (i, j)
+    // against it. (i's own horizon is never read by i's scan.)
+    b.horizon = kNever;
     predict(s, i);
     predict(s, j);
 }
@@ -412,7 +415,7 @@ void remove_drift(WorldState& s) {
 }
 
 void predict_all(WorldState& s) {
-    for (auto& e : s.ev) e.time = kNever;
+    for (Particle& a : s.p) a.horizon = kNever;
     for (std::uint32_t i = 0; i < s.p.size(); ++i) predict(s, i);
 }
 
@@ -464,7 +467,7 @@ void validate_state(const WorldState& s) {
         const Vec2 r = s.position_at(a, s.now);
         const double rad = s.radius_of[a.species];
         if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y) ||
-            !std::isfinite(a.w))
+            !std::isfinite(s.spin[i]))
             fail("particle " + std::to_string(a.id) + " has a non-finite position or velocity");
         if (!s.periodic_y && (r.y < s.wall_y(0, s.now) + rad * (1.0 - tol) - slack_y ||
                               r.y > s.wall_y(1, s.now) - rad * (1.0 - tol) + slack_y))

@@ -23,6 +23,7 @@ void sort_slots_by_cell(WorldState& s) {
         Particle p = s.p[i];
         Event e = s.ev[i];
         double last = s.last_collision[i];
+        double spin = s.spin[i];
         std::uint32_t streak = s.streak[i];
         std::uint32_t j = new_of[i];
         new_of[i] |= kDone;
@@ -30,6 +31,7 @@ void sort_slots_by_cell(WorldState& s) {
             std::swap(p, s.p[j]);
             std::swap(e, s.ev[j]);
             std::swap(last, s.last_collision[j]);
+            std::swap(spin, s.spin[j]);
             std::swap(streak, s.streak[j]);
             const std::uint32_t next = new_of[j] & ~kDone;
             new_of[j] |= kDone;
@@ -38,6 +40,7 @@ void sort_slots_by_cell(WorldState& s) {
         s.p[i] = p;
         s.ev[i] = e;
         s.last_collision[i] = last;
+        s.spin[i] = spin;
         s.streak[i] = streak;
     }
     // A particle slot's calendar key is its event's time (validate_state checks it); slot n, if

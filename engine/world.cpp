@@ -87,12 +87,12 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
         Particle& a = s.p[i];
         a.r = init.position[i];
         a.v = init.velocity[i];
-        a.w = init.omega[i];
         a.species = init.species[i];
         a.id = i;
         a.cell = s.grid.cell_at(a.r);
         s.grid.insert(i, a.cell);
     }
+    s.spin.assign(init.omega.begin(), init.omega.end());
     init = InitialState{};  // release the start's arrays before the calendar and sort allocate theirs
     s.last_collision.assign(n, -kNever);
     s.streak.assign(n, 0);
@@ -183,16 +183,18 @@ void World::fill_snapshot(Snapshot& out) const {
         }
         out.position[a.id] = r;
         out.velocity[a.id] = s.velocity_at(a, s.now);
-        out.omega[a.id] = a.w;
+        out.omega[a.id] = s.spin[i];
         out.species_of[a.id] = a.species;
     }
 }
 
 double World::kinetic_energy() const {
     double e = 0.0;
-    for (const Particle& a : s_->p) {
+    for (std::size_t i = 0; i < s_->p.size(); ++i) {
+        const Particle& a = s_->p[i];
+        const double w = s_->spin[i];
         const SpeciesInfo& sp = s_->species[a.species];
-        e += 0.5 * (sp.mass * norm2(s_->velocity_at(a, s_->now)) + sp.inertia * a.w * a.w);
+        e += 0.5 * (sp.mass * norm2(s_->velocity_at(a, s_->now)) + sp.inertia * w * w);
     }
     return e;
 }
@@ -219,7 +221,7 @@ std::uint64_t World::state_hash() const {
     for (std::uint32_t k = 0; k < s_->p.size(); ++k) slot_of[s_->p[k].id] = k;
     for (std::uint32_t k : slot_of) {
         const Particle& a = s_->p[k];
-        const double v[6] = {a.r.x, a.r.y, a.v.x, a.v.y, a.w, a.t};
+        const double v[6] = {a.r.x, a.r.y, a.v.x, a.v.y, s_->spin[k], a.t};
         hash_bytes(h, v, sizeof v);
     }
     return h;

@@ -20,12 +20,16 @@
 namespace vg {
 
 // A particle in its delayed state: position r at its own time t; it moves freely until its next
-// event. 64 bytes, so one cache line per particle.
+// event. 64 bytes, so one cache line per particle, holding everything a neighbour's pair test
+// reads (the spin, used only when two rough disks collide, lives in its own array).
 struct Particle {
     Vec2 r;
     Vec2 v;
     double t = 0.0;
-    double w = 0.0;               // angular velocity
+    // The time before which a pair found by a neighbour's scan is kept: this particle's next event
+    // time, or +infinity when that event is a cell crossing (see dynamics.hpp). A copy of ev[i],
+    // kept here so the pair test reads one cache line per neighbour, not two.
+    double horizon = kNever;
     std::uint32_t species = 0;
     std::uint32_t cell = 0;
     std::uint32_t count = 0;      // bumped whenever v or w changes: invalidates partners' events
@@ -88,6 +92,7 @@ struct WorldState {
 
     BigVector<Particle> p;
     BigVector<Event> ev;                 // per slot
+    BigVector<double> spin;              // per slot: angular velocity
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
