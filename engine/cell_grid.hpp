@@ -55,6 +55,14 @@ public:
     std::uint32_t head(std::uint32_t cell) const { return lists_.head(cell); }
     std::uint32_t next(std::uint32_t id) const { return lists_.next(id); }
     const std::uint32_t* next_data() const { return lists_.next_data(); }
+    // Asks the cache for the list heads of the three rows around `cell` (wrap-around rows are
+    // left out: a prefetch is only a hint).
+    void prefetch_heads(std::uint32_t cell) const {
+        const std::uint32_t* h = lists_.head_data();
+        __builtin_prefetch(h + cell);
+        if (cell >= nx_) __builtin_prefetch(h + (cell - nx_));
+        if (cell + nx_ < nx_ * ny_) __builtin_prefetch(h + (cell + nx_));
+    }
 
     // The up-to-9 distinct cells around `cell` (itself included); returns how many. With `shift`,
     // also the periodic offset to add to a position in each of them to get its image next to `cell`.

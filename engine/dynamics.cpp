@@ -427,6 +427,12 @@ void process_next_event(WorldState& s) {
         resolve_kick(s);
         return;
     }
+    // At large N every event starts with cache misses on a random slot: fetch the likely next
+    // one's records now, so they arrive while this event is handled.
+    if (const std::uint32_t k = s.queue.runner_up(); k < s.p.size()) {
+        __builtin_prefetch(&s.p[k]);
+        __builtin_prefetch(&s.ev[k]);
+    }
     const Event e = s.ev[i];
     check_clock_advances(s, e.time, i);
     s.now = e.time;
@@ -446,6 +452,8 @@ void process_next_event(WorldState& s) {
         case EventKind::Recheck: predict(s, i); break;
         case EventKind::None: break;
     }
+    // By now the likely next slot's record has arrived: fetch the cell-list heads its scan reads.
+    if (const std::uint32_t k = s.queue.runner_up(); k < s.p.size()) s.grid.prefetch_heads(s.p[k].cell);
 }
 
 void validate_state(const WorldState& s) {

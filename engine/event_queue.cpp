@@ -137,9 +137,24 @@ void EventQueue::find_min() {
         std::uint32_t best = kNil;
         std::size_t count = 0;
         double latest = -kInf;
-        for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != kNil; id = node_[id].next, ++count) {
-            if (best == kNil || before(id, best)) best = id;
-            latest = std::max(latest, node_[id].time);
+        const std::uint32_t first = head_[cur_ & (nb_ - 1)];
+        if (!track_second_) {
+            for (std::uint32_t id = first; id != kNil; id = node_[id].next, ++count) {
+                if (best == kNil || before(id, best)) best = id;
+                latest = std::max(latest, node_[id].time);
+            }
+        } else {
+            std::uint32_t second = kNil;
+            for (std::uint32_t id = first; id != kNil; id = node_[id].next, ++count) {
+                if (best == kNil || before(id, best)) {
+                    second = best;
+                    best = id;
+                } else if (second == kNil || before(id, second)) {
+                    second = id;
+                }
+                latest = std::max(latest, node_[id].time);
+            }
+            second_id_ = second;
         }
         // Only when the entries are spread in time: narrowing cannot split simultaneous events.
         if (static_cast<double>(count) > 16.0 * kPerBucket && latest - node_[best].time > 1e-3 * width_) {

@@ -32,6 +32,7 @@ namespace vg {
 
 class EventQueue {
 public:
+    static constexpr std::uint32_t kNil = 0xffffffffu;
     void reset(std::size_t n);
     void update(std::uint32_t id, double time);
     void tune(double now);
@@ -42,13 +43,18 @@ public:
         return min_id_;
     }
     double top_time() { return node_[top()].time; }
+    // The runner-up of the last minimum search (kNil if it had none, or if tracking is off): most
+    // often the slot popped after top(), so a caller can prefetch its data while it handles top().
+    // Off by default: tracking costs about 3% more instructions, which only pays when the slots'
+    // data is far out of cache.
+    std::uint32_t runner_up() const { return second_id_; }
+    void track_runner_up(bool on) { track_second_ = on; second_id_ = kNil; }
     double time_of(std::uint32_t id) const { return node_[id].time; }
     std::size_t size() const { return node_.size(); }
     bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
     double bucket_width() const { return width_; }
 
 private:
-    static constexpr std::uint32_t kNil = 0xffffffffu;
     struct alignas(32) Node {
         double time = std::numeric_limits<double>::infinity();
         std::uint32_t next = kNil, prev = kNil;  // neighbours in the bucket's list
@@ -81,6 +87,8 @@ private:
     double last_min_time_ = 0.0;
     bool min_valid_ = false;
     std::uint32_t min_id_ = 0;
+    std::uint32_t second_id_ = kNil;
+    bool track_second_ = false;
 };
 
 }  // namespace vg

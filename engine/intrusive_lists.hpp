@@ -42,6 +42,7 @@ public:
     std::uint32_t next(std::uint32_t id) const { return next_[id]; }
     std::uint32_t prev(std::uint32_t id) const { return prev_[id]; }
     const std::uint32_t* next_data() const { return next_.data(); }
+    const std::uint32_t* head_data() const { return head_.data(); }
 
 private:
     BigVector<std::uint32_t> head_, next_, prev_;

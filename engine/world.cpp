@@ -99,6 +99,10 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     // One extra calendar slot, after the particles, holds the next driving kick.
     s.drive_slot = static_cast<std::uint32_t>(n);
     s.queue.reset(n + 1);
+    // Prefetching the next event's slot pays once the per-slot arrays (about 225 bytes a disk) are
+    // far larger than L2; measured: +6-13% at 10^5 and 10^6 disks, -3% at 10^4 (bench, eta 0.05-0.3).
+    constexpr std::size_t kPrefetchFrom = 50000;
+    s.queue.track_runner_up(n >= kPrefetchFrom);
     predict_all(s);
     if (s.def.driving.kind != Driving::None) {
         s.next_kick = -std::log(s.drive_rng.uniform_pos()) / (s.def.driving.kick_rate * static_cast<double>(n));
