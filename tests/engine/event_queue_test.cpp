@@ -73,3 +73,41 @@ TEST(EventQueue, PopsInTimeOrderWhileTheEventRateChangesByOrdersOfMagnitude) {
     EXPECT_TRUE(q.valid());
     EXPECT_GT(q.bucket_width(), 100.0 * w0);  // re-tuned to the slower rate
 }
+
+TEST(EventQueue, RunnerUpIsTheNextMinimumAndTrackingDoesNotChangeTheOrder) {
+    // The runner-up (a prefetch hint at large N) is the second-earliest key whenever the minimum
+    // was searched for; a pop that reschedules past it therefore makes it the next top. Tracking it
+    // must not change which slot is the minimum.
+    vg::EventQueue tracked, plain;
+    const std::uint32_t n = 2000;
+    tracked.reset(n);
+    plain.reset(n);
+    tracked.track_runner_up(true);
+    vg::Rng rng(29);
+    std::vector<double> key(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        key[i] = rng.uniform();
+        tracked.update(i, key[i]);
+        plain.update(i, key[i]);
+    }
+    tracked.tune(0.0);
+    plain.tune(0.0);
+    int hinted = 0;
+    for (int step = 0; step < 100000; ++step) {
+        const std::uint32_t top = tracked.top();
+        ASSERT_EQ(top, plain.top()) << "step " << step;
+        const std::uint32_t hint = tracked.runner_up();
+        ASSERT_TRUE(hint == vg::EventQueue::kNil || hint < n);
+        double next = key[top] - std::log(rng.uniform_pos());
+        if (step % 101 == 0) next = key[top];  // simultaneous: ties by index
+        key[top] = next;
+        tracked.update(top, next);
+        plain.update(top, next);
+        if (hint != vg::EventQueue::kNil && hint != top && (next > key[hint] || (next == key[hint] && top > hint))) {
+            ASSERT_EQ(tracked.top(), hint) << "step " << step;
+            ++hinted;
+        }
+    }
+    EXPECT_GT(hinted, 50000);  // most pops have a runner-up in the same bucket
+    EXPECT_TRUE(tracked.valid());
+}
