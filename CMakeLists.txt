@@ -15,7 +15,6 @@ option(VIBROGAS_BUILD_RENDER "Build the offscreen renderer (OSMesa, libpng, FFmp
 option(VIBROGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 
 include(cmake/Warnings.cmake)
-include(cmake/GitRevision.cmake)
 
 enable_testing()
 

@@ -3,7 +3,14 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
-configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.hpp @ONLY)
+# The revision is read at every build, not at configure time (cmake/GitRevision.cmake).
+set(VIBROGAS_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.hpp)
+add_custom_target(vibrogas_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
+          -DOUTPUT=${VIBROGAS_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${VIBROGAS_VERSION_HEADER}
+  COMMENT "Reading the git revision")
 
 # Everything but main() is a library so tests can drive the commands.
 add_library(vibrogas_app STATIC
@@ -16,6 +23,7 @@ add_library(vibrogas_app STATIC
   output_files.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
