@@ -310,22 +310,20 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     Particle& a = s.p[i];
     drift(s, a, s.now);
     const CellGrid& g = s.grid;
-    std::uint32_t x = g.cx(a.cell), y = g.cy(a.cell);
-    switch (exit) {
-        case Exit::PlusX:
-            if (++x == g.nx()) { x = 0; a.r.x -= s.lx; }
-            break;
-        case Exit::MinusX:
-            if (x == 0) { x = g.nx(); a.r.x += s.lx; }
-            --x;
-            break;
-        case Exit::PlusY:
-            if (++y == g.ny()) { y = 0; a.r.y -= s.ly; }
-            break;
-        case Exit::MinusY:
-            if (y == 0) { y = g.ny(); a.r.y += s.ly; }
-            --y;
-            break;
+    // The step from a table, not a switch: the four exits come in random order, and a four-way
+    // branch on them mispredicts most of the time. Wrapping around a periodic side is rare.
+    static constexpr int kDx[4] = {-1, 1, 0, 0}, kDy[4] = {0, 0, -1, 1};  // Exit's order
+    const int dx = kDx[static_cast<int>(exit)], dy = kDy[static_cast<int>(exit)];
+    std::uint32_t x = g.cx(a.cell) + static_cast<std::uint32_t>(dx), y = g.cy(a.cell) + static_cast<std::uint32_t>(dy);
+    if (x >= g.nx()) [[unlikely]] {  // stepped past either side (unsigned wrap below 0)
+        const bool right = dx > 0;
+        x = right ? 0 : g.nx() - 1;
+        a.r.x += right ? -s.lx : s.lx;
+    }
+    if (y >= g.ny()) [[unlikely]] {
+        const bool up = dy > 0;
+        y = up ? 0 : g.ny() - 1;
+        a.r.y += up ? -s.ly : s.ly;
     }
     s.grid.remove(i, a.cell);
     a.cell = g.index(x, y);
@@ -339,8 +337,6 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
         predict(s, i);
         return;
     }
-    const int dx = exit == Exit::PlusX ? 1 : exit == Exit::MinusX ? -1 : 0;
-    const int dy = exit == Exit::PlusY ? 1 : exit == Exit::MinusY ? -1 : 0;
     std::uint32_t cells[3];
     CellOffset shift[3];
     const int nc = g.entering(x, y, dx, dy, cells, shift);
