@@ -4,7 +4,8 @@
 // Design note (one future event per particle, lazy invalidation, partial rescans). Each particle i
 // holds one event ev[i] (the earliest thing it will do given everyone's current trajectories) and
 // the calendar is keyed by these times. A full prediction of i scans its 3x3 cells. A pair with j
-// is kept only if it precedes j's own next event or j's next event is a cell crossing; the best
+// is kept only if it precedes j's own next event or j's next event is a cell crossing (both read
+// from j's horizon, a copy in j's particle record, so a pair test touches one cache line); the best
 // kept pair is remembered as i's candidate, and when it precedes i's own cell/wall event it becomes
 // ev[i]. Nothing is written into j's slot: when i's event comes, the collision re-predicts both
 // (writing it there too was measured to cost 4-6% of the instructions for no fewer stale events).
