@@ -81,8 +81,15 @@ void vertex_attribute(GLuint index, GLint components, GLenum type, GLsizei strid
 }
 
 Program::Program(std::string_view vertex, std::string_view fragment) {
+    // A constructor that throws runs no destructor: every failure path frees what it created.
     const GLuint vs = compile(GL_VERTEX_SHADER, vertex);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment);
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragment);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
     id_ = glCreateProgram();
     glAttachShader(id_, vs);
     glAttachShader(id_, fs);
@@ -90,6 +97,8 @@ Program::Program(std::string_view vertex, std::string_view fragment) {
     glDeleteShader(vs);
     glDeleteShader(fs);
     if (const auto log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
+        glDeleteProgram(id_);
+        id_ = 0;
         throw std::runtime_error("shaders " + std::string(vertex) + " + " + std::string(fragment) +
                                  " do not link: " + *log);
     }
