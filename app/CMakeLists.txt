@@ -16,6 +16,7 @@ add_custom_target(vibrogas_version
 add_library(vibrogas_app STATIC
   cli_errors.cpp
   bench_command.cpp
+  make_world.cpp
   observable_configs.cpp
   run_file.cpp
   render_command.cpp

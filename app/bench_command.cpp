@@ -8,6 +8,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/make_world.hpp"
 #include "app/version.hpp"
 #include "engine/world.hpp"
 
@@ -61,7 +62,7 @@ WorldDef bench_definition(const BenchOptions& o) {
 int run_bench(const BenchOptions& o) {
     const WorldDef def = bench_definition(o);
     if (auto err = check(def)) throw UsageError(err->parameter + ": " + err->message);
-    World world(def);
+    World world = make_world(def);
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
     world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));
     const Counters before = world.counters();

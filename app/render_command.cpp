@@ -20,9 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "app/observable_configs.hpp"
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/make_world.hpp"
+#include "app/observable_configs.hpp"
 #include "app/run_file.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
@@ -221,7 +222,7 @@ int run_render(const RenderOptions& o) {
     if (o.frames) png_sink = std::make_unique<render::PngSequenceSink>((out_dir / "frames").string());
 
     // --- The engine thread: advance, sample the live observables, hand over one frame per tick.
-    World world(run.world);
+    World world = make_world(run.world);
     const std::string parameters = key_parameters(world.definition());
     std::unique_ptr<LiveObservables> live;
     constexpr int kSamplesPerFrame = 4;

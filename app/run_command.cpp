@@ -18,6 +18,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/make_world.hpp"
 #include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
 #include "app/version.hpp"
@@ -255,7 +256,7 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     const std::string started = utc_now();
     Progress progress(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval);
 
-    World world(run.world);
+    World world = make_world(run.world);
     const WorldDef& resolved = world.definition();
     Snapshot snap = world.snapshot();
     const double lx = world.lx(), ly = world.ly();
