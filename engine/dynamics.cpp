@@ -369,7 +369,9 @@ void resolve_kick(WorldState& s) {
 }
 
 // Events that no longer move the clock (a disk resting on a floor under gravity, bouncing at zero
-// height; a grazing pair rounding both ways) would repeat forever: stop with a message instead.
+// height; a grazing pair rounding both ways; a very inelastic cluster collapsing, where the
+// collision times underflow to zero before the collapse guard's streak is reached) would repeat
+// forever: stop with a message instead.
 [[gnu::noinline, gnu::cold]] void clock_did_not_advance(WorldState& s, std::uint32_t slot) {
     if (++s.events_at_same_time < 1000 + 10 * static_cast<std::uint64_t>(s.p.size())) return;
     std::ostringstream os;
@@ -377,9 +379,10 @@ void resolve_kick(WorldState& s) {
     const Particle& a = s.p[slot];
     os << "the clock stopped at t = " << s.now << ": " << s.events_at_same_time
        << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y
-       << "); a disk resting on a floor under gravity, or an inelastic collapse at a wall, cannot be "
-          "followed by hard-disk dynamics (give it a bounce velocity, use a vibrating floor, or lower "
-          "the inelasticity)";
+       << "); a disk resting on a floor under gravity, or an inelastic collapse (disks colliding again "
+          "and again at one instant, in the gas or at a wall), cannot be followed by hard-disk dynamics "
+          "(give it a bounce velocity, use a vibrating floor, lower the inelasticity, or enable the TC "
+          "model with engine.tc > 0)";
     throw EngineError(os.str());
 }
 
