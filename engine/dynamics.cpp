@@ -23,6 +23,21 @@ inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
     return d;
 }
 
+// ri - rj rounded as the pair scan rounds it: the periodic image is applied to ri first,
+// (ri - l) - rj, not to the difference, (ri - rj) - l. The approach test at contact must agree
+// bit for bit with the prediction made right after it: where they differed, a grazing pair across
+// a periodic side was "approaching, in contact" for the scan (collide now) and "receding" for the
+// resolver (no impulse), and the same collision came back at the same instant forever.
+inline double scan_difference(double ri, double rj, double l) {
+    const double d = ri - rj;
+    if (d > 0.5 * l) return (ri - l) - rj;
+    if (d < -0.5 * l) return (ri + l) - rj;
+    return d;
+}
+inline Vec2 contact_separation(const WorldState& s, Vec2 ri, Vec2 rj) {
+    return {scan_difference(ri.x, rj.x, s.lx), s.periodic_y ? scan_difference(ri.y, rj.y, s.ly) : ri.y - rj.y};
+}
+
 // Wall events on curved paths or with moving walls: fixed walls by the free-flight kernels,
 // sinusoidal ones by the root search of moving_wall.hpp up to the particle's other events, or 16
 // wall periods ahead (then a Recheck).
@@ -218,13 +233,14 @@ void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
     Particle& b = s.p[j];
     drift(s, a, s.now);
     drift(s, b, s.now);
-    const Vec2 dr = separation(s, a.r, b.r);
+    const Vec2 dr = contact_separation(s, a.r, b.r);
     const double dist = norm(dr);
     const Vec2 n = (1.0 / dist) * dr;
     const PairTable& pt = s.pair(a.species, b.species);
     check_collapse(s, i, j);
     // A grazing pair predicted to meet can be found receding at contact by rounding; it gets no
-    // impulse. Approach is tested exactly as the predictor tests it (the sign of dr . dv).
+    // impulse. Approach is tested exactly as the predictor tests it (the sign of dr . dv, with dr
+    // rounded as in the scan: contact_separation).
     if (dot(dr, a.v - b.v) < 0.0) {
         double& wa = s.spin[i];
         double& wb = s.spin[j];

@@ -103,3 +103,27 @@ TEST(World, ValidationModeChecksTheWholeSystemAlongTheRun) {
     vg::World w(d);
     EXPECT_NO_THROW(w.advance_collisions(50000));
 }
+
+TEST(World, GrazingContactAcrossThePeriodicSideIsResolvedNotRepeatedForever) {
+    // Two disks in contact across the periodic x side, moving almost tangentially. The pair scan
+    // rounds the separation as (x_a - lx) - x_b; the collision resolver used to round it as
+    // (x_a - x_b) - lx. For these numbers (found by search) the two differ in the last bit, so the
+    // scan saw the pair approaching and touching (collide now) while the resolver saw it receding
+    // (no impulse): the same collision came back at the same instant until the clock-stop guard
+    // fired. Found by a randomized-definition fuzz of the engine (rough disks, sinusoidal wall).
+    // Now both round alike, so the disks get their impulse and part.
+    vg::WorldDef d;
+    d.species[0].count = 2;
+    d.lx = d.ly = 10.0;
+    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
+    d.initial.placement = vg::Placement::Given;
+    d.initial.given.position = {{9.571427732105892, 5.757804892113774}, {0.22390895443219838, 5.0}};
+    d.initial.given.velocity = {{-0.7578048921137741, -0.6524812223263065}, {0.0, 0.0}};
+    d.engine.validate_every = 1;
+    vg::World w(d);
+    Recorder rec;
+    w.add_observer(&rec);
+    EXPECT_NO_THROW(w.advance_events(2000));  // the guard fires after 1020 events at one time
+    EXPECT_GE(rec.collisions, 1u);            // the grazing contact got its impulse
+    EXPECT_GT(w.time(), 0.0);
+}
