@@ -61,7 +61,6 @@ WorldDef bench_definition(const BenchOptions& o) {
 
 int run_bench(const BenchOptions& o) {
     const WorldDef def = bench_definition(o);
-    if (auto err = check(def)) throw UsageError(err->parameter + ": " + err->message);
     World world = make_world(def);
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
     world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));

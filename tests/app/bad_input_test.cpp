@@ -10,6 +10,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/make_world.hpp"
 
 namespace {
 
@@ -60,5 +61,24 @@ TEST(BadInput, BenchBeyondTheLatticeLimitIsBadInput) {
 TEST(BadInput, BenchRefusesAnUnknownCase) {
     EXPECT_NE(usage_error_of({"bench", "--case", "sheared", "--collisions", "10"}).find("--case"), std::string::npos);
 }
+
+TEST(BadInput, MoreDisksThanTheMachineHasMemoryForAreRefusedBeforeAllocating) {
+    // 10^6 disks need about 260 MB; with 100 MB "available" the World must not be built at all.
+    vg::WorldDef d;
+    d.species[0].count = 1000000;
+    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
+    try {
+        vg::app::make_world(d, 100000000);
+        FAIL() << "expected a UsageError";
+    } catch (const UsageError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("memory"), std::string::npos) << what;
+        EXPECT_NE(what.find("lower N"), std::string::npos) << what;
+    }
+    d.species[0].count = 1000;
+    EXPECT_NO_THROW(vg::app::make_world(d, 100000000));
+}
+
+TEST(BadInput, PhysicalMemoryIsKnownOnLinux) { EXPECT_GT(vg::app::physical_memory(), 100000000u); }
 
 }  // namespace
