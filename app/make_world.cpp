@@ -39,7 +39,7 @@ World make_world(const WorldDef& def, std::size_t available_bytes) {
     const std::string too_big = "the number of particles: " + std::to_string(n) + " disks need about " +
                                 gigabytes(need) + " of memory (about " + std::to_string(static_cast<int>(kBytesPerDisk)) +
                                 " bytes each)";
-    if (available_bytes > 0 && need > 0.8 * static_cast<double>(available_bytes))
+    if (available_bytes > 0 && need > static_cast<double>(available_bytes))
         throw UsageError(too_big + ", more than this machine's " + gigabytes(static_cast<double>(available_bytes)) +
                          " allows; lower N (species counts or n_total)");
     try {
