@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
@@ -59,9 +60,29 @@ WorldDef bench_definition(const BenchOptions& o) {
     return d;
 }
 
+// The engine names its parameters (eta0, n_total); the bench's user typed flags.
+std::string in_flag_names(std::string message) {
+    const std::pair<const char*, const char*> names[] = {{"eta0", "--eta"},
+                                                         {"n_total", "--n"},
+                                                         {"species[0].count", "--n"},
+                                                         {"(species counts or --n)", "(--n)"}};
+    for (const auto& [engine, flag] : names)
+        for (std::size_t at = message.find(engine); at != std::string::npos;
+             at = message.find(engine, at + 1))
+            message.replace(at, std::string(engine).size(), flag);
+    return message;
+}
+
+World bench_world(const BenchOptions& o) {
+    try {
+        return make_world(bench_definition(o));
+    } catch (const UsageError& e) {
+        throw UsageError(in_flag_names(e.what()));
+    }
+}
+
 int run_bench(const BenchOptions& o) {
-    const WorldDef def = bench_definition(o);
-    World world = make_world(def);
+    World world = bench_world(o);
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
     world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));
     const Counters before = world.counters();

@@ -55,7 +55,8 @@ TEST(BadInput, LatticeThatDoesNotFitIsBadInputNamingEta0) {
 TEST(BadInput, BenchBeyondTheLatticeLimitIsBadInput) {
     // The bench places dense gases on a square lattice, which holds at most eta = pi/4.
     const std::string msg = usage_error_of({"bench", "--n", "500", "--eta", "0.85", "--collisions", "10"});
-    EXPECT_NE(msg.find("eta0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("--eta"), std::string::npos) << msg;  // the flag the user typed, not eta0
+    EXPECT_EQ(msg.find("eta0"), std::string::npos) << msg;
 }
 
 TEST(BadInput, BenchRefusesAnUnknownCase) {
