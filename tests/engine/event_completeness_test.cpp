@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <random>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "engine/kernels/moving_wall.hpp"
 #include "engine/kernels/pair_time.hpp"
 #include "engine/world.hpp"
+#include "random_worlds.hpp"
 #include "test_worlds.hpp"
 
 namespace {
@@ -82,18 +84,30 @@ Forecast brute_force_next_contact(const vg::Snapshot& s, const vg::WorldDef& d, 
         if (wd.kind != vg::WallKind::Sinusoidal) continue;
         const vg::SineWall wall{side == 0 ? 0.0 : s.ly, wd.amplitude, wd.frequency, wd.phase};
         for (std::size_t i = 0; i < n; ++i) {
-            const double limit = s.time + (f.sure < vg::kNever ? f.sure : 64.0 / wd.frequency);
+            // Up to the earliest other contact; with none, far enough that a slow disk drifting
+            // towards the wall (no gravity) has entered its sweep and met it: one more period.
+            double ahead = 64.0 / wd.frequency;
+            const double vy = side == 0 ? -s.velocity[i].y : s.velocity[i].y;  // towards the wall
+            if (g == 0.0 && vy > 0.0) {
+                const double gap = side == 0 ? s.position[i].y - radius(i) - wall.rest - wall.amplitude
+                                             : wall.rest - wall.amplitude - s.position[i].y - radius(i);
+                ahead = std::max(ahead, std::max(gap, 0.0) / vy + 2.0 / wd.frequency);
+            }
+            const double limit = s.time + (f.sure < vg::kNever ? f.sure : ahead);
             const double t = vg::sine_wall_time(s.time, s.position[i].y, s.velocity[i].y, g, radius(i), wall,
                                                 side == 0 ? 1.0 : -1.0, limit);
             if (t < vg::kNever) f.sure = std::min(f.sure, t - s.time);
         }
     }
-    if (all_images)
+    // Two passes: the first reaches as far as the earliest contact found so far (16 box lengths if
+    // none), the second as far as the earliest one the first found, so that every image that can
+    // be met before the answer is tested (in a dilute gas in a small box a pair can meet through
+    // an image 20 box lengths away).
+    for (int pass = 0; all_images && pass < 2; ++pass)
         for (std::size_t i = 0; i < n; ++i)
             for (std::size_t j = i + 1; j < n; ++j) {
                 const vg::Vec2 dr = nearest(i, j), dv = s.velocity[i] - s.velocity[j];
                 const double sigma = radius(i) + radius(j);
-                // With no contact found at all, look up to 16 box lengths away.
                 const double reach =
                     sigma + (f.sure < vg::kNever ? norm(dv) * f.sure : 16.0 * std::max(s.lx, s.ly));
                 const int kx = static_cast<int>(std::ceil(reach / s.lx));
@@ -109,6 +123,7 @@ struct Window {
     int contacts = 4000;          // forecasts made
     std::uint64_t warmup = 2000;  // collisions before the first one (leave the start behind)
     bool all_images = false;      // see brute_force_next_contact
+    bool may_run_dry = false;     // a forecast of no contact at all ends the window (a cooled gas)
 };
 
 struct WindowResult {
@@ -136,6 +151,7 @@ WindowResult expect_every_contact_on_time(const vg::WorldDef& def, const std::st
         const vg::Snapshot s = w.snapshot();
         const Forecast f = brute_force_next_contact(s, d, win.all_images);
         const double forecast = s.time + f.sure;
+        if (win.may_run_dry && !driven && !std::isfinite(forecast)) break;
         // Only a kick can make disks that never meet approach again.
         EXPECT_TRUE(driven || std::isfinite(forecast))
             << label << ": nothing left to happen at t = " << s.time;
@@ -417,4 +433,57 @@ TEST(EventCompleteness, SimultaneousContactsAndCrossingsOnALattice) {
     }
     expect_every_contact_on_time(lattice_gas(given), "lattice",
                                  {.contacts = 2000, .warmup = 0, .all_images = true});
+}
+
+TEST(EventCompleteness, RandomDefinitions) {
+    // Definitions drawn at random (random_worlds.hpp: species, walls of every kind, gravity,
+    // driving, cell occupancy, box shapes down to a few diameters), each checked contact by contact
+    // against the all-pairs forecast with every periodic image. Those that cannot be built, or end
+    // in an inelastic collapse, are skipped; enough must run. VIBROGAS_RANDOM_WORLDS=K runs K of
+    // them (a longer campaign) instead of the default 24.
+    const char* env = std::getenv("VIBROGAS_RANDOM_WORLDS");
+    const int want = env ? std::atoi(env) : 24;
+    vg::test::RandomRange range;
+    range.max_species = 2;
+    range.max_count = 40;
+    range.min_alpha = 0.7;
+    range.impossible_values = false;
+    int checked = 0, skipped = 0, contacts = 0;
+    for (std::uint64_t seed = 5000; checked < want && seed < 5000 + 20 * static_cast<std::uint64_t>(want); ++seed) {
+        vg::WorldDef def = vg::test::random_definition(seed, range);
+        def.engine.validate_every = 0;  // the forecast is the stricter check here
+        // Nothing feeds energy in: make the gas conservative. A freely cooling one reaches times
+        // of 10^20 and more within the window (collision times grow like the time itself), where
+        // a double has no digits left for the time between two events.
+        auto feeds = [](const vg::WallDef& w) {
+            return w.kind != vg::WallKind::Periodic && w.kind != vg::WallKind::Elastic;
+        };
+        if (def.driving.kind == vg::Driving::None && !feeds(def.bottom) && !feeds(def.top)) {
+            def.alpha_all = 1.0;
+            def.alpha_t_all = -1.0;
+        }
+        try {
+            if (vg::check(def)) {
+                ++skipped;
+                continue;
+            }
+            vg::World probe(def);  // an unplaceable start throws here
+        } catch (const std::invalid_argument&) {
+            ++skipped;
+            continue;
+        }
+        try {
+            const WindowResult r = expect_every_contact_on_time(def, "random definition " + std::to_string(seed),
+                                                                {.contacts = 400, .warmup = 200, .all_images = true, .may_run_dry = true});
+            if (::testing::Test::HasFailure()) return;
+            contacts += r.met;
+            ++checked;
+        } catch (const vg::EngineError& e) {
+            EXPECT_NE(std::string(e.what()).find("inelastic collapse"), std::string::npos)
+                << "random definition " << seed << ": " << e.what();
+            ++skipped;
+        }
+    }
+    std::printf("random definitions: %d checked (%d contacts met), %d skipped\n", checked, contacts, skipped);
+    EXPECT_EQ(checked, want);
 }
