@@ -480,9 +480,13 @@ void validate_state(const WorldState& s) {
         throw EngineError(os.str());
     };
     if (!s.queue.valid()) fail("event calendar is inconsistent");
-    for (std::uint32_t i = 0; i < s.p.size(); ++i)
+    for (std::uint32_t i = 0; i < s.p.size(); ++i) {
         if (s.queue.time_of(i) != s.ev[i].time)
             fail("calendar key of particle " + std::to_string(s.p[i].id) + " differs from its event's time");
+        const double horizon = s.ev[i].kind == EventKind::CellCross ? kNever : s.ev[i].time;
+        if (s.p[i].horizon != horizon)
+            fail("horizon of particle " + std::to_string(s.p[i].id) + " is not its next event's time");
+    }
     const CellGrid& g = s.grid;
     const double slack_x = 1e-9 * g.cell_width(), slack_y = 1e-9 * g.cell_height();
     for (std::uint32_t i = 0; i < s.p.size(); ++i) {
