@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -16,8 +17,11 @@
 #include "random_worlds.hpp"
 
 TEST(RandomDefinitions, AreRefusedByNameOrRunValidatedUntilTheEndOrAnInelasticCollapse) {
+    // VIBROGAS_RANDOM_DEFINITIONS=K draws K definitions (a longer campaign) instead of 300.
+    const char* env = std::getenv("VIBROGAS_RANDOM_DEFINITIONS");
+    const std::uint64_t cases = env ? std::strtoull(env, nullptr, 10) : 300;
     int refused = 0, ran = 0, collapsed = 0;
-    for (std::uint64_t c = 0; c < 300; ++c) {
+    for (std::uint64_t c = 0; c < cases; ++c) {
         const vg::WorldDef def = vg::test::random_definition(1000 + c);
         if (const auto err = vg::check(def)) {
             EXPECT_FALSE(err->parameter.empty()) << "case " << c << ": " << err->message;
@@ -43,5 +47,5 @@ TEST(RandomDefinitions, AreRefusedByNameOrRunValidatedUntilTheEndOrAnInelasticCo
     }
     std::printf("random definitions: %d refused, %d ran, %d ended in an inelastic collapse\n", refused, ran,
                 collapsed);
-    EXPECT_GT(ran, 100);  // the draw must exercise the engine, not only the checks
+    EXPECT_GT(ran, static_cast<int>(cases / 3));  // the draw must exercise the engine, not only the checks
 }
