@@ -62,10 +62,8 @@ WorldDef bench_definition(const BenchOptions& o) {
 
 // The engine names its parameters (eta0, n_total); the bench's user typed flags.
 std::string in_flag_names(std::string message) {
-    const std::pair<const char*, const char*> names[] = {{"eta0", "--eta"},
-                                                         {"n_total", "--n"},
-                                                         {"species[0].count", "--n"},
-                                                         {"(species counts or --n)", "(--n)"}};
+    const std::pair<const char*, const char*> names[] = {
+        {"eta0", "--eta"}, {"n_total", "--n"}, {"species[0].count", "--n"}};
     for (const auto& [engine, flag] : names)
         for (std::size_t at = message.find(engine); at != std::string::npos;
              at = message.find(engine, at + 1))

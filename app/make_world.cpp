@@ -41,13 +41,13 @@ World make_world(const WorldDef& def, std::size_t available_bytes) {
                                 " bytes each)";
     if (available_bytes > 0 && need > static_cast<double>(available_bytes))
         throw UsageError(too_big + ", more than this machine's " + gigabytes(static_cast<double>(available_bytes)) +
-                         " allows; lower N (species counts or n_total)");
+                         " allows; lower the number of particles");
     try {
         return World(def);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     } catch (const std::bad_alloc&) {
-        throw UsageError(too_big + ", and allocating it failed; lower N (species counts or n_total)");
+        throw UsageError(too_big + ", and allocating it failed; lower the number of particles");
     }
 }
 

@@ -16,14 +16,8 @@ inline void drift(const WorldState& s, Particle& a, double now) {
     a.t = now;
 }
 
-inline Vec2 separation(const WorldState& s, Vec2 ri, Vec2 rj) {
-    Vec2 d = ri - rj;
-    d.x = min_image(d.x, s.lx);
-    if (s.periodic_y) d.y = min_image(d.y, s.ly);
-    return d;
-}
-
-// ri - rj rounded as the pair scan rounds it: the periodic image is applied to ri first,
+// ri - rj at the nearest periodic image (resolver and validation), rounded as the pair scan
+// rounds it: the image is applied to ri first,
 // (ri - l) - rj, not to the difference, (ri - rj) - l. The approach test at contact must agree
 // bit for bit with the prediction made right after it: where they differed, a grazing pair across
 // a periodic side was "approaching, in contact" for the scan (collide now) and "receding" for the
@@ -509,7 +503,7 @@ void validate_state(const WorldState& s) {
             for (std::uint32_t j = g.head(cells[c]); j != CellGrid::kNone; j = g.next(j)) {
                 if (j <= i) continue;
                 const Particle& b = s.p[j];
-                const Vec2 d = separation(s, r, s.position_at(b, s.now));
+                const Vec2 d = contact_separation(s, r, s.position_at(b, s.now));
                 const double sigma = s.pair(a.species, b.species).sigma;
                 if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
                     std::ostringstream os;

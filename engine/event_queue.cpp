@@ -137,25 +137,17 @@ void EventQueue::find_min() {
         std::uint32_t best = kNil;
         std::size_t count = 0;
         double latest = -kInf;
-        const std::uint32_t first = head_[cur_ & (nb_ - 1)];
-        if (!track_second_) {
-            for (std::uint32_t id = first; id != kNil; id = node_[id].next, ++count) {
-                if (best == kNil || before(id, best)) best = id;
-                latest = std::max(latest, node_[id].time);
+        std::uint32_t second = kNil;  // kept only when asked (track_second_: a predictable branch)
+        for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != kNil; id = node_[id].next, ++count) {
+            if (best == kNil || before(id, best)) {
+                second = best;
+                best = id;
+            } else if (track_second_ && (second == kNil || before(id, second))) {
+                second = id;
             }
-        } else {
-            std::uint32_t second = kNil;
-            for (std::uint32_t id = first; id != kNil; id = node_[id].next, ++count) {
-                if (best == kNil || before(id, best)) {
-                    second = best;
-                    best = id;
-                } else if (second == kNil || before(id, second)) {
-                    second = id;
-                }
-                latest = std::max(latest, node_[id].time);
-            }
-            second_id_ = second;
+            latest = std::max(latest, node_[id].time);
         }
+        if (track_second_) second_id_ = second;
         // Only when the entries are spread in time: narrowing cannot split simultaneous events.
         if (static_cast<double>(count) > 16.0 * kPerBucket && latest - node_[best].time > 1e-3 * width_) {
             // Far too full (the rate rose sharply): narrow the buckets now rather than at year end.

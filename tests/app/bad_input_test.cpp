@@ -74,7 +74,7 @@ TEST(BadInput, MoreDisksThanTheMachineHasMemoryForAreRefusedBeforeAllocating) {
     } catch (const UsageError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("memory"), std::string::npos) << what;
-        EXPECT_NE(what.find("lower N"), std::string::npos) << what;
+        EXPECT_NE(what.find("lower the number of particles"), std::string::npos) << what;
     }
     d.species[0].count = 1000;
     EXPECT_NO_THROW(vg::app::make_world(d, 100000000));

@@ -193,6 +193,16 @@ vg::WorldDef paper_box(std::size_t n, double eta0, double alpha, std::uint64_t s
     return d;  // sawtooth walls, v0 = 1
 }
 
+// A sinusoidal wall y_w = rest + amplitude sin(2 pi frequency t + phase).
+vg::WallDef sine_wall(double amplitude, double frequency, double phase = 0.0) {
+    vg::WallDef w;
+    w.kind = vg::WallKind::Sinusoidal;
+    w.amplitude = amplitude;
+    w.frequency = frequency;
+    w.phase = phase;
+    return w;
+}
+
 // Disks of diameter 1.4 in a box exactly 3 diameters wide: 3 * 1.4 / 1.4 rounds to
 // 2.9999999999999996, so the cell list has 2 columns, and a neighbourhood holds the other column
 // twice, at two periodic offsets.
@@ -339,13 +349,8 @@ TEST(EventCompleteness, SinusoidalFloorUnderGravityAndFastCeilingWithRechecks) {
     // The fast ceiling (16 periods = 3.2 time units of search) makes slow disks re-check later.
     auto d = paper_box(50, 0.06, 0.9, 33);
     d.gravity = 0.2;
-    d.bottom.kind = vg::WallKind::Sinusoidal;
-    d.bottom.amplitude = 0.5;
-    d.bottom.frequency = 0.5;
-    d.top.kind = vg::WallKind::Sinusoidal;
-    d.top.amplitude = 0.05;
-    d.top.frequency = 5.0;
-    d.top.phase = 1.0;
+    d.bottom = sine_wall(0.5, 0.5);
+    d.top = sine_wall(0.05, 5.0, 1.0);
     expect_every_contact_on_time(d, "sinusoidal walls", {.contacts = 3000});
 }
 
@@ -355,12 +360,8 @@ TEST(EventCompleteness, NarrowBoxBetweenSinusoidalWalls) {
     d.lx = 3.0;
     d.ly = 8.0;
     d.gravity = 0.3;
-    d.bottom.kind = vg::WallKind::Sinusoidal;
-    d.bottom.amplitude = 0.7;
-    d.bottom.frequency = 1.0;
-    d.top.kind = vg::WallKind::Sinusoidal;
-    d.top.amplitude = 0.2;
-    d.top.frequency = 0.03;
+    d.bottom = sine_wall(0.7, 1.0);
+    d.top = sine_wall(0.2, 0.03);
     expect_every_contact_on_time(d, "narrow sinusoidal", {.contacts = 4000, .all_images = true});
 }
 
