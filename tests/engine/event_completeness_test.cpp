@@ -193,6 +193,15 @@ vg::WorldDef paper_box(std::size_t n, double eta0, double alpha, std::uint64_t s
     return d;  // sawtooth walls, v0 = 1
 }
 
+// Two species: n1 unit disks and n2 disks of the given diameter and mass.
+void make_bidisperse(vg::WorldDef& d, std::size_t n1, std::size_t n2, double diameter, double mass) {
+    d.species = {vg::SpeciesDef{}, vg::SpeciesDef{}};
+    d.species[0].count = n1;
+    d.species[1].count = n2;
+    d.species[1].diameter = diameter;
+    d.species[1].mass = mass;
+}
+
 // A sinusoidal wall y_w = rest + amplitude sin(2 pi frequency t + phase).
 vg::WallDef sine_wall(double amplitude, double frequency, double phase = 0.0) {
     vg::WallDef w;
@@ -236,11 +245,7 @@ TEST(EventCompleteness, InelasticGasBetweenSawtoothWalls) {
 
 TEST(EventCompleteness, RoughBidisperseMixtureBetweenSawtoothWalls) {
     auto d = paper_box(0, 0.08, 0.8, 9);
-    d.species = {vg::SpeciesDef{}, vg::SpeciesDef{}};
-    d.species[0].count = 80;
-    d.species[1].count = 40;
-    d.species[1].diameter = 2.0;
-    d.species[1].mass = 4.0;
+    make_bidisperse(d, 80, 40, 2.0, 4.0);
     d.alpha_t_all = 0.4;
     expect_every_contact_on_time(d, "rough mixture");
 }
@@ -282,11 +287,7 @@ TEST(EventCompleteness, WhiteNoiseDrivenPeriodicGas) {
 
 TEST(EventCompleteness, DrivenRoughMixtureWithEqualForceKicks) {
     auto d = vg::test::periodic_gas(0, 0.2, 0.7, 19);
-    d.species = {vg::SpeciesDef{}, vg::SpeciesDef{}};
-    d.species[0].count = 30;
-    d.species[1].count = 15;
-    d.species[1].diameter = 1.6;
-    d.species[1].mass = 2.5;
+    make_bidisperse(d, 30, 15, 1.6, 2.5);
     d.alpha_t_all = 0.2;
     d.driving.kind = vg::Driving::WhiteNoise;
     d.driving.kick_rate = 0.5;
