@@ -135,9 +135,22 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
     const Vec2 va = a.v;
     double best_t = best.time;
     std::uint32_t best_j = CellGrid::kNone;
+    // The non-empty cells first, without a branch per cell: at half a disk per cell, whether a
+    // cell is empty is a coin flip the branch predictor loses (the end of each list was a quarter
+    // of all mispredictions).
+    std::uint32_t first[9];
+    int which[9];
+    int m = 0;
     for (int c = 0; c < nc; ++c) {
+        const std::uint32_t h = s.grid.head(cells[c]);
+        first[m] = h;
+        which[m] = c;
+        m += h != CellGrid::kNone;
+    }
+    for (int k = 0; k < m; ++k) {
+        const int c = which[k];
         const double ax = a.r.x - shift[c].x, ay = a.r.y - shift[c].y;
-        for (std::uint32_t j = s.grid.head(cells[c]); j != CellGrid::kNone; j = next[j]) {
+        for (std::uint32_t j = first[k]; j != CellGrid::kNone; j = next[j]) {
             const Particle& b = p[j];
             const double tb = now - b.t;
             Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
