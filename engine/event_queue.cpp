@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 
 namespace vg {
 namespace {
@@ -12,9 +13,10 @@ constexpr double kPerBucket = 3.0;
 }  // namespace
 
 void EventQueue::reset(std::size_t n) {
-    node_.assign(n, Node{});
+    end_ = static_cast<std::uint32_t>(n);
+    node_.assign(n + 1, Node{});
     nb_ = std::bit_ceil(static_cast<std::uint32_t>(std::max<std::size_t>(n, 16)));  // a mask, not a division
-    head_.assign(nb_ + 1, kNil);
+    head_.assign(nb_ + 1, end_);
     width_ = inv_width_ = 1.0;
     cur_ = 0;
     year_end_ = nb_;
@@ -36,19 +38,25 @@ void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
     Node& e = node_[id];
     const std::uint32_t h = head_[bucket];
     e.next = h;
-    e.prev = kNil;
+    e.prev = kHeadTag | bucket;
     e.bucket = bucket;
-    if (h != kNil) node_[h].prev = id;
+    node_[h].prev = id;  // the sentinel's, if the bucket was empty
     head_[bucket] = id;
-    if (bucket != nb_) ++in_ring_;
+    in_ring_ += bucket != nb_;
 }
 
 void EventQueue::unlink(std::uint32_t id) {
     const Node& e = node_[id];
-    if (e.prev != kNil) node_[e.prev].next = e.next;
-    else head_[e.bucket] = e.next;
-    if (e.next != kNil) node_[e.next].prev = e.prev;
-    if (e.bucket != nb_) --in_ring_;
+    const std::uint32_t before = e.prev;
+    // The link that points to id: a bucket head or the previous node's next, chosen by a mask
+    // (a conditional here compiles to a branch that mispredicts).
+    const std::uint32_t k = before & ~kHeadTag;
+    const std::uintptr_t head_mask = std::uintptr_t{0} - (before >> 31);
+    const std::uintptr_t to_head = reinterpret_cast<std::uintptr_t>(head_.data()) + k * sizeof(std::uint32_t);
+    const std::uintptr_t to_node = reinterpret_cast<std::uintptr_t>(node_.data()) + k * sizeof(Node) + offsetof(Node, next);
+    *reinterpret_cast<std::uint32_t*>((to_head & head_mask) | (to_node & ~head_mask)) = e.next;
+    node_[e.next].prev = before;  // the sentinel's, if id was last
+    in_ring_ -= e.bucket != nb_;
 }
 
 void EventQueue::update(std::uint32_t id, double time) {
@@ -64,8 +72,8 @@ void EventQueue::tune(double now) {
     // Mean time ahead of the finite keys = N / (event rate): choose w for kPerBucket per bucket.
     double sum = 0.0;
     std::size_t finite = 0;
-    for (const Node& e : node_)
-        if (const double t = e.time; t < kInf) {
+    for (std::uint32_t id = 0; id < end_; ++id)
+        if (const double t = node_[id].time; t < kInf) {
             sum += t - now;
             ++finite;
         }
@@ -78,7 +86,7 @@ void EventQueue::tune(double now) {
 }
 
 void EventQueue::assign(const std::vector<double>& keys) {
-    for (std::size_t id = 0; id < node_.size(); ++id) node_[id].time = keys[id];
+    for (std::uint32_t id = 0; id < end_; ++id) node_[id].time = keys[id];
     relink_all();
     min_valid_ = false;
 }
@@ -88,7 +96,7 @@ void EventQueue::start_year(std::uint64_t first_bucket) {
     year_end_ = cur_ + nb_;
     // Pull every overflow entry that now falls inside the ring.
     std::uint32_t id = head_[nb_];
-    while (id != kNil) {
+    while (id != end_) {
         const std::uint32_t nxt = node_[id].next;
         const std::uint32_t b = bucket_for(node_[id].time);
         if (b != nb_) {
@@ -111,9 +119,9 @@ void EventQueue::retune(double width) {
 }
 
 void EventQueue::relink_all() {
-    std::fill(head_.begin(), head_.end(), kNil);
+    std::fill(head_.begin(), head_.end(), end_);
     in_ring_ = 0;
-    for (std::uint32_t id = 0; id < node_.size(); ++id) link(id, bucket_for(node_[id].time));
+    for (std::uint32_t id = 0; id < end_; ++id) link(id, bucket_for(node_[id].time));
 }
 
 void EventQueue::find_min() {
@@ -121,7 +129,7 @@ void EventQueue::find_min() {
         if (in_ring_ == 0) {
             // Nothing inside the ring: jump straight to the earliest overflow entry.
             std::uint32_t best = kNil;
-            for (std::uint32_t id = head_[nb_]; id != kNil; id = node_[id].next)
+            for (std::uint32_t id = head_[nb_]; id != end_; id = node_[id].next)
                 if (best == kNil || before(id, best)) best = id;
             if (best == kNil || node_[best].time == kInf) {
                 min_id_ = best == kNil ? 0 : best;
@@ -138,7 +146,7 @@ void EventQueue::find_min() {
         std::size_t count = 0;
         double latest = -kInf;
         std::uint32_t second = kNil;  // kept only when asked (track_second_: a predictable branch)
-        for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != kNil; id = node_[id].next, ++count) {
+        for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != end_; id = node_[id].next, ++count) {
             if (best == kNil || before(id, best)) {
                 second = best;
                 best = id;
@@ -179,10 +187,10 @@ void EventQueue::find_min() {
 
 bool EventQueue::valid() const {
     std::size_t ring = 0;
-    std::vector<char> seen(node_.size(), 0);
+    std::vector<char> seen(end_, 0);
     for (std::uint32_t b = 0; b <= nb_; ++b)
-        for (std::uint32_t id = head_[b], prev = kNil; id != kNil; prev = id, id = node_[id].next) {
-            if (id >= node_.size() || seen[id] || node_[id].bucket != b || node_[id].prev != prev) return false;
+        for (std::uint32_t id = head_[b], prev = kHeadTag | b; id != end_; prev = id, id = node_[id].next) {
+            if (id > end_ || seen[id] || node_[id].bucket != b || node_[id].prev != prev) return false;
             seen[id] = 1;
             if (b != nb_) ++ring;
         }

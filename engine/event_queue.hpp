@@ -14,7 +14,11 @@
 // deterministic.
 //
 // Each slot's key, bucket and list links sit together in one 32-byte node, so an update touches
-// one cache line for the slot and one per list neighbour (separate arrays cost four).
+// one cache line for the slot and one per list neighbour (separate arrays cost four). The lists
+// take no branches: the end of a list is a sentinel node (index n, never in a list, so writes to
+// its links are harmless), and a node's prev names either the node before it or, tagged with
+// kHeadTag, the bucket whose head it is. Whether a neighbour exists is a coin flip at three
+// entries per bucket, and the branches on it were a tenth of all mispredictions.
 //
 // Contract: reset(n) gives n slots at +infinity; update(i, t) sets slot i's key (t >= the time of
 // the last popped minimum); top() is the slot with the smallest (time, index); tune(now) picks the
@@ -50,14 +54,15 @@ public:
     std::uint32_t runner_up() const { return second_id_; }
     void track_runner_up(bool on) { track_second_ = on; second_id_ = kNil; }
     double time_of(std::uint32_t id) const { return node_[id].time; }
-    std::size_t size() const { return node_.size(); }
+    std::size_t size() const { return end_; }
     bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
     double bucket_width() const { return width_; }
 
 private:
+    static constexpr std::uint32_t kHeadTag = 0x80000000u;  // prev of a list's first node: tag | bucket
     struct alignas(32) Node {
         double time = std::numeric_limits<double>::infinity();
-        std::uint32_t next = kNil, prev = kNil;  // neighbours in the bucket's list
+        std::uint32_t next = kNil, prev = kNil;  // next: a node, or end_; prev: a node, or kHeadTag | bucket
         std::uint32_t bucket = kNil;             // ring index, or nb_ for overflow
     };
     bool before(std::uint32_t a, std::uint32_t b) const {
@@ -75,8 +80,9 @@ private:
     void retune(double width);
     void relink_all();  // every slot into the bucket of its key
 
-    BigVector<Node> node_;            // per slot
-    BigVector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list
+    BigVector<Node> node_;            // per slot, then the sentinel
+    BigVector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list; end_ when empty
+    std::uint32_t end_ = 0;           // number of slots = index of the sentinel node
     std::uint32_t nb_ = 1;             // ring size, a power of two
     double width_ = 1.0;
     double inv_width_ = 1.0;
