@@ -29,7 +29,6 @@ struct CellOffset {
 
 class CellGrid {
 public:
-    static constexpr std::uint32_t kNone = IntrusiveLists::kNone;
 
     // Cells cover [0, lx) x [y_min, y_max); side_min: smallest allowed cell side (largest
     // diameter); side_target: wanted side. A moving wall can dip below y = 0, hence y_min.
@@ -52,6 +51,7 @@ public:
     void clear() { lists_.clear(); }  // empties every cell (before a re-insertion of all particles)
     void insert(std::uint32_t id, std::uint32_t cell) { lists_.push_front(id, cell); }
     void remove(std::uint32_t id, std::uint32_t cell) { lists_.remove(id, cell); }
+    std::uint32_t end() const { return lists_.end(); }  // head() and next() past a cell's last disk
     std::uint32_t head(std::uint32_t cell) const { return lists_.head(cell); }
     std::uint32_t next(std::uint32_t id) const { return lists_.next(id); }
     const std::uint32_t* next_data() const { return lists_.next_data(); }

@@ -134,7 +134,8 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
     const std::uint32_t* next = s.grid.next_data();
     const Vec2 va = a.v;
     double best_t = best.time;
-    std::uint32_t best_j = CellGrid::kNone;
+    const std::uint32_t end = s.grid.end();
+    std::uint32_t best_j = end;
     // The non-empty cells first, without a branch per cell: at half a disk per cell, whether a
     // cell is empty is a coin flip the branch predictor loses (the end of each list was a quarter
     // of all mispredictions).
@@ -145,12 +146,12 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
         const std::uint32_t h = s.grid.head(cells[c]);
         first[m] = h;
         which[m] = c;
-        m += h != CellGrid::kNone;
+        m += h != end;
     }
     for (int k = 0; k < m; ++k) {
         const int c = which[k];
         const double ax = a.r.x - shift[c].x, ay = a.r.y - shift[c].y;
-        for (std::uint32_t j = first[k]; j != CellGrid::kNone; j = next[j]) {
+        for (std::uint32_t j = first[k]; j != end; j = next[j]) {
             const Particle& b = p[j];
             const double tb = now - b.t;
             Vec2 dr{ax - (b.r.x + b.v.x * tb), ay - (b.r.y + b.v.y * tb)};
@@ -168,7 +169,7 @@ inline void scan_pairs(const WorldState& s, std::uint32_t i, const Particle& a, 
             }
         }
     }
-    if (best_j != CellGrid::kNone) best = {best_t, best_j, p[best_j].count};
+    if (best_j != end) best = {best_t, best_j, p[best_j].count};
 }
 
 // Branch once per scan, not per pair.
@@ -513,7 +514,7 @@ void validate_state(const WorldState& s) {
         std::uint32_t cells[9];
         const int nc = g.neighbourhood(a.cell, cells);
         for (int c = 0; c < nc; ++c)
-            for (std::uint32_t j = g.head(cells[c]); j != CellGrid::kNone; j = g.next(j)) {
+            for (std::uint32_t j = g.head(cells[c]); j != g.end(); j = g.next(j)) {
                 if (j <= i) continue;
                 const Particle& b = s.p[j];
                 const Vec2 d = contact_separation(s, r, s.position_at(b, s.now));

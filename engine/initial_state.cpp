@@ -29,7 +29,7 @@ struct Placer {
         // A candidate may be larger than the cells' side_min when mixtures differ a lot, so the
         // search radius covers the largest pair distance; cells are >= the largest diameter.
         for (int c = 0; c < k; ++c)
-            for (std::uint32_t j = grid.head(cells[c]); j != CellGrid::kNone; j = grid.next(j)) {
+            for (std::uint32_t j = grid.head(cells[c]); j != grid.end(); j = grid.next(j)) {
                 const double dx = min_image(r.x - pos[j].x, def.lx);
                 const double dy = periodic_y ? min_image(r.y - pos[j].y, def.ly) : r.y - pos[j].y;
                 const double s = rad + radius[j];

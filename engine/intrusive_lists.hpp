@@ -1,8 +1,16 @@
 #pragma once
 // Many doubly linked lists threaded through per-element index arrays: each element is in at most
-// one list at a time; push_front and remove are O(1) and never allocate. The cell list (one list
-// per cell) is built on it. The calendar queue threads the same kind of lists through its own
-// nodes instead, so that a slot's key and links share a cache line (event_queue.hpp).
+// one list at a time; push_front and remove are O(1), never allocate and take no branches. The
+// cell list (one list per cell) is built on it. The calendar queue threads the same kind of lists
+// through its own nodes instead, so that a slot's key and links share a cache line
+// (event_queue.hpp).
+//
+// Layout: one array of links holds every element's next (indices 0..n-1), a sentinel that ends
+// every list (index n = end()), then the list heads (n+1+list). An element's prev is the index of
+// the link that points to it, its predecessor's next or its list's head, so removal rewrites that
+// link without asking which kind it is; the sentinel's own prev absorbs the writes for the last
+// element. Whether a neighbour exists is a coin flip at half an element per list, and branching
+// on it mispredicted.
 
 #include <algorithm>
 #include <cstdint>
@@ -14,38 +22,37 @@ namespace vg {
 
 class IntrusiveLists {
 public:
-    static constexpr std::uint32_t kNone = 0xffffffffu;
-
     void reset(std::size_t lists, std::size_t elements) {
-        head_.assign(lists, kNone);
-        next_.assign(elements, kNone);
-        prev_.assign(elements, kNone);
+        end_ = static_cast<std::uint32_t>(elements);
+        link_.assign(elements + 1 + lists, end_);
+        prev_.assign(elements + 1, end_);
     }
-    void clear() { std::fill(head_.begin(), head_.end(), kNone); }  // empties every list
+    void clear() { std::fill(link_.begin() + end_ + 1, link_.end(), end_); }  // empties every list
 
     void push_front(std::uint32_t id, std::uint32_t list) {
-        const std::uint32_t h = head_[list];
-        next_[id] = h;
-        prev_[id] = kNone;
-        if (h != kNone) prev_[h] = id;
-        head_[list] = id;
+        const std::uint32_t head = end_ + 1 + list;
+        const std::uint32_t h = link_[head];
+        link_[id] = h;
+        prev_[id] = head;
+        prev_[h] = id;  // the sentinel's, if the list was empty
+        link_[head] = id;
     }
-    // `list` must be the list that holds id.
-    void remove(std::uint32_t id, std::uint32_t list) {
-        const std::uint32_t p = prev_[id], q = next_[id];
-        if (p != kNone) next_[p] = q;
-        else head_[list] = q;
-        if (q != kNone) prev_[q] = p;
+    // `list` must be the list that holds id (kept for the interface; the links know it).
+    void remove(std::uint32_t id, std::uint32_t /*list*/) {
+        const std::uint32_t q = link_[id];
+        link_[prev_[id]] = q;
+        prev_[q] = prev_[id];
     }
 
-    std::uint32_t head(std::uint32_t list) const { return head_[list]; }
-    std::uint32_t next(std::uint32_t id) const { return next_[id]; }
-    std::uint32_t prev(std::uint32_t id) const { return prev_[id]; }
-    const std::uint32_t* next_data() const { return next_.data(); }
-    const std::uint32_t* head_data() const { return head_.data(); }
+    std::uint32_t end() const { return end_; }  // what next() and head() give past a list's end
+    std::uint32_t head(std::uint32_t list) const { return link_[end_ + 1 + list]; }
+    std::uint32_t next(std::uint32_t id) const { return link_[id]; }
+    const std::uint32_t* next_data() const { return link_.data(); }
+    const std::uint32_t* head_data() const { return link_.data() + end_ + 1; }
 
 private:
-    BigVector<std::uint32_t> head_, next_, prev_;
+    std::uint32_t end_ = 0;
+    BigVector<std::uint32_t> link_, prev_;
 };
 
 }  // namespace vg
