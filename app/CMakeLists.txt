@@ -22,6 +22,7 @@ add_library(vibrogas_app STATIC
   render_command.cpp
   run_command.cpp
   output_files.cpp
+  stop_signal.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)

@@ -25,6 +25,7 @@
 #include "app/make_world.hpp"
 #include "app/observable_configs.hpp"
 #include "app/run_file.hpp"
+#include "app/stop_signal.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "engine/observables/profiles.hpp"
@@ -99,6 +100,42 @@ void require_writable_dir(const fs::path& dir, const std::string& what) {
     }
     fs::remove(probe, ec);
 }
+
+// DIR/frames is written as a fresh folder beside it and swapped in when the render is complete, so
+// a failed or interrupted render leaves the frames of the last complete one, never a mix, and a
+// shorter render leaves no stale frames behind.
+class StagedFolder {
+public:
+    explicit StagedFolder(fs::path final_dir)
+        : final_(std::move(final_dir)),
+          staging_(final_.parent_path() / ("." + final_.filename().string() + ".tmp-" + std::to_string(::getpid()))) {
+        std::error_code ec;
+        fs::remove_all(staging_, ec);
+        fs::create_directories(staging_, ec);
+        if (ec) throw UsageError("cannot create the frames folder " + staging_.string() + ": " + ec.message());
+    }
+    ~StagedFolder() {
+        std::error_code ec;
+        if (!committed_) fs::remove_all(staging_, ec);
+    }
+    StagedFolder(const StagedFolder&) = delete;
+    StagedFolder& operator=(const StagedFolder&) = delete;
+
+    const fs::path& path() const { return staging_; }
+    void commit() {
+        std::error_code ec;
+        const fs::path old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
+        if (fs::exists(final_)) fs::rename(final_, old, ec);
+        if (!ec) fs::rename(staging_, final_, ec);
+        if (ec) throw std::runtime_error("cannot move the new frames into " + final_.string() + ": " + ec.message());
+        committed_ = true;
+        fs::remove_all(old, ec);
+    }
+
+private:
+    fs::path final_, staging_;
+    bool committed_ = false;
+};
 
 // What one tick of the engine thread hands the renderer.
 struct LiveFrame {
@@ -177,10 +214,26 @@ int run_render(const RenderOptions& o) {
     if (o.queue < 1 || o.queue > 256) throw UsageError("--queue must be 1..256 frames");
     const auto frame_count = static_cast<std::uint64_t>(std::llround(o.fps * o.duration));
     if (frame_count < 1) throw UsageError("--fps x --duration gives no frame");
+    constexpr int kSamplesPerFrame = 4;
+    {
+        // The engine is sampled kSamplesPerFrame times per frame: those times must stay distinct
+        // doubles up to the last frame.
+        const double t_end = o.start + static_cast<double>(frame_count) * o.frame_dt;
+        const double ulp = std::nextafter(t_end, HUGE_VAL) - t_end;
+        if (!(o.frame_dt / kSamplesPerFrame > 8.0 * ulp)) {
+            throw UsageError("--frame-dt " + std::to_string(o.frame_dt) + " is below the time resolution at t = " +
+                             std::to_string(t_end) + "; raise --frame-dt or lower --start");
+        }
+    }
 
     const fs::path out_dir = o.out.empty() ? fs::path(run.output.dir) : fs::path(o.out);
     require_writable_dir(out_dir, "output");
-    if (o.frames) require_writable_dir(out_dir / "frames", "frames");
+    if (fs::is_directory(out_dir / "final.png")) {
+        throw UsageError((out_dir / "final.png").string() + " is a folder; move it away or choose another --out");
+    }
+    if (o.frames && fs::exists(out_dir / "frames") && !fs::is_directory(out_dir / "frames")) {
+        throw UsageError((out_dir / "frames").string() + " is a file, not a folder; move it away or choose another --out");
+    }
     std::optional<render::MovieOptions> movie;
     if (!o.movie.empty()) {
         const auto format = render::movie_format_for(o.movie);
@@ -194,8 +247,11 @@ int run_render(const RenderOptions& o) {
         if (const std::string problem = render::check_movie_options(*movie); !problem.empty()) {
             throw UsageError("--movie: " + problem);
         }
-        const fs::path parent = fs::absolute(o.movie).parent_path();
+        const fs::path path = fs::absolute(o.movie);
+        if (fs::is_directory(path)) throw UsageError("--movie " + o.movie + " is a folder; give a file name");
+        const fs::path parent = path.parent_path();
         if (!fs::is_directory(parent)) throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
+        require_writable_dir(parent, "movie");
     }
 
     // --- The renderer (GL context on this thread).
@@ -218,18 +274,20 @@ int run_render(const RenderOptions& o) {
 
     std::unique_ptr<render::MovieSink> movie_sink;
     if (movie) movie_sink = std::make_unique<render::MovieSink>(o.movie, *movie);
+    std::optional<StagedFolder> frames_dir;
+    if (o.frames) frames_dir.emplace(out_dir / "frames");
     std::unique_ptr<render::PngSequenceSink> png_sink;
-    if (o.frames) png_sink = std::make_unique<render::PngSequenceSink>((out_dir / "frames").string());
+    if (o.frames) png_sink = std::make_unique<render::PngSequenceSink>(frames_dir->path().string());
 
     // --- The engine thread: advance, sample the live observables, hand over one frame per tick.
     World world = make_world(run.world);
     const std::string parameters = key_parameters(world.definition());
     std::unique_ptr<LiveObservables> live;
-    constexpr int kSamplesPerFrame = 4;
     const bool plots = !o.no_plots;
+    const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
     render::FrameStream<LiveFrame> stream(
         [&](std::uint64_t k, LiveFrame& out) {
-            if (k >= frame_count) return false;
+            if (k >= frame_count || signals.requested()) return false;
             const auto t0 = std::chrono::steady_clock::now();
             const std::uint64_t c0 = world.counters().collisions;
             const double t_frame = o.start + static_cast<double>(k) * o.frame_dt;
@@ -260,33 +318,59 @@ int run_render(const RenderOptions& o) {
 
     // --- The renderer loop on this thread; the sinks encode on their own threads.
     render::Image image;
-    std::uint64_t rendered = 0;
+    std::uint64_t rendered = 0;  // frames drawn
+    std::uint64_t written = 0;   // frames handed to the sinks (dropped ones repeat the frame before)
     double last_rate = -1.0;
     double last_time = 0.0;
     const bool progress = ::isatty(STDERR_FILENO) == 1;
+    auto clear_progress = [&] {
+        if (progress) std::cerr << "\r\033[K" << std::flush;
+    };
     auto last_progress = std::chrono::steady_clock::now();
-    while (auto frame = stream.next()) {
-        if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
-            last_progress = std::chrono::steady_clock::now();
-            std::cerr << "\rvibrogas render: frame " << rendered << " / " << frame_count << std::flush;
-        }
-        if (frame->collisions_per_second >= 0) last_rate = frame->collisions_per_second;
-        render::FrameInfo info{last_rate, parameters};
-        renderer.render(frame->snapshot, info, frame->plots, image);
+    auto to_sinks = [&] {
         if (movie_sink) movie_sink->push(image);
         if (png_sink) png_sink->push(image);
-        last_time = frame->snapshot.time;
-        ++rendered;
+        ++written;
+    };
+    try {
+        while (auto item = stream.next()) {
+            const LiveFrame& frame = item->frame;
+            if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
+                last_progress = std::chrono::steady_clock::now();
+                std::cerr << "\rvibrogas render: frame " << rendered << " / " << frame_count << std::flush;
+            }
+            // Frames dropped on the way (--drop-frames) are filled with the frame before them, so the
+            // movie keeps fps x duration frames and its timing.
+            while (rendered > 0 && written < item->index) to_sinks();
+            if (frame.collisions_per_second >= 0) last_rate = frame.collisions_per_second;
+            render::FrameInfo info{last_rate, parameters};
+            renderer.render(frame.snapshot, info, frame.plots, image);
+            to_sinks();
+            last_time = frame.snapshot.time;
+            ++rendered;
+        }
+    } catch (const std::exception& e) {
+        clear_progress();
+        throw std::runtime_error(std::string(e.what()) + " (render stopped: no movie, frames or final.png written; "
+                                 "earlier ones are unchanged)");
     }
-    if (progress) std::cerr << "\r\033[K" << std::flush;
+    clear_progress();
+    if (signals.requested()) {
+        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after " << rendered << " of "
+                  << frame_count << " frames; no movie, frames or final.png written, earlier ones are unchanged\n";
+        return 128 + signals.signal();
+    }
     if (movie_sink) movie_sink->finish();
     if (png_sink) png_sink->finish();
+    if (frames_dir) frames_dir->commit();
     const std::string final_png = (out_dir / "final.png").string();
     if (rendered > 0) render::write_png(final_png, image, 6);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
     std::cout << "vibrogas render: " << rendered << " frames (t = " << o.start << " .. " << last_time << ")";
-    if (stream.dropped() > 0) std::cout << ", " << stream.dropped() << " dropped (full queue)";
+    if (stream.dropped() > 0) {
+        std::cout << ", " << stream.dropped() << " dropped (full queue) and filled with the frame before";
+    }
     std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
     if (png_sink) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
     if (movie_sink) {

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
@@ -21,6 +20,7 @@
 #include "app/make_world.hpp"
 #include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
+#include "app/stop_signal.hpp"
 #include "app/version.hpp"
 #include "engine/observables/block_average.hpp"
 #include "engine/observables/hydro_fit.hpp"
@@ -34,28 +34,6 @@ namespace vg::app {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// --- signals -----------------------------------------------------------------------------------
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
-
-struct SignalGuard {
-    struct sigaction old_int {}, old_term {};
-    SignalGuard() {
-        g_stop_signal = 0;
-        struct sigaction sa {};
-        sa.sa_handler = on_stop_signal;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, &old_int);
-        sigaction(SIGTERM, &sa, &old_term);
-    }
-    ~SignalGuard() {
-        sigaction(SIGINT, &old_int, nullptr);
-        sigaction(SIGTERM, &old_term, nullptr);
-    }
-    SignalGuard(const SignalGuard&) = delete;
-    SignalGuard& operator=(const SignalGuard&) = delete;
-};
 
 std::string utc_now() {
     const std::time_t t = std::time(nullptr);
@@ -251,7 +229,7 @@ RunFile load_with_flags(const RunOptions& o) {
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
                        bool progress_is_terminal) {
     namespace fs = std::filesystem;
-    SignalGuard signals;
+    const StopSignal signals;
     RunOutcome outcome;
     const std::string started = utc_now();
     Progress progress(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval);
@@ -289,7 +267,7 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     manifest["status"] = "running";
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
 
-    auto stopped = [] { return g_stop_signal != 0; };
+    auto stopped = [&signals] { return signals.requested(); };
 
     // --- 1. equilibration ----------------------------------------------------------------------
     const obs::ProfileConfig pcfg = profile_config(run, world, snap);
@@ -389,8 +367,8 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     progress.update(stopped() ? "interrupted" : "done", world.time(), world.counters().collisions,
                     std::min(fraction_done(), 1.0), true);
     progress.finish();
-    outcome.signal = g_stop_signal;
-    outcome.complete = g_stop_signal == 0;
+    outcome.signal = signals.signal();
+    outcome.complete = !signals.requested();
     const double t_end = world.time();
 
     // --- 3. results --------------------------------------------------------------------------------

@@ -24,8 +24,9 @@ void commit_file(const std::string& temporary, const std::string& path) {
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) {
+        const std::string reason = ec.message();
         std::filesystem::remove(temporary, ec);
-        throw std::runtime_error("cannot rename " + temporary + " to " + path);
+        throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + reason);
     }
 }
 

@@ -22,15 +22,32 @@ public:
         : capacity_(capacity == 0 ? 1 : capacity), policy_(policy) {}
 
     // Returns false when the item was dropped (Drop policy, queue full) or the queue is closed.
-    bool push(T item) {
+    bool push(T item) { return push(std::move(item), policy_); }
+    // The same with this item's own policy (a Drop stream's last item must still arrive).
+    bool push(T item, FullQueue policy) {
         std::unique_lock lock(mutex_);
-        if (policy_ == FullQueue::Block) {
+        if (policy == FullQueue::Block) {
             not_full_.wait(lock, [&] { return items_.size() < capacity_ || closed_; });
         } else if (items_.size() >= capacity_) {
             ++dropped_;
             return false;
         }
         if (closed_) return false;
+        items_.push_back(std::move(item));
+        ++pushed_;
+        lock.unlock();
+        not_empty_.notify_one();
+        return true;
+    }
+
+    // Drop-style push that keeps a refused item: moves from `item` only when it is accepted.
+    bool offer(T& item) {
+        std::unique_lock lock(mutex_);
+        if (closed_) return false;
+        if (items_.size() >= capacity_) {
+            ++dropped_;
+            return false;
+        }
         items_.push_back(std::move(item));
         ++pushed_;
         lock.unlock();

@@ -39,6 +39,12 @@ std::optional<MovieFormat> movie_format_for(const std::string& path) {
 
 std::string check_movie_options(const MovieOptions& o) {
     if (o.fps < 1 || o.fps > 240) return "--fps must be an integer from 1 to 240, got " + std::to_string(o.fps);
+    // GIF frame delays are whole hundredths of a second, and players show delays under 2/100 s as
+    // 10/100 s: above 50 fps a GIF plays slowly, above 100 FFmpeg cannot write it at all.
+    if (o.format == MovieFormat::Gif && o.fps > 50) {
+        return "a GIF plays at most 50 frames per second, got --fps " + std::to_string(o.fps) +
+               " (lower --fps, or use .mp4 or .webm)";
+    }
     if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192) {
         return "movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192";
     }
@@ -46,7 +52,7 @@ std::string check_movie_options(const MovieOptions& o) {
         return "MP4 and WebM need an even width and height, got " + std::to_string(o.width) + "x" +
                std::to_string(o.height);
     }
-    if (o.quality < 0 || o.quality > 63) return "movie quality (crf) must be 0..63";
+    if (o.quality < 0 || o.quality > 63) return "--quality (the constant-rate factor) must be 0..63";
     return {};
 }
 

@@ -38,7 +38,9 @@ std::pair<double, double> data_range(const PlotData& p, bool want_x, const Axis&
         hi = std::pow(10.0, std::ceil(std::log10(hi) - 1e-9));
         if (hi <= lo) hi = lo * 10.0;
     } else {
-        if (hi == lo) {
+        // Values equal up to rounding (a profile of one or two disks) count as equal: padding by a
+        // fraction of a rounding-size spread leaves no room for ticks.
+        if (hi - lo <= 1e-9 * std::max(std::fabs(lo), std::fabs(hi))) {
             const double d = lo == 0 ? 1.0 : 0.1 * std::fabs(lo);
             lo -= d;
             hi += d;
@@ -105,7 +107,12 @@ std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target
             break;
         }
     }
-    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step) {
+    // Whole multiples of the step, counted rather than accumulated: a step below the rounding of lo
+    // (a range of a few ulps) would never advance v += step, and the loop never ended.
+    const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+    if (!(last - first < 4.0 * std::max(target_count, 1) + 8.0) || first + 1.0 == first) return ticks;
+    for (int k = 0; first + k <= last; ++k) {
+        const double v = (first + k) * step;
         ticks.push_back(std::fabs(v) < 1e-9 * step ? 0.0 : v);
     }
     return ticks;

@@ -1,6 +1,8 @@
 // Axis ticks and labels of the plot widget.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/plot.hpp"
 
 namespace vg::render {
@@ -13,6 +15,15 @@ TEST(AxisTicks, LinearTicksAreNiceStepsInsideTheRange) {
     EXPECT_GE(t.front(), -3.7);
     EXPECT_LE(t.back(), 12.2);
     EXPECT_NEAR(t[1] - t[0], 5.0, 1e-12);
+}
+
+// A range a few rounding steps wide (the profile of a gas of one or two disks) once made the tick
+// loop spin forever, allocating until the process died.
+TEST(AxisTicks, RangeOfAFewUlpsEndsWithFewTicks) {
+    const double lo = -0.29309423962134162, hi = -0.29309423962134157;
+    ASSERT_GT(hi, lo);
+    EXPECT_LE(axis_ticks(lo, hi, AxisScale::Linear, 5).size(), 28u);
+    EXPECT_LE(axis_ticks(1e6, std::nextafter(1e6, 2e6), AxisScale::Linear, 3).size(), 20u);
 }
 
 TEST(AxisTicks, LogTicksAreDecadesAndSubdivideShortRanges) {

@@ -73,9 +73,10 @@ TEST(SnapshotStream, EngineThreadAndRendererAgreeOnOrderAndLoseNothing) {
     while (auto s = stream.next()) {
         serial.advance_to(static_cast<double>(received) * kDt);
         const Snapshot expected = serial.snapshot();
-        ASSERT_EQ(s->time, static_cast<double>(received) * kDt) << "frame " << received << " out of order";
-        ASSERT_EQ(s->position, expected.position) << "frame " << received;
-        ASSERT_EQ(s->counters.collisions, expected.counters.collisions);
+        ASSERT_EQ(s->index, received) << "frame " << received << " out of order";
+        ASSERT_EQ(s->frame.time, static_cast<double>(received) * kDt) << "frame " << received << " out of order";
+        ASSERT_EQ(s->frame.position, expected.position) << "frame " << received;
+        ASSERT_EQ(s->frame.counters.collisions, expected.counters.collisions);
         ++received;
         if (received % 8 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a slow renderer
     }
@@ -83,7 +84,9 @@ TEST(SnapshotStream, EngineThreadAndRendererAgreeOnOrderAndLoseNothing) {
     EXPECT_EQ(stream.dropped(), 0u);
 }
 
-TEST(SnapshotStream, DropModeDeliversAnIncreasingSubsequence) {
+// Drop mode: the renderer sees an increasing subsequence, each frame with its own number (so a
+// movie can keep its timing), and always the last frame, the end state of the render.
+TEST(SnapshotStream, DropModeDeliversAnIncreasingSubsequenceEndingWithTheLastFrame) {
     constexpr std::uint64_t kFrames = 200;
     SnapshotStream stream(
         [&](std::uint64_t k, Snapshot& out) {
@@ -93,13 +96,17 @@ TEST(SnapshotStream, DropModeDeliversAnIncreasingSubsequence) {
         },
         1, FullQueue::Drop);
     double last = -1;
-    std::uint64_t received = 0;
+    std::uint64_t received = 0, last_index = 0;
     while (auto s = stream.next()) {
-        EXPECT_GT(s->time, last);
-        last = s->time;
+        EXPECT_GT(s->frame.time, last);
+        EXPECT_EQ(s->frame.time, static_cast<double>(s->index));
+        last = s->frame.time;
+        last_index = s->index;
         ++received;
         std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
+    EXPECT_GT(stream.dropped(), 0u) << "the test needs a renderer slower than the producer";
+    EXPECT_EQ(last_index, kFrames - 1);
     EXPECT_EQ(received + stream.dropped(), kFrames);
 }
 

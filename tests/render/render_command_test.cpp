@@ -1,9 +1,13 @@
 // `vibrogas render`: bad input is one UsageError (exit code 2 in main) before any output is made;
-// a short good run writes final.png and a movie with exactly fps x duration frames.
+// a short good run writes final.png and a movie with exactly fps x duration frames; a render that
+// is interrupted or replaced never leaves a mix of old and new files.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
@@ -60,7 +64,116 @@ TEST(RenderCommand, BadInputIsOneLineUsageError) {
     expect_usage_error({rf, "--out", out, "--duration", "-1"}, "--duration");
     expect_usage_error({rf, "--out", "/proc/vibrogas-cannot-write"}, "output folder");
     expect_usage_error({kOut + "/missing.toml", "--out", out}, "missing.toml");
+    // GIF delays are whole hundredths of a second, and under 2/100 s players slow them down.
+    expect_usage_error({rf, "--out", out, "--movie", out + "/m.gif", "--fps", "60"}, "at most 50 frames");
+    // A movie or final.png that is a folder was found only after all the rendering.
+    fs::create_directories(out + "/folder.mp4");
+    expect_usage_error({rf, "--out", out, "--movie", out + "/folder.mp4"}, "is a folder");
+    fs::create_directories(out + "/final.png");
+    expect_usage_error({rf, "--out", out}, "is a folder");
+    fs::remove(out + "/final.png");
+    // Frame times closer than the resolution of a double at --start made the engine go backwards.
+    expect_usage_error({rf, "--out", out, "--start", "10", "--frame-dt", "1e-15"}, "--frame-dt");
     EXPECT_FALSE(fs::exists(out + "/final.png"));
+}
+
+int run_quietly(std::vector<std::string> args) {
+    testing::internal::CaptureStdout();
+    int code = -1;
+    std::string error;
+    try {
+        code = run(std::move(args));
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    testing::internal::GetCapturedStdout();
+    EXPECT_TRUE(error.empty()) << error;
+    return code;
+}
+
+std::size_t files_in(const std::string& dir) {
+    std::size_t n = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+    return n;
+}
+
+// The profile of one or two disks spans a few rounding steps; its axis ticks once looped forever
+// (n = 2 grew without bound, n = 1 died of bad_alloc).
+TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
+    const std::string rf = small_run_file();
+    for (const char* n : {"1", "2"}) {
+        const std::string out = kOut + "/tiny" + n;
+        fs::remove_all(out);
+        EXPECT_EQ(run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "5", "--duration", "1", "--set",
+                               std::string("particles.n=") + n}),
+                  kExitOk);
+        EXPECT_TRUE(fs::exists(out + "/final.png")) << "n = " << n;
+    }
+}
+
+// DIR/frames is replaced as a whole: a shorter render leaves exactly its own frames and no staging
+// folder behind.
+TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/frames_replaced";
+    fs::remove_all(out);
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "1", "--frames",
+                           "--no-plots"}),
+              kExitOk);
+    EXPECT_EQ(files_in(out + "/frames"), 10u);
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.4", "--frames",
+                           "--no-plots"}),
+              kExitOk);
+    EXPECT_EQ(files_in(out + "/frames"), 4u);
+    EXPECT_EQ(files_in(out), 2u) << "final.png and frames/ only";
+}
+
+// --drop-frames never makes the engine wait, but the movie keeps fps x duration frames (dropped
+// ones repeat the frame before) and the render ends on its last frame.
+TEST(RenderCommand, DroppedFramesKeepTheMovieLengthAndTheLastFrame) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/drop";
+    fs::remove_all(out);
+    fs::create_directories(out);
+    testing::internal::CaptureStdout();
+    const int code = run({rf, "--out", out, "--size", "640x480", "--fps", "20", "--duration", "1.5", "--frame-dt",
+                          "0.1", "--drop-frames", "--queue", "1", "--movie", out + "/m.mp4"});
+    const std::string said = testing::internal::GetCapturedStdout();
+    ASSERT_EQ(code, kExitOk);
+    EXPECT_NE(said.find(".. 2.9)"), std::string::npos) << "the last frame is at t = 29 x 0.1: " << said;
+    EXPECT_EQ(render::testing::probe_movie(out + "/m.mp4").packets, 30);
+}
+
+// SIGTERM mid-render: exit 128 + 15, no temporary file left, the earlier render's files untouched.
+TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/interrupted";
+    fs::remove_all(out);
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.5", "--frames",
+                           "--no-plots", "--movie", out + "/m.mp4"}),
+              kExitOk);
+    const auto final_size = fs::file_size(out + "/final.png");
+    const auto movie_size = fs::file_size(out + "/m.mp4");
+    int code = -1;
+    std::thread worker([&] {
+        code = run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "30", "--duration", "600", "--frames",
+                            "--no-plots", "--movie", out + "/m.mp4"});
+    });
+    // Frames arrive in the staging folder once the stream (and its signal handler) runs.
+    auto staged_frames = [&] {
+        for (const auto& e : fs::directory_iterator(out))
+            if (e.is_directory() && e.path().filename().string().rfind(".frames.tmp-", 0) == 0 && files_in(e.path().string()) > 2)
+                return true;
+        return false;
+    };
+    for (int k = 0; k < 1000 && !staged_frames(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::raise(SIGTERM);
+    worker.join();
+    EXPECT_EQ(code, 128 + SIGTERM);
+    EXPECT_EQ(files_in(out), 3u) << "final.png, m.mp4 and frames/ of the first render only";
+    EXPECT_EQ(fs::file_size(out + "/final.png"), final_size);
+    EXPECT_EQ(fs::file_size(out + "/m.mp4"), movie_size);
+    EXPECT_EQ(files_in(out + "/frames"), 5u);
 }
 
 TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
