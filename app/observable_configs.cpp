@@ -7,6 +7,7 @@ obs::ProfileConfig profile_config(const RunFile& run, const World& world, const 
     c.bins = run.observables.bins;
     c.lx = world.lx();
     c.ly = world.ly();
+    c.periodic_y = is_periodic_y(world.definition());
     c.species = snapshot.species;
     c.alpha = world.definition().alpha;
     c.regions = {{"mid_cell", run.observables.mid_cell.first, run.observables.mid_cell.second},

@@ -350,11 +350,12 @@ void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, dou
         open_.coll_xy[static_cast<std::size_t>(b)] += cxy * f;
     };
     if (len <= 1e-12 * config_.ly) {  // a horizontal segment lies in one slice
-        double y = lo - std::floor(lo / config_.ly) * config_.ly;
-        put(bin_of(y), 1.0);
+        const double y = config_.periodic_y ? lo - std::floor(lo / config_.ly) * config_.ly : lo;
+        if (config_.periodic_y || (y >= 0.0 && y < config_.ly)) put(bin_of(y), 1.0);
         return;
     }
-    // Walk the slices in unwrapped coordinates, wrapping the slice index.
+    // Walk the slices in unwrapped coordinates, wrapping the slice index (periodic y) or leaving out
+    // what lies beyond the profile (walls).
     const auto first = static_cast<long>(std::floor(lo / h));
     const auto last = static_cast<long>(std::floor(hi / h));
     for (long k = first; k <= last; ++k) {
@@ -363,6 +364,7 @@ void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, dou
         if (b <= a) continue;
         long idx = k % config_.bins;
         if (idx < 0) idx += config_.bins;
+        if (!config_.periodic_y && idx != k) continue;
         put(static_cast<int>(idx), (b - a) / len);
     }
 }

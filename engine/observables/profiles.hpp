@@ -79,6 +79,10 @@ struct RegionValues {
 struct ProfileConfig {
     int bins = 50;
     double lx = 0.0, ly = 0.0;
+    // y periodic: a stress segment leaving [0, ly] continues at the other side. With walls it ends
+    // there: a sinusoidal wall dips below 0 (rises above ly), and the part of a wall-contact segment
+    // beyond the profile crosses no line of it.
+    bool periodic_y = false;
     std::vector<SpeciesInfo> species;   // from the Snapshot / resolved definition
     std::vector<double> alpha;          // resolved ns x ns normal restitution (for the EOS columns)
     std::vector<RegionDef> regions{{"mid_cell", 0.4, 0.6}};

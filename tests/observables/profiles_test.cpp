@@ -174,10 +174,30 @@ TEST(Profiles, TwoSpeciesGiveTemperatureRatios) {
     EXPECT_NEAR(p.at("rho_light").value[0], 0.25, 1e-14);
 }
 
+// With walls nothing wraps: a sinusoidal bottom wall below y = 0 pushes a disk through the lines
+// between the wall and the centre, and only those inside the profile get the part crossing them.
+// (Wrapping it, as for periodic y, put the wall's stress into the top slice, next to the other wall.)
+TEST(Profiles, WallSegmentBelowTheProfileIsCutNotWrapped) {
+    const auto cfg = one_species_config(10, 5.0, 10.0);
+    ProfileAccumulator acc(cfg);
+    WallRecord w;
+    w.side = WallSide::Bottom;
+    w.wall_y = -0.5;
+    w.r = {1.0, 0.7};
+    w.impulse_y = 3.0;
+    acc.on_wall(w);
+    const Profiles p = acc.profiles(1.0);
+    const auto& coll = p.at("P_yy_collisional").value;
+    // dp_y (r - r_wall)_y f_b / (lx dy tau) with f_0 = 0.7 / 1.2 of the segment in slice 0.
+    EXPECT_NEAR(coll[0], 3.0 * 1.2 * (0.7 / 1.2) / 5.0, 1e-12);
+    for (int b = 1; b < 10; ++b) EXPECT_EQ(coll[static_cast<std::size_t>(b)], 0.0) << "slice " << b;
+}
+
 TEST(Profiles, PeriodicImageSegmentWrapsAcrossTheBoundary) {
     // y periodic: r_j is the nearest image of its partner, here below y = 0. The segment from
     // -0.7 to 0.3 lies 0.7 in the top slice [9, 10) and 0.3 in the bottom slice [0, 1).
-    const auto cfg = one_species_config(10, 5.0, 10.0);
+    auto cfg = one_species_config(10, 5.0, 10.0);
+    cfg.periodic_y = true;
     ProfileAccumulator acc(cfg);
     CollisionRecord c;
     c.r_i = {1.0, 0.3};
