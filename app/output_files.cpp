@@ -23,17 +23,25 @@ void prepare_output_dir(const std::string& dir) {
         throw UsageError("output folder '" + dir + "' cannot be created: " +
                          (ec ? ec.message() : std::string("not a directory")));
     }
-    fs::create_directories(fs::path(dir) / "distributions", ec);
-    std::ostringstream name;
-    name << ".vibrogas_write_test." << ::getpid();
-    const fs::path probe = fs::path(dir) / name.str();
-    {
-        std::ofstream out(probe);
-        if (!out || !(out << "ok") || !out.flush()) {
-            throw UsageError("output folder '" + dir + "' is not writable");
-        }
+    // Both folders the run writes into are proven writable now, not after the simulation.
+    const fs::path distributions = fs::path(dir) / "distributions";
+    fs::create_directories(distributions, ec);
+    if (ec || !fs::is_directory(distributions)) {
+        throw UsageError("output folder '" + distributions.string() + "' cannot be created: " +
+                         (ec ? ec.message() : std::string("a file of that name is in the way")));
     }
-    fs::remove(probe, ec);
+    for (const fs::path& folder : {fs::path(dir), distributions}) {
+        std::ostringstream name;
+        name << ".vibrogas_write_test." << ::getpid();
+        const fs::path probe = folder / name.str();
+        {
+            std::ofstream out(probe);
+            if (!out || !(out << "ok") || !out.flush()) {
+                throw UsageError("output folder '" + folder.string() + "' is not writable");
+            }
+        }
+        fs::remove(probe, ec);
+    }
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {

@@ -30,6 +30,21 @@ TEST(OutputFiles, UnwritableFolderIsAUsageError) {
     EXPECT_THROW(vg::app::prepare_output_dir("/proc/vibrogas_cannot_be_here"), vg::app::UsageError);
 }
 
+// A file named "distributions" in the way was found only after the whole simulation.
+TEST(OutputFiles, BlockedDistributionsFolderIsAUsageErrorBeforeTheRun) {
+    const fs::path dir = fs::temp_directory_path() / "vibrogas_output_blocked";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "distributions") << "in the way";
+    try {
+        vg::app::prepare_output_dir(dir.string());
+        FAIL() << "expected a usage error";
+    } catch (const vg::app::UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("distributions"), std::string::npos) << e.what();
+    }
+    fs::remove_all(dir);
+}
+
 TEST(OutputFiles, ProfilesCsvHasNamedHeaderAndOneRowPerSlice) {
     vg::obs::Profiles p;
     p.y = {0.5, 1.5};
