@@ -322,6 +322,7 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     const double de = 0.5 * sp.mass * (norm2(a.v) - norm2(pre));
     const double dpy = sp.mass * (a.v.y - pre.y);
     s.counters.energy_injected += de;
+    s.counters.energy_exchanged += std::abs(de);
     s.counters.wall_impulse_y[static_cast<int>(side)] += dpy;
     if (!s.observers.empty()) {
         const WallRecord rec{s.now, a.id, side, a.r, pre, a.v, de, dpy, sp.mass * (a.v.x - pre.x), s.wall_y(k, s.now)};
@@ -385,7 +386,9 @@ void resolve_kick(WorldState& s) {
     a.v += Vec2{sd * s.drive_rng.normal(), sd * s.drive_rng.normal()};
     ++a.count;
     ++s.counters.kicks;
-    s.counters.energy_driven += 0.5 * m * (norm2(a.v) - norm2(pre));
+    const double de = 0.5 * m * (norm2(a.v) - norm2(pre));
+    s.counters.energy_driven += de;
+    s.counters.energy_exchanged += std::abs(de);
     predict(s, k);
     if (d.remove_drift && s.periodic_y && s.counters.kicks % n == 0) remove_drift(s);
     s.next_kick = s.now - std::log(s.drive_rng.uniform_pos()) / (d.kick_rate * n);
@@ -434,6 +437,7 @@ void remove_drift(WorldState& s) {
         e1 += 0.5 * s.species[a.species].mass * norm2(a.v);
     }
     s.counters.energy_driven += e1 - e0;
+    s.counters.energy_exchanged += std::abs(e1 - e0);
     predict_all(s);
 }
 

@@ -44,6 +44,10 @@ struct Counters {
     double energy_injected = 0.0;      // net energy given by the walls
     double energy_driven = 0.0;        // net energy given by homogeneous driving (kicks, drift removal)
     double energy_dissipated = 0.0;    // lost in pair collisions
+    // Sum of |energy change| over wall hits and driving: the gross exchange with the energy sources.
+    // A thermal wall both gives and takes, so with an elastic gas the net injection averages to zero
+    // and only this sets the scale of an energy balance.
+    double energy_exchanged = 0.0;
     double wall_impulse_y[2] = {0.0, 0.0};  // momentum given by bottom [0] and top [1] walls
     double virial = 0.0;  // sum over collisions (each once) of r_ij . Delta p_i: P V = N T + virial / (2 t) in 2D
 };

@@ -8,6 +8,7 @@
 
 #include "engine/observables/block_average.hpp"
 #include "engine/observables/eos.hpp"
+#include "engine/observables/steady_state.hpp"
 
 namespace vg::obs {
 
@@ -75,6 +76,7 @@ void add_sums(ProfileSums& a, const ProfileSums& b) {
     a.wall_impulse[0] += b.wall_impulse[0];
     a.wall_impulse[1] += b.wall_impulse[1];
     a.energy_injected += b.energy_injected;
+    a.energy_exchanged += b.energy_exchanged;
     a.energy_dissipated += b.energy_dissipated;
     a.collisions += b.collisions;
     a.wall_hits += b.wall_hits;
@@ -383,6 +385,7 @@ void ProfileAccumulator::on_wall(const WallRecord& w) {
     deposit_segment(w.wall_y, w.r.y, w.impulse_x, w.impulse_y, 0.0, w.r.y - w.wall_y);
     open_.wall_impulse[side] += w.impulse_y;
     open_.energy_injected += w.energy_change;
+    open_.energy_exchanged += std::abs(w.energy_change);
     ++open_.wall_hits;
 }
 
@@ -461,12 +464,13 @@ Scalar ProfileAccumulator::wall_pressure(int side, double t) const {
 }
 
 double ProfileAccumulator::energy_balance_residual() const {
-    double in = open_.energy_injected, diss = open_.energy_dissipated;
+    double in = open_.energy_injected, diss = open_.energy_dissipated, gross = open_.energy_exchanged;
     for (const auto& b : closed_) {
         in += b.energy_injected;
         diss += b.energy_dissipated;
+        gross += b.energy_exchanged;
     }
-    return in != 0.0 ? (in - diss) / in : kNaN;
+    return energy_balance(in, diss, gross);
 }
 
 }  // namespace vg::obs

@@ -98,6 +98,7 @@ struct ProfileSums {
     std::vector<double> coll_xx, coll_yy, coll_xy;
     double wall_impulse[2] = {0.0, 0.0};   // momentum given by bottom / top walls (top < 0)
     double energy_injected = 0.0, energy_dissipated = 0.0;
+    double energy_exchanged = 0.0;  // sum of |energy change| over wall hits (steady_state.hpp)
     std::uint64_t collisions = 0, wall_hits = 0;
     // Per region and species, index r * ns + s (over the same `samples` ticks).
     std::vector<double> rn, rmvx2, rmvy2, riw2;
@@ -128,7 +129,8 @@ public:
     // Mean force per unit length exerted by the bottom [0] and top [1] walls on the gas over the
     // averaging time (both positive for a confined gas), with block errors.
     Scalar wall_pressure(int side, double t) const;
-    // (injected - dissipated) / injected over the averaging time.
+    // Wall energy balance over the averaging time, energy_balance() of steady_state.hpp: (injected -
+    // dissipated) / max(gross exchange, |injected|); NaN when the walls exchanged nothing.
     double energy_balance_residual() const;
 
     const ProfileConfig& config() const { return config_; }

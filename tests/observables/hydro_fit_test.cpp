@@ -75,3 +75,17 @@ TEST(SteadyState, DriftingEnergyIsNotSteadyStationaryBalancedIs) {
     EXPECT_FALSE(d.add({10.0, e, 10.0, 12.0}));
     EXPECT_NEAR(d.last_balance(), 0.2, 1e-12);
 }
+
+// A thermal wall gives and takes: with an elastic gas at the wall's temperature the net injection
+// is noise around zero and nothing is dissipated. Relative to the net injection the balance was
+// 100% off forever (the run never found its steady state); relative to the gross exchange it holds.
+TEST(SteadyState, ThermalWallsWithAnElasticGasBalanceAgainstTheGrossExchange) {
+    SteadyStateDetector d(3, 0.05);
+    for (int k = 0; k < 4; ++k) d.add({k + 1.0, 100.0, (k % 2 ? 0.3 : -0.3), 0.0, 400.0});
+    EXPECT_TRUE(d.steady());
+    EXPECT_NEAR(d.last_balance(), 0.3 / 400.0, 1e-15);
+    EXPECT_NEAR(energy_balance(-0.3, 0.0, 400.0), -0.3 / 400.0, 1e-15);
+    // A sawtooth wall only gives: gross = net, the balance is relative to the injection as before.
+    EXPECT_NEAR(energy_balance(10.0, 12.0, 10.0), -0.2, 1e-15);
+    EXPECT_TRUE(std::isnan(energy_balance(0.0, 0.0, 0.0)));
+}
