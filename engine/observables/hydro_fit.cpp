@@ -102,8 +102,9 @@ Eq8Fit fit_eq8(const std::vector<double>& y_over_l, const std::vector<double>& t
     }
     fit.points = static_cast<int>(d.u.size());
     const int nparam = fixed_t0 ? 1 : 2;
-    if (fit.points < nparam + 1) {
-        fit.xi_m = fit.t0 = std::numeric_limits<double>::quiet_NaN();
+    if (fit.points < nparam + 1) {  // nothing fitted: every number of the fit is unknown, none is 0
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        fit.xi_m = fit.t0 = fit.xi_m_error = fit.t0_error = fit.rms_residual = fit.max_abs_residual = kNaN;
         return fit;
     }
 

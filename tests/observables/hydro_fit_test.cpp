@@ -55,6 +55,15 @@ TEST(HydroFit, NoisyProfileGivesXiMWithinItsError) {
     EXPECT_LT(std::abs(fit.xi_m - 3.0), 4.0 * fit.xi_m_error);
 }
 
+// Too few points to fit (one slice, or a run stopped early): every number of the fit is unknown.
+// Its errors and residuals were reported as 0.0 beside a null xi_m, a fit that looked exact.
+TEST(HydroFit, TooFewPointsGiveNoNumbersNotZeros) {
+    const Eq8Fit fit = fit_eq8({0.5}, {1.0}, {0.01}, 0.0, 1.0);
+    EXPECT_EQ(fit.points, 1);
+    for (double v : {fit.xi_m, fit.xi_m_error, fit.t0, fit.t0_error, fit.rms_residual, fit.max_abs_residual})
+        EXPECT_TRUE(std::isnan(v));
+}
+
 #include "engine/observables/steady_state.hpp"
 
 TEST(SteadyState, DriftingEnergyIsNotSteadyStationaryBalancedIs) {
