@@ -412,7 +412,14 @@ void add_render_command(CLI::App& cli, int& exit_code) {
                   "never make the engine wait for the renderer: drop frames when the queue is full");
     sub->add_option("--queue", opts->queue, "snapshots buffered between engine and renderer (default 4)");
     sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl (Mesa surfaceless)");
-    sub->callback([opts, &exit_code] { exit_code = run_render(*opts); });
+    sub->callback([opts, sub, &exit_code] {
+        // Given but meaningless: say so rather than fall back silently.
+        if (sub->count("--out") > 0 && opts->out.empty()) throw UsageError("--out is empty: give an output folder");
+        if (sub->count("--quality") > 0 && opts->movie.empty()) {
+            throw UsageError("--quality sets the movie's constant-rate factor: it needs --movie");
+        }
+        exit_code = run_render(*opts);
+    });
 }
 
 }  // namespace vg::app

@@ -74,6 +74,9 @@ TEST(RenderCommand, BadInputIsOneLineUsageError) {
     fs::remove(out + "/final.png");
     // Frame times closer than the resolution of a double at --start made the engine go backwards.
     expect_usage_error({rf, "--out", out, "--start", "10", "--frame-dt", "1e-15"}, "--frame-dt");
+    // Given but meaningless options were ignored without a word.
+    expect_usage_error({rf, "--out", ""}, "--out is empty");
+    expect_usage_error({rf, "--out", out, "--quality", "20"}, "needs --movie");
     EXPECT_FALSE(fs::exists(out + "/final.png"));
 }
 
