@@ -24,6 +24,10 @@ struct Snapshot {
     double lx = 0.0, ly = 0.0;
     WallKind bottom = WallKind::Sawtooth, top = WallKind::Sawtooth;
     double wall_y[2] = {0.0, 0.0};            // current wall surfaces (moving walls move)
+    // How far each wall can move out of [0, ly]: below 0 (bottom) and above ly (top), i.e. the
+    // amplitude A of a sinusoidal wall, 0 for a fixed wall. Constant over a run, so a picture laid
+    // out over [y_min(), y_max()] holds every wall position without jumping from frame to frame.
+    double wall_reach[2] = {0.0, 0.0};
     std::vector<SpeciesInfo> species;
     // One entry per particle, positions wrapped into [0, lx) x [0, ly).
     std::vector<Vec2> position;
@@ -33,6 +37,8 @@ struct Snapshot {
     Counters counters;
 
     std::size_t size() const { return position.size(); }
+    double y_min() const { return -wall_reach[0]; }     // lowest height a wall or disk can reach
+    double y_max() const { return ly + wall_reach[1]; } // highest one
 };
 
 }  // namespace vg

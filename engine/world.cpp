@@ -169,6 +169,8 @@ void World::fill_snapshot(Snapshot& out) const {
     out.top = s.def.top.kind;
     out.wall_y[0] = s.periodic_y ? 0.0 : s.wall_y(0, s.now);
     out.wall_y[1] = s.periodic_y ? s.ly : s.wall_y(1, s.now);
+    out.wall_reach[0] = vg::wall_reach(s.def.bottom);
+    out.wall_reach[1] = vg::wall_reach(s.def.top);
     out.species = s.species;
     out.counters = s.counters;
     const std::size_t n = s.p.size();

@@ -1,5 +1,6 @@
 #include "render/disk_renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -15,6 +16,28 @@ constexpr int wall_code(WallKind kind) {
         case WallKind::Periodic: return 3;
     }
     return 0;
+}
+
+// Heights of the wall surfaces drawn now: fixed walls at y = 0 and y = ly, a sinusoidal wall where
+// it is (wall_y).
+struct WallHeights {
+    double bottom, top;
+};
+WallHeights wall_heights(const Snapshot& s) {
+    return {s.bottom == WallKind::Sinusoidal ? s.wall_y[0] : 0.0, s.top == WallKind::Sinusoidal ? s.wall_y[1] : s.ly};
+}
+
+// Scissor to the gas between the walls as they are now, inside the heights laid out: the box
+// background, disks, trails and arrows stop at a wall wherever it has moved to.
+void scissor_gas(const Snapshot& s, const BoxLayout& box) {
+    const WallHeights w = wall_heights(s);
+    double lo = std::max(box.y_min, w.bottom), hi = std::min(box.y_max, w.top);
+    if (!(hi > lo)) {  // wall heights not filled in (a hand-built snapshot): the whole layout
+        lo = box.y_min;
+        hi = box.y_max;
+    }
+    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())), static_cast<GLint>(std::lround(box.gl_y(lo))),
+              static_cast<GLsizei>(std::lround(box.width_px())), static_cast<GLsizei>(std::lround(box.scale * (hi - lo))));
 }
 
 void set_box_uniforms(const Program& p, const BoxLayout& box, int width, int height) {
@@ -56,8 +79,7 @@ DiskRenderer::~DiskRenderer() {
 void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, const BoxLayout& box, int width,
                         int height, const BoxDrawOptions& options) {
     // Box background (scissored to the box) and walls (outside it).
-    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())), static_cast<GLint>(std::lround(box.gl_origin_y())),
-              static_cast<GLsizei>(std::lround(box.width_px())), static_cast<GLsizei>(std::lround(box.height_px())));
+    scissor_gas(s, box);
     glEnable(GL_SCISSOR_TEST);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -65,20 +87,28 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
     enable_alpha_blending();
     draw_walls(s, box, width, height);
 
-    // Disks and their periodic images across x; the same scissor cuts them at x = 0 and x = lx.
+    // Disks and their periodic images across x (and across y in a y-periodic box, corners
+    // included); the same scissor cuts them at the box edges.
     instances_.clear();
     instances_.reserve(s.size() + s.size() / 8);
     const bool periodic_x = s.lx > 0;
+    const bool periodic_y = s.bottom == WallKind::Periodic && s.ly > 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
         const double r = 0.5 * (s.species.empty() ? 1.0 : s.species[s.species_of[i]].diameter);
         const Vec2 p = s.position[i];
         const Rgba8 c = i < colours.size() ? colours[i] : Rgba8{128, 128, 128, 255};
-        auto add = [&](double x) {
-            instances_.push_back({static_cast<float>(x), static_cast<float>(p.y), static_cast<float>(r), c});
-        };
-        add(p.x);
-        if (periodic_x && p.x < r) add(p.x + s.lx);
-        if (periodic_x && p.x > s.lx - r) add(p.x - s.lx);
+        // Shifts by which the disk is drawn again: itself, and one period across each edge it overlaps.
+        double xs[3] = {p.x, 0, 0}, ys[3] = {p.y, 0, 0};
+        int nx = 1, ny = 1;
+        if (periodic_x && p.x < r) xs[nx++] = p.x + s.lx;
+        if (periodic_x && p.x > s.lx - r) xs[nx++] = p.x - s.lx;
+        if (periodic_y && p.y < r) ys[ny++] = p.y + s.ly;
+        if (periodic_y && p.y > s.ly - r) ys[ny++] = p.y - s.ly;
+        for (int ky = 0; ky < ny; ++ky) {
+            for (int kx = 0; kx < nx; ++kx) {
+                instances_.push_back({static_cast<float>(xs[kx]), static_cast<float>(ys[ky]), static_cast<float>(r), c});
+            }
+        }
     }
     glEnable(GL_SCISSOR_TEST);
     disks_.use();
@@ -107,13 +137,16 @@ void DiskRenderer::add_line(Vec2 a, Vec2 b, Rgba8 colour) {
 void DiskRenderer::add_trails(const Snapshot& s, int trail) {
     history_.push_back(s.position);
     while (history_.size() > static_cast<std::size_t>(trail) + 1) history_.pop_front();
+    const bool periodic_y = s.bottom == WallKind::Periodic;
     for (std::size_t h = 1; h < history_.size(); ++h) {
         const auto& a = history_[h - 1];
         const auto& b = history_[h];
         if (a.size() != b.size()) continue;
         const Rgba8 ink{40, 40, 40, static_cast<std::uint8_t>(40 + 160 * h / history_.size())};
         for (std::size_t i = 0; i < b.size(); ++i) {
-            if (std::fabs(b[i].x - a[i].x) > 0.5 * s.lx) continue;  // wrapped across x
+            // A step longer than half the box is a wrap across a periodic edge, not a path.
+            if (std::fabs(b[i].x - a[i].x) > 0.5 * s.lx) continue;
+            if (periodic_y && std::fabs(b[i].y - a[i].y) > 0.5 * s.ly) continue;
             add_line(a[i], b[i], ink);
         }
     }
@@ -153,13 +186,13 @@ void DiskRenderer::draw_walls(const Snapshot& s, const BoxLayout& box, int width
     walls_.use();
     glUniform2f(walls_.uniform("u_viewport"), static_cast<float>(width), static_cast<float>(height));
     glBindVertexArray(empty_vao_);
-    // Fixed walls sit at y = 0 and y = ly; a sinusoidal wall is drawn where it is now (wall_y).
-    const double bottom_y = s.bottom == WallKind::Sinusoidal ? s.wall_y[0] : 0.0;
-    const double top_y = s.top == WallKind::Sinusoidal ? s.wall_y[1] : s.ly;
+    // Fixed walls sit at y = 0 and y = ly; a sinusoidal wall is drawn where it is now (wall_y),
+    // which the layout keeps inside the frame (it covers the walls' reach).
+    const WallHeights w = wall_heights(s);
     const auto x0 = static_cast<float>(std::lround(box.gl_origin_x()));
     const auto x1 = static_cast<float>(std::lround(box.gl_origin_x() + box.width_px()));
-    const auto y0 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * bottom_y));
-    const auto y1 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * top_y));
+    const auto y0 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * w.bottom));
+    const auto y1 = static_cast<float>(std::lround(box.gl_origin_y() + box.scale * w.top));
     const auto t = static_cast<float>(box.wall_px);
     auto band = [&](WallKind kind, float ya, float yb, float inward) {
         glUniform4f(walls_.uniform("u_rect"), x0, ya, x1, yb);

@@ -1,6 +1,7 @@
 #pragma once
 // Internal: draws the box of one snapshot with GL: background, walls by kind, instanced disks with
-// their periodic images across x, velocity arrows and trails. Requires a current context.
+// their periodic images (across x, and across y in a y-periodic box), velocity arrows and trails.
+// Requires a current context.
 
 #include <cstdint>
 #include <deque>

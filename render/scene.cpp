@@ -19,6 +19,8 @@ constexpr float kMargin = 8.0f;
 constexpr float kAxisPx = 44.0f;      // room left of the box for its height tick labels
 constexpr float kBottomPx = 36.0f;    // room below for tick labels and axis labels
 constexpr float kColourBarPx = 86.0f; // bar, ticks, labels
+constexpr double kMinBoxRoom = 48.0;  // least room (px) for the box beside the labels, else box alone
+constexpr double kBoxOnlyWallPx = 4.0, kBoxOnlyMargin = 2.0;  // wall bands and side margins, box alone
 constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 
 std::string wall_name(WallKind k) {
@@ -58,23 +60,37 @@ struct Renderer::Impl {
     Impl(int w, int h) : target(w, h) {}
 };
 
-BoxLayout layout_box(const SceneOptions& o, double lx, double ly, const PlotPanels& plots) {
+BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels& plots) {
     BoxLayout b;
-    b.lx = lx;
-    b.ly = ly;
+    b.lx = s.lx;
+    b.ly = s.ly;
+    // The whole reach of moving walls, not where they are now: the box does not jump between frames.
+    b.y_min = s.y_min();
+    b.y_max = s.y_max();
     b.frame_height = o.height;
     b.wall_px = 8.0;
+    const double lx = std::max(s.lx, 1e-9), height = std::max(b.y_max - b.y_min, 1e-9);
     const double top = (o.header ? kHeaderPx : 0.0) + kMargin + b.wall_px;
     const double avail_h = o.height - top - b.wall_px - kBottomPx;
     const double right = o.colour_bar ? kColourBarPx : kMargin;
     const double width = o.width;
     const double share = plots.profiles.size() > 4 ? 0.36 : 0.42;
     const double avail_w = !plots.empty() ? share * width : width - kAxisPx - right;
-    double scale = std::min(avail_h / std::max(ly, 1e-9), avail_w / std::max(lx, 1e-9));
-    if (!(scale > 0)) scale = 1.0;
-    b.scale = scale;
-    b.left = kAxisPx;
-    b.top = std::floor(top);
+    if (avail_h >= kMinBoxRoom && avail_w >= kMinBoxRoom) {
+        b.scale = std::min(avail_h / height, avail_w / lx);
+        b.left = kAxisPx;
+        b.top = std::floor(top);
+        return b;
+    }
+    // A frame too small for the labels (e.g. a 64x64 thumbnail, or 4000x64) gets the box alone,
+    // fitted and centred, rather than a refusal: every size of kMinFrameSide..kMaxFrameSide is
+    // accepted, and someone asking for a tiny picture wants the gas in it, not a box spilling out.
+    b.box_only = true;
+    b.wall_px = kBoxOnlyWallPx;
+    const double room_w = std::max(1.0, width - 2.0 * kBoxOnlyMargin), room_h = std::max(1.0, o.height - 2.0 * b.wall_px);
+    b.scale = std::min(room_h / height, room_w / lx);
+    b.left = std::floor(0.5 * (width - b.scale * lx));
+    b.top = std::floor(0.5 * (o.height - b.scale * height));
     return b;
 }
 
@@ -92,7 +108,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
     const int W = options_.width, H = options_.height;
-    box_ = layout_box(options_, s.lx, s.ly, plots);
+    box_ = layout_box(options_, s, plots);
     scale_ = color_particles(s, options_.color, options_.range, impl_->colours);
 
     impl_->target.bind();
@@ -103,6 +119,11 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
 
     ImGuiLayer& ui = impl_->overlay;
     ImDrawList& list = ui.begin(W, H);
+    if (box_.box_only) {  // no room for text: the box alone
+        ui.end();
+        impl_->target.read(out);
+        return;
+    }
     ImFont* font = ui.font();
     const float fs = ui.font_size();
     const float bx0 = static_cast<float>(box_.left), by0 = static_cast<float>(box_.top);
@@ -111,8 +132,9 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
 
     if (options_.header) list.AddText(font, fs, ImVec2(kMargin, 4.0f), kInk, header_text(s, info).c_str());
 
-    // Height axis of the box (shared by the profile plots): ticks on the left in units of sigma.
-    for (double t : axis_ticks(0.0, s.ly, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)))) {
+    // Height axis of the box (shared by the profile plots): ticks on the left in units of sigma,
+    // over every height drawn (below 0 and above ly where sinusoidal walls reach).
+    for (double t : axis_ticks(box_.y_min, box_.y_max, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)))) {
         const float py = std::round(static_cast<float>(box_.pixel_row(t))) + 0.5f;
         list.AddLine(ImVec2(bx0 - 12, py), ImVec2(bx0 - 8, py), kInk);
         draw_text(list, font, fs, ImVec2(bx0 - 14, py), tick_label(t), 1.0f, 0.5f);
@@ -182,7 +204,7 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 const float x0 = std::round(cursor + static_cast<float>(k) * (w + gap));
                 pl.data = {x0, by0, std::round(x0 + w), by1};
                 pl.y_tick_labels = false;
-                pl.y_range = std::make_pair(0.0, s.ly);
+                pl.y_range = std::make_pair(box_.y_min, box_.y_max);
                 draw_plot(list, font, fs, plots.profiles[k], pl);
             }
         }

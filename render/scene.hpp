@@ -63,8 +63,11 @@ private:
     ColorScale scale_;
 };
 
-// Lays the box out in a frame: header on top, the box on the left at the largest size that leaves
-// room for the colour bar and the plot panels (a smaller share when there are many panels).
-BoxLayout layout_box(const SceneOptions& options, double lx, double ly, const PlotPanels& plots);
+// Lays the box of `s` out in a frame: header on top, the box on the left at the largest size that
+// leaves room for the colour bar and the plot panels (a smaller share when there are many panels).
+// The heights laid out are s.y_min()..s.y_max(), the walls' whole reach, so a sinusoidal wall stays
+// in the picture and the layout is the same in every frame of a run. A frame too small for the
+// labels gets the box alone (BoxLayout::box_only), fitted inside it.
+BoxLayout layout_box(const SceneOptions& options, const Snapshot& s, const PlotPanels& plots);
 
 }  // namespace vg::render

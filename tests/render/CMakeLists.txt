@@ -1,4 +1,4 @@
-# Renderer tests (label "render"): golden images, pixel orientation, sinks, streaming.
+# Renderer tests (label "render"): golden images, pixel orientation and edge geometry, sinks, streaming.
 # Goldens: tests/golden/*.png; VIBROGAS_UPDATE_GOLDENS=1 rewrites them (see tests/golden/README.md).
 set(RENDER_TEST_DEFS
   VIBROGAS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
@@ -6,7 +6,7 @@ set(RENDER_TEST_DEFS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(render_image_tests
-  SOURCES golden_test.cpp orientation_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp render_fixture.cpp lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render)
 target_compile_definitions(render_image_tests PRIVATE ${RENDER_TEST_DEFS})
