@@ -390,6 +390,9 @@ void ProfileAccumulator::on_wall(const WallRecord& w) {
 }
 
 void ProfileAccumulator::end_block(double t) {
+    // A block of no samples and no time is no block: closing it would count it among the error
+    // bars' blocks (a run of one sample reported "2 blocks" and NaN errors from an empty one).
+    if (open_.samples == 0 && t == t_block_) return;
     open_.duration = t - t_block_;
     closed_.push_back(open_);
     t_block_ = t;

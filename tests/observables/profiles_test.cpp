@@ -153,6 +153,22 @@ TEST(Profiles, BouncingParticleGivesFlatMeasuredPressureEqualToWallForce) {
     EXPECT_NEAR(acc.wall_pressure(1, tau).value / expected, 1.0, 1e-12);
 }
 
+// A run whose samples all fell into its first block closed the last block empty afterwards: it was
+// counted among the blocks, and the error bars came out NaN from it.
+TEST(Profiles, AnEmptyBlockOfNoTimeIsNotCounted) {
+    const auto cfg = one_species_config(2, 4.0, 4.0);
+    ProfileAccumulator acc(cfg);
+    acc.start(0.0);
+    Snapshot s = empty_snapshot(cfg);
+    add_particle(s, {1.0, 1.0}, {1.0, 0.0}, 0.0);
+    for (int k = 1; k <= 2; ++k) {
+        acc.sample(s);
+        acc.end_block(k);
+    }
+    acc.end_block(2.0);  // nothing since the last close
+    EXPECT_EQ(acc.profiles(2.0).blocks, 2);
+}
+
 TEST(Profiles, TwoSpeciesGiveTemperatureRatios) {
     ProfileConfig cfg = one_species_config(4, 4.0, 4.0);
     cfg.species.push_back(SpeciesInfo{"light", 0.5, 1.0, 0.5 * 0.5 / 4.0});
