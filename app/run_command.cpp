@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -122,6 +124,20 @@ double mean_free_time(const WorldDef& r) {
     return lambda / v;
 }
 
+// The run-control times a run file leaves at 0: a sample every quarter of a mean free time, windows
+// of 50 of them, equilibration capped at 50 windows.
+struct RunTimes {
+    double tau, sample_interval, window, max_time;
+};
+RunTimes run_times(const RunFile& run, const WorldDef& resolved) {
+    RunTimes t{};
+    t.tau = mean_free_time(resolved);
+    t.sample_interval = run.average.sample_interval > 0.0 ? run.average.sample_interval : 0.25 * t.tau;
+    t.window = run.steady.window_time > 0.0 ? run.steady.window_time : 50.0 * t.tau;
+    t.max_time = run.steady.max_time > 0.0 ? run.steady.max_time : 50.0 * t.window;
+    return t;
+}
+
 
 // --- summary helpers -----------------------------------------------------------------------------
 
@@ -175,8 +191,12 @@ nlohmann::json counters_json(const Counters& c) {
             {"collisions", c.collisions},
             {"wall_hits", c.wall_hits},
             {"cell_crossings", c.cell_crossings},
+            {"kicks", c.kicks},
+            {"tc_elastic", c.tc_elastic},
             {"energy_injected", c.energy_injected},
+            {"energy_driven", c.energy_driven},
             {"energy_dissipated", c.energy_dissipated},
+            {"energy_exchanged", c.energy_exchanged},
             {"wall_impulse_y", {c.wall_impulse_y[0], c.wall_impulse_y[1]}},
             {"virial", c.virial}};
 }
@@ -184,50 +204,116 @@ nlohmann::json counters_json(const Counters& c) {
 }  // namespace
 
 RunFile load_with_flags(const RunOptions& o) {
-    std::vector<std::string> sets;
-    auto put = [&](const std::string& key, const std::string& value) { sets.push_back(key + "=" + value); };
-    auto str = [](double v) {
-        std::ostringstream s;
-        s << std::setprecision(17) << v;
-        std::string t = s.str();
-        if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // keep TOML floats floats
+    // Shortest text that reads back as the same double, kept a TOML float ("1" -> "1.0").
+    auto num = [](double v) {
+        char buf[32];
+        std::string t(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+        if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
         return t;
     };
-    if (o.seed) put("seed", std::to_string(*o.seed));
-    if (o.eta0) {
-        put("box.eta0", str(*o.eta0));
-        put("box.lx", "0.0");
-        put("box.ly", "0.0");
-    }
-    if (o.alpha) put("restitution.alpha", str(*o.alpha));
+    LoadOptions lo;
+    auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
+        lo.flags.push_back({name + " " + value, std::move(sets)});
+    };
+    if (o.seed) flag("--seed", std::to_string(*o.seed), {"seed=" + std::to_string(*o.seed)});
+    if (o.eta0) flag("--eta0", num(*o.eta0), {"box.eta0=" + num(*o.eta0), "box.lx=0.0", "box.ly=0.0"});
+    if (o.alpha) flag("--alpha", num(*o.alpha), {"restitution.alpha=" + num(*o.alpha)});
     if (o.average_time) {
-        put("average.time", str(*o.average_time));
-        put("average.collisions", "0");
+        flag("--average-time", num(*o.average_time),
+             {"average.time=" + num(*o.average_time), "average.collisions=0"});
     }
-    if (o.bins) put("observables.bins", std::to_string(*o.bins));
-    if (o.n) put("particles.n", std::to_string(*o.n));
-    sets.insert(sets.end(), o.sets.begin(), o.sets.end());
-    RunFile run = load_run_file(o.run_file, sets);
+    if (o.bins) flag("--bins", std::to_string(*o.bins), {"observables.bins=" + std::to_string(*o.bins)});
+    lo.n_total = o.n;  // scales the run file's composition (see LoadOptions)
+    lo.require_steady_state = true;
+    RunFile run = load_run_file(o.run_file, o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;
-    if (o.n) {
-        // --n sets the total; species given by counts become fractions of it.
-        auto& sp = run.world.species;
-        double total = 0.0;
-        for (const auto& s : sp) total += static_cast<double>(s.count);
-        for (auto& s : sp) {
-            if (s.count > 0) {
-                s.fraction = static_cast<double>(s.count) / total;
-                s.count = 0;
-            }
+
+    // Where a run-control key was set, for the messages below (the run file has the rest).
+    auto origin = [&](const std::string& key) {
+        for (const auto& a : o.sets) {
+            std::string k = a.substr(0, a.find('='));
+            k.erase(0, k.find_first_not_of(" \t"));
+            k.erase(k.find_last_not_of(" \t") + 1);
+            if (k == key) return "--set " + key;
         }
-        run.world.n_total = *o.n;
-        if (auto err = check(run.world)) throw UsageError("--n: " + err->message + " (parameter " + err->parameter + ")");
+        return run.path + ": key '" + key + "'";
+    };
+    const WorldDef resolved = resolve(run.world);
+    std::size_t n = 0;
+    for (const auto& sp : resolved.species) n += sp.count;
+    if (run.average.time == 0.0 && n < 2) {
+        throw UsageError(origin("average.collisions") + ": averaging by pair collisions needs at least 2 disks (N = " +
+                         std::to_string(n) + " has none); average by time (average.time > 0) instead");
     }
+    // The sample interval and the equilibration window must advance the clock and keep the number of
+    // steps finite: at time t a double resolves steps of about 2e-16 t, so t + dt == t for dt = 1e-14
+    // at t ~ 100 and the loops never end. At least 1e-8 of the longest time the run reaches
+    // (equilibration cap + one window + averaging time) is 10^7 rounding steps of the clock and at
+    // most 10^8 samples or windows. The derived values (a quarter and 50 mean free times) are
+    // proportionate to the collisions and not checked.
+    const RunTimes times = run_times(run, resolved);
+    const double tau = times.tau;
+    const double length = times.max_time + times.window + run.average.time;
+    const double least = 1e-8 * length;
+    auto require_step = [&](const char* key, double value, double derived, const char* derived_as) {
+        if (value == 0.0 || value >= least) return;
+        std::ostringstream m;
+        m << origin(key) << ": " << value << " is too small for a run reaching t = " << std::setprecision(3) << length
+          << " (at most 1e8 steps, and the clock must advance); give at least " << least << ", or 0 for "
+          << derived_as << " (" << derived << ")";
+        throw UsageError(m.str());
+    };
+    require_step("average.sample_interval", run.average.sample_interval, 0.25 * tau, "a quarter of the mean free time");
+    require_step("steady.window_time", run.steady.window_time, 50.0 * tau, "50 mean free times");
     return run;
 }
 
+namespace {
+
+// run.json says "running" from the start; a run that then fails says so there, with the reason,
+// instead of looking as if it were still going (it is the only file a failed run writes).
+void mark_failed(const std::string& out_dir, const std::string& reason) {
+    const std::filesystem::path path = std::filesystem::path(out_dir) / "run.json";
+    nlohmann::json manifest;
+    try {
+        std::ifstream in(path);
+        manifest = nlohmann::json::parse(in);
+    } catch (const std::exception&) {
+        return;  // not written yet (the run failed before starting): nothing to correct
+    }
+    if (manifest.value("status", "") != "running") return;  // an earlier run's manifest
+    manifest["status"] = "failed";
+    manifest["complete"] = false;
+    manifest["error"] = reason;
+    manifest["finished_utc"] = utc_now();
+    manifest["note"] = "this run wrote no results: summary.json, profiles.csv and distributions/ in this "
+                       "folder, if any, are from an earlier run";
+    try {
+        write_json(path.string(), manifest);
+    } catch (const std::exception&) {
+        // The original error is the one to report.
+    }
+}
+
+RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
+                     bool progress_is_terminal);
+
+}  // namespace
+
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
                        bool progress_is_terminal) {
+    try {
+        return run_steps(run, out_dir, progress_out, progress_is_terminal);
+    } catch (const std::exception& e) {
+        mark_failed(out_dir, e.what());
+        throw;
+    }
+}
+
+namespace {
+
+RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
+                     bool progress_is_terminal) {
     namespace fs = std::filesystem;
     const StopSignal signals;
     RunOutcome outcome;
@@ -239,10 +325,8 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     Snapshot snap = world.snapshot();
     const double lx = world.lx(), ly = world.ly();
 
-    const double tau = mean_free_time(resolved);
-    const double dt = run.average.sample_interval > 0.0 ? run.average.sample_interval : 0.25 * tau;
-    const double window = run.steady.window_time > 0.0 ? run.steady.window_time : 50.0 * tau;
-    const double max_time = run.steady.max_time > 0.0 ? run.steady.max_time : 50.0 * window;
+    const RunTimes times = run_times(run, resolved);
+    const double tau = times.tau, dt = times.sample_interval, window = times.window, max_time = times.max_time;
 
     nlohmann::json manifest;
     manifest["program"] = "vibrogas";
@@ -291,8 +375,9 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
             progress.update("equilibrating", world.time(), world.counters().collisions, -1.0);
         }
         const Counters& c1 = world.counters();
-        detector.add({world.time(), e_sum / std::max(e_n, 1), c1.energy_injected - c0.energy_injected,
-                      c1.energy_dissipated - c0.energy_dissipated});
+        detector.add({world.time(), e_sum / std::max(e_n, 1),
+                      (c1.energy_injected + c1.energy_driven) - (c0.energy_injected + c0.energy_driven),
+                      c1.energy_dissipated - c0.energy_dissipated, c1.energy_exchanged - c0.energy_exchanged});
         if (detector.steady() && world.time() >= run.steady.min_time) {
             start_reason = "steady";
             break;
@@ -305,10 +390,12 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
         nlohmann::json windows = nlohmann::json::array();
         for (const auto& w : detector.history())
             windows.push_back({{"t_end", w.t_end}, {"mean_energy", w.mean_energy}, {"injected", w.injected},
-                               {"dissipated", w.dissipated}});
+                               {"dissipated", w.dissipated}, {"exchanged", w.exchanged}});
         manifest["steady_state"] = {
             {"criterion", "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
-                          "|injected - dissipated| <= tol injected (E = time-averaged kinetic energy)"},
+                          "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
+                          "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
+                          "change| over wall hits and kicks)"},
             {"reached", start_reason == "steady"},
             {"averaging_began_at_time", t_avg0},
             {"averaging_began_at_collisions", c_avg0.collisions},
@@ -343,9 +430,43 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     progress.begin_phase();
     // (By time, the loop tests the clock itself: the fraction may round to just below 1 at t_stop.)
     auto more = [&] { return by_time ? world.time() < t_stop : fraction_done() < 1.0; };
+    // Averaging by collisions ends only if disks collide. A gas whose disks no longer meet (one or two
+    // disks on paths that never cross, between elastic walls) would run for ever, so the run stops
+    // (exit 1) after 1000 mean times between pair collisions without one: the longer of the estimate
+    // 2 tau / N and the time per collision measured while equilibrating. A Poisson process goes that
+    // long without an event with probability e^-1000.
+    double collision_gap_cap = 0.0;
+    if (!by_time) {
+        const double n_disks = static_cast<double>(world.size());
+        double per_collision = 2.0 * tau / n_disks;
+        if (c_avg0.collisions > 0) per_collision = std::max(per_collision, t_avg0 / static_cast<double>(c_avg0.collisions));
+        collision_gap_cap = 1000.0 * per_collision;
+    }
+    double last_collision_time = world.time();
+    std::uint64_t last_collisions = world.counters().collisions;
     while (!stopped() && more()) {
         const double t_next = by_time ? std::min(world.time() + dt, t_stop) : world.time() + dt;
+        if (!(t_next > world.time())) {
+            progress.finish();
+            throw std::runtime_error("averaging stopped at t = " + std::to_string(world.time()) +
+                                     ": the sample interval " + std::to_string(dt) +
+                                     " no longer advances the clock; raise average.sample_interval");
+        }
         world.advance_to(t_next);
+        if (!by_time) {
+            if (world.counters().collisions != last_collisions) {
+                last_collisions = world.counters().collisions;
+                last_collision_time = world.time();
+            } else if (world.time() - last_collision_time > collision_gap_cap) {
+                std::ostringstream m;
+                m << "averaging by collisions stopped at t = " << world.time() << ": no pair collision in the last "
+                  << world.time() - last_collision_time << " time units (1000 mean times between collisions), "
+                  << (world.counters().collisions - c_avg0.collisions) << " of " << run.average.collisions
+                  << " collisions done; the disks do not meet: average by time (average.time), or add disks";
+                progress.finish();
+                throw std::runtime_error(m.str());
+            }
+        }
         world.fill_snapshot(snap);
         profiles.sample(snap);
         velocities.sample(snap);
@@ -457,14 +578,15 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     {
         const auto fl = flatness(prof, "P_yy_measured", run.observables.flatness);
         const auto pb = profiles.wall_pressure(0, t_end), pt = profiles.wall_pressure(1, t_end);
+        const bool walls = !is_periodic_y(resolved);  // a periodic box has no wall force to report
         summary["P_yy"] = {
             {"window", {run.observables.flatness.first, run.observables.flatness.second}},
             {"measured_mean", num(fl.mean)},
             {"flatness", num(fl.max_rel_dev)},
-            {"wall_bottom", scalar_json(pb)},
-            {"wall_top", scalar_json(pt)},
-            {"measured_vs_wall_bottom", num(fl.mean / pb.value - 1.0)},
-            {"measured_vs_wall_top", num(fl.mean / pt.value - 1.0)},
+            {"wall_bottom", walls ? scalar_json(pb) : nlohmann::json(nullptr)},
+            {"wall_top", walls ? scalar_json(pt) : nlohmann::json(nullptr)},
+            {"measured_vs_wall_bottom", walls ? num(fl.mean / pb.value - 1.0) : nlohmann::json(nullptr)},
+            {"measured_vs_wall_top", walls ? num(fl.mean / pt.value - 1.0) : nlohmann::json(nullptr)},
             {"eos_yy_max_rel_dev", num(max_rel_diff(prof, "P_yy_eos", "P_yy_measured", run.observables.flatness))},
             {"virial2_yy_max_rel_dev",
              num(max_rel_diff(prof, "P_yy_virial2", "P_yy_measured", run.observables.flatness))},
@@ -472,7 +594,15 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
             {"eos_T_max_rel_dev", num(max_rel_diff(prof, "P_eos", "P_yy_measured", run.observables.flatness))}};
         summary["P_yy_flatness"] = num(fl.max_rel_dev);
     }
-    summary["energy_balance_residual"] = num(profiles.energy_balance_residual());
+    {
+        // Walls and driving over the averaging window, from the engine's counters (the profiles see
+        // only the walls).
+        const Counters& c = world.counters();
+        summary["energy_balance_residual"] =
+            num(obs::energy_balance((c.energy_injected + c.energy_driven) - (c_avg0.energy_injected + c_avg0.energy_driven),
+                                    c.energy_dissipated - c_avg0.energy_dissipated,
+                                    c.energy_exchanged - c_avg0.energy_exchanged));
+    }
     summary["cx_bulk"] = {{"a2", num(cx.stat("P_all.a2").value)},
                           {"kurtosis", num(cx.stat("P_all.kurtosis").value)},
                           {"c2", num(cx.stat("P_all.c2").value)}};
@@ -501,6 +631,8 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     return outcome;
 }
 
+}  // namespace
+
 namespace {
 
 int run_main(const RunOptions& o) {
@@ -521,7 +653,9 @@ int run_main(const RunOptions& o) {
               << "  mid-cell T = " << show(s["mid_cell"]["T"]["value"]) << ", A = " << show(s["anisotropy_plateau"]["value"])
               << ", xi_m = " << show(s["xi_m"]) << '\n'
               << "  P_yy measured = " << show(s["P_yy"]["measured_mean"]) << " (flatness " << show(s["P_yy_flatness"])
-              << "), walls " << show(s["P_yy"]["wall_bottom"]["value"]) << " / " << show(s["P_yy"]["wall_top"]["value"])
+              << "), walls " << (s["P_yy"]["wall_bottom"].is_null() ? std::string("none (periodic)")
+                                                                     : show(s["P_yy"]["wall_bottom"]["value"]) + " / " +
+                                                                           show(s["P_yy"]["wall_top"]["value"]))
               << ", eq. (4)/(7) with Ty max deviation " << show(s["P_yy"]["eos_yy_max_rel_dev"]) << '\n'
               << "  alpha_1d tail exponent = " << show(s["alpha1d_tail_exponent"]) << ", energy balance residual "
               << show(s["energy_balance_residual"]) << '\n';
@@ -540,8 +674,26 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     sub->add_option("runfile", opts->run_file, "run file (TOML), e.g. assets/presets/default.toml")->required();
     sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
     sub->add_option("--set", opts->sets, "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
-    sub->add_option("--seed", opts->seed, "random seed");
-    sub->add_option("--n", opts->n, "total number of particles")->check(CLI::PositiveNumber);
+    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
+    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
+    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
+        return CLI::Validator(
+            [lo, hi, what](std::string& text) -> std::string {
+                std::uint64_t v = 0;
+                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + " (" +
+                           what + "), got " + text;
+                }
+                return "";
+            },
+            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    sub->add_option("--seed", opts->seed, "random seed")
+        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                      "2^63 - 1, the largest integer a run file holds"));
+    sub->add_option("--n", opts->n, "total number of particles (the run file's composition, scaled)")
+        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
     sub->add_option("--eta0", opts->eta0, "mean packing fraction (box from eta0 and aspect)");
     sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
     sub->add_option("--average-time", opts->average_time, "simulated averaging time");

@@ -1,7 +1,9 @@
 #include "app/run_file.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -18,21 +20,41 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Locating messages: "file:line: key 'a.b': what is wrong".
 
+// A key set on the command line (it has no source line) and how the user typed it.
+struct Origin {
+    std::string key;    // dotted key, e.g. "restitution.alpha"
+    std::string label;  // "--set restitution.alpha" or the flag, "--alpha 0.8"
+};
+
 struct Context {
     std::string file;
-    std::vector<std::string> set_keys;  // dotted keys given with --set (no source line)
+    std::vector<Origin> origins;  // in the order applied: the last one has the last word
 };
 
 std::string where(const Context& ctx, const toml::node* node, const std::string& key) {
     if (node != nullptr && node->source().begin.line > 0) {
         return ctx.file + ":" + std::to_string(node->source().begin.line) + ": key '" + key + "'";
     }
-    for (const auto& k : ctx.set_keys) {
+    for (auto it = ctx.origins.rbegin(); it != ctx.origins.rend(); ++it) {
+        const std::string& k = it->key;
         if (key == k || key.starts_with(k + ".") || k.starts_with(key + ".") || k.starts_with(key + "[")) {
-            return "--set " + k;
+            return it->label;
         }
     }
     return ctx.file + ": key '" + key + "'";
+}
+
+// Shortest text that reads back as the same double ("0.9", "1e-09").
+std::string fmt(double x) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, r.ptr);
+}
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
 }
 
 [[noreturn]] void fail(const Context& ctx, const toml::node* node, const std::string& key,
@@ -99,9 +121,15 @@ public:
         if (n == nullptr) return;
         out = as_double(*n, key(k));
     }
+    // Every number of a run file is finite: TOML's inf and nan would make a time that never passes
+    // or a histogram of NaN (an inf averaging time, window or PDF range).
     double as_double(const toml::node& n, const std::string& full) const {
         if (n.is_integer()) return static_cast<double>(n.as_integer()->get());
-        if (n.is_floating_point()) return n.as_floating_point()->get();
+        if (n.is_floating_point()) {
+            const double v = n.as_floating_point()->get();
+            if (!std::isfinite(v)) fail(ctx_, &n, full, "expected a finite number, found " + fmt(v));
+            return v;
+        }
         fail(ctx_, &n, full, std::string("expected a number, found ") + type_name(n));
     }
     void read(std::string_view k, int& out) const {
@@ -253,8 +281,7 @@ void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::
     if (n == nullptr) return;
     if (n->is_number()) {
         scalar = r.as_double(*n, r.key(k));
-        r.require(scalar >= lo && scalar <= hi, k,
-                  "value out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        r.require(scalar >= lo && scalar <= hi, k, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(scalar));
         matrix.clear();
         return;
     }
@@ -267,13 +294,65 @@ void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::
         if (row == nullptr || row->size() != ns) fail(r.ctx(), rows->get(i), r.key(k), "expected a square matrix (one row per species)");
         for (std::size_t j = 0; j < ns; ++j) {
             const double v = r.as_double(*row->get(j), r.key(k));
-            if (!(v >= lo && v <= hi)) fail(r.ctx(), row->get(j), r.key(k), "value out of range");
+            if (!(v >= lo && v <= hi)) {
+                fail(r.ctx(), row->get(j), r.key(k),
+                     "entries must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+            }
             matrix[i * ns + j] = v;
         }
     }
     for (std::size_t i = 0; i < ns; ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (matrix[i * ns + j] != matrix[j * ns + i]) fail(r.ctx(), n, r.key(k), "matrix must be symmetric (alpha_ij = alpha_ji)");
+}
+
+// Species names are CSV column suffixes (T_<name>, P_<name>) and the keys observables look species up
+// by, so two species may not share one, and a name may not break a CSV line or the P_all column.
+void check_species_names(const TableReader& root, const std::vector<SpeciesDef>& species) {
+    const toml::node* list = root.get("species");
+    const toml::array* arr = list != nullptr ? list->as_array() : nullptr;
+    auto name_node = [&](std::size_t i) -> const toml::node* {
+        if (arr == nullptr || i >= arr->size() || arr->get(i)->as_table() == nullptr) return nullptr;
+        return arr->get(i)->as_table()->get("name");
+    };
+    // Named by the user (in the file or with --set), rather than called by its number.
+    auto named = [&](std::size_t i) {
+        const toml::node* n = name_node(i);
+        return n != nullptr && n->is_string() && !n->as_string()->get().empty();
+    };
+    auto key = [](std::size_t i) { return "species[" + std::to_string(i) + "].name"; };
+    for (std::size_t i = 0; i < species.size(); ++i) {
+        const std::string& s = species[i].name;
+        auto refuse = [&](const std::string& why) {
+            fail(root.ctx(), name_node(i), key(i), "species name '" + s + "' " + why);
+        };
+        if (s.find_first_not_of(" \t") == std::string::npos)
+            refuse("is blank; give a name, or leave name out to call the species " + std::to_string(i + 1));
+        if (s.find(',') != std::string::npos) refuse("contains a comma, which would split its CSV columns; rename it");
+        if (s.find('"') != std::string::npos) refuse("contains a quote, which would break its CSV columns; rename it");
+        if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+            refuse("contains a control character (newline, tab), which would break its CSV columns; rename it");
+        if (s == "all") refuse("is taken by the columns of all species together (P_all); rename it");
+        for (std::size_t j = 0; j < i; ++j) {
+            const std::string& o = species[j].name;
+            if (o == s) {
+                if (named(i) && named(j)) {
+                    refuse("is also the name of species[" + std::to_string(j) +
+                           "]; give every species its own name (output columns and observables go by name)");
+                }
+                // One of the two is called by its number: point at the name the user wrote.
+                const std::size_t at = named(i) ? i : j, unnamed = named(i) ? j : i;
+                fail(root.ctx(), name_node(at), key(at),
+                     "species name '" + s + "' is also what species[" + std::to_string(unnamed) +
+                         "] is called, having no name (species are called by their number); rename species[" +
+                         std::to_string(at) + "] or name species[" + std::to_string(unnamed) + "]");
+            }
+            if (s == o + "_err" || o == s + "_err") {
+                refuse("collides with the error columns of species '" + (s.size() < o.size() ? s : o) + "' (T_" +
+                       (s.size() < o.size() ? s : o) + "_err); rename it");
+            }
+        }
+    }
 }
 
 void read_world(const TableReader& root, WorldDef& w) {
@@ -329,6 +408,10 @@ void read_world(const TableReader& root, WorldDef& w) {
         if (w.species.size() == 1 && w.species[0].count == 0 && w.species[0].fraction == 0.0) {
             w.species[0].fraction = 1.0;
         }
+        // An unnamed species is called by its number, as the engine and the output columns call it.
+        for (std::size_t i = 0; i < w.species.size(); ++i)
+            if (w.species[i].name.empty()) w.species[i].name = std::to_string(i + 1);
+        check_species_names(root, w.species);
     }
     {
         const TableReader r = root.sub("restitution");
@@ -420,6 +503,19 @@ void read_world(const TableReader& root, WorldDef& w) {
     }
 }
 
+// Built-in values that differ from the definition structs' zero-means-derive defaults; they are those
+// of assets/presets/default.toml (the paper's default gas), which presets_test compares key by key.
+constexpr double kDefaultAlpha = 0.9;            // restitution.alpha: the paper's section III gas
+constexpr std::size_t kDefaultN = 500;           // particles.n: the paper's N
+constexpr double kDefaultAverageTime = 40000.0;  // average.time when neither time nor collisions is given
+
+// out/<run file name without .toml>: the folder each preset names, so runs of different files do
+// not write into one folder.
+std::string default_output_dir(const std::string& run_file) {
+    const std::string stem = std::filesystem::path(run_file).stem().string();
+    return stem.empty() ? std::string("out") : "out/" + stem;
+}
+
 void read_run_control(const TableReader& root, RunFile& run) {
     {
         const TableReader r = root.sub("steady");
@@ -447,7 +543,7 @@ void read_run_control(const TableReader& root, RunFile& run) {
         r.require(a.time >= 0.0, "time", "must be >= 0");
         r.require(a.sample_interval >= 0.0, "sample_interval", "must be >= 0 (0 = derived)");
         r.require(a.blocks >= 2 && a.blocks <= 10000, "blocks", "must be in [2, 10000]");
-        if (a.time == 0.0 && a.collisions == 0) a.time = 20000.0;
+        if (a.time == 0.0 && a.collisions == 0) a.time = kDefaultAverageTime;
     }
     {
         const TableReader r = root.sub("observables");
@@ -486,6 +582,7 @@ void read_run_control(const TableReader& root, RunFile& run) {
     {
         const TableReader r = root.sub("output");
         r.only({"dir", "progress", "progress_interval"});
+        run.output.dir = default_output_dir(run.path);
         r.read("dir", run.output.dir);
         read_choice(r, "progress", "progress mode", kProgressModes, run.output.progress);
         r.read("progress_interval", run.output.progress_interval);
@@ -521,13 +618,19 @@ std::vector<std::string> split_key(const std::string& key) {
     return out;
 }
 
-void apply_override(toml::table& root, const std::string& assignment) {
+// The key of "key = value", without the spaces around it.
+std::string assignment_key(const std::string& assignment) { return trim(assignment.substr(0, assignment.find('='))); }
+
+// Applies "key=value" (spaces around key and value ignored); `label` names it in messages (the flag
+// that stands for it; empty = "--set key").
+void apply_override(toml::table& root, const std::string& assignment, const std::string& flag_label) {
     const auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) {
-        throw UsageError("--set " + assignment + ": expected key=value");
+    const std::string key = eq == std::string::npos ? trim(assignment) : assignment_key(assignment);
+    const std::string label = flag_label.empty() ? "--set " + key : flag_label;
+    if (eq == std::string::npos || key.empty()) {
+        throw UsageError("--set " + assignment + ": expected key=value, e.g. --set restitution.alpha=0.8");
     }
-    const std::string key = assignment.substr(0, eq);
-    const std::string text = assignment.substr(eq + 1);
+    const std::string text = trim(assignment.substr(eq + 1));
     toml::table parsed;
     bool is_toml = true;
     try {
@@ -535,23 +638,35 @@ void apply_override(toml::table& root, const std::string& assignment) {
     } catch (const toml::parse_error&) {
         is_toml = false;
     }
-    const auto path = split_key(key);
-    if (path.empty()) throw UsageError("--set " + assignment + ": empty key");
+    auto path = split_key(key);
+    for (auto& part : path) part = trim(part);
+    if (path.empty() || std::any_of(path.begin(), path.end(), [](const std::string& p) { return p.empty(); })) {
+        throw UsageError(label + ": malformed key (dotted names, e.g. walls.bottom.kind or species[1].mass)");
+    }
 
     toml::node* cur = &root;
     for (std::size_t p = 0; p + 1 < path.size(); ++p) {
         const std::string& part = path[p];
         if (part.front() == '[') {
             toml::array* arr = cur->as_array();
-            const long idx = std::strtol(part.c_str() + 1, nullptr, 10);
-            if (arr == nullptr || idx < 0 || static_cast<std::size_t>(idx) > arr->size()) {
-                throw UsageError("--set " + key + ": no such element " + part);
+            // An index is a number: "species[x]" must not quietly mean species[0].
+            const std::string digits = part.back() == ']' ? trim(part.substr(1, part.size() - 2)) : "";
+            std::size_t idx = 0;
+            const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), idx);
+            if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) {
+                throw UsageError(label + ": the index in " + part + " must be a number >= 0, e.g. species[1]");
             }
-            if (static_cast<std::size_t>(idx) == arr->size()) arr->push_back(toml::table{});
-            cur = arr->get(static_cast<std::size_t>(idx));
+            if (arr == nullptr || idx > arr->size()) {
+                throw UsageError(label + ": no such element " + part +
+                                 (arr == nullptr ? "" : " (there are " + std::to_string(arr->size()) +
+                                                            "; the next one, [" + std::to_string(arr->size()) +
+                                                            "], adds one)"));
+            }
+            if (idx == arr->size()) arr->push_back(toml::table{});
+            cur = arr->get(idx);
         } else {
             toml::table* t = cur->as_table();
-            if (t == nullptr) throw UsageError("--set " + key + ": '" + part + "' is not a table");
+            if (t == nullptr) throw UsageError(label + ": '" + part + "' is not a table");
             if (t->get(part) == nullptr) {
                 // An index next means an array of tables.
                 if (path[p + 1].front() == '[') t->insert(part, toml::array{});
@@ -561,7 +676,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
         }
     }
     toml::table* t = cur->as_table();
-    if (t == nullptr || path.back().front() == '[') throw UsageError("--set " + key + ": not a key of a table");
+    if (t == nullptr || path.back().front() == '[') throw UsageError(label + ": not a key of a table");
     if (is_toml) {
         t->insert_or_assign(path.back(), *parsed.get("v"));
     } else {
@@ -585,31 +700,102 @@ std::string run_file_key(const std::string& parameter) {
     return parameter;
 }
 
-RunFile build(const toml::table& table, const std::string& name, const std::vector<std::string>& overrides) {
+// --n: the composition the run file resolves to at its own [particles] n (counts fixed, fractions
+// sharing the rest, as vg::resolve() splits them) becomes number fractions of n disks. Scaling the
+// counts alone would turn A count = 100, B fraction = 0.5 (n = 200: 100 + 100) into 267 + 133 at
+// n = 400 instead of 200 + 200.
+void scale_composition(const std::string& label, WorldDef& w, std::size_t n) {
+    double fixed = 0.0, fsum = 0.0;
+    for (const auto& s : w.species) {
+        if (s.count > 0) fixed += static_cast<double>(s.count);
+        else fsum += s.fraction;
+    }
+    const double rest = std::max(static_cast<double>(w.n_total) - fixed, 0.0);
+    if (fixed > 0.0 && fsum > 0.0 && rest == 0.0) {
+        throw UsageError(label + ": the run file gives " + fmt(fixed) + " disks by species count and its particles.n = " +
+                         std::to_string(w.n_total) +
+                         " leaves none for the species given by fraction, so there is no composition to scale; "
+                         "raise particles.n in the run file, or give every species a count");
+    }
+    const double total = fixed + (fsum > 0.0 ? rest : 0.0);
+    for (auto& s : w.species) {
+        if (s.count > 0) s.fraction = static_cast<double>(s.count) / total;
+        else if (fsum > 0.0) s.fraction = fixed > 0.0 ? rest * s.fraction / fsum / total : s.fraction / fsum;
+        s.count = 0;
+    }
+    w.n_total = n;
+}
+
+// Energy enters through sawtooth and sinusoidal walls and white-noise driving, and leaves only
+// through inelastic collisions (alpha_ij < 1), rotational loss (rough disks with |alpha_t_ij| < 1)
+// and thermal walls. With a source and no sink it grows without bound: no steady state, and the
+// collision rate, hence the cost of each time unit, grows with it (the run never ends). Only this
+// clear case is refused; every other combination has a sink.
+void require_steady_state(const Context& ctx, const toml::table& table, const WorldDef& w) {
+    if (w.bottom.kind == WallKind::Thermal || w.top.kind == WallKind::Thermal) return;
+    std::string sources;
+    auto add = [&](const std::string& s) { sources += (sources.empty() ? "" : " and ") + s; };
+    auto injects = [](WallKind k) { return k == WallKind::Sawtooth || k == WallKind::Sinusoidal; };
+    if (injects(w.bottom.kind) && injects(w.top.kind) && w.bottom.kind == w.top.kind) {
+        add(std::string(to_string(w.bottom.kind)) + " walls");
+    } else {
+        if (injects(w.bottom.kind)) add(std::string("a ") + to_string(w.bottom.kind) + " bottom wall");
+        if (injects(w.top.kind)) add(std::string("a ") + to_string(w.top.kind) + " top wall");
+    }
+    if (w.driving.kind == Driving::WhiteNoise) add("white-noise driving");
+    if (sources.empty()) return;
+    auto every = [](const std::vector<double>& m, double scalar, auto pred) {
+        return m.empty() ? pred(scalar) : std::all_of(m.begin(), m.end(), pred);
+    };
+    if (!every(w.alpha, w.alpha_all, [](double a) { return a == 1.0; })) return;
+    if (!every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0 || a == 1.0; })) return;
+    const bool smooth = every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0; });
+    const std::string key = "restitution.alpha";
+    fail(ctx, table.at_path(key).node(), key,
+         std::string("every alpha_ij = 1 (elastic disks") + (smooth ? "" : ", alpha_t = +-1: no rotational loss") +
+             ") with " + sources +
+             " and no thermal wall: nothing dissipates the energy put in, so it grows without bound and there is "
+             "no steady state to measure; lower alpha below 1 (the paper's gas has 0.9), or make a wall thermal "
+             "(walls.kind = \"thermal\")");
+}
+
+RunFile build(const toml::table& table, const std::string& name, const std::vector<std::string>& sets,
+              const LoadOptions& options) {
     Context ctx{name, {}};
-    for (const auto& o : overrides) ctx.set_keys.push_back(o.substr(0, o.find('=')));
+    for (const auto& f : options.flags)
+        for (const auto& a : f.sets) ctx.origins.push_back({assignment_key(a), f.flag});
+    for (const auto& a : sets) ctx.origins.push_back({assignment_key(a), "--set " + assignment_key(a)});
+    const std::string n_label = options.n_total ? "--n " + std::to_string(*options.n_total) : "";
+    if (options.n_total) ctx.origins.push_back({"particles.n", n_label});
     RunFile run;
     run.path = name;
-    run.world.n_total = 500;  // the paper's N when neither [particles] n nor species counts are given
+    run.world.n_total = kDefaultN;  // when neither [particles] n nor species counts are given
+    run.world.alpha_all = kDefaultAlpha;
     const TableReader root(ctx, &table, "");
     root.only({"title", "seed", "gravity", "box", "particles", "species", "restitution", "walls", "initial", "driving", "engine",
                "steady", "average", "observables", "output"});
     root.read("title", run.title);
     read_world(root, run.world);
     read_run_control(root, run);
+    if (options.n_total) scale_composition(n_label, run.world, *options.n_total);
     if (auto err = check(run.world)) {
         const std::string key = run_file_key(err->parameter);
+        // After --n, a species left with no disk is the flag's doing.
+        if (options.n_total && (err->parameter == "n_total" || err->parameter.ends_with(".fraction"))) {
+            throw UsageError(n_label + ": " + err->message + " (parameter " + err->parameter + ")");
+        }
         // Point at the line of the key when the file has it.
         const toml::node* at = table.at_path(key).node();
         throw UsageError(where(ctx, at, key) + ": " + err->message + " (parameter " + err->parameter + ")");
     }
+    if (options.require_steady_state) require_steady_state(ctx, table, run.world);
     return run;
 }
 
 }  // namespace
 
-RunFile parse_run_file(const std::string& toml_text, const std::string& name,
-                       const std::vector<std::string>& set_overrides) {
+RunFile parse_run_file(const std::string& toml_text, const std::string& name, const std::vector<std::string>& sets,
+                       const LoadOptions& options) {
     toml::table table;
     try {
         table = toml::parse(toml_text, name);
@@ -617,16 +803,26 @@ RunFile parse_run_file(const std::string& toml_text, const std::string& name,
         throw UsageError(name + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
                          std::string(e.description()));
     }
-    for (const auto& o : set_overrides) apply_override(table, o);
-    return build(table, name, set_overrides);
+    for (const auto& f : options.flags)
+        for (const auto& a : f.sets) apply_override(table, a, f.flag);
+    for (const auto& a : sets) apply_override(table, a, "");
+    return build(table, name, sets, options);
 }
 
-RunFile load_run_file(const std::string& path, const std::vector<std::string>& set_overrides) {
+RunFile load_run_file(const std::string& path, const std::vector<std::string>& sets, const LoadOptions& options) {
+    namespace fs = std::filesystem;
+    // A folder opens as an empty stream on Linux, which would read as an empty run file.
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (ec || !fs::exists(st)) throw UsageError(path + ": no such run file");
+    if (fs::is_directory(st)) throw UsageError(path + ": is a folder, not a run file; give a .toml file");
+    if (!fs::is_regular_file(st)) throw UsageError(path + ": not a regular file; give a .toml run file");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError(path + ": cannot read run file");
+    if (!in) throw UsageError(path + ": cannot read run file (permission denied?)");
     std::stringstream text;
     text << in.rdbuf();
-    return parse_run_file(text.str(), path, set_overrides);
+    if (in.bad()) throw UsageError(path + ": error while reading the run file");
+    return parse_run_file(text.str(), path, sets, options);
 }
 
 const char* to_string(WallKind kind) {

@@ -23,8 +23,18 @@
 //
 // Overrides "--set key=value" use dotted keys ("walls.bottom.kind=thermal", "species[1].mass=3");
 // the value is read as a TOML value, or as a string when it is not one (so kind=thermal works).
+// Spaces around the key and the value are ignored; an index must be a number.
+//
+// Built-in defaults (a key left out) are those of assets/presets/default.toml, the paper's default
+// gas (alpha = 0.9); tests/app/presets_test.cpp compares the two key by key. output.dir defaults to
+// out/<run file name without .toml>, the folder every preset names.
+//
+// Rules beyond types and ranges: every number is finite (TOML allows inf and nan); species names
+// are distinct (an unnamed species is called by its number, "1", "2", ...), not blank, not "all"
+// (the P_all column) and without commas, quotes or control characters (they are CSV column names).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,7 +59,7 @@ struct SteadyStateDef {
 };
 
 struct AverageDef {
-    double time = 0.0;              // simulated averaging time (used when > 0)
+    double time = 0.0;              // simulated averaging time (used when > 0; 40000 if neither is given)
     std::uint64_t collisions = 0;   // or a number of pair collisions (used when time == 0)
     double sample_interval = 0.0;   // sim time between profile samples; 0 = derived
     int blocks = 10;                // blocks for the error bars (block averaging, >= 2)
@@ -63,7 +73,7 @@ struct ObservablesDef {
     std::pair<double, double> fit_window{0.5, 0.8}; // y window of the eq. (8) fit
     int cy_slices = 10;                             // height slices of P(c_y) over [0, L/2]
     int cx_slices = 5;                              // height slices of P(c_x) over [0, L/2]
-    int pdf_bins = 200;                             // bins of the rescaled velocity PDFs
+    int pdf_bins = 120;                             // bins of the rescaled velocity PDFs
     double pdf_range = 6.0;                         // |c| range of the velocity PDFs
     std::vector<double> gx{0.2, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0};  // mu(alpha_1d | g_x) windows
     double gx_halfwidth = 0.1;                      // relative half-width of each g_x window
@@ -75,7 +85,7 @@ struct ObservablesDef {
 enum class ProgressMode { Auto, Bar, Lines, None };
 
 struct OutputDef {
-    std::string dir = "out";
+    std::string dir = "out";          // set by the parser to out/<run file stem> when not given
     ProgressMode progress = ProgressMode::Auto;
     double progress_interval = 2.0;   // wall-clock seconds between progress lines
 };
@@ -90,14 +100,36 @@ struct RunFile {
     OutputDef output;
 };
 
-// Reads and validates a run file, applying "key=value" overrides in order. Throws UsageError with
-// one line naming file:line and key (or "--set key") for malformed TOML, unknown keys, wrong types
-// and out-of-range values, and naming the parameter when vg::check() refuses the world.
-RunFile load_run_file(const std::string& path, const std::vector<std::string>& set_overrides);
+// A command-line flag that stands for run-file keys (`--alpha 0.8` is restitution.alpha = 0.8).
+// Messages about those keys name the flag as the user typed it, not the key.
+struct FlagOverride {
+    std::string flag;               // as shown in messages, e.g. "--alpha 0.8"
+    std::vector<std::string> sets;  // the "key=value" assignments it stands for
+};
+
+// What `vibrogas run` adds to a run file beyond --set.
+struct LoadOptions {
+    std::vector<FlagOverride> flags;     // applied first, in order (the --set overrides come after)
+    // --n: the total number of disks. The composition is the one the run file resolves to at its own
+    // [particles] n (species counts fixed, fractions sharing the rest), kept and scaled to n disks.
+    std::optional<std::size_t> n_total;
+    // `vibrogas run`: refuse a world with no steady state (energy injected and never dissipated: every
+    // alpha_ij = 1 and no rotational loss, no thermal wall, and a sawtooth or sinusoidal wall or
+    // white-noise driving). Off for `render`, which runs a fixed simulated time: a gas heating up is
+    // a finite movie. Not in vg::check(), which refuses only parameters a World cannot be built from.
+    bool require_steady_state = false;
+};
+
+// Reads and validates a run file (which must be a regular, readable file), applying the flags of
+// `options`, then the "key=value" overrides in order. Throws UsageError with one line naming
+// file:line and key (or "--set key", or the flag as typed) for malformed TOML, unknown keys, wrong
+// types and out-of-range values, and naming the parameter when vg::check() refuses the world.
+RunFile load_run_file(const std::string& path, const std::vector<std::string>& set_overrides,
+                      const LoadOptions& options = {});
 
 // The same from TOML text (tests; `name` stands in for the file name in messages).
 RunFile parse_run_file(const std::string& toml_text, const std::string& name,
-                       const std::vector<std::string>& set_overrides);
+                       const std::vector<std::string>& set_overrides, const LoadOptions& options = {});
 
 // Every parameter after defaults, for the run manifest.
 nlohmann::json to_json(const RunFile& run);

@@ -4,13 +4,19 @@
 // beyond close packing ... exit code 2 from the CLI").
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <future>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/make_world.hpp"
+#include "app/run_command.hpp"
+#include "app/run_file.hpp"
 
 namespace {
 
@@ -81,5 +87,138 @@ TEST(BadInput, MoreDisksThanTheMachineHasMemoryForAreRefusedBeforeAllocating) {
 }
 
 TEST(BadInput, PhysicalMemoryIsKnownOnLinux) { EXPECT_GT(vg::app::physical_memory(), 100000000u); }
+
+// Keeps a run short if it is not refused (the old code ran these; the test then fails, not hangs).
+std::vector<std::string> run_args(std::vector<std::string> extra) {
+    std::vector<std::string> a = {"run", "assets/presets/default.toml", "--out", out_dir(), "--set", "steady.max_time=20",
+                                  "--set", "average.time=5", "--set", "output.progress=none"};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+}
+
+// Rule: a message names what the user typed (the flag, not the run-file key it stands for) and the
+// allowed range, in one short line.
+TEST(BadInput, FlagMessagesNameTheFlagAndTheRange) {
+    struct Case {
+        std::vector<std::string> args;
+        std::string flag;
+    };
+    for (const Case& c : std::vector<Case>{{{"--n", "0"}, "--n"},
+                                           {{"--n", "-1"}, "--n"},
+                                           {{"--n", "18446744073709551615"}, "--n"},
+                                           {{"--seed", "18446744073709551615"}, "--seed"},
+                                           {{"--bins", "0"}, "--bins 0"},
+                                           {{"--eta0", "0.95"}, "--eta0 0.95"},
+                                           {{"--alpha", "1.5"}, "--alpha 1.5"}}) {
+        SCOPED_TRACE(c.args[0] + " " + c.args[1]);
+        const std::string msg = usage_error_of(run_args(c.args));
+        EXPECT_EQ(msg.rfind(c.flag, 0), 0u) << msg;  // starts with the flag
+        EXPECT_EQ(msg.find("--set"), std::string::npos) << msg;
+        EXPECT_LT(msg.size(), 200u) << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+    EXPECT_NE(usage_error_of(run_args({"--n", "0"})).find("1 to 2147483648"), std::string::npos);
+    EXPECT_NE(usage_error_of(run_args({"--alpha", "1.5"})).find("[0, 1]"), std::string::npos);
+    // The largest seed a run file can hold is accepted.
+    vg::app::RunOptions o;
+    o.run_file = "assets/presets/default.toml";
+    o.seed = 9223372036854775807u;
+    EXPECT_EQ(vg::app::load_with_flags(o).world.seed, 9223372036854775807u);
+}
+
+// Rule: no hang. Elastic disks between sawtooth walls gain energy without bound (no steady state);
+// refused with the reason and what to change.
+TEST(BadInput, ElasticGasBetweenSawtoothWallsIsRefused) {
+    const std::string msg = usage_error_of(run_args({"--alpha", "1.0"}));
+    EXPECT_EQ(msg.rfind("--alpha 1.0:", 0), 0u) << msg;
+    EXPECT_NE(msg.find("no steady state"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("lower alpha"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("thermal"), std::string::npos) << msg;
+    EXPECT_EQ(usage_error_of(run_args({"--alpha", "1.0", "--set", "walls.kind=thermal", "--set", "average.time=1",
+                                       "--set", "steady.max_time=1"})),
+              "");
+}
+
+TEST(BadInput, AFolderIsNotARunFile) {
+    const std::string dir = out_dir() + "_as_run_file";
+    std::filesystem::create_directories(dir);
+    auto args = run_args({});
+    args[1] = dir;
+    const std::string msg = usage_error_of(args);
+    EXPECT_NE(msg.find(dir), std::string::npos) << msg;
+    EXPECT_NE(msg.find("folder"), std::string::npos) << msg;
+}
+
+// Rule: finite times, and a sample interval the clock can advance by (t + 1e-14 == t at t ~ 100).
+TEST(BadInput, TimesThatNeverPassAreRefused) {
+    vg::app::RunOptions o;
+    o.run_file = "assets/presets/default.toml";
+    auto error = [&] {
+        try {
+            vg::app::load_with_flags(o);
+        } catch (const UsageError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    o.average_time = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(error().rfind("--average-time inf:", 0), 0u) << error();
+    o.average_time.reset();
+    o.sets = {"average.sample_interval=1e-14"};
+    EXPECT_EQ(error().rfind("--set average.sample_interval:", 0), 0u) << error();
+    EXPECT_NE(error().find("at least"), std::string::npos) << error();
+    o.sets = {"average.sample_interval=0.5"};
+    EXPECT_EQ(error(), "");
+    // Windows of 1e-14 at t ~ 100 never end either (with min_time the loop keeps opening them).
+    o.sets = {"steady.window_time=1e-14", "steady.min_time=100.0", "steady.max_time=1000.0"};
+    EXPECT_EQ(error().rfind("--set steady.window_time:", 0), 0u) << error();
+    // One disk has no pair collision to count.
+    o.n = 1;
+    o.sets = {"walls.kind=elastic", "average.time=0.0", "average.collisions=100"};
+    EXPECT_EQ(error().rfind("--set average.collisions:", 0), 0u) << error();
+}
+
+// Rule: no hang. Averaging by collisions when the disks never meet (two disks bouncing on parallel
+// vertical paths between elastic walls) stops with a reason (exit 1, not bad input: the input is
+// legal, the dynamics cannot deliver).
+TEST(BadInput, AveragingByCollisionsStopsWhenNoCollisionHappens) {
+    const vg::app::RunFile run = vg::app::parse_run_file(R"(
+[box]
+lx = 10.0
+ly = 10.0
+[particles]
+n = 2
+[walls]
+kind = "elastic"
+[initial]
+placement = "given"
+[initial.given]
+position = [[2.0, 3.0], [7.0, 6.0]]
+velocity = [[0.0, 1.0], [0.0, -1.0]]
+[average]
+time = 0.0
+collisions = 10
+[output]
+progress = "none"
+)",
+                                                         "two.toml", {});
+    const std::filesystem::path out = std::filesystem::path(out_dir()) / "no_collisions";
+    std::filesystem::create_directories(out);
+    // The old loop never ended: stop it with SIGTERM after 30 s so the test fails instead of hanging.
+    auto result = std::async(std::launch::async, [&]() -> std::string {
+        try {
+            vg::app::execute_run(run, out.string(), nullptr, false);
+        } catch (const UsageError& e) {
+            return std::string("UsageError: ") + e.what();
+        } catch (const std::exception& e) {
+            return e.what();
+        }
+        return "no error";
+    });
+    if (result.wait_for(std::chrono::seconds(30)) == std::future_status::timeout) std::raise(SIGTERM);
+    const std::string msg = result.get();
+    EXPECT_NE(msg.find("no pair collision"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("average by time"), std::string::npos) << msg;
+}
 
 }  // namespace

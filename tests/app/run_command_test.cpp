@@ -165,6 +165,69 @@ TEST(RunCommand, UnwritableOutputFolderIsBadInput) {
     EXPECT_THROW(cli.parse(5, argv), UsageError);
 }
 
+// A run that fails (here an inelastic collapse) left run.json saying "running" forever.
+TEST(RunCommand, AFailedRunSaysSoInItsManifest) {
+    const fs::path out = fresh_dir("run_failed");
+    const RunFile run = parse_run_file(R"(
+seed = 1
+[box]
+eta0 = 0.4
+[particles]
+n = 100
+[restitution]
+alpha = 0.2
+[walls]
+kind = "elastic"
+[output]
+progress = "none"
+)",
+                                       "collapse.toml", std::vector<std::string>{});
+    EXPECT_THROW(execute_run(run, out.string(), nullptr, false), std::exception);
+    const auto manifest = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_EQ(manifest["status"].get<std::string>(), "failed");
+    EXPECT_FALSE(manifest["complete"].get<bool>());
+    EXPECT_NE(manifest["error"].get<std::string>().find("collapse"), std::string::npos) << manifest["error"];
+}
+
+// White-noise driving is an energy source like the walls: in a periodic box the balance was
+// skipped (null), and with walls and driving it was wrong; the counters omitted the driving.
+TEST(RunCommand, DrivingCountsInTheEnergyBalanceAndTheCounters) {
+    const fs::path out = fresh_dir("run_driven");
+    const RunFile run = parse_run_file(R"(
+seed = 3
+[box]
+eta0 = 0.05
+[particles]
+n = 100
+[restitution]
+alpha = 0.8
+[walls]
+kind = "periodic"
+[driving]
+kind = "white_noise"
+strength = 0.5
+kick_rate = 5.0
+[steady]
+window_time = 100.0
+tolerance = 0.1
+max_time = 3000.0
+[average]
+time = 2000.0
+blocks = 4
+[observables]
+bins = 4
+[output]
+progress = "none"
+)",
+                                       "driven.toml", std::vector<std::string>{});
+    const RunOutcome r = execute_run(run, out.string(), nullptr, false);
+    ASSERT_TRUE(r.summary["energy_balance_residual"].is_number()) << r.summary["energy_balance_residual"];
+    EXPECT_LT(std::abs(r.summary["energy_balance_residual"].get<double>()), 0.05);
+    EXPECT_GT(r.manifest["counters"]["energy_driven"].get<double>(), 0.0);
+    EXPECT_GT(r.manifest["counters"]["kicks"].get<std::uint64_t>(), 0u);
+    EXPECT_TRUE(r.summary["P_yy"]["wall_bottom"].is_null()) << "a periodic box has no wall force";
+}
+
 TEST(RunCommand, SigtermStopsTheRunAndWritesIncompleteAverages) {
     const fs::path out = fresh_dir("run_interrupted");
     RunFile run = small_run();

@@ -1,9 +1,13 @@
 // Run files: TOML -> typed definitions, overrides, and one-line errors naming file:line and key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "app/cli_errors.hpp"
+#include "app/run_command.hpp"
 #include "app/run_file.hpp"
 
 using vg::app::parse_run_file;
@@ -216,4 +220,172 @@ TEST(RunFile, BadSetOverridesNameTheOverride) {
     EXPECT_TRUE(mentions(e, "--set box.eta1"));
     EXPECT_TRUE(mentions(error_of("", {"restitution.alpha=2.0"}), "--set restitution.alpha"));
     EXPECT_TRUE(mentions(error_of("", {"noequals"}), "key=value"));
+}
+
+namespace {
+
+// The message of the UsageError thrown by parsing `text` with LoadOptions, or "" if none.
+std::string error_with(const std::string& text, const vg::app::LoadOptions& options,
+                       const std::vector<std::string>& sets = {}) {
+    try {
+        parse_run_file(text, "test.toml", sets, options);
+    } catch (const UsageError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+vg::app::LoadOptions for_run() {
+    vg::app::LoadOptions o;
+    o.require_steady_state = true;
+    return o;
+}
+
+std::filesystem::path scratch(const std::string& name) {
+    const auto d = std::filesystem::temp_directory_path() / ("vibrogas_run_file_test_" + name);
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+std::vector<std::size_t> counts(const vg::WorldDef& w) {
+    std::vector<std::size_t> c;
+    for (const auto& s : vg::resolve(w).species) c.push_back(s.count);
+    return c;
+}
+
+}  // namespace
+
+// A run file must be a regular, readable file: a folder opens as an empty stream on Linux and used to
+// run the built-in defaults.
+TEST(RunFile, ARunFileMustBeARegularFile) {
+    const auto dir = scratch("folder");
+    try {
+        vg::app::load_run_file(dir.string(), {});
+        FAIL() << "a folder was read as a run file";
+    } catch (const UsageError& e) {
+        EXPECT_TRUE(mentions(e.what(), dir.string()));
+        EXPECT_TRUE(mentions(e.what(), "folder"));
+    }
+    EXPECT_TRUE(mentions([&] {
+        try {
+            vg::app::load_run_file((dir / "missing.toml").string(), {});
+        } catch (const UsageError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    }(), "no such run file"));
+}
+
+// Species names label CSV columns (T_<name>) and observables look species up by them: two species
+// may not share a name, whether given or the number an unnamed species is called by.
+TEST(RunFile, SpeciesNamesAreDistinctCsvSafeLabels) {
+    const std::string two_x = "[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x\"\nfraction = 0.5\n";
+    EXPECT_TRUE(mentions(error_of(two_x), "test.toml:5: key 'species[1].name'"));
+    EXPECT_TRUE(mentions(error_of(two_x), "'x'"));
+    // name = "2" and an unnamed species[1], which is called "2": the message points at the given name.
+    const std::string e = error_of("[[species]]\nname = \"2\"\nfraction = 0.5\n[[species]]\nfraction = 0.5\n");
+    EXPECT_TRUE(mentions(e, "test.toml:2: key 'species[0].name'"));
+    EXPECT_TRUE(mentions(e, "species[1]"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"a,b\"\n"), "comma"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"   \"\n"), "blank"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"all\"\n"), "P_all"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"a\\nb\"\n"), "control character"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x_err\"\nfraction = 0.5\n"),
+                         "error columns"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"x\"\n", {"species[0].name=all"}), "--set species[0].name"));
+    // Unnamed species are called by their number, as in the outputs.
+    const auto run = parse_run_file("[[species]]\nfraction = 0.5\n[[species]]\nname = \"big\"\nfraction = 0.5\n", "t.toml", {});
+    EXPECT_EQ(run.world.species[0].name, "1");
+    EXPECT_EQ(run.world.species[1].name, "big");
+}
+
+// TOML allows inf and nan; a time, window or range that is not finite never ends or makes NaN.
+TEST(RunFile, EveryNumberMustBeFinite) {
+    for (const char* set : {"average.time=inf", "steady.window_time=inf", "steady.max_time=inf", "steady.min_time=inf",
+                            "average.sample_interval=inf", "observables.pdf_range=inf", "observables.tail_range=[2.0, inf]",
+                            "restitution.alpha=nan", "box.eta0=nan", "walls.velocity=inf"}) {
+        SCOPED_TRACE(set);
+        const std::string e = error_of("", {set});
+        EXPECT_TRUE(mentions(e, "finite"));
+        EXPECT_TRUE(mentions(e, "--set " + std::string(set).substr(0, std::string(set).find('='))));
+    }
+    EXPECT_TRUE(mentions(error_of("[average]\ntime = inf\n"), "test.toml:2: key 'average.time'"));
+}
+
+// --set: spaces around key and value are ignored; an index must be a number (strtol read "x" as 0).
+TEST(RunFile, SetOverridesTrimSpacesAndNeedNumericIndices) {
+    const auto run = parse_run_file("", "t.toml", {"box.eta0 = 0.03", " restitution.alpha=  0.8 ", "walls.kind = thermal"});
+    EXPECT_DOUBLE_EQ(run.world.eta0, 0.03);
+    EXPECT_DOUBLE_EQ(run.world.alpha_all, 0.8);
+    EXPECT_EQ(run.world.bottom.kind, vg::WallKind::Thermal);
+    for (const char* bad : {"species[x].mass=7", "species[].mass=7", "species[-1].mass=7", "species[1x].mass=7"}) {
+        SCOPED_TRACE(bad);
+        const std::string e = error_of("[[species]]\nmass = 1.0\n", {bad});
+        EXPECT_TRUE(mentions(e, "must be a number"));
+    }
+    EXPECT_TRUE(mentions(error_of("", {" = 3"}), "key=value"));
+}
+
+// --n keeps the composition the run file resolves to: A count = 100, B fraction = 0.5 at n = 200 is
+// 100 + 100, so --n 400 is 200 + 200 (scaling the counts alone gave 267 + 133).
+TEST(RunFile, NScalesTheResolvedComposition) {
+    const auto dir = scratch("composition");
+    const std::string file = (dir / "mix.toml").string();
+    std::ofstream(file) << "[particles]\nn = 200\n[[species]]\nname = \"A\"\ncount = 100\n"
+                           "[[species]]\nname = \"B\"\nfraction = 0.5\n";
+    EXPECT_EQ(counts(vg::app::load_run_file(file, {}).world), (std::vector<std::size_t>{100, 100}));
+    vg::app::RunOptions o;
+    o.run_file = file;
+    o.n = 400;
+    EXPECT_EQ(counts(vg::app::load_with_flags(o).world), (std::vector<std::size_t>{200, 200}));
+    o.n = 50;
+    EXPECT_EQ(counts(vg::app::load_with_flags(o).world), (std::vector<std::size_t>{25, 25}));
+    // Counts only (n ignored by the file): 30 + 10 scaled to 80 is 60 + 20.
+    std::ofstream(file) << "[[species]]\ncount = 30\n[[species]]\ncount = 10\n";
+    o.n = 80;
+    EXPECT_EQ(counts(vg::app::load_with_flags(o).world), (std::vector<std::size_t>{60, 20}));
+    // Fractions only: the shares, whatever the file's n.
+    std::ofstream(file) << "[particles]\nn = 7\n[[species]]\nfraction = 0.25\n[[species]]\nfraction = 0.75\n";
+    o.n = 400;
+    EXPECT_EQ(counts(vg::app::load_with_flags(o).world), (std::vector<std::size_t>{100, 300}));
+    // Too few disks for a species: the message names --n.
+    o.n = 1;
+    try {
+        vg::app::load_with_flags(o);
+        FAIL() << "a species with no disk was accepted";
+    } catch (const UsageError& e) {
+        EXPECT_TRUE(mentions(e.what(), "--n 1"));
+    }
+}
+
+// Elastic disks between walls that only give energy have no steady state: the energy grows without
+// bound and `vibrogas run` never ends. Refused for run (not for render, which runs a fixed time).
+TEST(RunFile, RunRefusesAGasWithASourceOfEnergyAndNoSink) {
+    const std::string e = error_with("[restitution]\nalpha = 1.0\n", for_run());
+    EXPECT_TRUE(mentions(e, "test.toml:2: key 'restitution.alpha'"));
+    EXPECT_TRUE(mentions(e, "steady state"));
+    EXPECT_TRUE(mentions(e, "lower alpha"));
+    EXPECT_TRUE(mentions(e, "thermal"));
+    EXPECT_EQ(error_of("[restitution]\nalpha = 1.0\n"), "") << "render may show a gas heating up";
+    // Sources without a sink: one sinusoidal wall; white-noise driving; perfectly rough elastic disks.
+    EXPECT_NE(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n[walls.top]\nkind = \"sinusoidal\"\n"
+                         "amplitude = 0.1\nfrequency = 1.0\n",
+                         for_run()),
+              "");
+    EXPECT_NE(error_with("[restitution]\nalpha = [[1.0, 1.0], [1.0, 1.0]]\n[[species]]\nfraction = 0.5\n[[species]]\n"
+                         "fraction = 0.5\n",
+                         for_run()),
+              "");
+    EXPECT_NE(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"periodic\"\n[driving]\nkind = \"white_noise\"\n",
+                         for_run()),
+              "");
+    EXPECT_NE(error_with("[restitution]\nalpha = 1.0\nalpha_t = 1.0\n", for_run()), "");
+    EXPECT_TRUE(mentions(error_with("", for_run(), {"restitution.alpha=1"}), "--set restitution.alpha"));
+    // A sink, or no source: accepted.
+    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\n[walls.top]\nkind = \"thermal\"\n", for_run()), "");
+    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\nalpha_t = 0.0\n", for_run()), "") << "rough disks dissipate";
+    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n", for_run()), "") << "conserved";
+    EXPECT_EQ(error_with("[restitution]\nalpha = 0.99\n", for_run()), "");
+    EXPECT_EQ(error_with("", for_run()), "") << "the default gas (alpha = 0.9) has a steady state";
 }
