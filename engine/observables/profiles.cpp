@@ -8,7 +8,6 @@
 
 #include "engine/observables/block_average.hpp"
 #include "engine/observables/eos.hpp"
-#include "engine/observables/steady_state.hpp"
 
 namespace vg::obs {
 
@@ -464,16 +463,6 @@ Scalar ProfileAccumulator::wall_pressure(int side, double t) const {
     for (const auto& b : closed_) v.push_back(sign * b.wall_impulse[side] / (config_.lx * b.duration));
     out.error = standard_error(v);
     return out;
-}
-
-double ProfileAccumulator::energy_balance_residual() const {
-    double in = open_.energy_injected, diss = open_.energy_dissipated, gross = open_.energy_exchanged;
-    for (const auto& b : closed_) {
-        in += b.energy_injected;
-        diss += b.energy_dissipated;
-        gross += b.energy_exchanged;
-    }
-    return energy_balance(in, diss, gross);
 }
 
 }  // namespace vg::obs

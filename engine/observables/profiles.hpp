@@ -129,9 +129,6 @@ public:
     // Mean force per unit length exerted by the bottom [0] and top [1] walls on the gas over the
     // averaging time (both positive for a confined gas), with block errors.
     Scalar wall_pressure(int side, double t) const;
-    // Wall energy balance over the averaging time, energy_balance() of steady_state.hpp: (injected -
-    // dissipated) / max(gross exchange, |injected|); NaN when the walls exchanged nothing.
-    double energy_balance_residual() const;
 
     const ProfileConfig& config() const { return config_; }
     int bin_of(double y) const;
