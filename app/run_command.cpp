@@ -663,6 +663,13 @@ int run_main(const RunOptions& o) {
         std::cout << "  gamma = " << show(s["gamma"]["value"]) << ", gamma_x = " << show(s["gamma_x"]["value"])
                   << ", gamma_y = " << show(s["gamma_y"]["value"]) << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
     }
+    // The manifest records it, but a summary that looks like every other one hid it.
+    if (r.manifest["steady_state"].value("reason", "") == "max_time") {
+        std::cout << "  WARNING: no steady state was found before the equilibration cap (t = "
+                  << show(r.manifest["averaging"]["began_at_time"])
+                  << "): the averages may still drift; raise steady.max_time or steady.tolerance, or "
+                     "check the energy balance in run.json\n";
+    }
     return r.complete ? kExitOk : 128 + r.signal;
 }
 

@@ -165,6 +165,24 @@ TEST(RunCommand, UnwritableOutputFolderIsBadInput) {
     EXPECT_THROW(cli.parse(5, argv), UsageError);
 }
 
+// A run that hit the equilibration cap printed a summary like every other one.
+TEST(RunCommand, ASummaryWithoutSteadyStateSaysSo) {
+    const fs::path dir = fresh_dir("run_not_steady");
+    const fs::path rf = dir / "short.toml";
+    std::ofstream(rf) << "seed = 2\n[particles]\nn = 100\n[steady]\nwindow_time = 20.0\nmax_time = 50.0\n"
+                         "[average]\ntime = 40.0\n[observables]\nbins = 8\n[output]\nprogress = \"none\"\n";
+    CLI::App cli;
+    int code = -1;
+    add_run_command(cli, code);
+    const std::string rfs = rf.string(), outs = (dir / "out").string();
+    const char* argv[] = {"vibrogas", "run", rfs.c_str(), "--out", outs.c_str()};
+    testing::internal::CaptureStdout();
+    cli.parse(5, argv);
+    const std::string said = testing::internal::GetCapturedStdout();
+    EXPECT_EQ(code, 0);
+    EXPECT_NE(said.find("WARNING: no steady state"), std::string::npos) << said;
+}
+
 // A run that fails (here an inelastic collapse) left run.json saying "running" forever.
 TEST(RunCommand, AFailedRunSaysSoInItsManifest) {
     const fs::path out = fresh_dir("run_failed");
