@@ -118,6 +118,19 @@ std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target
     return ticks;
 }
 
+std::vector<std::size_t> fitting_ticks(const std::vector<float>& widths, float room) {
+    std::vector<std::size_t> kept(widths.size());
+    for (std::size_t k = 0; k < kept.size(); ++k) kept[k] = k;
+    for (;;) {
+        float total = 0;
+        for (std::size_t k : kept) total += widths[k];
+        if (kept.size() <= 1 || total <= room) return kept;
+        std::vector<std::size_t> every_other;
+        for (std::size_t k = 0; k < kept.size(); k += 2) every_other.push_back(kept[k]);
+        kept = std::move(every_other);
+    }
+}
+
 std::string tick_label(double v) {
     char buf[32];
     const double a = std::fabs(v);
@@ -141,22 +154,30 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
     const Mapping my{ylo, yhi, layout.y_range ? AxisScale::Linear : plot.y.scale, r.y1, r.y0};
 
     list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
-    auto xt = axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)));
-    // Thin the x ticks until their labels fit side by side (narrow profile panels).
-    for (;;) {
-        float total = 0;
-        for (double t : xt) total += font->CalcTextSizeA(fs, 1e9f, 0.0f, tick_label(t).c_str()).x + 6.0f;
-        if (xt.size() <= 2 || total <= r.x1 - r.x0) break;
-        std::vector<double> kept;
-        for (std::size_t k = 0; k < xt.size(); k += 2) kept.push_back(xt[k]);
-        xt = kept;
+    struct Tick {
+        double value;
+        std::string label;
+        float width;
+    };
+    std::vector<Tick> xt;
+    for (double t : axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)))) {
+        std::string label = tick_label(t);
+        const float w = font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x + 6.0f;
+        xt.push_back({t, std::move(label), w});
+    }
+    {
+        std::vector<float> widths;
+        for (const Tick& t : xt) widths.push_back(t.width);
+        std::vector<Tick> kept;
+        for (std::size_t k : fitting_ticks(widths, r.x1 - r.x0)) kept.push_back(xt[k]);
+        xt = std::move(kept);
     }
     const auto yt = axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
-    for (double t : xt) {
-        const float px = std::round(mx(t)) + 0.5f;
+    for (const Tick& t : xt) {
+        const float px = std::round(mx(t.value)) + 0.5f;
         list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
         list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
-        draw_text(list, font, fs, ImVec2(px, r.y1 + 5), tick_label(t), 0.5f, 0.0f);
+        draw_text(list, font, fs, ImVec2(px, r.y1 + 5), t.label, 0.5f, 0.0f);
     }
     for (double t : yt) {
         const float py = std::round(my(t)) + 0.5f;

@@ -45,6 +45,9 @@ struct PlotPanels {
 // Tick positions for an axis range: "nice" steps (1, 2, 5 x 10^k) for linear axes, decades (and
 // 2, 5 within a decade when the range is short) for log axes.
 std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target_count = 5);
+// Which ticks keep their labels when the labels (of these widths, padding included) must fit side
+// by side in `room` pixels: every other one is dropped until they fit, down to a single label.
+std::vector<std::size_t> fitting_ticks(const std::vector<float>& widths, float room);
 
 // Short tick label: "0", "0.5", "1e-3", "2.5", "1e4".
 std::string tick_label(double value);

@@ -33,6 +33,15 @@ TEST(AxisTicks, LogTicksAreDecadesAndSubdivideShortRanges) {
     EXPECT_TRUE(axis_ticks(-1.0, 10.0, AxisScale::Log).empty());
 }
 
+// Labels are thinned until they fit side by side, down to one: two labels too wide for a narrow
+// panel were both drawn and ran into each other ("0.050.1").
+TEST(FittingTicks, LabelsAreThinnedUntilTheyFitDownToOne) {
+    EXPECT_EQ(fitting_ticks({20, 20, 20, 20}, 100), (std::vector<std::size_t>{0, 1, 2, 3}));
+    EXPECT_EQ(fitting_ticks({30, 30, 30, 30, 30}, 100), (std::vector<std::size_t>{0, 2, 4}));
+    EXPECT_EQ(fitting_ticks({30, 30}, 40), (std::vector<std::size_t>{0}));
+    EXPECT_TRUE(fitting_ticks({}, 40).empty());
+}
+
 TEST(TickLabel, ShortAndReadable) {
     EXPECT_EQ(tick_label(0.0), "0");
     EXPECT_EQ(tick_label(0.5), "0.5");
