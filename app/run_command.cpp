@@ -494,6 +494,9 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
 
     // --- 3. results --------------------------------------------------------------------------------
     const obs::Profiles prof = profiles.profiles(t_end);
+    // The velocity moments are rescaled by the field in effect when the tables are made: the final
+    // profile of the whole averaging window (the histograms keep the running field they were binned with).
+    velocities.set_field(obs::temperature_field(prof));
     const auto regions = profiles.regions(t_end);
     const std::size_t ns = pcfg.species.size();
 

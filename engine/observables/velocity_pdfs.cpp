@@ -53,7 +53,7 @@ VelocityPdfAccumulator::VelocityPdfAccumulator(const VelocityPdfConfig& config)
 }
 
 VelocityPdfAccumulator::Dist VelocityPdfAccumulator::make() const {
-    return Dist{Histogram(-config_.range, config_.range, static_cast<std::size_t>(config_.bins)), Moments{}};
+    return Histogram(-config_.range, config_.range, static_cast<std::size_t>(config_.bins));
 }
 
 void VelocityPdfAccumulator::clear() {
@@ -61,15 +61,29 @@ void VelocityPdfAccumulator::clear() {
     omega_.assign(ns_ + 1, make());
     cx_slice_.assign((ns_ + 1) * static_cast<std::size_t>(config_.cx_slices), make());
     cy_slice_.assign((ns_ + 1) * static_cast<std::size_t>(config_.cy_slices), make());
+    raw_.clear();
 }
 
 void VelocityPdfAccumulator::sample(const Snapshot& snap) {
     const double ly = config_.ly;
     const std::size_t fb = static_cast<std::size_t>(field_.bins);
+    if (raw_.empty() || raw_.back().bins != field_.bins || raw_.back().ly != field_.ly) {
+        RawSums r;
+        r.bins = field_.bins;
+        r.ly = field_.ly;
+        const std::size_t per_column = ns_ * fb;
+        r.cx.assign(per_column, PowerSums{});
+        r.omega.assign(per_column, PowerSums{});
+        r.cx_slice.assign(static_cast<std::size_t>(config_.cx_slices) * per_column, PowerSums{});
+        r.cy_slice.assign(static_cast<std::size_t>(config_.cy_slices) * per_column, PowerSums{});
+        raw_.push_back(std::move(r));
+    }
+    RawSums& raw = raw_.back();
     for (std::size_t p = 0; p < snap.size(); ++p) {
         const std::size_t s = snap.species_of[p];
         const double y = snap.position[p].y;
-        const std::size_t k = s * fb + static_cast<std::size_t>(field_.bin_of(y));
+        const std::size_t b = static_cast<std::size_t>(field_.bin_of(y));
+        const std::size_t k = s * fb + b;
         const double m = config_.species[s].mass, inertia = config_.species[s].inertia;
         const Vec2 v = snap.velocity[p];
         const double w = snap.omega.empty() ? 0.0 : snap.omega[p];
@@ -81,6 +95,8 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
         const double cy = ok_y ? v.y / std::sqrt(ty / m) : 0.0;
         const double cw = ok_r ? w / std::sqrt(tr / inertia) : 0.0;
         if (y >= config_.bulk.first * ly && y < config_.bulk.second * ly) {
+            raw.cx[k].add(v.x);
+            raw.omega[k].add(w);
             if (ok_x) {
                 cx_[s].add(cx);
                 cx_[ns_].add(cx);
@@ -95,17 +111,64 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
         auto slice = [&](int n) {
             return static_cast<std::size_t>(std::clamp(static_cast<int>(folded / (0.5 * ly) * n), 0, n - 1));
         };
-        if (ok_x) {
+        {
             const std::size_t n = static_cast<std::size_t>(config_.cx_slices), i = slice(config_.cx_slices);
-            cx_slice_[s * n + i].add(cx);
-            cx_slice_[ns_ * n + i].add(cx);
+            raw.cx_slice[(i * ns_ + s) * fb + b].add(v.x);
+            if (ok_x) {
+                cx_slice_[s * n + i].add(cx);
+                cx_slice_[ns_ * n + i].add(cx);
+            }
         }
-        if (ok_y) {
+        {
             const std::size_t n = static_cast<std::size_t>(config_.cy_slices), i = slice(config_.cy_slices);
-            cy_slice_[s * n + i].add(cy);
-            cy_slice_[ns_ * n + i].add(cy);
+            raw.cy_slice[(i * ns_ + s) * fb + b].add(v.y);
+            if (ok_y) {
+                cy_slice_[s * n + i].add(cy);
+                cy_slice_[ns_ * n + i].add(cy);
+            }
         }
     }
+}
+
+VelocityPdfAccumulator::RescaledMoments VelocityPdfAccumulator::rescaled(std::vector<PowerSums> RawSums::*pick,
+                                                                         std::size_t column, std::size_t s,
+                                                                         Component component) const {
+    const std::vector<double>& temp = component == Component::X   ? field_.tx
+                                      : component == Component::Y ? field_.ty
+                                                                  : field_.tr;
+    const std::size_t fb = static_cast<std::size_t>(field_.bins);
+    RescaledMoments out;
+    const std::size_t s_lo = s == ns_ ? 0 : s, s_hi = s == ns_ ? ns_ : s + 1;
+    for (const RawSums& raw : raw_) {
+        const std::vector<PowerSums>& sums = raw.*pick;
+        const std::size_t rb = static_cast<std::size_t>(raw.bins);
+        const bool same = raw.bins == field_.bins && raw.ly == field_.ly;
+        for (std::size_t sp = s_lo; sp < s_hi; ++sp) {
+            const double scale =
+                component == Component::R ? config_.species[sp].inertia : config_.species[sp].mass;
+            for (std::size_t b = 0; b < rb; ++b) {
+                const PowerSums& ps = sums[(column * ns_ + sp) * rb + b];
+                if (ps.n == 0.0) continue;
+                // The field slice of these sums: the same one, or the one holding its centre.
+                const double centre = (static_cast<double>(b) + 0.5) * raw.ly / raw.bins;
+                const std::size_t fbin = same ? b : static_cast<std::size_t>(field_.bin_of(centre));
+                const double t = temp[sp * fb + fbin];
+                if (!(t > 0.0 && std::isfinite(t))) continue;
+                // c = v sqrt(scale / t): c^2 = v^2 scale / t.
+                const double f = scale / t;
+                out.n += ps.n;
+                out.c2 += f * ps.s2;
+                out.c4 += f * f * ps.s4;
+            }
+        }
+    }
+    if (out.n > 0.0) {
+        out.c2 /= out.n;
+        out.c4 /= out.n;
+    } else {
+        out.c2 = out.c4 = std::numeric_limits<double>::quiet_NaN();
+    }
+    return out;
 }
 
 std::string VelocityPdfAccumulator::label(std::size_t s) const {
@@ -114,14 +177,18 @@ std::string VelocityPdfAccumulator::label(std::size_t s) const {
 
 PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::string& x_name,
                                        const std::string& description,
-                                       const std::vector<std::pair<std::string, const Dist*>>& dists) const {
-    PdfTable t = pdf_axis(name, x_name, description, dists.front().second->h);
-    for (const auto& [col, d] : dists) {
-        t.columns.push_back(density_column(col, d->h));
-        t.stats.push_back(Scalar{col + ".samples", static_cast<double>(d->m.count()), 0.0});
-        t.stats.push_back(Scalar{col + ".c2", d->m.raw(2), 0.0});
-        t.stats.push_back(Scalar{col + ".kurtosis", d->m.kurtosis(), 0.0});
-        t.stats.push_back(Scalar{col + ".a2", d->m.sonine_a2(), 0.0});
+                                       const std::vector<ColumnSpec>& columns) const {
+    PdfTable t = pdf_axis(name, x_name, description, *columns.front().dist);
+    for (const auto& c : columns) {
+        t.columns.push_back(density_column(c.name, *c.dist));
+        // Raw moments about 0 (the distributions are symmetric): kurtosis <c^4> / <c^2>^2 (3 for a
+        // Gaussian), one-component Sonine a2 = kurtosis / 3 - 1, as Moments defines them.
+        const double kurtosis = c.moments.c4 / (c.moments.c2 * c.moments.c2);
+        t.stats.push_back(Scalar{c.name + ".samples", c.dist->total(), 0.0});
+        t.stats.push_back(Scalar{c.name + ".moment_samples", c.moments.n, 0.0});
+        t.stats.push_back(Scalar{c.name + ".c2", c.moments.c2, 0.0});
+        t.stats.push_back(Scalar{c.name + ".kurtosis", kurtosis, 0.0});
+        t.stats.push_back(Scalar{c.name + ".a2", kurtosis / 3.0 - 1.0, 0.0});
     }
     t.columns.push_back(curve_column("gaussian", t.x, [](double x) {
         return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
@@ -130,45 +197,51 @@ PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::strin
 }
 
 PdfTable VelocityPdfAccumulator::bulk_table(const std::string& name, const std::string& x_name,
-                                            const std::string& description,
-                                            const std::vector<Dist>& dists) const {
-    std::vector<std::pair<std::string, const Dist*>> d;
-    d.emplace_back("P_all", &dists[ns_]);
+                                            const std::string& description, const std::vector<Dist>& dists,
+                                            std::vector<PowerSums> RawSums::*sums, Component component) const {
+    std::vector<ColumnSpec> c;
+    c.push_back({"P_all", &dists[ns_], rescaled(sums, 0, ns_, component)});
     if (ns_ > 1)
-        for (std::size_t s = 0; s < ns_; ++s) d.emplace_back("P_" + label(s), &dists[s]);
-    return table(name, x_name, description, d);
+        for (std::size_t s = 0; s < ns_; ++s)
+            c.push_back({"P_" + label(s), &dists[s], rescaled(sums, 0, s, component)});
+    return table(name, x_name, description, c);
 }
 
 PdfTable VelocityPdfAccumulator::slice_table(const std::string& name, const std::string& x_name,
                                              const std::string& description, const std::vector<Dist>& dists,
-                                             int slices) const {
-    std::vector<std::pair<std::string, const Dist*>> d;
+                                             int slices, std::vector<PowerSums> RawSums::*sums,
+                                             Component component) const {
+    std::vector<ColumnSpec> c;
     const double h = 0.5 / slices;
+    const std::size_t n = static_cast<std::size_t>(slices);
     for (std::size_t s = (ns_ > 1 ? 0 : ns_); s <= ns_; ++s) {
-        for (int k = 0; k < slices; ++k) {
+        for (std::size_t k = 0; k < n; ++k) {
             char buf[64];
-            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), k * h, (k + 1) * h);
-            d.emplace_back(buf, &dists[s * static_cast<std::size_t>(slices) + static_cast<std::size_t>(k)]);
+            std::snprintf(buf, sizeof buf, "P_%s_y%.3f-%.3f", label(s).c_str(), static_cast<double>(k) * h,
+                          static_cast<double>(k + 1) * h);
+            c.push_back({buf, &dists[s * n + k], rescaled(sums, k, s, component)});
         }
     }
-    return table(name, x_name, description, d);
+    return table(name, x_name, description, c);
 }
 
 PdfTable VelocityPdfAccumulator::cx() const {
     return bulk_table("cx", "c_x",
-                      "P(c_x), c_x = v_x / sqrt(Tx_s(y) / m_s) with local Tx, bulk particles only", cx_);
+                      "P(c_x), c_x = v_x / sqrt(Tx_s(y) / m_s) with local Tx, bulk particles only", cx_,
+                      &RawSums::cx, Component::X);
 }
 
 PdfTable VelocityPdfAccumulator::omega() const {
     return bulk_table("omega", "c_w",
-                      "P(c_w), c_w = w / sqrt(Tr_s(y) / I_s) with local Tr, bulk particles only", omega_);
+                      "P(c_w), c_w = w / sqrt(Tr_s(y) / I_s) with local Tr, bulk particles only", omega_,
+                      &RawSums::omega, Component::R);
 }
 
 PdfTable VelocityPdfAccumulator::cx_slices() const {
     return slice_table(
         "cx_slices", "c_x",
         "P(c_x) in height slices of the folded cell, y' = min(y, L - y), slice bounds in units of L",
-        cx_slice_, config_.cx_slices);
+        cx_slice_, config_.cx_slices, &RawSums::cx_slice, Component::X);
 }
 
 PdfTable VelocityPdfAccumulator::cy_slices() const {
@@ -176,7 +249,7 @@ PdfTable VelocityPdfAccumulator::cy_slices() const {
         "cy_slices", "c_y",
         "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s), in height slices of the folded cell, y' = min(y, L - y), "
         "bounds in units of L",
-        cy_slice_, config_.cy_slices);
+        cy_slice_, config_.cy_slices, &RawSums::cy_slice, Component::Y);
 }
 
 }  // namespace vg::obs

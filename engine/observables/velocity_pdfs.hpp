@@ -3,10 +3,28 @@
 //
 // Each velocity is rescaled by the LOCAL temperature of its species at its height:
 //   c_x = v_x / sqrt(T_x,s(y) / m_s),  c_y = v_y / sqrt(T_y,s(y) / m_s),  c_w = w / sqrt(T_r,s(y) / I_s)
-// (the paper writes c_x = v_x / sqrt(T_x) with m = 1). The local temperatures come from a
-// TemperatureField, in practice the profile measured so far (the run refreshes it at every block
-// end, starting from the profile of the last steady-state window), so <c^2> is 1 up to the drift of
-// the field; the tables report <c^2> so a reader can check.
+// (the paper writes c_x = v_x / sqrt(T_x) with m = 1; its c = v / sqrt(2T/m) would give <c_x^2> =
+// 1/2, here <c_x^2> = 1 and the reference is the unit Gaussian). The local temperatures come from
+// a TemperatureField with Ti,s = <m v_i^2> per slice of the profile.
+//
+// Moments and histograms see two different fields:
+//  - The moments (<c^2>, kurtosis, Sonine a2) are exact for the field in effect when a table is
+//    made (the last set_field before cx(), cy_slices(), ...): sample() keeps raw power sums
+//    n, sum v^2, sum v^4 per species, field slice and table column, and the table rescales them by
+//    the field then. `vibrogas run` sets the final profile of the whole averaging window before
+//    writing, so <c^2> = 1 to rounding in every column (Ti,s is the pooled <m v_i^2> over the same
+//    samples) and kurtosis and a2 carry no bias from the field.
+//  - The histograms rescale each sample as it comes with the field in effect then (a histogram in c
+//    cannot be rebinned exactly afterwards). In a run that is the running field: the profile of
+//    the last steady-state window for the first averaging block, then the profile measured so far,
+//    refreshed at every block end. Where that field is noisy (a species with few disks in a
+//    slice, early in the run) the histogram is broadened by it; its normalisation counts only the
+//    samples whose running temperature was defined (".samples"), the moments every sample whose
+//    final temperature is (".moment_samples"; more when the running field missed a slice).
+// A set_field on a different slicing (bins or ly) than the one the sums were kept on starts a new
+// set of sums; older sums are then rescaled by the field at their slice centres (not exact; only
+// the live plots of `vibrogas render` do this, before the first profile is available).
+//
 //   cx:        P(c_x) over the bulk (default 0.2 L - 0.8 L), per species and all together
 //   cx_slices: P(c_x) in height slices of the lower half cell, y folded by the up-down symmetry
 //              (y -> min(y, L - y)), slice k covering [k, k+1) * (L/2) / n_slices
@@ -67,23 +85,50 @@ public:
     PdfTable omega() const;
 
 private:
-    struct Dist {
-        Histogram h;
-        Moments m;
-        void add(double c) {
-            h.add(c);
-            m.add(c);
+    // One table column's histogram of c.
+    using Dist = Histogram;
+    // Raw power sums of one velocity component (or w) over the disks of one species in one field
+    // slice: what the moments are computed from, for any field.
+    struct PowerSums {
+        double n = 0.0, s2 = 0.0, s4 = 0.0;
+        void add(double v) {
+            const double v2 = v * v;
+            n += 1.0;
+            s2 += v2;
+            s4 += v2 * v2;
         }
+    };
+    // The sums of every column on one field slicing (bins slices over ly); index
+    // (column * species + s) * bins + b, column as in the Dist vectors without the "all" entries.
+    struct RawSums {
+        int bins = 1;
+        double ly = 1.0;
+        std::vector<PowerSums> cx, omega, cx_slice, cy_slice;
+    };
+    enum class Component { X, Y, R };
+    // <c^2>, <c^4> and their count for column `column` (species s, or all when s == ns) of the
+    // sums selected by `pick`, rescaled by the current field.
+    struct RescaledMoments {
+        double n = 0.0, c2 = 0.0, c4 = 0.0;
+    };
+    RescaledMoments rescaled(std::vector<PowerSums> RawSums::*pick, std::size_t column, std::size_t s,
+                             Component component) const;
+    struct ColumnSpec {
+        std::string name;
+        const Dist* dist;
+        RescaledMoments moments;
     };
     Dist make() const;
     PdfTable table(const std::string& name, const std::string& x_name, const std::string& description,
-                   const std::vector<std::pair<std::string, const Dist*>>& dists) const;
+                   const std::vector<ColumnSpec>& columns) const;
     // All species together ("P_all"), then each species when there are several.
     PdfTable bulk_table(const std::string& name, const std::string& x_name, const std::string& description,
-                        const std::vector<Dist>& dists) const;
+                        const std::vector<Dist>& dists, std::vector<PowerSums> RawSums::*sums,
+                        Component component) const;
     // Per species (when several) and all, one column per height slice.
     PdfTable slice_table(const std::string& name, const std::string& x_name, const std::string& description,
-                         const std::vector<Dist>& dists, int slices) const;
+                         const std::vector<Dist>& dists, int slices, std::vector<PowerSums> RawSums::*sums,
+                         Component component) const;
     std::string label(std::size_t s) const;
 
     VelocityPdfConfig config_;
@@ -93,6 +138,7 @@ private:
     std::vector<Dist> omega_;         // per species, then all
     std::vector<Dist> cx_slice_;      // (ns + 1) * slices
     std::vector<Dist> cy_slice_;
+    std::vector<RawSums> raw_;        // one per field slicing used since clear(), the current last
 };
 
 }  // namespace vg::obs
