@@ -125,9 +125,14 @@ public:
     void commit() {
         std::error_code ec;
         const fs::path old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
-        if (fs::exists(final_)) fs::rename(final_, old, ec);
+        const bool had_old = fs::exists(final_);
+        if (had_old) fs::rename(final_, old, ec);
         if (!ec) fs::rename(staging_, final_, ec);
-        if (ec) throw std::runtime_error("cannot move the new frames into " + final_.string() + ": " + ec.message());
+        if (ec) {
+            const std::string reason = ec.message();
+            if (had_old && !fs::exists(final_)) fs::rename(old, final_, ec);  // put the earlier frames back
+            throw std::runtime_error("cannot move the new frames into " + final_.string() + ": " + reason);
+        }
         committed_ = true;
         fs::remove_all(old, ec);
     }
