@@ -777,6 +777,16 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     root.read("title", run.title);
     read_world(root, run.world);
     read_run_control(root, run);
+    // A box size in the file overrides eta0 (documented there), but an eta0 typed on the command line
+    // must not be ignored without a word.
+    for (const auto& a : sets) {
+        if (assignment_key(a) == "box.eta0" && run.world.lx > 0.0) {
+            throw UsageError("--set box.eta0: the box size is given (box.lx x box.ly = " + fmt(run.world.lx) +
+                             " x " + fmt(run.world.ly) +
+                             "), so eta0 would be ignored; add --set box.lx=0 --set box.ly=0 to derive the box "
+                             "from eta0, or use --eta0");
+        }
+    }
     if (options.n_total) scale_composition(n_label, run.world, *options.n_total);
     if (auto err = check(run.world)) {
         const std::string key = run_file_key(err->parameter);

@@ -327,6 +327,16 @@ TEST(RunFile, SetOverridesTrimSpacesAndNeedNumericIndices) {
     EXPECT_TRUE(mentions(error_of("", {" = 3"}), "key=value"));
 }
 
+// A box size in the run file wins over eta0 (documented in default.toml), but an eta0 typed on the
+// command line was ignored without a word.
+TEST(RunFile, SetEta0WithAGivenBoxSizeIsRefused) {
+    const char* boxed = "[box]\nlx = 40.0\nly = 40.0\n";
+    EXPECT_TRUE(mentions(error_of(boxed, {"box.eta0=0.03"}), "eta0 would be ignored"));
+    const auto run = parse_run_file(boxed, "t.toml", {"box.eta0=0.03", "box.lx=0", "box.ly=0"});
+    EXPECT_DOUBLE_EQ(run.world.eta0, 0.03);
+    EXPECT_EQ(run.world.lx, 0.0);
+}
+
 // --n keeps the composition the run file resolves to: A count = 100, B fraction = 0.5 at n = 200 is
 // 100 + 100, so --n 400 is 200 + 200 (scaling the counts alone gave 267 + 133).
 TEST(RunFile, NScalesTheResolvedComposition) {
