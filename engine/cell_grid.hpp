@@ -50,7 +50,7 @@ public:
 
     void clear() { lists_.clear(); }  // empties every cell (before a re-insertion of all particles)
     void insert(std::uint32_t id, std::uint32_t cell) { lists_.push_front(id, cell); }
-    void remove(std::uint32_t id, std::uint32_t cell) { lists_.remove(id, cell); }
+    void remove(std::uint32_t id) { lists_.remove(id); }
     std::uint32_t end() const { return lists_.end(); }  // head() and next() past a cell's last disk
     std::uint32_t head(std::uint32_t cell) const { return lists_.head(cell); }
     std::uint32_t next(std::uint32_t id) const { return lists_.next(id); }

@@ -350,7 +350,7 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
         y = up ? 0 : g.ny() - 1;
         a.r.y += up ? -s.ly : s.ly;
     }
-    s.grid.remove(i, a.cell);
+    s.grid.remove(i);
     a.cell = g.index(x, y);
     s.grid.insert(i, a.cell);
     ++s.counters.cell_crossings;

@@ -37,8 +37,8 @@ public:
         prev_[h] = id;  // the sentinel's, if the list was empty
         link_[head] = id;
     }
-    // `list` must be the list that holds id (kept for the interface; the links know it).
-    void remove(std::uint32_t id, std::uint32_t /*list*/) {
+    // Takes id out of the list that holds it (its links know which).
+    void remove(std::uint32_t id) {
         const std::uint32_t q = link_[id];
         link_[prev_[id]] = q;
         prev_[q] = prev_[id];

@@ -78,6 +78,13 @@ void Moments::merge(const Moments& o) {
     for (int k = 0; k < 4; ++k) s_[k] += o.s_[k];
 }
 
+Moments Moments::scaled(double f) const {
+    Moments m = *this;
+    double fk = 1.0;
+    for (int k = 0; k < 4; ++k) m.s_[k] *= (fk *= f);
+    return m;
+}
+
 double Moments::raw(int k) const {
     if (n_ == 0 || k < 1 || k > 4) return std::nan("");
     return s_[k - 1] / static_cast<double>(n_);

@@ -52,6 +52,8 @@ class Moments {
 public:
     void add(double x);
     void merge(const Moments& other);
+    // The moments of f x from those of x (a rescaling after the fact: <(f x)^k> = f^k <x^k>).
+    Moments scaled(double f) const;
 
     std::uint64_t count() const { return n_; }
     double mean() const;

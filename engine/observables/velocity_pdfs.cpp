@@ -72,10 +72,10 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
         r.bins = field_.bins;
         r.ly = field_.ly;
         const std::size_t per_column = ns_ * fb;
-        r.cx.assign(per_column, PowerSums{});
-        r.omega.assign(per_column, PowerSums{});
-        r.cx_slice.assign(static_cast<std::size_t>(config_.cx_slices) * per_column, PowerSums{});
-        r.cy_slice.assign(static_cast<std::size_t>(config_.cy_slices) * per_column, PowerSums{});
+        r.cx.assign(per_column, Moments{});
+        r.omega.assign(per_column, Moments{});
+        r.cx_slice.assign(static_cast<std::size_t>(config_.cx_slices) * per_column, Moments{});
+        r.cy_slice.assign(static_cast<std::size_t>(config_.cy_slices) * per_column, Moments{});
         raw_.push_back(std::move(r));
     }
     RawSums& raw = raw_.back();
@@ -130,43 +130,32 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
     }
 }
 
-VelocityPdfAccumulator::RescaledMoments VelocityPdfAccumulator::rescaled(std::vector<PowerSums> RawSums::*pick,
-                                                                         std::size_t column, std::size_t s,
-                                                                         Component component) const {
+Moments VelocityPdfAccumulator::rescaled(std::vector<Moments> RawSums::*pick, std::size_t column, std::size_t s,
+                                         Component component) const {
     const std::vector<double>& temp = component == Component::X   ? field_.tx
                                       : component == Component::Y ? field_.ty
                                                                   : field_.tr;
     const std::size_t fb = static_cast<std::size_t>(field_.bins);
-    RescaledMoments out;
+    Moments out;
     const std::size_t s_lo = s == ns_ ? 0 : s, s_hi = s == ns_ ? ns_ : s + 1;
     for (const RawSums& raw : raw_) {
-        const std::vector<PowerSums>& sums = raw.*pick;
+        const std::vector<Moments>& sums = raw.*pick;
         const std::size_t rb = static_cast<std::size_t>(raw.bins);
         const bool same = raw.bins == field_.bins && raw.ly == field_.ly;
         for (std::size_t sp = s_lo; sp < s_hi; ++sp) {
             const double scale =
                 component == Component::R ? config_.species[sp].inertia : config_.species[sp].mass;
             for (std::size_t b = 0; b < rb; ++b) {
-                const PowerSums& ps = sums[(column * ns_ + sp) * rb + b];
-                if (ps.n == 0.0) continue;
+                const Moments& m = sums[(column * ns_ + sp) * rb + b];
+                if (m.count() == 0) continue;
                 // The field slice of these sums: the same one, or the one holding its centre.
                 const double centre = (static_cast<double>(b) + 0.5) * raw.ly / raw.bins;
                 const std::size_t fbin = same ? b : static_cast<std::size_t>(field_.bin_of(centre));
                 const double t = temp[sp * fb + fbin];
                 if (!(t > 0.0 && std::isfinite(t))) continue;
-                // c = v sqrt(scale / t): c^2 = v^2 scale / t.
-                const double f = scale / t;
-                out.n += ps.n;
-                out.c2 += f * ps.s2;
-                out.c4 += f * f * ps.s4;
+                out.merge(m.scaled(std::sqrt(scale / t)));  // c = v sqrt(scale / t)
             }
         }
-    }
-    if (out.n > 0.0) {
-        out.c2 /= out.n;
-        out.c4 /= out.n;
-    } else {
-        out.c2 = out.c4 = std::numeric_limits<double>::quiet_NaN();
     }
     return out;
 }
@@ -181,14 +170,11 @@ PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::strin
     PdfTable t = pdf_axis(name, x_name, description, *columns.front().dist);
     for (const auto& c : columns) {
         t.columns.push_back(density_column(c.name, *c.dist));
-        // Raw moments about 0 (the distributions are symmetric): kurtosis <c^4> / <c^2>^2 (3 for a
-        // Gaussian), one-component Sonine a2 = kurtosis / 3 - 1, as Moments defines them.
-        const double kurtosis = c.moments.c4 / (c.moments.c2 * c.moments.c2);
         t.stats.push_back(Scalar{c.name + ".samples", c.dist->total(), 0.0});
-        t.stats.push_back(Scalar{c.name + ".moment_samples", c.moments.n, 0.0});
-        t.stats.push_back(Scalar{c.name + ".c2", c.moments.c2, 0.0});
-        t.stats.push_back(Scalar{c.name + ".kurtosis", kurtosis, 0.0});
-        t.stats.push_back(Scalar{c.name + ".a2", kurtosis / 3.0 - 1.0, 0.0});
+        t.stats.push_back(Scalar{c.name + ".moment_samples", static_cast<double>(c.moments.count()), 0.0});
+        t.stats.push_back(Scalar{c.name + ".c2", c.moments.raw(2), 0.0});
+        t.stats.push_back(Scalar{c.name + ".kurtosis", c.moments.kurtosis(), 0.0});
+        t.stats.push_back(Scalar{c.name + ".a2", c.moments.sonine_a2(), 0.0});
     }
     t.columns.push_back(curve_column("gaussian", t.x, [](double x) {
         return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
@@ -198,7 +184,7 @@ PdfTable VelocityPdfAccumulator::table(const std::string& name, const std::strin
 
 PdfTable VelocityPdfAccumulator::bulk_table(const std::string& name, const std::string& x_name,
                                             const std::string& description, const std::vector<Dist>& dists,
-                                            std::vector<PowerSums> RawSums::*sums, Component component) const {
+                                            std::vector<Moments> RawSums::*sums, Component component) const {
     std::vector<ColumnSpec> c;
     c.push_back({"P_all", &dists[ns_], rescaled(sums, 0, ns_, component)});
     if (ns_ > 1)
@@ -209,7 +195,7 @@ PdfTable VelocityPdfAccumulator::bulk_table(const std::string& name, const std::
 
 PdfTable VelocityPdfAccumulator::slice_table(const std::string& name, const std::string& x_name,
                                              const std::string& description, const std::vector<Dist>& dists,
-                                             int slices, std::vector<PowerSums> RawSums::*sums,
+                                             int slices, std::vector<Moments> RawSums::*sums,
                                              Component component) const {
     std::vector<ColumnSpec> c;
     const double h = 0.5 / slices;

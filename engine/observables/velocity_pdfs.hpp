@@ -87,47 +87,35 @@ public:
 private:
     // One table column's histogram of c.
     using Dist = Histogram;
-    // Raw power sums of one velocity component (or w) over the disks of one species in one field
-    // slice: what the moments are computed from, for any field.
-    struct PowerSums {
-        double n = 0.0, s2 = 0.0, s4 = 0.0;
-        void add(double v) {
-            const double v2 = v * v;
-            n += 1.0;
-            s2 += v2;
-            s4 += v2 * v2;
-        }
-    };
-    // The sums of every column on one field slicing (bins slices over ly); index
-    // (column * species + s) * bins + b, column as in the Dist vectors without the "all" entries.
+    // The sums of every column on one field slicing (bins slices over ly): Moments of the raw
+    // velocity component (or w) over the disks of one species in one field slice, from which the
+    // moments of c follow for any field (Moments::scaled). Index (column * species + s) * bins + b,
+    // column as in the Dist vectors without the "all" entries.
     struct RawSums {
         int bins = 1;
         double ly = 1.0;
-        std::vector<PowerSums> cx, omega, cx_slice, cy_slice;
+        std::vector<Moments> cx, omega, cx_slice, cy_slice;
     };
     enum class Component { X, Y, R };
-    // <c^2>, <c^4> and their count for column `column` (species s, or all when s == ns) of the
-    // sums selected by `pick`, rescaled by the current field.
-    struct RescaledMoments {
-        double n = 0.0, c2 = 0.0, c4 = 0.0;
-    };
-    RescaledMoments rescaled(std::vector<PowerSums> RawSums::*pick, std::size_t column, std::size_t s,
-                             Component component) const;
+    // The moments of c for column `column` (species s, or all when s == ns) of the sums selected by
+    // `pick`, rescaled by the current field.
+    Moments rescaled(std::vector<Moments> RawSums::*pick, std::size_t column, std::size_t s,
+                     Component component) const;
     struct ColumnSpec {
         std::string name;
         const Dist* dist;
-        RescaledMoments moments;
+        Moments moments;
     };
     Dist make() const;
     PdfTable table(const std::string& name, const std::string& x_name, const std::string& description,
                    const std::vector<ColumnSpec>& columns) const;
     // All species together ("P_all"), then each species when there are several.
     PdfTable bulk_table(const std::string& name, const std::string& x_name, const std::string& description,
-                        const std::vector<Dist>& dists, std::vector<PowerSums> RawSums::*sums,
+                        const std::vector<Dist>& dists, std::vector<Moments> RawSums::*sums,
                         Component component) const;
     // Per species (when several) and all, one column per height slice.
     PdfTable slice_table(const std::string& name, const std::string& x_name, const std::string& description,
-                         const std::vector<Dist>& dists, int slices, std::vector<PowerSums> RawSums::*sums,
+                         const std::vector<Dist>& dists, int slices, std::vector<Moments> RawSums::*sums,
                          Component component) const;
     std::string label(std::size_t s) const;
 
