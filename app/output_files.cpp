@@ -16,32 +16,27 @@ namespace vg::app {
 
 namespace fs = std::filesystem;
 
-void prepare_output_dir(const std::string& dir) {
+void require_writable_dir(const fs::path& dir, const std::string& what) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) {
-        throw UsageError("output folder '" + dir + "' cannot be created: " +
-                         (ec ? ec.message() : std::string("not a directory")));
-    }
-    // Both folders the run writes into are proven writable now, not after the simulation.
-    const fs::path distributions = fs::path(dir) / "distributions";
-    fs::create_directories(distributions, ec);
-    if (ec || !fs::is_directory(distributions)) {
-        throw UsageError("output folder '" + distributions.string() + "' cannot be created: " +
+        throw UsageError(what + " folder '" + dir.string() + "' cannot be created: " +
                          (ec ? ec.message() : std::string("a file of that name is in the way")));
     }
-    for (const fs::path& folder : {fs::path(dir), distributions}) {
-        std::ostringstream name;
-        name << ".vibrogas_write_test." << ::getpid();
-        const fs::path probe = folder / name.str();
-        {
-            std::ofstream out(probe);
-            if (!out || !(out << "ok") || !out.flush()) {
-                throw UsageError("output folder '" + folder.string() + "' is not writable");
-            }
-        }
-        fs::remove(probe, ec);
+    std::ostringstream name;
+    name << ".vibrogas_write_test." << ::getpid();
+    const fs::path probe = dir / name.str();
+    {
+        std::ofstream out(probe);
+        if (!out || !(out << "ok") || !out.flush()) throw UsageError(what + " folder '" + dir.string() + "' is not writable");
     }
+    fs::remove(probe, ec);
+}
+
+void prepare_output_dir(const std::string& dir) {
+    // Both folders the run writes into are proven writable now, not after the simulation.
+    require_writable_dir(dir, "output");
+    require_writable_dir(fs::path(dir) / "distributions", "distributions");
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {

@@ -2,6 +2,7 @@
 // Files a run writes (README "Run outputs"): every file is written to a temporary name in the same
 // folder and renamed over the final name, so a reader (or a killed run) sees a complete file or none.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,11 @@
 
 namespace vg::app {
 
-// Creates `dir` (and parents) and checks that a file can be written in it; UsageError otherwise.
+// Creates `dir` (and parents) and checks that a file can be written in it; otherwise UsageError
+// naming it as the `what` folder ("output", "movie", ...).
+void require_writable_dir(const std::filesystem::path& dir, const std::string& what);
+
+// The folders of a run: `dir` and dir/distributions, by require_writable_dir.
 void prepare_output_dir(const std::string& dir);
 
 // Writes `text` to `path` atomically (temp file in the same folder + rename). Throws

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -24,6 +23,7 @@
 #include "app/commands.hpp"
 #include "app/make_world.hpp"
 #include "app/observable_configs.hpp"
+#include "app/output_files.hpp"
 #include "app/run_file.hpp"
 #include "app/stop_signal.hpp"
 
@@ -86,19 +86,6 @@ std::pair<int, int> parse_size(const std::string& text) {
                          " pixels");
     }
     return {w, h};
-}
-
-// Creates `dir` and proves that a file can be written in it.
-void require_writable_dir(const fs::path& dir, const std::string& what) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir)) throw UsageError("cannot create the " + what + " folder " + dir.string());
-    const fs::path probe = dir / ".vibrogas-write-test";
-    {
-        std::ofstream f(probe);
-        if (!f) throw UsageError("the " + what + " folder " + dir.string() + " is not writable");
-    }
-    fs::remove(probe, ec);
 }
 
 // DIR/frames is written as a fresh folder beside it and swapped in when the render is complete, so

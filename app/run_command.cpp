@@ -138,6 +138,12 @@ RunTimes run_times(const RunFile& run, const WorldDef& resolved) {
     return t;
 }
 
+// The energy flows between two counter readings: net input from walls and driving, dissipation,
+// and the gross exchange that scales their balance (steady_state.hpp).
+obs::EnergyWindow energy_flows(double t_end, double mean_energy, const Counters& from, const Counters& to) {
+    return {t_end, mean_energy, (to.energy_injected + to.energy_driven) - (from.energy_injected + from.energy_driven),
+            to.energy_dissipated - from.energy_dissipated, to.energy_exchanged - from.energy_exchanged};
+}
 
 // --- summary helpers -----------------------------------------------------------------------------
 
@@ -230,12 +236,8 @@ RunFile load_with_flags(const RunOptions& o) {
 
     // Where a run-control key was set, for the messages below (the run file has the rest).
     auto origin = [&](const std::string& key) {
-        for (const auto& a : o.sets) {
-            std::string k = a.substr(0, a.find('='));
-            k.erase(0, k.find_first_not_of(" \t"));
-            k.erase(k.find_last_not_of(" \t") + 1);
-            if (k == key) return "--set " + key;
-        }
+        for (const auto& a : o.sets)
+            if (assignment_key(a) == key) return "--set " + key;
         return run.path + ": key '" + key + "'";
     };
     const WorldDef resolved = resolve(run.world);
@@ -374,10 +376,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
             ++e_n;
             progress.update("equilibrating", world.time(), world.counters().collisions, -1.0);
         }
-        const Counters& c1 = world.counters();
-        detector.add({world.time(), e_sum / std::max(e_n, 1),
-                      (c1.energy_injected + c1.energy_driven) - (c0.energy_injected + c0.energy_driven),
-                      c1.energy_dissipated - c0.energy_dissipated, c1.energy_exchanged - c0.energy_exchanged});
+        detector.add(energy_flows(world.time(), e_sum / std::max(e_n, 1), c0, world.counters()));
         if (detector.steady() && world.time() >= run.steady.min_time) {
             start_reason = "steady";
             break;
@@ -598,13 +597,9 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         summary["P_yy_flatness"] = num(fl.max_rel_dev);
     }
     {
-        // Walls and driving over the averaging window, from the engine's counters (the profiles see
-        // only the walls).
-        const Counters& c = world.counters();
-        summary["energy_balance_residual"] =
-            num(obs::energy_balance((c.energy_injected + c.energy_driven) - (c_avg0.energy_injected + c_avg0.energy_driven),
-                                    c.energy_dissipated - c_avg0.energy_dissipated,
-                                    c.energy_exchanged - c_avg0.energy_exchanged));
+        // Walls and driving over the averaging window, from the engine's counters.
+        const obs::EnergyWindow w = energy_flows(t_end, kNaN, c_avg0, world.counters());
+        summary["energy_balance_residual"] = num(obs::energy_balance(w.injected, w.dissipated, w.exchanged));
     }
     summary["cx_bulk"] = {{"a2", num(cx.stat("P_all.a2").value)},
                           {"kurtosis", num(cx.stat("P_all.kurtosis").value)},

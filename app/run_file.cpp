@@ -618,8 +618,6 @@ std::vector<std::string> split_key(const std::string& key) {
     return out;
 }
 
-// The key of "key = value", without the spaces around it.
-std::string assignment_key(const std::string& assignment) { return trim(assignment.substr(0, assignment.find('='))); }
 
 // Applies "key=value" (spaces around key and value ignored); `label` names it in messages (the flag
 // that stands for it; empty = "--set key").
@@ -803,6 +801,8 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
 }
 
 }  // namespace
+
+std::string assignment_key(const std::string& assignment) { return trim(assignment.substr(0, assignment.find('='))); }
 
 RunFile parse_run_file(const std::string& toml_text, const std::string& name, const std::vector<std::string>& sets,
                        const LoadOptions& options) {

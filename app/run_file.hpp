@@ -120,6 +120,9 @@ struct LoadOptions {
     bool require_steady_state = false;
 };
 
+// The key of a "key = value" override, without the spaces around it.
+std::string assignment_key(const std::string& assignment);
+
 // Reads and validates a run file (which must be a regular, readable file), applying the flags of
 // `options`, then the "key=value" overrides in order. Throws UsageError with one line naming
 // file:line and key (or "--set key", or the flag as typed) for malformed TOML, unknown keys, wrong
