@@ -106,8 +106,11 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
                 omega_[ns_].add(cw);
             }
         }
-        // Slice of the folded height y' = min(y, L - y) among n over [0, L/2].
+        // Slice of the folded height y' = min(y, L - y) among n over [0, L/2]. Folding maps the top
+        // wall onto the bottom one, so v_y flips with it there: folded c_y > 0 is a disk moving
+        // away from its nearer wall, and the incoming and outgoing peaks of Fig. 6 stay apart.
         const double folded = std::min(y, ly - y);
+        const double away = ly - y < y ? -1.0 : 1.0;
         auto slice = [&](int n) {
             return static_cast<std::size_t>(std::clamp(static_cast<int>(folded / (0.5 * ly) * n), 0, n - 1));
         };
@@ -121,10 +124,10 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
         }
         {
             const std::size_t n = static_cast<std::size_t>(config_.cy_slices), i = slice(config_.cy_slices);
-            raw.cy_slice[(i * ns_ + s) * fb + b].add(v.y);
+            raw.cy_slice[(i * ns_ + s) * fb + b].add(away * v.y);
             if (ok_y) {
-                cy_slice_[s * n + i].add(cy);
-                cy_slice_[ns_ * n + i].add(cy);
+                cy_slice_[s * n + i].add(away * cy);
+                cy_slice_[ns_ * n + i].add(away * cy);
             }
         }
     }
@@ -233,8 +236,8 @@ PdfTable VelocityPdfAccumulator::cx_slices() const {
 PdfTable VelocityPdfAccumulator::cy_slices() const {
     return slice_table(
         "cy_slices", "c_y",
-        "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s), in height slices of the folded cell, y' = min(y, L - y), "
-        "bounds in units of L",
+        "P(c_y), c_y = v_y / sqrt(Ty_s(y) / m_s) counted positive away from the nearer wall, in height "
+        "slices of the folded cell, y' = min(y, L - y), bounds in units of L",
         cy_slice_, config_.cy_slices, &RawSums::cy_slice, Component::Y);
 }
 

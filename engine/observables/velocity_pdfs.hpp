@@ -28,7 +28,8 @@
 //   cx:        P(c_x) over the bulk (default 0.2 L - 0.8 L), per species and all together
 //   cx_slices: P(c_x) in height slices of the lower half cell, y folded by the up-down symmetry
 //              (y -> min(y, L - y)), slice k covering [k, k+1) * (L/2) / n_slices
-//   cy_slices: P(c_y) in the same kind of slices (Fig. 6)
+//   cy_slices: P(c_y) in the same kind of slices (Fig. 6), with v_y counted positive away from the
+//              nearer wall (flipped in the top half), so incoming and outgoing disks stay apart
 //   omega:     P(c_w) over the bulk, per species
 // Every table carries the unit Gaussian as a reference column and <c^2>, kurtosis and the Sonine a2
 // of every distribution.

@@ -91,6 +91,38 @@ TEST(VelocityPdfs, TwoPointVelocitiesGiveKnownMoments) {
     EXPECT_DOUBLE_EQ(cx.at("P_all").value[0], 0.0);
 }
 
+TEST(VelocityPdfs, FoldedCySlicesCountVyPositiveAwayFromTheNearerWall) {
+    // Fig. 6: near a vibrating wall the incoming and outgoing disks make two separate peaks. The
+    // slices fold the top half onto the bottom one, so v_y must flip with it: a disk leaving the
+    // bottom wall upwards (v_y = +2) and one leaving the top wall downwards (v_y = -2) are both
+    // outgoing, c_y = +1, and the two incoming disks are c_y = -1, not a symmetric mixture.
+    VelocityPdfConfig cfg;
+    cfg.ly = 10.0;
+    cfg.species = {SpeciesInfo{"1", 1.0, 1.0, 0.125}};
+    cfg.bins = 4;
+    cfg.range = 2.0;
+    cfg.cy_slices = 1;
+    VelocityPdfAccumulator acc(cfg);
+    acc.set_field(TemperatureField::uniform(1, 10.0, 1, 1.0, 4.0, 1.0));
+    Snapshot snap;
+    snap.ly = 10.0;
+    const double ys[] = {0.5, 9.5, 0.5, 9.5, 0.5, 9.5};
+    const double vys[] = {2.0, -2.0, 2.0, -2.0, -2.0, 2.0};  // 4 outgoing, 2 incoming
+    for (int p = 0; p < 6; ++p) {
+        snap.position.push_back({0.0, ys[p]});
+        snap.velocity.push_back({0.0, vys[p]});
+        snap.omega.push_back(0.0);
+        snap.species_of.push_back(0);
+    }
+    acc.sample(snap);
+    const PdfTable cy = acc.cy_slices();
+    const auto& P = cy.at("P_all_y0.000-0.500");
+    // Bins [-2,-1), [-1,0), [0,1), [1,2) of width 1: c = -1 in bin 1, c = +1 in bin 3.
+    EXPECT_DOUBLE_EQ(P.value[3], 4.0 / 6.0);
+    EXPECT_DOUBLE_EQ(P.value[1], 2.0 / 6.0);
+    EXPECT_DOUBLE_EQ(cy.stat("P_all_y0.000-0.500.c2").value, 1.0);
+}
+
 namespace {
 CollisionRecord pair_collision(Vec2 v12, Vec2 v12_post, double y = 0.5) {
     CollisionRecord c;
