@@ -16,11 +16,23 @@ add_custom_target(vibrogas_version
 add_library(vibrogas_app STATIC
   cli_errors.cpp
   bench_command.cpp
+  interruptible_advance.cpp
   make_world.cpp
   observable_configs.cpp
   run_file.cpp
+  run_file_checks.cpp
+  run_file_control.cpp
+  run_file_json.cpp
+  run_file_overrides.cpp
+  run_file_world.cpp
+  toml_reader.cpp
   render_command.cpp
   run_command.cpp
+  run_flags.cpp
+  run_manifest.cpp
+  run_progress.cpp
+  run_summary.cpp
+  run_times.cpp
   output_files.cpp
   stop_signal.cpp
 )

@@ -19,9 +19,7 @@ int main(int argc, char** argv) {
     try {
         cli.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        // Help and version exit 0; anything else is bad input.
-        const int code = cli.exit(e);
-        return code == 0 ? 0 : vg::app::kExitBadInput;
+        return vg::app::report_parse_error(cli, e, std::cout, std::cerr);
     } catch (const vg::app::UsageError& e) {
         vg::app::print_error(e.what());
         return vg::app::kExitBadInput;

@@ -4,28 +4,25 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <charconv>
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
-#include <numbers>
 #include <sstream>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
+#include "app/run_manifest.hpp"
+#include "app/run_progress.hpp"
+#include "app/run_summary.hpp"
+#include "app/run_times.hpp"
 #include "app/stop_signal.hpp"
-#include "app/version.hpp"
-#include "engine/observables/block_average.hpp"
-#include "engine/observables/hydro_fit.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"
 #include "engine/observables/steady_state.hpp"
@@ -36,283 +33,6 @@ namespace vg::app {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string utc_now() {
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return buf;
-}
-
-// --- progress ----------------------------------------------------------------------------------
-class Progress {
-public:
-    Progress(std::ostream* out, ProgressMode mode, bool terminal, double interval)
-        : out_(out), interval_(interval), t0_(std::chrono::steady_clock::now()), last_(t0_) {
-        if (mode == ProgressMode::Auto) mode = terminal ? ProgressMode::Bar : ProgressMode::Lines;
-        mode_ = out_ == nullptr ? ProgressMode::None : mode;
-    }
-    double elapsed() const {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    }
-    // fraction < 0: unknown (equilibration).
-    void update(const std::string& phase, double sim_time, std::uint64_t collisions, double fraction, bool force = false) {
-        if (mode_ == ProgressMode::None) return;
-        const auto now = std::chrono::steady_clock::now();
-        const double since = std::chrono::duration<double>(now - last_).count();
-        const double every = mode_ == ProgressMode::Bar ? 0.2 : interval_;
-        if (!force && since < every) return;
-        const double rate = since > 0.0 ? static_cast<double>(collisions - last_collisions_) / since : 0.0;
-        last_ = now;
-        last_collisions_ = collisions;
-        std::ostringstream line;
-        line << std::fixed;
-        if (mode_ == ProgressMode::Bar && fraction >= 0.0) {
-            const int width = 30;
-            const int filled = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * width));
-            line << '[' << std::string(static_cast<std::size_t>(filled), '#')
-                 << std::string(static_cast<std::size_t>(width - filled), '.') << "] ";
-        }
-        line << phase << " t=" << std::setprecision(1) << sim_time << " collisions=" << collisions
-             << " rate=" << std::setprecision(0) << rate << "/s";
-        if (fraction >= 0.0) {
-            line << " " << std::setprecision(0) << 100.0 * fraction << "%";
-            const double el = elapsed() - phase_start_;
-            if (fraction > 0.0) line << " ETA " << std::setprecision(0) << el * (1.0 - fraction) / fraction << "s";
-        }
-        if (mode_ == ProgressMode::Bar) {
-            *out_ << '\r' << line.str() << "\033[K" << std::flush;
-        } else {
-            *out_ << "vibrogas: " << line.str() << '\n' << std::flush;
-        }
-    }
-    void begin_phase() { phase_start_ = elapsed(); }
-    void finish() {
-        if (mode_ == ProgressMode::Bar) *out_ << '\n' << std::flush;
-    }
-
-private:
-    std::ostream* out_;
-    ProgressMode mode_ = ProgressMode::None;
-    double interval_;
-    std::chrono::steady_clock::time_point t0_, last_;
-    std::uint64_t last_collisions_ = 0;
-    double phase_start_ = 0.0;
-};
-
-// --- derived settings ----------------------------------------------------------------------------
-
-// Mean free time estimate of the start: lambda = 1 / (2 sqrt 2 rho sigma) (paper (C7), d = 2) over
-// the speed scale of the driving (v0 of a sawtooth wall, sqrt(T0) of a thermal one, the peak speed
-// 2 pi f A of a sinusoidal one).
-double mean_free_time(const WorldDef& r) {
-    double n = 0.0, sig = 0.0;
-    for (const auto& s : r.species) {
-        n += static_cast<double>(s.count);
-        sig += static_cast<double>(s.count) * s.diameter;
-    }
-    const double rho = n / (r.lx * r.ly);
-    const double lambda = 1.0 / (2.0 * std::numbers::sqrt2 * rho * (sig / n));
-    double v = std::sqrt(r.initial.temperature);
-    for (const WallDef* w : {&r.bottom, &r.top}) {
-        if (w->kind == WallKind::Sawtooth) v = std::max(v, w->velocity);
-        if (w->kind == WallKind::Thermal) v = std::max(v, std::sqrt(w->temperature));
-        if (w->kind == WallKind::Sinusoidal) v = std::max(v, 2.0 * std::numbers::pi * w->frequency * w->amplitude);
-    }
-    return lambda / v;
-}
-
-// The run-control times a run file leaves at 0: a sample every quarter of a mean free time, windows
-// of 50 of them, equilibration capped at 50 windows.
-struct RunTimes {
-    double tau, sample_interval, window, max_time;
-};
-RunTimes run_times(const RunFile& run, const WorldDef& resolved) {
-    RunTimes t{};
-    t.tau = mean_free_time(resolved);
-    t.sample_interval = run.average.sample_interval > 0.0 ? run.average.sample_interval : 0.25 * t.tau;
-    t.window = run.steady.window_time > 0.0 ? run.steady.window_time : 50.0 * t.tau;
-    t.max_time = run.steady.max_time > 0.0 ? run.steady.max_time : 50.0 * t.window;
-    return t;
-}
-
-// The energy flows between two counter readings: net input from walls and driving, dissipation,
-// and the gross exchange that scales their balance (steady_state.hpp).
-obs::EnergyWindow energy_flows(double t_end, double mean_energy, const Counters& from, const Counters& to) {
-    return {t_end, mean_energy, (to.energy_injected + to.energy_driven) - (from.energy_injected + from.energy_driven),
-            to.energy_dissipated - from.energy_dissipated, to.energy_exchanged - from.energy_exchanged};
-}
-
-// --- summary helpers -----------------------------------------------------------------------------
-
-struct Flatness {
-    double mean = kNaN, max_rel_dev = kNaN;
-    int bins = 0;
-};
-
-// Max relative deviation of column `c` from its mean over slices with centre in [lo, hi] L.
-Flatness flatness(const obs::Profiles& p, const std::string& c, std::pair<double, double> window) {
-    Flatness f;
-    const auto& v = p.at(c).value;
-    std::vector<double> sel;
-    for (std::size_t b = 0; b < p.y.size(); ++b) {
-        const double u = p.y[b] / p.ly;
-        if (u >= window.first && u <= window.second && std::isfinite(v[b])) sel.push_back(v[b]);
-    }
-    f.bins = static_cast<int>(sel.size());
-    if (sel.empty()) return f;
-    f.mean = obs::mean_of(sel);
-    f.max_rel_dev = 0.0;
-    for (double x : sel) f.max_rel_dev = std::max(f.max_rel_dev, std::abs(x - f.mean) / std::abs(f.mean));
-    return f;
-}
-
-// Max relative deviation of column a from column b over the window.
-double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::string& b, std::pair<double, double> window) {
-    const auto& va = p.at(a).value;
-    const auto& vb = p.at(b).value;
-    double m = 0.0;
-    bool any = false;
-    for (std::size_t k = 0; k < p.y.size(); ++k) {
-        const double u = p.y[k] / p.ly;
-        const double x = va[k], y = vb[k];
-        if (u < window.first || u > window.second || !std::isfinite(x) || !std::isfinite(y) || y == 0.0) continue;
-        m = std::max(m, std::abs(x - y) / std::abs(y));
-        any = true;
-    }
-    return any ? m : kNaN;
-}
-
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json scalar_json(const obs::Scalar& s) {
-    return {{"value", num(s.value)}, {"error", num(s.error)}};
-}
-
-nlohmann::json counters_json(const Counters& c) {
-    return {{"events", c.events},
-            {"stale_events", c.stale_events},
-            {"collisions", c.collisions},
-            {"wall_hits", c.wall_hits},
-            {"cell_crossings", c.cell_crossings},
-            {"kicks", c.kicks},
-            {"tc_elastic", c.tc_elastic},
-            {"energy_injected", c.energy_injected},
-            {"energy_driven", c.energy_driven},
-            {"energy_dissipated", c.energy_dissipated},
-            {"energy_exchanged", c.energy_exchanged},
-            {"wall_impulse_y", {c.wall_impulse_y[0], c.wall_impulse_y[1]}},
-            {"virial", c.virial}};
-}
-
-}  // namespace
-
-RunFile load_with_flags(const RunOptions& o) {
-    // Shortest text that reads back as the same double, kept a TOML float ("1" -> "1.0").
-    auto num = [](double v) {
-        char buf[32];
-        std::string t(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-        if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-        return t;
-    };
-    LoadOptions lo;
-    auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
-        lo.flags.push_back({name + " " + value, std::move(sets)});
-    };
-    if (o.seed) flag("--seed", std::to_string(*o.seed), {"seed=" + std::to_string(*o.seed)});
-    if (o.eta0) flag("--eta0", num(*o.eta0), {"box.eta0=" + num(*o.eta0), "box.lx=0.0", "box.ly=0.0"});
-    if (o.alpha) flag("--alpha", num(*o.alpha), {"restitution.alpha=" + num(*o.alpha)});
-    if (o.average_time) {
-        flag("--average-time", num(*o.average_time),
-             {"average.time=" + num(*o.average_time), "average.collisions=0"});
-    }
-    if (o.bins) flag("--bins", std::to_string(*o.bins), {"observables.bins=" + std::to_string(*o.bins)});
-    lo.n_total = o.n;  // scales the run file's composition (see LoadOptions)
-    lo.require_steady_state = true;
-    RunFile run = load_run_file(o.run_file, o.sets, lo);
-    if (!o.out.empty()) run.output.dir = o.out;
-
-    // Where a run-control key was set, for the messages below (the run file has the rest).
-    auto origin = [&](const std::string& key) {
-        for (const auto& a : o.sets)
-            if (assignment_key(a) == key) return "--set " + key;
-        return run.path + ": key '" + key + "'";
-    };
-    const WorldDef resolved = resolve(run.world);
-    std::size_t n = 0;
-    for (const auto& sp : resolved.species) n += sp.count;
-    if (run.average.time == 0.0 && n < 2) {
-        throw UsageError(origin("average.collisions") + ": averaging by pair collisions needs at least 2 disks (N = " +
-                         std::to_string(n) + " has none); average by time (average.time > 0) instead");
-    }
-    // The sample interval and the equilibration window must advance the clock and keep the number of
-    // steps finite: at time t a double resolves steps of about 2e-16 t, so t + dt == t for dt = 1e-14
-    // at t ~ 100 and the loops never end. At least 1e-8 of the longest time the run reaches
-    // (equilibration cap + one window + averaging time) is 10^7 rounding steps of the clock and at
-    // most 10^8 samples or windows. The derived values (a quarter and 50 mean free times) are
-    // proportionate to the collisions and not checked.
-    const RunTimes times = run_times(run, resolved);
-    const double tau = times.tau;
-    const double length = times.max_time + times.window + run.average.time;
-    const double least = 1e-8 * length;
-    auto require_step = [&](const char* key, double value, double derived, const char* derived_as) {
-        if (value == 0.0 || value >= least) return;
-        std::ostringstream m;
-        m << origin(key) << ": " << value << " is too small for a run reaching t = " << std::setprecision(3) << length
-          << " (at most 1e8 steps, and the clock must advance); give at least " << least << ", or 0 for "
-          << derived_as << " (" << derived << ")";
-        throw UsageError(m.str());
-    };
-    require_step("average.sample_interval", run.average.sample_interval, 0.25 * tau, "a quarter of the mean free time");
-    require_step("steady.window_time", run.steady.window_time, 50.0 * tau, "50 mean free times");
-    return run;
-}
-
-namespace {
-
-// run.json says "running" from the start; a run that then fails says so there, with the reason,
-// instead of looking as if it were still going (it is the only file a failed run writes).
-void mark_failed(const std::string& out_dir, const std::string& reason) {
-    const std::filesystem::path path = std::filesystem::path(out_dir) / "run.json";
-    nlohmann::json manifest;
-    try {
-        std::ifstream in(path);
-        manifest = nlohmann::json::parse(in);
-    } catch (const std::exception&) {
-        return;  // not written yet (the run failed before starting): nothing to correct
-    }
-    if (manifest.value("status", "") != "running") return;  // an earlier run's manifest
-    manifest["status"] = "failed";
-    manifest["complete"] = false;
-    manifest["error"] = reason;
-    manifest["finished_utc"] = utc_now();
-    manifest["note"] = "this run wrote no results: summary.json, profiles.csv and distributions/ in this "
-                       "folder, if any, are from an earlier run";
-    try {
-        write_json(path.string(), manifest);
-    } catch (const std::exception&) {
-        // The original error is the one to report.
-    }
-}
-
-RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-                     bool progress_is_terminal);
-
-}  // namespace
-
-RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-                       bool progress_is_terminal) {
-    try {
-        return run_steps(run, out_dir, progress_out, progress_is_terminal);
-    } catch (const std::exception& e) {
-        mark_failed(out_dir, e.what());
-        throw;
-    }
-}
-
-namespace {
 
 RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
                      bool progress_is_terminal) {
@@ -325,35 +45,19 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     World world = make_world(run.world);
     const WorldDef& resolved = world.definition();
     Snapshot snap = world.snapshot();
-    const double lx = world.lx(), ly = world.ly();
 
     const RunTimes times = run_times(run, resolved);
     const double tau = times.tau, dt = times.sample_interval, window = times.window, max_time = times.max_time;
 
-    nlohmann::json manifest;
-    manifest["program"] = "vibrogas";
-    manifest["version"] = kVersion;
-    manifest["git_revision"] = kGitRevision;
-    manifest["run_file"] = run.path;
-    manifest["parameters"] = to_json(run);
-    manifest["seed"] = resolved.seed;
-    {
-        nlohmann::json sp = nlohmann::json::array();
-        for (const auto& s : resolved.species)
-            sp.push_back({{"name", s.name}, {"count", s.count}, {"mass", s.mass}, {"diameter", s.diameter},
-                          {"inertia_factor", s.inertia_factor}});
-        manifest["resolved"] = {{"lx", lx}, {"ly", ly}, {"n", world.size()}, {"species", sp},
-                                {"alpha", resolved.alpha}, {"alpha_t", resolved.alpha_t},
-                                {"eta0", packing_fraction(resolved)}};
-    }
-    manifest["derived"] = {{"mean_free_time_estimate", tau}, {"sample_interval", dt}, {"window_time", window},
-                           {"max_equilibration_time", max_time}};
-    manifest["started_utc"] = started;
-    manifest["complete"] = false;
-    manifest["status"] = "running";
+    nlohmann::json manifest = manifest_at_start(run, world, times, started);
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
 
     auto stopped = [&signals] { return signals.requested(); };
+    // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second
+    // at any N; the first piece is meant to hold about 1% of kEventsPerPiece (a guess from the
+    // estimated collision rate N / 2 tau, which a clustered gas exceeds many times).
+    InterruptibleAdvance advance(stopped, 0.01 * InterruptibleAdvance::kEventsPerPiece * 2.0 * tau /
+                                              static_cast<double>(std::max<std::size_t>(world.size(), 1)));
 
     // --- 1. equilibration ----------------------------------------------------------------------
     const obs::ProfileConfig pcfg = profile_config(run, world, snap);
@@ -369,7 +73,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         int e_n = 0;
         const double t_end = t0 + window;
         while (world.time() < t_end && !stopped()) {
-            world.advance_to(std::min(world.time() + dt, t_end));
+            if (!advance.to(world, std::min(world.time() + dt, t_end))) break;
             world.fill_snapshot(snap);
             reference.sample(snap);
             e_sum += world.kinetic_energy();
@@ -385,22 +89,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     }
     const double t_avg0 = world.time();
     const Counters c_avg0 = world.counters();
-    {
-        nlohmann::json windows = nlohmann::json::array();
-        for (const auto& w : detector.history())
-            windows.push_back({{"t_end", w.t_end}, {"mean_energy", w.mean_energy}, {"injected", w.injected},
-                               {"dissipated", w.dissipated}, {"exchanged", w.exchanged}});
-        manifest["steady_state"] = {
-            {"criterion", "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
-                          "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
-                          "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
-                          "change| over wall hits and kicks)"},
-            {"reached", start_reason == "steady"},
-            {"averaging_began_at_time", t_avg0},
-            {"averaging_began_at_collisions", c_avg0.collisions},
-            {"reason", stopped() ? "interrupted" : start_reason},
-            {"windows", windows}};
-    }
+    manifest["steady_state"] = steady_state_json(detector, stopped() ? "interrupted" : start_reason,
+                                                 start_reason == "steady", t_avg0, c_avg0.collisions);
 
     // --- 2. averaging ----------------------------------------------------------------------------
     obs::ProfileAccumulator profiles(pcfg);
@@ -451,7 +141,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
                                      ": the sample interval " + std::to_string(dt) +
                                      " no longer advances the clock; raise average.sample_interval");
         }
-        world.advance_to(t_next);
+        if (!advance.to(world, t_next)) break;  // stopped between two sampling times
         if (!by_time) {
             if (world.counters().collisions != last_collisions) {
                 last_collisions = world.counters().collisions;
@@ -496,30 +186,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     // The velocity moments are rescaled by the field in effect when the tables are made: the final
     // profile of the whole averaging window (the histograms keep the running field they were binned with).
     velocities.set_field(obs::temperature_field(prof));
-    const auto regions = profiles.regions(t_end);
-    const std::size_t ns = pcfg.species.size();
-
-    std::vector<std::string> notes = {
-        std::string("vibrogas ") + kVersion + " (" + kGitRevision + ") profiles, run file " + run.path,
-        "time averages over " + std::to_string(prof.samples) + " samples (every " + std::to_string(dt) +
-            " time units) and " + std::to_string(prof.duration) + " time units, in " +
-            std::to_string(prof.y.size()) + " slices of height dy = " + std::to_string(prof.dy) + " (L = " +
-            std::to_string(ly) + ")",
-        "y: slice centre; rho: number density; eta: packing fraction (pi/4 sum rho_s sigma_s^2); T = (Tx + Ty)/2 "
-        "with Ti = <m v_i^2>; Tr = <I w^2>; A = (Ty - Tx)/(2T); u_y: mean vertical velocity (0 in a steady state)",
-        "P_ideal = sum rho_s T_s; P_eos: eq. (4) with chi_ij of Jenkins-Mancini (= eq. (7) with Henderson chi for one "
-        "species); P_virial2: eq. (4) with chi = 1; P_eq11: eq. (11) as printed (two species); P_yy_*: the same with "
-        "Ty_s in place of T_s (yy component)",
-        "P_yy_measured = P_yy_kinetic (sum m v_y^2 / slice area) + P_yy_collisional (Irving-Kirkwood momentum flux of "
-        "pair collisions and wall contacts, averaged over the slice); P_xx_measured, P_xy_measured likewise",
-        "per species columns end in _<name>; gamma = T_2/T_1, gamma_x, gamma_y, gamma_r = Tr_2/Tr_1 (two species)",
-        "<col>_err: standard error of the mean from " + std::to_string(prof.blocks) +
-            " block averages (nan with fewer than two blocks)",
-        "mid-cell values (summary.json) pool the particles of " + std::to_string(run.observables.mid_cell.first) +
-            " L to " + std::to_string(run.observables.mid_cell.second) + " L",
-    };
-    if (!outcome.complete) notes.push_back("INCOMPLETE: the run was interrupted; averages so far");
-    write_file_atomic((fs::path(out_dir) / "profiles.csv").string(), profiles_csv(prof, notes));
+    write_file_atomic((fs::path(out_dir) / "profiles.csv").string(),
+                      profiles_csv(prof, profiles_notes(run, prof, dt, outcome.complete)));
 
     const fs::path dist = fs::path(out_dir) / "distributions";
     fs::create_directories(dist);
@@ -530,99 +198,14 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         write_file_atomic((dist / (t.name + ".csv")).string(), pdf_csv(t));
     }
 
-    // Summary scalars.
-    nlohmann::json summary;
-    summary["complete"] = outcome.complete;
-    for (const auto& r : regions) {
-        nlohmann::json j;
-        j["range"] = {r.lo, r.hi};
-        for (const auto& v : r.values) j[v.name] = scalar_json(v);
-        summary[r.name] = j;
-    }
-    const auto& mid = regions.front();
-    summary["anisotropy_plateau"] = scalar_json(mid.at("A"));
-    if (ns == 2) {
-        for (const char* k : {"gamma", "gamma_x", "gamma_y", "gamma_r"}) summary[k] = scalar_json(mid.at(k));
-    }
-    {
-        std::vector<double> u;
-        for (double y : prof.y) u.push_back(y / ly);
-        const auto fit = obs::fit_eq8(u, prof.at("T").value, prof.at("T").error, run.observables.fit_window.first,
-                                      run.observables.fit_window.second);
-        summary["eq8_fit"] = {{"window", {run.observables.fit_window.first, run.observables.fit_window.second}},
-                              {"xi_m", num(fit.xi_m)},
-                              {"xi_m_error", num(fit.xi_m_error)},
-                              {"T0", num(fit.t0)},
-                              {"T0_error", num(fit.t0_error)},
-                              {"rms_residual", num(fit.rms_residual)},
-                              {"max_abs_residual", num(fit.max_abs_residual)},
-                              {"points", fit.points},
-                              {"residuals", fit.residual}};
-        summary["xi_m"] = num(fit.xi_m);
-        if (ns == 2) {
-            for (const auto& name : prof.species_names) {
-                const auto f = obs::fit_eq8(u, prof.at("T_" + name).value, prof.at("T_" + name).error,
-                                            run.observables.fit_window.first, run.observables.fit_window.second);
-                summary["eq8_fit"]["species_" + name] = {{"xi_m", num(f.xi_m)}, {"T0", num(f.t0)},
-                                                         {"rms_residual", num(f.rms_residual)}};
-            }
-        }
-    }
-    {
-        const auto tail = restitution.tail_fit();
-        summary["alpha1d"] = {{"tail_exponent", num(tail.exponent)},
-                              {"tail_exponent_error", num(tail.exponent_error)},
-                              {"tail_range", {run.observables.tail_range.first, run.observables.tail_range.second}},
-                              {"fraction_above_1", num(restitution.fraction_above_one())},
-                              {"collisions", restitution.collisions()}};
-        summary["alpha1d_tail_exponent"] = num(tail.exponent);
-    }
-    {
-        const auto fl = flatness(prof, "P_yy_measured", run.observables.flatness);
-        const auto pb = profiles.wall_pressure(0, t_end), pt = profiles.wall_pressure(1, t_end);
-        const bool walls = !is_periodic_y(resolved);  // a periodic box has no wall force to report
-        summary["P_yy"] = {
-            {"window", {run.observables.flatness.first, run.observables.flatness.second}},
-            {"measured_mean", num(fl.mean)},
-            {"flatness", num(fl.max_rel_dev)},
-            {"wall_bottom", walls ? scalar_json(pb) : nlohmann::json(nullptr)},
-            {"wall_top", walls ? scalar_json(pt) : nlohmann::json(nullptr)},
-            {"measured_vs_wall_bottom", walls ? num(fl.mean / pb.value - 1.0) : nlohmann::json(nullptr)},
-            {"measured_vs_wall_top", walls ? num(fl.mean / pt.value - 1.0) : nlohmann::json(nullptr)},
-            {"eos_yy_max_rel_dev", num(max_rel_diff(prof, "P_yy_eos", "P_yy_measured", run.observables.flatness))},
-            {"virial2_yy_max_rel_dev",
-             num(max_rel_diff(prof, "P_yy_virial2", "P_yy_measured", run.observables.flatness))},
-            {"ideal_yy_max_rel_dev", num(max_rel_diff(prof, "P_yy_ideal", "P_yy_measured", run.observables.flatness))},
-            {"eos_T_max_rel_dev", num(max_rel_diff(prof, "P_eos", "P_yy_measured", run.observables.flatness))}};
-        summary["P_yy_flatness"] = num(fl.max_rel_dev);
-    }
-    {
-        // Walls and driving over the averaging window, from the engine's counters.
-        const obs::EnergyWindow w = energy_flows(t_end, kNaN, c_avg0, world.counters());
-        summary["energy_balance_residual"] = num(obs::energy_balance(w.injected, w.dissipated, w.exchanged));
-    }
-    summary["cx_bulk"] = {{"a2", num(cx.stat("P_all.a2").value)},
-                          {"kurtosis", num(cx.stat("P_all.kurtosis").value)},
-                          {"c2", num(cx.stat("P_all.c2").value)}};
+    const RunAverages averages{profiles, prof, t_end, restitution, cx,
+                               energy_flows(t_end, kNaN, c_avg0, world.counters()),
+                               !is_periodic_y(resolved)};
+    const nlohmann::json summary = summary_json(run, averages, outcome.complete);
     write_json((fs::path(out_dir) / "summary.json").string(), summary);
 
-    const Counters& c = world.counters();
-    const double wall_s = progress.elapsed();
-    manifest["counters"] = counters_json(c);
-    manifest["averaging"] = {{"began_at_time", t_avg0},
-                             {"ended_at_time", t_end},
-                             {"time", t_end - t_avg0},
-                             {"collisions", c.collisions - c_avg0.collisions},
-                             {"samples", prof.samples},
-                             {"blocks", prof.blocks}};
-    manifest["wall_seconds"] = wall_s;
-    manifest["collisions_per_second"] = wall_s > 0.0 ? static_cast<double>(c.collisions) / wall_s : 0.0;
-    manifest["events_per_collision"] =
-        c.collisions > 0 ? static_cast<double>(c.events) / static_cast<double>(c.collisions) : 0.0;
-    manifest["finished_utc"] = utc_now();
-    manifest["complete"] = outcome.complete;
-    manifest["status"] = outcome.complete ? "complete" : "interrupted";
-    if (!outcome.complete) manifest["signal"] = outcome.signal;
+    finish_manifest(manifest, world.counters(), c_avg0, t_avg0, t_end, prof, progress.elapsed(), outcome.complete,
+                    outcome.signal);
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
     outcome.manifest = manifest;
     outcome.summary = summary;
@@ -630,6 +213,16 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
 }
 
 }  // namespace
+
+RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
+                       bool progress_is_terminal) {
+    try {
+        return run_steps(run, out_dir, progress_out, progress_is_terminal);
+    } catch (const std::exception& e) {
+        mark_failed(out_dir, e.what());
+        throw;
+    }
+}
 
 namespace {
 

@@ -7,8 +7,9 @@
 //   3. average for `average.time` (or `average.collisions`), sampling every `sample_interval`,
 //      in `average.blocks` blocks (error bars);
 //   4. write run.json, profiles.csv, distributions/*.csv and summary.json into the output folder.
-// SIGINT / SIGTERM stop the run at the next sampling tick; the averages so far are written with
-// "complete": false and the exit status is 128 + signal.
+// SIGINT / SIGTERM stop the run within a fraction of a second at any N (the clock is advanced in
+// pieces of about 200,000 events, app/interruptible_advance.hpp, even inside one sample interval);
+// the averages so far are written with "complete": false and the exit status is 128 + signal.
 
 #include <iosfwd>
 #include <optional>

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "engine/kernels/pair_time.hpp"
 #include "engine/kernels/wall_law.hpp"
@@ -216,6 +217,19 @@ void predict(WorldState& s, std::uint32_t i) {
     schedule(s, i, own, best);
 }
 
+// What can stop a collapse, measured on 1000 disks at eta = 0.1-0.6 (tests/engine/collapse_test.cpp):
+// the TC model keeps alpha = 0.05-0.3 running, but not alpha = 0, whatever tc (1e-4 to 0.1): a
+// perfectly inelastic pair leaves its collision with no normal relative velocity and meets again at
+// once, elastic or not. Nothing is suggested that is already on.
+std::string collapse_advice(double pair_alpha, double tc) {
+    const std::string enable_tc = tc > 0.0 ? "" : " and enable the TC model (engine.tc > 0)";
+    if (pair_alpha == 0.0)
+        return "this pair has alpha = 0: perfectly inelastic disks stick and meet again at once, which the TC "
+               "model does not prevent; raise alpha above 0" + enable_tc;
+    if (tc > 0.0) return "lower the density or the inelasticity (the TC model is on)";
+    return "lower the density or the inelasticity, or enable the TC model (engine.tc > 0)";
+}
+
 // Inelastic collapse (infinitely many collisions in a finite time) shows as a disk colliding
 // again and again with almost no time in between; it never ends by itself, so stop with a message.
 void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
@@ -226,10 +240,10 @@ void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
             std::ostringstream os;
             os.precision(10);
             const Particle& a = s.p[k];
+            const Particle& partner = s.p[k == i ? j : i];
             os << "inelastic collapse at t = " << s.now << ": disk " << a.id << " near (" << a.r.x << ", " << a.r.y
-               << ") collided " << s.streak[k] << " times within " << o.collapse_dt
-               << " of each other (last partner " << s.p[k == i ? j : i].id
-               << "); lower the density or the inelasticity, or enable the TC model (engine.tc > 0)";
+               << ") collided " << s.streak[k] << " times within " << o.collapse_dt << " of each other (last partner "
+               << partner.id << "); " << collapse_advice(s.pair(a.species, partner.species).law.alpha, o.tc);
             throw EngineError(os.str());
         }
         s.streak[k] = 0;

@@ -108,7 +108,39 @@ std::vector<std::size_t> resolve_counts(const WorldDef& def) {
     return counts;
 }
 
+bool nearly(double x, double target) { return std::abs(x - target) <= 1e-9 * target; }
+
 }  // namespace
+
+std::optional<DefinitionError> check_fractions(const WorldDef& def) {
+    std::size_t fixed = 0, last = 0;
+    double fsum = 0.0;
+    bool by_fraction = false;
+    for (std::size_t i = 0; i < def.species.size(); ++i) {
+        if (def.species[i].count) {
+            fixed += def.species[i].count;
+        } else {
+            fsum += def.species[i].fraction;
+            last = i;
+            by_fraction = true;
+        }
+    }
+    // With no disk left for them the species given by fraction are refused by count (check()).
+    if (!by_fraction || def.n_total <= fixed || nearly(fsum, 1.0)) return std::nullopt;
+    const double left = static_cast<double>(def.n_total - fixed) / static_cast<double>(def.n_total);
+    if (fixed == 0)
+        return DefinitionError{species_key(last, "fraction"),
+                               "the number fractions of the species add up to " + fmt(fsum) +
+                                   ", not 1; change them so they do (they are shares of n_total = " +
+                                   std::to_string(def.n_total) + ")"};
+    if (nearly(fsum, left)) return std::nullopt;
+    return DefinitionError{species_key(last, "fraction"),
+                           "the number fractions of the species given by fraction add up to " + fmt(fsum) +
+                               "; beside the " + std::to_string(fixed) + " disks given by count, of n_total = " +
+                               std::to_string(def.n_total) + ", make them add up to " + fmt(left) +
+                               " (fractions of n_total) or 1 (shares of the " + std::to_string(def.n_total - fixed) +
+                               " disks the counts leave)"};
+}
 
 std::optional<DefinitionError> check(const WorldDef& def) {
     const std::size_t ns = def.species.size();
@@ -129,6 +161,7 @@ std::optional<DefinitionError> check(const WorldDef& def) {
                                    "give a count >= 1 or a number fraction in (0, 1] with n_total"};
         max_d = std::max(max_d, s.diameter);
     }
+    if (auto e = check_fractions(def)) return e;
     const auto counts = resolve_counts(def);
     std::size_t n = 0;
     for (auto c : counts) n += c;

@@ -136,6 +136,13 @@ struct DefinitionError {
 // Returns the first problem found, or nothing when the definition can build a World.
 std::optional<DefinitionError> check(const WorldDef& def);
 
+// The number fractions of the species given by fraction (count 0) must add up: to 1, or, beside
+// species given by count, to the share of n_total the counts leave ((n_total - counts) / n_total,
+// each fraction being of n_total); 1 there reads as shares of what the counts leave. Both readings
+// resolve to the same counts; any other sum was renormalised without a word. Relative tolerance 1e-9.
+// Part of check(); apart for callers that rescale the composition before checking it.
+std::optional<DefinitionError> check_fractions(const WorldDef& def);
+
 // A copy with every derived value filled in: counts per species, full matrices, lx and ly.
 // Precondition: check(def) found nothing.
 WorldDef resolve(const WorldDef& def);

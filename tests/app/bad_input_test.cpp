@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <future>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -222,3 +223,62 @@ progress = "none"
 }
 
 }  // namespace
+
+// Rule: a flag CLI11 refuses (unknown, malformed, out of range, missing) is one line on stderr,
+// "vibrogas: error: ...", pointing at the subcommand's help, and exit 2, for every subcommand;
+// CLI11's exit() printed a second line, "Run with --help for more information.".
+TEST(BadInput, BadFlagsGiveOneLineAndExitTwoForEverySubcommand) {
+    struct Printed {
+        int code = -1;
+        std::string out, err;
+    };
+    auto parse = [](std::vector<std::string> args) {
+        CLI::App cli;
+        cli.require_subcommand(1);
+        int code = 0;
+        vg::app::add_bench_command(cli, code);
+        vg::app::add_render_command(cli, code);
+        vg::app::add_run_command(cli, code);
+        args.insert(args.begin(), "vibrogas");
+        std::vector<const char*> argv;
+        for (const auto& a : args) argv.push_back(a.c_str());
+        Printed p;
+        std::ostringstream out, err;
+        try {
+            cli.parse(static_cast<int>(argv.size()), argv.data());
+        } catch (const CLI::ParseError& e) {
+            p.code = vg::app::report_parse_error(cli, e, out, err);
+        }
+        p.out = out.str();
+        p.err = err.str();
+        return p;
+    };
+    struct Case {
+        std::vector<std::string> args;
+        std::string help;
+    };
+    for (const Case& c : std::vector<Case>{{{"run", "assets/presets/default.toml", "--bogus"}, "vibrogas run --help"},
+                                           {{"run"}, "vibrogas run --help"},
+                                           {{"run", "assets/presets/default.toml", "--n", "0"}, "vibrogas run --help"},
+                                           {{"render", "assets/presets/default.toml", "--bogus"}, "vibrogas render --help"},
+                                           {{"render", "assets/presets/default.toml", "--fps"}, "vibrogas render --help"},
+                                           {{"bench", "--bogus"}, "vibrogas bench --help"},
+                                           {{"bench", "--collisions", "many"}, "vibrogas bench --help"},
+                                           {{}, "vibrogas --help"}}) {
+        std::string label;
+        for (const auto& a : c.args) label += a + " ";
+        SCOPED_TRACE(label);
+        const Printed p = parse(c.args);
+        EXPECT_EQ(p.code, vg::app::kExitBadInput);
+        EXPECT_EQ(p.err.rfind("vibrogas: error: ", 0), 0u) << p.err;
+        EXPECT_EQ(p.err.find('\n'), p.err.size() - 1) << "one line: " << p.err;
+        EXPECT_EQ(p.err.find("Run with --help"), std::string::npos) << p.err;
+        EXPECT_NE(p.err.find(c.help), std::string::npos) << p.err;
+        EXPECT_EQ(p.out, "");
+    }
+    // Help still goes to stdout through CLI11, with exit 0.
+    const Printed help = parse({"run", "--help"});
+    EXPECT_EQ(help.code, 0);
+    EXPECT_NE(help.out.find("--average-time"), std::string::npos);
+    EXPECT_EQ(help.err, "");
+}

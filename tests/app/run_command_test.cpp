@@ -264,3 +264,30 @@ TEST(RunCommand, SigtermStopsTheRunAndWritesIncompleteAverages) {
     EXPECT_EQ(manifest["status"].get<std::string>(), "interrupted");
     EXPECT_TRUE(fs::is_regular_file(out / "profiles.csv"));
 }
+
+// One sample interval used to be one World::advance_to, so a stop waited for it to end: 15-45 s in
+// a big or clustered gas. Here one interval is the whole averaging (about 10 s of events); the stop
+// must still take effect within about a second and write the averages so far.
+TEST(RunCommand, SigtermTakesEffectWithinASecondWhenOneSampleIntervalIsLong) {
+    const fs::path out = fresh_dir("run_interrupted_long_interval");
+    RunFile run = small_run();
+    run.average.time = 3e5;  // about 10^7 collisions
+    run.average.sample_interval = 3e5;
+    RunOutcome r;
+    std::thread worker([&] { r = execute_run(run, out.string(), nullptr, false); });
+    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // equilibration takes about 30 ms
+    const auto t0 = std::chrono::steady_clock::now();
+    std::raise(SIGTERM);
+    worker.join();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(seconds, 1.0);
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.signal, SIGTERM);
+    const auto manifest = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_FALSE(manifest["complete"].get<bool>());
+    EXPECT_EQ(manifest["status"].get<std::string>(), "interrupted");
+    EXPECT_LT(manifest["averaging"]["time"].get<double>(), 3e5) << "stopped between two sampling times";
+    EXPECT_TRUE(fs::is_regular_file(out / "profiles.csv"));
+    EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
+}

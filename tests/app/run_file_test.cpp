@@ -399,3 +399,34 @@ TEST(RunFile, RunRefusesAGasWithASourceOfEnergyAndNoSink) {
     EXPECT_EQ(error_with("[restitution]\nalpha = 0.99\n", for_run()), "");
     EXPECT_EQ(error_with("", for_run()), "") << "the default gas (alpha = 0.9) has a steady state";
 }
+
+// Number fractions that do not add up were renormalised without a word (0.5 + 0.3 became 5/8 and
+// 3/8). Refused with the sum and what to change, --n included (it rescales after reading); beside
+// counts, the fractions may be of n (adding up to what the counts leave) or shares of the rest (1).
+TEST(RunFile, FractionsThatDoNotAddUpAreRefusedWithTheirSum) {
+    const std::string two = "[particles]\nn = 200\n[[species]]\nfraction = 0.5\n[[species]]\nfraction = 0.3\n";
+    const std::string e = error_of(two);
+    EXPECT_TRUE(mentions(e, "test.toml:6: key 'species[1].fraction'"));
+    EXPECT_TRUE(mentions(e, "add up to 0.8"));
+    EXPECT_TRUE(mentions(e, "not 1"));
+    vg::app::LoadOptions scaled;
+    scaled.n_total = 1000;
+    EXPECT_TRUE(mentions(error_with(two, scaled), "add up to 0.8"));
+    EXPECT_TRUE(mentions(error_of("[[species]]\nfraction = 0.4\n"), "add up to 0.4"));
+    // Within the tolerance: thirds as decimals.
+    EXPECT_EQ(counts(parse_run_file("[particles]\nn = 300\n[[species]]\nfraction = 0.3333333333333\n"
+                                    "[[species]]\nfraction = 0.6666666666667\n",
+                                    "t.toml", {})
+                         .world),
+              (std::vector<std::size_t>{100, 200}));
+    // Beside a count: of n (0.25 + 0.25 of 200 beside 100), or shares of the 100 left (0.5 + 0.5).
+    const std::string a100 = "[particles]\nn = 200\n[[species]]\ncount = 100\n";
+    for (const char* f : {"0.25", "0.5"}) {
+        const auto run = parse_run_file(a100 + "[[species]]\nfraction = " + f + "\n[[species]]\nfraction = " + f + "\n",
+                                        "t.toml", {});
+        EXPECT_EQ(counts(run.world), (std::vector<std::size_t>{100, 50, 50})) << f;
+    }
+    const std::string mixed = error_of(a100 + "[[species]]\nfraction = 0.3\n");
+    EXPECT_TRUE(mentions(mixed, "add up to 0.3"));
+    EXPECT_TRUE(mentions(mixed, "make them add up to 0.5 (fractions of n_total) or 1"));
+}

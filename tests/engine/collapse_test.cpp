@@ -1,20 +1,33 @@
 // Inelastic collapse: detected and reported instead of spinning forever; the TC model avoids it.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "engine/world.hpp"
 
 namespace {
 
-vg::WorldDef collapsing_gas(double tc) {
+vg::WorldDef collapsing_gas(double tc, double alpha = 0.3) {
     vg::WorldDef d;
     d.species[0].count = 1000;
     d.eta0 = 0.6;
-    d.alpha_all = 0.3;
+    d.alpha_all = alpha;
     d.seed = 71;
     d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
     d.initial.placement = vg::Placement::Lattice;
     d.engine.tc = tc;
     return d;
+}
+
+// The message of the collapse error, or "" if the gas ran `collisions` collisions.
+std::string collapse_message(const vg::WorldDef& d, std::uint64_t collisions) {
+    vg::World w(d);
+    try {
+        w.advance_collisions(collisions);
+    } catch (const vg::EngineError& e) {
+        return e.what();
+    }
+    return "";
 }
 
 }  // namespace
@@ -36,4 +49,22 @@ TEST(InelasticCollapse, TcModelKeepsTheSameGasRunning) {
     EXPECT_NO_THROW(w.advance_collisions(2000000));
     EXPECT_GT(w.counters().tc_elastic, 0u);
     EXPECT_NO_THROW(w.validate());
+}
+
+// At alpha = 0 a pair leaves its collision with no normal relative velocity and meets again at once:
+// the TC model does not prevent that collapse (measured: tc = 1e-4 to 0.1, eta = 0.1 to 0.6), so the
+// message must not offer it, and says what does help (alpha > 0; 0.05 with the TC model ran).
+TEST(InelasticCollapse, AtAlphaZeroTheMessageSaysRaiseAlphaNotEnableTheTcModel) {
+    for (double tc : {1e-4, 1e-2}) {
+        const std::string what = collapse_message(collapsing_gas(tc, 0.0), 2000000);
+        ASSERT_NE(what.find("inelastic collapse"), std::string::npos) << "tc = " << tc << ": " << what;
+        EXPECT_NE(what.find("raise alpha above 0"), std::string::npos) << what;
+        EXPECT_EQ(what.find("engine.tc > 0"), std::string::npos) << "the TC model is already on: " << what;
+    }
+    // With TC off the message asks for both.
+    const std::string off = collapse_message(collapsing_gas(0.0, 0.0), 2000000);
+    EXPECT_NE(off.find("raise alpha above 0"), std::string::npos) << off;
+    EXPECT_NE(off.find("engine.tc > 0"), std::string::npos) << off;
+    // And what it suggests works: alpha = 0.05 with the TC model runs.
+    EXPECT_EQ(collapse_message(collapsing_gas(1e-4, 0.05), 2000000), "");
 }

@@ -1,0 +1,123 @@
+#include "app/run_manifest.hpp"
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "app/output_files.hpp"
+#include "app/version.hpp"
+
+namespace vg::app {
+
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buf;
+}
+
+nlohmann::json manifest_at_start(const RunFile& run, const World& world, const RunTimes& times,
+                                 const std::string& started_utc) {
+    const WorldDef& resolved = world.definition();
+    nlohmann::json manifest;
+    manifest["program"] = "vibrogas";
+    manifest["version"] = kVersion;
+    manifest["git_revision"] = kGitRevision;
+    manifest["run_file"] = run.path;
+    manifest["parameters"] = to_json(run);
+    manifest["seed"] = resolved.seed;
+    {
+        nlohmann::json sp = nlohmann::json::array();
+        for (const auto& s : resolved.species)
+            sp.push_back({{"name", s.name}, {"count", s.count}, {"mass", s.mass}, {"diameter", s.diameter},
+                          {"inertia_factor", s.inertia_factor}});
+        manifest["resolved"] = {{"lx", world.lx()}, {"ly", world.ly()}, {"n", world.size()}, {"species", sp},
+                                {"alpha", resolved.alpha}, {"alpha_t", resolved.alpha_t},
+                                {"eta0", packing_fraction(resolved)}};
+    }
+    manifest["derived"] = {{"mean_free_time_estimate", times.tau}, {"sample_interval", times.sample_interval},
+                           {"window_time", times.window}, {"max_equilibration_time", times.max_time}};
+    manifest["started_utc"] = started_utc;
+    manifest["complete"] = false;
+    manifest["status"] = "running";
+    return manifest;
+}
+
+nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, const std::string& reason, bool reached,
+                                 double t_avg0, std::uint64_t collisions_avg0) {
+    nlohmann::json windows = nlohmann::json::array();
+    for (const auto& w : detector.history())
+        windows.push_back({{"t_end", w.t_end}, {"mean_energy", w.mean_energy}, {"injected", w.injected},
+                           {"dissipated", w.dissipated}, {"exchanged", w.exchanged}});
+    return {{"criterion", "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
+                          "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
+                          "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
+                          "change| over wall hits and kicks)"},
+            {"reached", reached},
+            {"averaging_began_at_time", t_avg0},
+            {"averaging_began_at_collisions", collisions_avg0},
+            {"reason", reason},
+            {"windows", windows}};
+}
+
+nlohmann::json counters_json(const Counters& c) {
+    return {{"events", c.events},
+            {"stale_events", c.stale_events},
+            {"collisions", c.collisions},
+            {"wall_hits", c.wall_hits},
+            {"cell_crossings", c.cell_crossings},
+            {"kicks", c.kicks},
+            {"tc_elastic", c.tc_elastic},
+            {"energy_injected", c.energy_injected},
+            {"energy_driven", c.energy_driven},
+            {"energy_dissipated", c.energy_dissipated},
+            {"energy_exchanged", c.energy_exchanged},
+            {"wall_impulse_y", {c.wall_impulse_y[0], c.wall_impulse_y[1]}},
+            {"virial", c.virial}};
+}
+
+void finish_manifest(nlohmann::json& manifest, const Counters& c, const Counters& at_avg0, double t_avg0,
+                     double t_end, const obs::Profiles& profiles, double wall_seconds, bool complete, int signal) {
+    manifest["counters"] = counters_json(c);
+    manifest["averaging"] = {{"began_at_time", t_avg0},
+                             {"ended_at_time", t_end},
+                             {"time", t_end - t_avg0},
+                             {"collisions", c.collisions - at_avg0.collisions},
+                             {"samples", profiles.samples},
+                             {"blocks", profiles.blocks}};
+    manifest["wall_seconds"] = wall_seconds;
+    manifest["collisions_per_second"] = wall_seconds > 0.0 ? static_cast<double>(c.collisions) / wall_seconds : 0.0;
+    manifest["events_per_collision"] =
+        c.collisions > 0 ? static_cast<double>(c.events) / static_cast<double>(c.collisions) : 0.0;
+    manifest["finished_utc"] = utc_now();
+    manifest["complete"] = complete;
+    manifest["status"] = complete ? "complete" : "interrupted";
+    if (!complete) manifest["signal"] = signal;
+}
+
+void mark_failed(const std::string& out_dir, const std::string& reason) {
+    const std::filesystem::path path = std::filesystem::path(out_dir) / "run.json";
+    nlohmann::json manifest;
+    try {
+        std::ifstream in(path);
+        manifest = nlohmann::json::parse(in);
+    } catch (const std::exception&) {
+        return;  // not written yet (the run failed before starting): nothing to correct
+    }
+    if (manifest.value("status", "") != "running") return;  // an earlier run's manifest
+    manifest["status"] = "failed";
+    manifest["complete"] = false;
+    manifest["error"] = reason;
+    manifest["finished_utc"] = utc_now();
+    manifest["note"] = "this run wrote no results: summary.json, profiles.csv and distributions/ in this "
+                       "folder, if any, are from an earlier run";
+    try {
+        write_json(path.string(), manifest);
+    } catch (const std::exception&) {
+        // The original error is the one to report.
+    }
+}
+
+}  // namespace vg::app
