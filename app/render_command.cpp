@@ -33,6 +33,7 @@
 #include "engine/observables/velocity_pdfs.hpp"
 #include "engine/world.hpp"
 #include "render/color_modes.hpp"
+#include "render/embedded_files.hpp"
 #include "render/frame_sinks.hpp"
 #include "render/gl_context.hpp"
 #include "render/obs_plots.hpp"
@@ -56,7 +57,7 @@ struct RenderOptions {
     double frame_dt = 0.1;
     double duration = 10.0;
     double start = 0.0;
-    int quality = 0;
+    std::optional<int> quality;  // unset = the codec's default
     bool arrows = false;
     int trail = 0;
     bool no_plots = false;
@@ -262,7 +263,14 @@ int run_render(const RenderOptions& o) {
     scene.color = *mode;
     scene.arrows = o.arrows;
     scene.trail = o.trail;
-    render::Renderer renderer(scene);
+    // The shaders are built here: a VIBROGAS_SHADER_DIR the user set to a wrong place is bad input.
+    std::optional<render::Renderer> renderer_slot;
+    try {
+        renderer_slot.emplace(scene);
+    } catch (const render::ShaderDirError& e) {
+        throw UsageError(e.what());
+    }
+    render::Renderer& renderer = *renderer_slot;
 
     std::unique_ptr<render::MovieSink> movie_sink;
     if (movie) movie_sink = std::make_unique<render::MovieSink>(o.movie, *movie);
@@ -396,7 +404,8 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--frame-dt", opts->frame_dt, "simulated time between frames (default 0.1)");
     sub->add_option("--duration", opts->duration, "length of the video in seconds: fps x duration frames (default 10)");
     sub->add_option("--start", opts->start, "simulated time of the first frame (default 0)");
-    sub->add_option("--quality", opts->quality, "movie constant-rate factor, lower is better (default 23 H.264, 33 VP9)");
+    sub->add_option("--quality", opts->quality,
+                    "movie constant-rate factor, lower is better, 0 = lossless (default 23 H.264, 33 VP9)");
     sub->add_flag("--arrows", opts->arrows, "draw velocity arrows");
     sub->add_option("--trail", opts->trail, "draw trails over this many past frames (default 0)");
     sub->add_flag("--no-plots", opts->no_plots, "box only: no live profile and distribution plots");

@@ -48,6 +48,21 @@ Rgba8 Colormap::at(double t) const {
     return {mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), 255};
 }
 
+Rgba8 Colormap::category(std::size_t k) const {
+    if (k < table_.size()) return table_[k];
+    const std::size_t j = k - table_.size();
+    // Golden-angle steps (0.381966 of a turn) and three brightnesses: the 20 first categories of
+    // tab10 are at least 64 apart (sum of the channel differences), the 30 first 40.
+    const double hue = std::fmod(0.381966 * static_cast<double>(j), 1.0) * 6.0;
+    const double brightness[3] = {0.9, 0.7, 0.5};
+    const double value = brightness[j % 3], saturation = 0.7;
+    // HSV to RGB.
+    const double c = value * saturation, x = c * (1.0 - std::fabs(std::fmod(hue, 2.0) - 1.0)), m = value - c;
+    const int sector = static_cast<int>(hue) % 6;
+    const double rgb[6][3] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
+    return {to_byte(rgb[sector][0] + m), to_byte(rgb[sector][1] + m), to_byte(rgb[sector][2] + m), 255};
+}
+
 std::string_view colormap_name(ColormapId id) {
     switch (id) {
         case ColormapId::Viridis: return "viridis";

@@ -20,8 +20,10 @@ public:
     explicit Colormap(std::vector<Rgba8> table) : table_(std::move(table)) {}
     // Colour at t in [0, 1] (clamped), linear interpolation between table entries.
     Rgba8 at(double t) const;
-    // Entry k modulo the table size (categorical palettes).
-    Rgba8 category(std::size_t k) const { return table_[k % table_.size()]; }
+    // Entry k of a categorical palette. Beyond the table (an 11th species of tab10), colours of
+    // their own: hues a golden angle (137.5 degrees) apart at three brightnesses in turn, so no
+    // two categories share a colour.
+    Rgba8 category(std::size_t k) const;
     std::size_t size() const { return table_.size(); }
 
 private:

@@ -40,6 +40,42 @@ void scissor_gas(const Snapshot& s, const BoxLayout& box) {
               static_cast<GLsizei>(std::lround(box.width_px())), static_cast<GLsizei>(std::lround(box.scale * (hi - lo))));
 }
 
+// Where a disk of radius r at p is drawn: itself, and once more one period across each periodic
+// edge it overlaps (x always, y in a y-periodic box; corners included). Arrows follow the same images.
+struct Images {
+    Vec2 at[9];
+    int count = 0;
+};
+Images periodic_images(const Snapshot& s, Vec2 p, double r) {
+    const bool periodic_x = s.lx > 0;
+    const bool periodic_y = s.bottom == WallKind::Periodic && s.ly > 0;
+    double xs[3] = {p.x, 0, 0}, ys[3] = {p.y, 0, 0};
+    int nx = 1, ny = 1;
+    if (periodic_x && p.x < r) xs[nx++] = p.x + s.lx;
+    if (periodic_x && p.x > s.lx - r) xs[nx++] = p.x - s.lx;
+    if (periodic_y && p.y < r) ys[ny++] = p.y + s.ly;
+    if (periodic_y && p.y > s.ly - r) ys[ny++] = p.y - s.ly;
+    Images images;
+    for (int ky = 0; ky < ny; ++ky) {
+        for (int kx = 0; kx < nx; ++kx) images.at[images.count++] = Vec2{xs[kx], ys[ky]};
+    }
+    return images;
+}
+
+// A disk under 1.5 px of radius gets no outline (disk.frag): a pale colour there would vanish into
+// the pale box, so it is darkened to a luminance of at most 0.7, keeping its hue.
+Rgba8 visible_when_tiny(Rgba8 c) {
+    const double luminance = (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0;
+    if (luminance <= 0.7) return c;
+    const double k = 0.7 / luminance;
+    auto dim = [k](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(k * v)); };
+    return {dim(c.r), dim(c.g), dim(c.b), c.a};
+}
+
+double radius_of(const Snapshot& s, std::size_t i) {
+    return 0.5 * (s.species.empty() ? 1.0 : s.species[s.species_of[i]].diameter);
+}
+
 void set_box_uniforms(const Program& p, const BoxLayout& box, int width, int height) {
     glUniform2f(p.uniform("u_origin"), static_cast<float>(box.gl_origin_x()), static_cast<float>(box.gl_origin_y()));
     glUniform1f(p.uniform("u_scale"), static_cast<float>(box.scale));
@@ -91,23 +127,16 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
     // included); the same scissor cuts them at the box edges.
     instances_.clear();
     instances_.reserve(s.size() + s.size() / 8);
-    const bool periodic_x = s.lx > 0;
-    const bool periodic_y = s.bottom == WallKind::Periodic && s.ly > 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double r = 0.5 * (s.species.empty() ? 1.0 : s.species[s.species_of[i]].diameter);
-        const Vec2 p = s.position[i];
-        const Rgba8 c = i < colours.size() ? colours[i] : Rgba8{128, 128, 128, 255};
-        // Shifts by which the disk is drawn again: itself, and one period across each edge it overlaps.
-        double xs[3] = {p.x, 0, 0}, ys[3] = {p.y, 0, 0};
-        int nx = 1, ny = 1;
-        if (periodic_x && p.x < r) xs[nx++] = p.x + s.lx;
-        if (periodic_x && p.x > s.lx - r) xs[nx++] = p.x - s.lx;
-        if (periodic_y && p.y < r) ys[ny++] = p.y + s.ly;
-        if (periodic_y && p.y > s.ly - r) ys[ny++] = p.y - s.ly;
-        for (int ky = 0; ky < ny; ++ky) {
-            for (int kx = 0; kx < nx; ++kx) {
-                instances_.push_back({static_cast<float>(xs[kx]), static_cast<float>(ys[ky]), static_cast<float>(r), c});
-            }
+        const double r = radius_of(s, i);
+        Rgba8 c = i < colours.size() ? colours[i] : Rgba8{128, 128, 128, 255};
+        if (r * box.scale < 1.5) c = visible_when_tiny(c);
+        // At least a pixel of radius however small the disks are in the frame, so each one shows.
+        const auto drawn_r = static_cast<float>(std::max(r, 1.0 / box.scale));
+        const Images images = periodic_images(s, s.position[i], r);
+        for (int k = 0; k < images.count; ++k) {
+            const Vec2 p = images.at[k];
+            instances_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), drawn_r, c});
         }
     }
     glEnable(GL_SCISSOR_TEST);
@@ -161,13 +190,16 @@ void DiskRenderer::add_arrows(const Snapshot& s) {
     // Arrow head: two strokes of 30% length at +-25 degrees.
     const double c = std::cos(0.436), sn = std::sin(0.436);
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const Vec2 a = s.position[i];
         const Vec2 d = k * s.velocity[i];
-        const Vec2 b = a + d;
-        add_line(a, b, ink);
-        if (norm(d) > 0) {
-            const Vec2 u = (-0.3) * d;
-            for (double sgn : {1.0, -1.0}) add_line(b, b + Vec2{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y}, ink);
+        const Images images = periodic_images(s, s.position[i], radius_of(s, i));
+        for (int m = 0; m < images.count; ++m) {
+            const Vec2 a = images.at[m];
+            const Vec2 b = a + d;
+            add_line(a, b, ink);
+            if (norm(d) > 0) {
+                const Vec2 u = (-0.3) * d;
+                for (double sgn : {1.0, -1.0}) add_line(b, b + Vec2{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y}, ink);
+            }
         }
     }
 }

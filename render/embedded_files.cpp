@@ -1,6 +1,7 @@
 #include "render/embedded_files.hpp"
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,11 +15,25 @@ std::optional<std::string_view> embedded_file(std::string_view name) {
     return std::nullopt;
 }
 
+std::optional<std::string> shader_dir() {
+    const char* dir = std::getenv("VIBROGAS_SHADER_DIR");
+    if (dir == nullptr || *dir == '\0') return std::nullopt;
+    return std::string(dir);
+}
+
 std::string shader_source(std::string_view name) {
-    if (const char* dir = std::getenv("VIBROGAS_SHADER_DIR"); dir != nullptr && *dir != '\0') {
-        const std::string path = std::string(dir) + "/" + std::string(name);
+    if (const auto dir = shader_dir()) {
+        const std::string fix = "; point it at a folder with every shaders/*.vert|frag file, or unset it to use "
+                                "the built-in shaders";
+        std::error_code ec;
+        if (!std::filesystem::is_directory(*dir, ec)) {
+            throw ShaderDirError("VIBROGAS_SHADER_DIR=" + *dir + " is not a folder" + fix);
+        }
+        const std::string path = *dir + "/" + std::string(name);
         std::ifstream in(path, std::ios::binary);
-        if (!in) throw std::runtime_error("VIBROGAS_SHADER_DIR is set but " + path + " cannot be read");
+        if (!in || std::filesystem::is_directory(path, ec)) {
+            throw ShaderDirError("VIBROGAS_SHADER_DIR=" + *dir + " has no readable " + std::string(name) + fix);
+        }
         std::ostringstream text;
         text << in.rdbuf();
         return text.str();

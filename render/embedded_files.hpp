@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -21,9 +22,21 @@ extern const std::size_t kEmbeddedFileCount;
 // The embedded bytes of `name`, or nothing when no such file was embedded.
 std::optional<std::string_view> embedded_file(std::string_view name);
 
+// VIBROGAS_SHADER_DIR names no folder, lacks a shader, or holds one that does not compile or link:
+// input the user must change (the variable), not a fault of the program. One line, naming the
+// variable and what to do.
+class ShaderDirError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// The folder VIBROGAS_SHADER_DIR names, or nothing when it is unset or empty.
+std::optional<std::string> shader_dir();
+
 // Shader source by file name. When VIBROGAS_SHADER_DIR is set, the file is read from that folder
 // instead (live editing during shader development); otherwise the embedded copy is used.
-// Throws std::runtime_error naming the file when neither exists.
+// Throws ShaderDirError when the folder or the file there cannot be read, std::runtime_error when
+// no such shader is embedded.
 std::string shader_source(std::string_view name);
 
 }  // namespace vg::render

@@ -43,7 +43,10 @@ struct MovieOptions {
     MovieFormat format = MovieFormat::Mp4H264;
     int width = 1280, height = 720;  // must match the frames; even for MP4 and WebM
     int fps = 30;
-    int quality = 0;                 // constant-rate factor (lower = better); 0 = 23 for H.264, 33 for VP9
+    // Constant-rate factor, lower = better: 0 (lossless) to 51 for H.264, to 63 for VP9; unset = 23
+    // for H.264, 33 for VP9. A GIF has none. Lossless is of the YUV 4:2:0 picture the RGB frame
+    // is converted to.
+    std::optional<int> quality;
     std::string preset = "veryfast"; // x264 speed preset
 };
 

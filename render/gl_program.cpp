@@ -27,6 +27,18 @@ std::optional<std::string> failure_log(GLuint id, GLenum status, Get get, GetLog
     return std::string(log);
 }
 
+// A shader from VIBROGAS_SHADER_DIR that fails to build is the user's edit, reported as bad input
+// on one line (GL info logs span several); a built-in one that fails is a fault of the program.
+[[noreturn]] void shader_failure(const std::string& what, const std::string& log) {
+    if (const auto dir = shader_dir()) {
+        std::string line = log.substr(0, log.find_last_not_of(" \n") + 1);
+        std::replace(line.begin(), line.end(), '\n', ' ');
+        throw ShaderDirError(what + " (from VIBROGAS_SHADER_DIR=" + *dir + "): " + line +
+                             "; fix it, or unset VIBROGAS_SHADER_DIR to use the built-in shaders");
+    }
+    throw std::runtime_error(what + ": " + log);
+}
+
 GLuint compile(GLenum kind, std::string_view file) {
     const std::string source = shader_source(file);
     const GLuint shader = glCreateShader(kind);
@@ -36,7 +48,7 @@ GLuint compile(GLenum kind, std::string_view file) {
     glCompileShader(shader);
     if (const auto log = failure_log(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog)) {
         glDeleteShader(shader);
-        throw std::runtime_error("shader " + std::string(file) + " does not compile: " + *log);
+        shader_failure("shader " + std::string(file) + " does not compile", *log);
     }
     return shader;
 }
@@ -99,8 +111,7 @@ Program::Program(std::string_view vertex, std::string_view fragment) {
     if (const auto log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
         glDeleteProgram(id_);
         id_ = 0;
-        throw std::runtime_error("shaders " + std::string(vertex) + " + " + std::string(fragment) +
-                                 " do not link: " + *log);
+        shader_failure("shaders " + std::string(vertex) + " + " + std::string(fragment) + " do not link", *log);
     }
 }
 

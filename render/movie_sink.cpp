@@ -27,6 +27,35 @@ void check(int code, const std::string& what) {
     if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
 }
 
+// The largest frames of the highest levels (6.2) of each codec. libx264 and libvpx encode larger
+// ones (x264 only warns, "frame MB size > level limit"), but the stream is then beyond every level,
+// and players that check levels (hardware decoders, browsers) refuse it. H.264 counts 16x16
+// macroblocks (Table A-1, MaxFS); VP9 counts luma samples (Annex A, MaxPicSize). Both allow
+// 8192x4352, e.g. 7680x4320 (8K UHD).
+constexpr long long kH264MaxMacroblocks = 139264;
+constexpr long long kVp9MaxPixels = 35651584;
+
+long long macroblocks(int width, int height) {
+    return static_cast<long long>((width + 15) / 16) * ((height + 15) / 16);
+}
+
+// Empty, or why the codec's levels cannot hold a frame of this size.
+std::string level_problem(const MovieOptions& o) {
+    const std::string size = std::to_string(o.width) + "x" + std::to_string(o.height);
+    if (o.format == MovieFormat::Mp4H264 && macroblocks(o.width, o.height) > kH264MaxMacroblocks) {
+        return "an H.264 frame holds at most " + std::to_string(kH264MaxMacroblocks) +
+               " macroblocks of 16x16 pixels (level 6.2, e.g. 8192x4352 or 7680x4320), " + size + " has " +
+               std::to_string(macroblocks(o.width, o.height)) + "; lower --size, or use .gif";
+    }
+    const long long pixels = static_cast<long long>(o.width) * o.height;
+    if (o.format == MovieFormat::WebmVp9 && pixels > kVp9MaxPixels) {
+        return "a VP9 frame holds at most " + std::to_string(kVp9MaxPixels) +
+               " pixels (level 6.2, e.g. 8192x4352 or 7680x4320), " + size + " has " + std::to_string(pixels) +
+               "; lower --size, or use .gif";
+    }
+    return {};
+}
+
 }  // namespace
 
 std::optional<MovieFormat> movie_format_for(const std::string& path) {
@@ -48,11 +77,20 @@ std::string check_movie_options(const MovieOptions& o) {
     if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192) {
         return "movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192";
     }
+    if (std::string problem = level_problem(o); !problem.empty()) return problem;
     if (o.format != MovieFormat::Gif && (o.width % 2 != 0 || o.height % 2 != 0)) {
         return "MP4 and WebM need an even width and height, got " + std::to_string(o.width) + "x" +
                std::to_string(o.height);
     }
-    if (o.quality < 0 || o.quality > 63) return "--quality (the constant-rate factor) must be 0..63";
+    if (o.quality) {
+        if (o.format == MovieFormat::Gif) return "a GIF has no constant-rate factor: drop --quality";
+        // x264 takes at most 51 for 8-bit video and silently clamps above it.
+        const int top = o.format == MovieFormat::Mp4H264 ? 51 : 63;
+        if (*o.quality < 0 || *o.quality > top) {
+            return "--quality (the constant-rate factor) must be 0..51 for MP4 (H.264), 0..63 for WebM (VP9), "
+                   "got " + std::to_string(*o.quality);
+        }
+    }
     return {};
 }
 
@@ -109,13 +147,14 @@ struct MovieSink::Encoder {
         AVDictionary* opts = nullptr;
         if (o.format == MovieFormat::Mp4H264) {
             av_dict_set(&opts, "preset", o.preset.c_str(), 0);
-            av_dict_set(&opts, "crf", std::to_string(o.quality > 0 ? o.quality : 23).c_str(), 0);
+            av_dict_set(&opts, "crf", std::to_string(o.quality.value_or(23)).c_str(), 0);  // 0: lossless
         } else if (o.format == MovieFormat::WebmVp9) {
             codec->bit_rate = 0;
             av_dict_set(&opts, "deadline", "realtime", 0);
             av_dict_set(&opts, "cpu-used", "8", 0);
             av_dict_set(&opts, "row-mt", "1", 0);
-            av_dict_set(&opts, "crf", std::to_string(o.quality > 0 ? o.quality : 33).c_str(), 0);
+            av_dict_set(&opts, "crf", std::to_string(o.quality.value_or(33)).c_str(), 0);
+            if (o.quality == 0) av_dict_set(&opts, "lossless", "1", 0);  // crf 0 already is; say it
         }
         const int opened = avcodec_open2(codec, encoder, &opts);
         av_dict_free(&opts);

@@ -131,6 +131,23 @@ std::vector<std::size_t> fitting_ticks(const std::vector<float>& widths, float r
     }
 }
 
+std::vector<std::string> wrap_words(const std::string& text, float room,
+                                    const std::function<float(const std::string&)>& width) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (!word.empty()) {
+            if (!lines.empty() && width(lines.back() + " " + word) <= room) lines.back() += " " + word;
+            else lines.push_back(word);
+        }
+        start = end + 1;
+    }
+    return lines;
+}
+
 std::string tick_label(double v) {
     char buf[32];
     const double a = std::fabs(v);
@@ -172,12 +189,20 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         for (std::size_t k : fitting_ticks(widths, r.x1 - r.x0)) kept.push_back(xt[k]);
         xt = std::move(kept);
     }
-    const auto yt = axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
+    const auto yt = layout.y_ticks ? *layout.y_ticks
+                                   : axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
+    auto text_width = [&](const std::string& text) { return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x; };
+    // Centre of a label of width w at px, kept inside the label room (a neighbour's labels beyond).
+    auto label_centre = [&](float px, float w) {
+        if (!layout.x_label_room) return px;
+        const auto [lo, hi] = *layout.x_label_room;
+        return std::max(lo + 0.5f * w, std::min(px, hi - 0.5f * w));
+    };
     for (const Tick& t : xt) {
         const float px = std::round(mx(t.value)) + 0.5f;
         list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
         list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
-        draw_text(list, font, fs, ImVec2(px, r.y1 + 5), t.label, 0.5f, 0.0f);
+        draw_text(list, font, fs, ImVec2(label_centre(px, text_width(t.label)), r.y1 + 5), t.label, 0.5f, 0.0f);
     }
     for (double t : yt) {
         const float py = std::round(my(t)) + 0.5f;
@@ -195,6 +220,8 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         const ImU32 col = to_imu32(rgb);
         std::vector<ImVec2> run;
         auto flush = [&] {
+            // A point alone between gaps (empty slices) makes no line: a dot, or it would vanish.
+            if (s.line && run.size() == 1 && !s.markers) list.AddCircleFilled(run[0], 2.0f, col, 8);
             if (s.line && run.size() >= 2) {
                 if (s.dashed) {
                     for (std::size_t k = 0; k + 1 < run.size(); k += 2) list.AddLine(run[k], run[k + 1], col, 1.5f);
@@ -223,8 +250,18 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
 
     // Axis labels and title.
     if (!plot.x.label.empty()) {
-        list.PushClipRect(ImVec2(r.x0, r.y1), ImVec2(r.x1, r.y1 + 8 + 2 * fs), true);
-        draw_text(list, font, fs, ImVec2(0.5f * (r.x0 + r.x1), r.y1 + 6 + fs), plot.x.label, 0.5f, 0.0f);
+        const auto [lo, hi] = layout.x_label_room.value_or(std::make_pair(r.x0, r.x1));
+        std::vector<std::string> lines{plot.x.label};
+        if (layout.x_label_room && text_width(plot.x.label) > hi - lo) {
+            auto wrapped = wrap_words(plot.x.label, hi - lo, text_width);
+            if (wrapped.size() <= static_cast<std::size_t>(std::max(layout.x_label_lines, 1))) lines = std::move(wrapped);
+        }
+        const auto n = static_cast<float>(lines.size());
+        list.PushClipRect(ImVec2(lo, r.y1), ImVec2(hi, r.y1 + 8 + (n + 1) * fs), true);
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+            const float x = label_centre(0.5f * (r.x0 + r.x1), text_width(lines[k]));
+            draw_text(list, font, fs, ImVec2(x, r.y1 + 6 + fs * static_cast<float>(k + 1)), lines[k], 0.5f, 0.0f);
+        }
         list.PopClipRect();
     }
     std::string top = plot.title;

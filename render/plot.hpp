@@ -4,6 +4,7 @@
 // widget (plot.cpp); obs_plots.hpp turns the observables into them.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,8 @@ struct PlotData {
 };
 
 // What the frame shows beside the box. Profiles are functions of the height y and share the box's
-// y axis (their y axis is the height, from 0 to ly, whatever Axis::min/max say); the others
+// y axis (their y axis is the height over the box's drawn range y_min..y_max, with its ticks,
+// whatever Axis::min/max say); the others
 // (distributions) are stacked in a column of their own.
 struct PlotPanels {
     std::vector<PlotData> profiles;
@@ -48,6 +50,11 @@ std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target
 // Which ticks keep their labels when the labels (of these widths, padding included) must fit side
 // by side in `room` pixels: every other one is dropped until they fit, down to a single label.
 std::vector<std::size_t> fitting_ticks(const std::vector<float>& widths, float room);
+
+// Words of `text` (split at spaces) joined greedily into lines no wider than `room`, by
+// `width` (the drawn width of a string); a word wider than the room gets a line of its own.
+std::vector<std::string> wrap_words(const std::string& text, float room,
+                                    const std::function<float(const std::string&)>& width);
 
 // Short tick label: "0", "0.5", "1e-3", "2.5", "1e4".
 std::string tick_label(double value);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "render/plot.hpp"
 
@@ -20,6 +21,12 @@ struct PlotLayout {
     PixelRect data;                       // the area inside the axes
     bool y_tick_labels = true;            // false when the y axis is shared with a neighbour
     std::optional<std::pair<double, double>> y_range;  // forces the y range (shared height axis)
+    std::optional<std::vector<double>> y_ticks;        // forces the y grid (the box's height ticks)
+    // Pixel columns the x tick labels and the x label must stay in (panels side by side): tick
+    // labels are shifted inside, and an x label wider than the room is wrapped at spaces onto up
+    // to x_label_lines lines. Unset: centred under the panel, one line, clipped to the panel.
+    std::optional<std::pair<float, float>> x_label_room;
+    int x_label_lines = 1;
 };
 
 // Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside

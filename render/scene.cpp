@@ -14,7 +14,9 @@
 namespace vg::render {
 namespace {
 
-constexpr float kHeaderPx = 20.0f;
+constexpr float kHeaderPx = 20.0f;     // a one-line header
+constexpr float kHeaderLinePx = 15.0f; // each further header line
+constexpr int kMaxHeaderLines = 4;     // fields beyond are dropped (a very narrow frame)
 constexpr float kMargin = 8.0f;
 constexpr float kAxisPx = 44.0f;      // room left of the box for its height tick labels
 constexpr float kBottomPx = 36.0f;    // room below for tick labels and axis labels
@@ -34,21 +36,63 @@ std::string wall_name(WallKind k) {
     }
 }
 
-std::string header_text(const Snapshot& s, const FrameInfo& info) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "t = %.2f   collisions = %llu", s.time,
-                  static_cast<unsigned long long>(s.counters.collisions));
-    std::string line = buf;
-    if (info.collisions_per_second >= 0) {
-        std::snprintf(buf, sizeof buf, "   %.3g coll/s", info.collisions_per_second);
-        line += buf;
+// One field of the header. `reserve` (characters) is the width a field that grows during a run
+// (time, collisions, rate) is wrapped at, so the header keeps its lines, and the box below them
+// stays put, from the first frame (no rate yet) to the end of a long run.
+struct HeaderField {
+    std::string text;
+    std::size_t reserve = 0;
+};
+
+const std::string kHeaderGap = "   ";
+
+std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info) {
+    char buf[160];
+    std::vector<HeaderField> fields;
+    std::snprintf(buf, sizeof buf, "t = %.2f", s.time);
+    fields.push_back({buf, 13});  // t = 100000.00
+    std::snprintf(buf, sizeof buf, "collisions = %llu", static_cast<unsigned long long>(s.counters.collisions));
+    fields.push_back({buf, 23});  // 10^10 collisions
+    buf[0] = '\0';
+    if (info.collisions_per_second >= 0) std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
+    fields.push_back({buf, 15});  // 1.23e+06 coll/s
+    std::snprintf(buf, sizeof buf, "N = %zu", s.size());
+    fields.push_back({buf});
+    std::snprintf(buf, sizeof buf, "box %.4g x %.4g", s.lx, s.ly);
+    fields.push_back({buf});
+    fields.push_back({"walls: " + wall_name(s.bottom) + " / " + wall_name(s.top)});
+    // The parameters are fields of their own where the caller spaced them like the header.
+    for (std::size_t start = 0; start < info.parameters.size();) {
+        std::size_t end = info.parameters.find(kHeaderGap, start);
+        if (end == std::string::npos) end = info.parameters.size();
+        if (end > start) fields.push_back({info.parameters.substr(start, end - start)});
+        start = end + kHeaderGap.size();
     }
-    std::snprintf(buf, sizeof buf, "   N = %zu   box %.4g x %.4g   walls: %s / %s", s.size(), s.lx, s.ly,
-                  wall_name(s.bottom).c_str(), wall_name(s.top).c_str());
-    line += buf;
-    if (!info.parameters.empty()) line += "   " + info.parameters;
-    return line;
+    return fields;
 }
+
+// The header's lines: fields wrapped to the frame (at their reserved widths), at most max_lines
+// (the fields beyond are dropped). An empty field (no rate yet) keeps its place but is not drawn.
+std::vector<std::string> header_lines(const std::vector<HeaderField>& fields, ImFont* font, float fs, float room,
+                                      int max_lines) {
+    auto width = [&](const std::string& t) { return font->CalcTextSizeA(fs, 1e9f, 0.0f, t.c_str()).x; };
+    std::vector<float> widths;
+    for (const HeaderField& f : fields) widths.push_back(std::max(width(f.text), width(std::string(f.reserve, '0'))));
+    const std::vector<int> line_of = wrap_items(widths, width(kHeaderGap), room);
+    std::vector<std::string> lines;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        if (line_of[k] >= max_lines) break;
+        if (static_cast<std::size_t>(line_of[k]) >= lines.size()) lines.emplace_back();
+        if (fields[k].text.empty()) continue;
+        std::string& line = lines[static_cast<std::size_t>(line_of[k])];
+        line += (line.empty() ? "" : kHeaderGap) + fields[k].text;
+    }
+    return lines;
+}
+
+// Header height for `lines` lines of text: the first line keeps the room a one-line header always
+// had, each further one adds a line of the font.
+double header_px(int lines) { return lines > 0 ? kHeaderPx + kHeaderLinePx * static_cast<double>(lines - 1) : 0.0; }
 
 }  // namespace
 
@@ -60,7 +104,25 @@ struct Renderer::Impl {
     Impl(int w, int h) : target(w, h) {}
 };
 
-BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels& plots) {
+std::vector<int> wrap_items(const std::vector<float>& widths, float gap, float room) {
+    std::vector<int> line_of;
+    int line = 0;
+    float used = 0;
+    for (float w : widths) {
+        if (line_of.empty()) {
+            used = w;
+        } else if (used + gap + w > room) {
+            ++line;
+            used = w;
+        } else {
+            used += gap + w;
+        }
+        line_of.push_back(line);
+    }
+    return line_of;
+}
+
+BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels& plots, int header_lines) {
     BoxLayout b;
     b.lx = s.lx;
     b.ly = s.ly;
@@ -70,7 +132,7 @@ BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels&
     b.frame_height = o.height;
     b.wall_px = 8.0;
     const double lx = std::max(s.lx, 1e-9), height = std::max(b.y_max - b.y_min, 1e-9);
-    const double top = (o.header ? kHeaderPx : 0.0) + kMargin + b.wall_px;
+    const double top = (o.header ? header_px(header_lines) : 0.0) + kMargin + b.wall_px;
     const double avail_h = o.height - top - b.wall_px - kBottomPx;
     const double right = o.colour_bar ? kColourBarPx : kMargin;
     const double width = o.width;
@@ -108,7 +170,15 @@ Renderer::~Renderer() = default;
 
 void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
     const int W = options_.width, H = options_.height;
-    box_ = layout_box(options_, s, plots);
+    ImGuiLayer& ui = impl_->overlay;
+    std::vector<std::string> header;
+    if (options_.header) {
+        header = header_lines(header_fields(s, info), ui.font(), ui.font_size(), static_cast<float>(W) - 2 * kMargin,
+                              kMaxHeaderLines);
+        // Never fewer lines than an earlier frame had: the box does not jump back and forth.
+        header_lines_ = std::max(header_lines_, static_cast<int>(header.size()));
+    }
+    box_ = layout_box(options_, s, plots, header_lines_);
     scale_ = color_particles(s, options_.color, options_.range, impl_->colours);
 
     impl_->target.bind();
@@ -117,7 +187,6 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
     glClear(GL_COLOR_BUFFER_BIT);
     impl_->disks.draw(s, impl_->colours, box_, W, H, BoxDrawOptions{options_.arrows, options_.trail});
 
-    ImGuiLayer& ui = impl_->overlay;
     ImDrawList& list = ui.begin(W, H);
     if (box_.box_only) {  // no room for text: the box alone
         ui.end();
@@ -130,19 +199,27 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
     const float bx1 = static_cast<float>(box_.left + box_.width_px());
     const float by1 = static_cast<float>(box_.top + box_.height_px());
 
-    if (options_.header) list.AddText(font, fs, ImVec2(kMargin, 4.0f), kInk, header_text(s, info).c_str());
+    for (std::size_t k = 0; k < header.size(); ++k) {
+        list.AddText(font, fs, ImVec2(kMargin, 4.0f + kHeaderLinePx * static_cast<float>(k)), kInk, header[k].c_str());
+    }
 
     // Height axis of the box (shared by the profile plots): ticks on the left in units of sigma,
     // over every height drawn (below 0 and above ly where sinusoidal walls reach).
-    for (double t : axis_ticks(box_.y_min, box_.y_max, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)))) {
+    const std::vector<double> height_ticks =
+        axis_ticks(box_.y_min, box_.y_max, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)));
+    for (double t : height_ticks) {
         const float py = std::round(static_cast<float>(box_.pixel_row(t))) + 0.5f;
         list.AddLine(ImVec2(bx0 - 12, py), ImVec2(bx0 - 8, py), kInk);
         draw_text(list, font, fs, ImVec2(bx0 - 14, py), tick_label(t), 1.0f, 0.5f);
     }
     {
+        // Under the box and its colour bar; the unit goes first when that is too narrow.
         char buf[96];
-        std::snprintf(buf, sizeof buf, "x: 0..%.4g  y: 0..%.4g  (units of sigma)", s.lx, s.ly);
-        list.AddText(font, fs, ImVec2(bx0, by1 + 12), kInk, buf);
+        std::snprintf(buf, sizeof buf, "x: 0..%.4g  y: 0..%.4g", s.lx, s.ly);
+        std::string label = std::string(buf) + "  (units of sigma)";
+        const float room = bx1 + 12 + (options_.colour_bar ? kColourBarPx : 0.0f) - bx0;
+        if (font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x > room) label = buf;
+        list.AddText(font, fs, ImVec2(bx0, by1 + 12), kInk, label.c_str());
     }
 
     // Colour bar right of the box.
@@ -204,7 +281,13 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 const float x0 = std::round(cursor + static_cast<float>(k) * (w + gap));
                 pl.data = {x0, by0, std::round(x0 + w), by1};
                 pl.y_tick_labels = false;
+                // The box's heights and its ticks: grid lines continue the box's tick marks.
                 pl.y_range = std::make_pair(box_.y_min, box_.y_max);
+                pl.y_ticks = height_ticks;
+                // Labels may use half the gap on each side, less a pixel between neighbours; a wide x
+                // label wraps below if there is room.
+                pl.x_label_room = std::make_pair(x0 - 0.5f * gap + 1, std::round(x0 + w) + 0.5f * gap - 1);
+                pl.x_label_lines = std::max(1, static_cast<int>((static_cast<float>(H) - by1 - 8) / fs) - 1);
                 draw_plot(list, font, fs, plots.profiles[k], pl);
             }
         }

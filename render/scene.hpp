@@ -1,5 +1,5 @@
 #pragma once
-// The renderer: one frame = header line, the box (walls by kind, disks coloured by a mode, optional
+// The renderer: one frame = header (one line, or more in a narrow frame), the box (walls by kind, disks coloured by a mode, optional
 // arrows and trails), a colour bar, and plots beside the box sharing its y axis. Draws into its own
 // framebuffer and reads the picture back into an Image.
 //
@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/snapshot.hpp"
 #include "render/color_modes.hpp"
@@ -59,6 +60,7 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     SceneOptions options_;
+    int header_lines_ = 1;  // most lines of any header so far
     BoxLayout box_;
     ColorScale scale_;
 };
@@ -68,6 +70,12 @@ private:
 // The heights laid out are s.y_min()..s.y_max(), the walls' whole reach, so a sinusoidal wall stays
 // in the picture and the layout is the same in every frame of a run. A frame too small for the
 // labels gets the box alone (BoxLayout::box_only), fitted inside it.
-BoxLayout layout_box(const SceneOptions& options, const Snapshot& s, const PlotPanels& plots);
+// The header takes `header_lines` lines of text (it wraps in frames too narrow for one line).
+BoxLayout layout_box(const SceneOptions& options, const Snapshot& s, const PlotPanels& plots, int header_lines = 1);
+
+// Greedy line filling, as the header wraps its fields: the line (0, 1, ...) of each item of these
+// widths, `gap` apart on a line, so that no line is wider than `room`; an item wider than the room
+// gets a line of its own.
+std::vector<int> wrap_items(const std::vector<float>& widths, float gap, float room);
 
 }  // namespace vg::render

@@ -6,7 +6,8 @@ set(RENDER_TEST_DEFS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(render_image_tests
-  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp frame_layout_test.cpp render_fixture.cpp
+          lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render)
 target_compile_definitions(render_image_tests PRIVATE ${RENDER_TEST_DEFS})

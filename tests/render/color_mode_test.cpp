@@ -90,6 +90,27 @@ TEST(ColorMode, SpeciesUsesThePaletteAndNamesCategories) {
     EXPECT_EQ(colours[0], colormap(ColormapId::Tab10).category(0));
 }
 
+// Species 11 had the colour of species 1 (the palette wrapped around): every category now has a
+// colour of its own, clearly apart from the others for the first 30.
+TEST(Colormap, CategoriesBeyondTenHaveColoursOfTheirOwn) {
+    const Colormap& tab10 = colormap(ColormapId::Tab10);
+    EXPECT_EQ(tab10.category(0), (Rgba8{31, 119, 180, 255}));  // the first ten are tab10's
+    auto distance = [](Rgba8 a, Rgba8 b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); };
+    for (std::size_t i = 0; i < 64; ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            EXPECT_GE(distance(tab10.category(i), tab10.category(j)), i < 20 ? 60 : i < 30 ? 40 : 1) << i << " vs " << j;
+        }
+    }
+    Snapshot s = two_slabs();
+    s.species.assign(12, SpeciesInfo{"s"});
+    for (std::size_t k = 0; k < s.species.size(); ++k) s.species[k].name = std::to_string(k + 1);
+    s.species_of[0] = 0;
+    s.species_of[1] = 10;
+    std::vector<Rgba8> colours;
+    color_particles(s, ColorMode::Species, {}, colours);
+    EXPECT_NE(colours[1], colours[0]) << "species 11 and species 1";
+}
+
 // Shaders are embedded at build time; VIBROGAS_SHADER_DIR swaps in a live copy for development.
 TEST(EmbeddedShaders, EmbeddedByDefaultAndLiveCopyOnRequest) {
     ::unsetenv("VIBROGAS_SHADER_DIR");

@@ -110,12 +110,65 @@ TEST_F(Geometry, WalledBoxDrawsNoImagesAcrossY) {
     EXPECT_FALSE(is_colour(image.at(column(box, 6.0), row(box, 9.0)), kSpeciesA));
 }
 
+// Disks under a pixel across (a large N in a small frame) in a pale colour (viridis' yellow, the
+// fastest disk in the speed mode) were a faint smudge on the pale box: they get a pixel of radius
+// at least, and a tiny pale disk is darkened, so it stands out in luminance.
+TEST_F(Geometry, TinyPaleDisksStayVisible) {
+    Snapshot s = box_with(WallKind::Elastic, {{30.0, 50.0}, {70.0, 50.0}}, 0.2);
+    s.lx = s.ly = 100;
+    s.wall_y[1] = s.ly;
+    s.velocity = {{0.0, 0.0}, {1.0, 0.0}};  // slowest dark purple, fastest yellow
+    SceneOptions o = box_only_options(200, 200);
+    o.color = ColorMode::Speed;
+    Renderer renderer(o);
+    Image image;
+    renderer.render(s, {}, {}, image);
+    const BoxLayout box = renderer.box_layout();
+    ASSERT_LT(box.scale * 0.1, 0.5) << "a disk well under a pixel of radius";
+    auto luminance = [](const std::uint8_t* p) { return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]; };
+    const double background = 0.2126 * 247 + 0.7152 * 247 + 0.0722 * 245;
+    double darkest = background;
+    int covered = 0;  // pixels at least half as dark as the darkest could be
+    for (int dy = -3; dy <= 3; ++dy) {
+        for (int dx = -3; dx <= 3; ++dx) {
+            const double l = luminance(image.at(column(box, 70.0) + dx, row(box, 50.0) + dy));
+            darkest = std::min(darkest, l);
+            if (background - l > 20) ++covered;
+        }
+    }
+    EXPECT_GT(background - darkest, 50.0) << "the yellow disk stands out in luminance";
+    EXPECT_GE(covered, 2) << "over more than one pixel";
+}
+
 // The darkest red channel in a 5-pixel-wide strip around column `x` at row `y` (a 1-pixel trail
 // line lands on either side of a column boundary).
 int darkest_near(const Image& image, int x, int y) {
     int dark = 255;
     for (int dx = -2; dx <= 2; ++dx) dark = std::min(dark, int{image.at(x + dx, y)[0]});
     return dark;
+}
+
+// Velocity arrows start at every place a disk is drawn, its periodic images included: a disk
+// across y = 0 of a y-periodic box, moving down, shows its arrow coming out of its image at the
+// top; one across x = 0, moving left, out of its image at the right. They were drawn only from the
+// disks themselves, outside the box.
+TEST_F(Geometry, ArrowsFollowThePeriodicImagesOfDisks) {
+    Snapshot s = box_with(WallKind::Periodic, {{6.0, 0.4}, {0.4, 5.0}}, 1.0);
+    s.velocity = {{0.0, -1.0}, {-1.0, 0.0}};  // rms speed 1: arrows 1.5 long
+    SceneOptions o = box_only_options();
+    o.arrows = true;
+    Renderer renderer(o);
+    Image image;
+    renderer.render(s, {}, {}, image);
+    const BoxLayout box = renderer.box_layout();
+    auto darkest_row_strip = [&](int x, int y) {  // a 1-pixel line lands on either side of a row boundary
+        int dark = 255;
+        for (int dy = -2; dy <= 2; ++dy) dark = std::min(dark, int{image.at(x, y + dy)[0]});
+        return dark;
+    };
+    // Beyond each image's disk (radius 0.5), along the arrow: ink (20, 20, 20), not background.
+    EXPECT_LT(darkest_near(image, column(box, 6.0), row(box, 9.7)), 100) << "arrow of the image at y = 10.4";
+    EXPECT_LT(darkest_row_strip(column(box, 19.7), row(box, 5.0)), 100) << "arrow of the image at x = 20.4";
 }
 
 // A trail joins a disk's positions in consecutive frames; a step across y = 0 / y = ly of a

@@ -15,6 +15,7 @@ struct MovieProbe {
     int packets = 0;  // of the video stream: one per frame
     AVCodecID codec = AV_CODEC_ID_NONE;
     int width = 0, height = 0;
+    int profile = 0;     // codec profile, e.g. FF_PROFILE_H264_HIGH
     double seconds = 0;  // end of the last packet (pts + duration)
 };
 
@@ -29,6 +30,7 @@ inline MovieProbe probe_movie(const std::string& path) {
         p.codec = ctx->streams[video]->codecpar->codec_id;
         p.width = ctx->streams[video]->codecpar->width;
         p.height = ctx->streams[video]->codecpar->height;
+        p.profile = ctx->streams[video]->codecpar->profile;
         AVPacket* pkt = av_packet_alloc();
         std::int64_t end = 0;
         while (av_read_frame(ctx, pkt) >= 0) {

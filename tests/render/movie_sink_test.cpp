@@ -2,7 +2,12 @@
 // the right codec; failures leave no file and no temporary behind.
 #include <gtest/gtest.h>
 
+extern "C" {
+#include <libswscale/swscale.h>
+}
+
 #include <filesystem>
+#include <vector>
 
 #include "movie_probe.hpp"
 #include "render/frame_sinks.hpp"
@@ -86,6 +91,103 @@ TEST(MovieSink, WebmVp9AndGifAlsoKeepEveryFrame) {
     p = probe_movie(out_path("count.gif"));
     EXPECT_EQ(p.codec, AV_CODEC_ID_GIF);
     EXPECT_EQ(p.packets, 12);
+}
+
+// The Y, U and V planes of every frame of a movie, decoded (yuv420p, rows packed).
+std::vector<std::vector<std::uint8_t>> decoded_yuv(const std::string& path) {
+    std::vector<std::vector<std::uint8_t>> frames;
+    AVFormatContext* ctx = nullptr;
+    if (avformat_open_input(&ctx, path.c_str(), nullptr, nullptr) < 0) return frames;
+    avformat_find_stream_info(ctx, nullptr);
+    const int video = av_find_best_stream(ctx, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    const AVCodecParameters* par = ctx->streams[video]->codecpar;
+    const AVCodec* decoder = avcodec_find_decoder(par->codec_id);
+    AVCodecContext* codec = avcodec_alloc_context3(decoder);
+    avcodec_parameters_to_context(codec, par);
+    avcodec_open2(codec, decoder, nullptr);
+    AVPacket* packet = av_packet_alloc();
+    AVFrame* f = av_frame_alloc();
+    auto receive = [&] {
+        while (avcodec_receive_frame(codec, f) == 0) {
+            std::vector<std::uint8_t> planes;
+            for (int k = 0; k < 3; ++k) {
+                const int w = k == 0 ? f->width : (f->width + 1) / 2, h = k == 0 ? f->height : (f->height + 1) / 2;
+                for (int y = 0; y < h; ++y) planes.insert(planes.end(), f->data[k] + y * f->linesize[k], f->data[k] + y * f->linesize[k] + w);
+            }
+            frames.push_back(std::move(planes));
+        }
+    };
+    while (av_read_frame(ctx, packet) >= 0) {
+        if (packet->stream_index == video && avcodec_send_packet(codec, packet) == 0) receive();
+        av_packet_unref(packet);
+    }
+    avcodec_send_packet(codec, nullptr);
+    receive();
+    av_frame_free(&f);
+    av_packet_free(&packet);
+    avcodec_free_context(&codec);
+    avformat_close_input(&ctx);
+    return frames;
+}
+
+// The yuv420p planes the sink encodes for an RGBA frame (the same conversion as movie_sink.cpp).
+std::vector<std::uint8_t> encoded_yuv(const Image& img) {
+    SwsContext* sws = sws_getContext(img.width, img.height, AV_PIX_FMT_RGBA, img.width, img.height,
+                                     AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
+    const int cw = (img.width + 1) / 2, ch = (img.height + 1) / 2;
+    std::vector<std::uint8_t> planes(static_cast<std::size_t>(img.width * img.height + 2 * cw * ch));
+    std::uint8_t* dst[3] = {planes.data(), planes.data() + img.width * img.height,
+                            planes.data() + img.width * img.height + cw * ch};
+    const int dst_stride[3] = {img.width, cw, cw};
+    const std::uint8_t* src[1] = {img.rgba.data()};
+    const int src_stride[1] = {img.width * 4};
+    sws_scale(sws, src, src_stride, 0, img.height, dst, dst_stride);
+    sws_freeContext(sws);
+    return planes;
+}
+
+// --quality 0 used to mean "the default crf": now it is lossless, the decoded picture is exactly the
+// one encoded, for H.264 and VP9; without a quality the default crf is lossy.
+TEST(MovieSink, QualityZeroIsLosslessAndUnsetIsTheDefault) {
+    for (MovieFormat format : {MovieFormat::Mp4H264, MovieFormat::WebmVp9}) {
+        const std::string ext = format == MovieFormat::Mp4H264 ? ".mp4" : ".webm";
+        MovieOptions o = options(160, 120, 30, format);
+        o.quality = 0;
+        encode(out_path("lossless" + ext), o, 3);
+        o.quality.reset();
+        encode(out_path("default" + ext), o, 3);
+        const auto lossless = decoded_yuv(out_path("lossless" + ext));
+        const auto lossy = decoded_yuv(out_path("default" + ext));
+        ASSERT_EQ(lossless.size(), 3u) << ext;
+        ASSERT_EQ(lossy.size(), 3u) << ext;
+        for (int k = 0; k < 3; ++k) {
+            const auto expected = encoded_yuv(frame(160, 120, k));
+            EXPECT_TRUE(lossless[static_cast<std::size_t>(k)] == expected) << ext << " frame " << k;
+            EXPECT_FALSE(lossy[static_cast<std::size_t>(k)] == expected) << ext << " frame " << k;
+        }
+    }
+}
+
+// The highest levels hold 8192x4352 (H.264: 139264 macroblocks; VP9: 35651584 pixels). libx264 and
+// libvpx encode 8192x8192 anyway (x264 warns), into a stream beyond every level.
+TEST(MovieSink, SizesBeyondTheCodecsHighestLevelAreRefused) {
+    MovieOptions o = options(8192, 8192);
+    EXPECT_NE(check_movie_options(o).find("at most 139264 macroblocks"), std::string::npos) << check_movie_options(o);
+    EXPECT_NE(check_movie_options(o).find("8192x8192 has 262144"), std::string::npos);
+    EXPECT_THROW(MovieSink(out_path("huge.mp4"), o), std::invalid_argument);
+    o.height = 4368;  // 273 rows of macroblocks
+    EXPECT_FALSE(check_movie_options(o).empty());
+    for (auto [w, h] : {std::pair{8192, 4352}, {7680, 4320}, {4352, 8192}}) {
+        o.width = w;
+        o.height = h;
+        EXPECT_EQ(check_movie_options(o), "") << w << "x" << h;
+    }
+    o.format = MovieFormat::WebmVp9;
+    EXPECT_EQ(check_movie_options(o), "");
+    o.width = o.height = 8192;
+    EXPECT_NE(check_movie_options(o).find("at most 35651584 pixels"), std::string::npos) << check_movie_options(o);
+    o.format = MovieFormat::Gif;  // 65535 a side
+    EXPECT_EQ(check_movie_options(o), "");
 }
 
 TEST(MovieSink, UnfinishedMovieLeavesNoFile) {

@@ -100,6 +100,57 @@ std::size_t files_in(const std::string& dir) {
     return n;
 }
 
+// VIBROGAS_SHADER_DIR is the user's setting: a wrong one was an internal error (exit 1).
+TEST(RenderCommand, BadShaderDirIsBadInputNamingTheVariable) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/shader_dir";
+    const std::vector<std::string> args{rf, "--out", out, "--size", "160x120", "--duration", "0.1", "--no-plots"};
+    ::setenv("VIBROGAS_SHADER_DIR", (kOut + "/no-such-folder").c_str(), 1);
+    expect_usage_error(args, "VIBROGAS_SHADER_DIR=" + kOut + "/no-such-folder is not a folder");
+    const std::string dir = kOut + "/shaders-copy";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    ::setenv("VIBROGAS_SHADER_DIR", dir.c_str(), 1);
+    expect_usage_error(args, "has no readable");
+    // Every shader there, one of them broken: the compiler's log, on one line, and the variable.
+    fs::copy(fs::path(VIBROGAS_GOLDEN_DIR) / "../../shaders", dir);
+    std::ofstream(dir + "/line.frag") << "#version 330 core\nnot glsl\n";
+    expect_usage_error(args, "line.frag does not compile (from VIBROGAS_SHADER_DIR=");
+    ::unsetenv("VIBROGAS_SHADER_DIR");
+    fs::remove_all(dir);
+    EXPECT_FALSE(fs::exists(out + "/final.png"));
+}
+
+// An 8192x8192 MP4 is beyond every H.264 level: refused before any rendering, with the limit.
+TEST(RenderCommand, MovieSizeBeyondTheCodecsLevelsIsRefusedBeforeRendering) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/too_big";
+    fs::remove_all(out);
+    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.mp4"}, "139264 macroblocks");
+    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.webm"}, "35651584 pixels");
+    EXPECT_FALSE(fs::exists(out + "/final.png"));
+}
+
+// --quality 0 is lossless, not "the default"; a GIF has no quality to set.
+TEST(RenderCommand, QualityZeroIsALosslessMovie) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/lossless";
+    fs::remove_all(out);
+    const std::vector<std::string> common{rf, "--out", out, "--size", "160x120", "--duration", "0.2", "--no-plots"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = common;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return args;
+    };
+    ASSERT_EQ(run_quietly(with({"--movie", out + "/lossless.mp4", "--quality", "0"})), kExitOk);
+    ASSERT_EQ(run_quietly(with({"--movie", out + "/default.mp4"})), kExitOk);
+    EXPECT_EQ(render::testing::probe_movie(out + "/lossless.mp4").profile, FF_PROFILE_H264_HIGH_444_PREDICTIVE)
+        << "x264's lossless mode";
+    EXPECT_EQ(render::testing::probe_movie(out + "/default.mp4").profile, FF_PROFILE_H264_HIGH);
+    expect_usage_error(with({"--movie", out + "/m.mp4", "--quality", "52"}), "0..51 for MP4");
+    expect_usage_error(with({"--movie", out + "/m.gif", "--quality", "0"}), "GIF has no constant-rate factor");
+}
+
 // The profile of one or two disks spans a few rounding steps; its axis ticks once looped forever
 // (n = 2 grew without bound, n = 1 died of bad_alloc).
 TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
