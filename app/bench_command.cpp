@@ -2,6 +2,8 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -116,21 +118,35 @@ int run_bench(const BenchOptions& o) {
     return kExitOk;
 }
 
+// A flag that takes a number > 0. (CLI11's PositiveNumber names its range, up to the largest
+// double written out in 309 digits.)
+CLI::Validator positive(const std::string& what) {
+    return CLI::Validator(
+        [what](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || !(v > 0.0))
+                return "must be " + what + ", not '" + text + "'";
+            return {};
+        },
+        what);
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<BenchOptions>();
     CLI::App* sub = cli.add_subcommand("bench", "Time the event engine on one case; prints one JSON object");
-    sub->add_option("--n", opts->n, "number of disks")->check(CLI::PositiveNumber);
+    sub->add_option("--n", opts->n, "number of disks")->check(positive("a whole number >= 1"));
     sub->add_option("--eta", opts->eta, "packing fraction")->check(CLI::Range(1e-6, 0.9));
     sub->add_option("--alpha", opts->alpha, "normal restitution")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--collisions", opts->collisions, "collisions to time (after a 10% warm-up)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive("a whole number >= 1"));
     sub->add_option("--seed", opts->seed, "random seed");
     sub->add_option("--case", opts->kase, "periodic | vibrated (two sawtooth walls, v0 = 1)")
         ->check(CLI::IsMember({"periodic", "vibrated"}));
     sub->add_option("--cell-occupancy", opts->occupancy, "target particles per cell (engine tuning)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive("a number > 0"));
     sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });
 }
 

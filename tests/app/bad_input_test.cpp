@@ -224,6 +224,13 @@ progress = "none"
 
 }  // namespace
 
+TEST(BadInput, BenchCountFlagsSayWhatToGive) {
+    for (const char* flag : {"--n", "--collisions"}) {
+        const std::string msg = usage_error_of({"bench", flag, "abc"});
+        EXPECT_NE(msg.find(std::string(flag) + ": must be a whole number >= 1, not 'abc'"), std::string::npos) << msg;
+    }
+}
+
 // Rule: a flag CLI11 refuses (unknown, malformed, out of range, missing) is one line on stderr,
 // "vibrogas: error: ...", pointing at the subcommand's help, and exit 2, for every subcommand;
 // CLI11's exit() printed a second line, "Run with --help for more information.".
@@ -264,6 +271,7 @@ TEST(BadInput, BadFlagsGiveOneLineAndExitTwoForEverySubcommand) {
                                            {{"render", "assets/presets/default.toml", "--fps"}, "vibrogas render --help"},
                                            {{"bench", "--bogus"}, "vibrogas bench --help"},
                                            {{"bench", "--collisions", "many"}, "vibrogas bench --help"},
+                                           {{"bench", "--n", "0"}, "vibrogas bench --help"},
                                            {{}, "vibrogas --help"}}) {
         std::string label;
         for (const auto& a : c.args) label += a + " ";
@@ -274,6 +282,8 @@ TEST(BadInput, BadFlagsGiveOneLineAndExitTwoForEverySubcommand) {
         EXPECT_EQ(p.err.find('\n'), p.err.size() - 1) << "one line: " << p.err;
         EXPECT_EQ(p.err.find("Run with --help"), std::string::npos) << p.err;
         EXPECT_NE(p.err.find(c.help), std::string::npos) << p.err;
+        // Short enough to read: CLI11's PositiveNumber wrote out the largest double in 309 digits.
+        EXPECT_LT(p.err.size(), 200u) << p.err;
         EXPECT_EQ(p.out, "");
     }
     // Help still goes to stdout through CLI11, with exit 0.
