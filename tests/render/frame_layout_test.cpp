@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "render/scene.hpp"
-#include "render_fixture.hpp"
+#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -49,15 +49,7 @@ PlotPanels one_profile(std::vector<double> x, std::vector<double> y, bool line =
     return p;
 }
 
-class FrameLayout : public ::testing::Test {
-protected:
-    void SetUp() override {
-        context_ = testing::try_context(why_);
-        if (!context_) GTEST_SKIP() << why_;
-    }
-    std::unique_ptr<GlContext> context_;
-    std::string why_;
-};
+class FrameLayout : public testing::ContextTest {};
 
 // Below about 1000 px the header ran off the right edge. It wraps into lines inside the margins,
 // the box below them; at 1280 px it is the one line it always was.

@@ -13,7 +13,7 @@
 
 #include "engine/world.hpp"
 #include "render/scene.hpp"
-#include "render_fixture.hpp"
+#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -54,15 +54,7 @@ SceneOptions box_only_options(int width = 640, int height = 400, int trail = 0) 
 
 const Rgba8 kSpeciesA = colormap(ColormapId::Tab10).category(0);
 
-class Geometry : public ::testing::Test {
-protected:
-    void SetUp() override {
-        context_ = testing::try_context(why_);
-        if (!context_) GTEST_SKIP() << why_;
-    }
-    std::unique_ptr<GlContext> context_;
-    std::string why_;
-};
+class Geometry : public testing::ContextTest {};
 
 // Periodic boundary conditions in y: a disk overlapping y = 0 overlaps y = ly by the same amount,
 // so both parts are drawn (as across x), and its corner images across both edges too.

@@ -16,7 +16,7 @@
 
 #include "render/png_io.hpp"
 #include "render/scene.hpp"
-#include "render_fixture.hpp"
+#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -29,13 +29,8 @@ bool regenerating() {
     return v != nullptr && std::string(v) == "1";
 }
 
-class Golden : public ::testing::Test {
+class Golden : public testing::ContextTest {
 protected:
-    void SetUp() override {
-        context_ = testing::try_context(why_);
-        if (!context_) GTEST_SKIP() << why_;
-    }
-
     void check(const std::string& name, const SceneOptions& options, const PlotPanels& panels = {}) {
         Renderer renderer(options);
         Image image;
