@@ -8,7 +8,11 @@ function(vibrogas_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main vibrogas_warnings)
-  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60
+  # One label joining the list ("render;unit" -> "render-unit"): CMake 3.25 passes the discovery
+  # properties through a command line that splits lists, so a list became LABELS render and a stray
+  # property "unit". ctest -L takes a regular expression, so -L unit and -L render both still match.
+  string(REPLACE ";" "-" labels "${T_LABELS}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
