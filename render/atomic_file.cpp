@@ -2,22 +2,28 @@
 
 #include <unistd.h>
 
-#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 namespace vg::render {
 
 std::string temporary_name_for(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
+    // mkstemp picks a name no other writer holds (thread or process) and creates the file, so no
+    // counter has to be kept; the writer then reopens it by name.
     const std::filesystem::path p(path);
-    std::string name(1, '.');
-    name.append(p.filename().string());
-    name.append(".tmp-");
-    name.append(std::to_string(::getpid()));
-    name.push_back('-');
-    name.append(std::to_string(counter.fetch_add(1)));
-    return (p.parent_path() / name).string();
+    std::string file(1, '.');  // (appended: GCC 12 -O3 warns falsely on "." + string)
+    file.append(p.filename().string()).append(".tmp-XXXXXX");
+    std::string name = (p.parent_path() / file).string();
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) {
+        throw std::runtime_error("cannot write " + path + " (folder missing or not writable: " +
+                                 std::strerror(errno) + ")");
+    }
+    ::close(fd);
+    return name;
 }
 
 void commit_file(const std::string& temporary, const std::string& path) {

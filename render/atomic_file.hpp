@@ -6,7 +6,8 @@
 
 namespace vg::render {
 
-// "<dir>/.<name>.tmp-<pid>-<counter>" beside `path`.
+// A new empty file "<dir>/.<name>.tmp-XXXXXX" beside `path`, its name unique (mkstemp); throws
+// std::runtime_error saying so when the folder is missing or not writable.
 std::string temporary_name_for(const std::string& path);
 
 // Renames `temporary` onto `path`; throws std::runtime_error naming both on failure.

@@ -23,6 +23,7 @@ struct OsMesaApi {
     GLboolean (*make_current)(OSMesaContext, void*, GLenum, GLsizei, GLsizei) = nullptr;
     void (*destroy)(OSMesaContext) = nullptr;
     OSMESAproc (*get_proc_address)(const char*) = nullptr;
+    std::string failure;  // why no library could be opened (the names tried, the loader's reason)
 };
 
 template <class F>
@@ -41,11 +42,20 @@ const OsMesaApi& osmesa_api() {
         } else {
             names = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"};
         }
+        std::string reason;
         for (const std::string& name : names) {
             a.handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
             if (a.handle != nullptr) break;
+            if (const char* e = dlerror()) reason = e;
         }
-        if (a.handle == nullptr) return a;
+        if (a.handle == nullptr) {
+            a.failure = names.size() == 1
+                            ? "cannot open VIBROGAS_OSMESA_LIBRARY=" + names[0] + " (" + reason +
+                                  "); fix the path or unset it"
+                            : "cannot open libOSMesa (" + reason + "); install libosmesa6, or set "
+                                                                   "VIBROGAS_OSMESA_LIBRARY to the library";
+            return a;
+        }
         resolve(a.handle, "OSMesaCreateContextAttribs", a.create);
         resolve(a.handle, "OSMesaMakeCurrent", a.make_current);
         resolve(a.handle, "OSMesaDestroyContext", a.destroy);
@@ -53,7 +63,7 @@ const OsMesaApi& osmesa_api() {
         return a;
     }();
     if (api.handle == nullptr) {
-        throw RenderUnavailable("no OSMesa: cannot open libOSMesa (install libosmesa6, or set VIBROGAS_OSMESA_LIBRARY)");
+        throw RenderUnavailable("no OSMesa: " + api.failure);
     }
     return api;
 }

@@ -10,7 +10,8 @@ jobs=$(nproc)
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
-ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
+# The renderer is part of the product: its tests fail, not skip, where OSMesa cannot start.
+VIBROGAS_REQUIRE_RENDER=1 ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVIBROGAS_SANITIZE=ON -DVIBROGAS_BUILD_RENDER=OFF
 cmake --build build-asan -j "$jobs"

@@ -18,6 +18,7 @@
 #include "app/make_world.hpp"
 #include "app/run_command.hpp"
 #include "app/run_file.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace {
 
@@ -44,13 +45,14 @@ std::string usage_error_of(std::vector<std::string> args) {
     return "";
 }
 
-std::string out_dir() { return (std::filesystem::temp_directory_path() / "vibrogas_bad_input").string(); }
+std::string out_dir() { return vg::testing::scratch_dir().string(); }
 
 TEST(BadInput, RandomInsertionBeyondItsJammingLimitIsBadInputNamingEta0) {
-    const std::string msg = usage_error_of({"run", "assets/presets/default.toml", "--out", out_dir(), "--eta0", "0.6"});
+    const std::string out = out_dir();
+    const std::string msg = usage_error_of({"run", "assets/presets/default.toml", "--out", out, "--eta0", "0.6"});
     EXPECT_NE(msg.find("eta0"), std::string::npos) << msg;
     EXPECT_NE(msg.find("lattice"), std::string::npos) << msg;  // says what to change
-    EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out_dir()) / "manifest.json"));
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "run.json")) << "refused before any output";
 }
 
 TEST(BadInput, LatticeThatDoesNotFitIsBadInputNamingEta0) {

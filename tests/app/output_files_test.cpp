@@ -7,12 +7,12 @@
 
 #include "app/cli_errors.hpp"
 #include "app/output_files.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
 TEST(OutputFiles, AtomicWriteLeavesOnlyTheFinalFile) {
-    const fs::path dir = fs::temp_directory_path() / "vibrogas_output_test";
-    fs::remove_all(dir);
+    const fs::path dir = vg::testing::scratch_dir();
     vg::app::prepare_output_dir(dir.string());
     vg::app::write_file_atomic((dir / "a.txt").string(), "first");
     vg::app::write_file_atomic((dir / "a.txt").string(), "second");
@@ -32,9 +32,7 @@ TEST(OutputFiles, UnwritableFolderIsAUsageError) {
 
 // A file named "distributions" in the way was found only after the whole simulation.
 TEST(OutputFiles, BlockedDistributionsFolderIsAUsageErrorBeforeTheRun) {
-    const fs::path dir = fs::temp_directory_path() / "vibrogas_output_blocked";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = vg::testing::scratch_dir();
     std::ofstream(dir / "distributions") << "in the way";
     try {
         vg::app::prepare_output_dir(dir.string());

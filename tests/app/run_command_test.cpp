@@ -13,18 +13,14 @@
 #include "app/commands.hpp"
 #include "app/run_command.hpp"
 #include "app/run_file.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace vg::app;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("vibrogas_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path fresh_dir(const std::string& name) { return vg::testing::scratch_dir(name); }
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p);

@@ -9,6 +9,7 @@
 #include "app/cli_errors.hpp"
 #include "app/run_command.hpp"
 #include "app/run_file.hpp"
+#include "tests/scratch_dir.hpp"
 
 using vg::app::parse_run_file;
 using vg::app::UsageError;
@@ -241,12 +242,7 @@ vg::app::LoadOptions for_run() {
     return o;
 }
 
-std::filesystem::path scratch(const std::string& name) {
-    const auto d = std::filesystem::temp_directory_path() / ("vibrogas_run_file_test_" + name);
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    return d;
-}
+std::filesystem::path scratch(const std::string& name) { return vg::testing::scratch_dir(name); }
 
 std::vector<std::size_t> counts(const vg::WorldDef& w) {
     std::vector<std::size_t> c;

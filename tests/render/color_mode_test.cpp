@@ -7,6 +7,7 @@
 
 #include "render/color_modes.hpp"
 #include "render/embedded_files.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {
@@ -118,8 +119,7 @@ TEST(EmbeddedShaders, EmbeddedByDefaultAndLiveCopyOnRequest) {
     EXPECT_NE(embedded.find("#version 330 core"), std::string::npos);
     EXPECT_THROW(shader_source("no-such.frag"), std::runtime_error);
 
-    const std::string dir = std::filesystem::temp_directory_path() / "vibrogas-shader-test";
-    std::filesystem::create_directories(dir);
+    const std::string dir = vg::testing::scratch_dir();
     std::ofstream(dir + "/disk.frag") << "#version 330 core\n// live copy\n";
     ::setenv("VIBROGAS_SHADER_DIR", dir.c_str(), 1);
     EXPECT_EQ(shader_source("disk.frag"), "#version 330 core\n// live copy\n");

@@ -1,9 +1,10 @@
 #pragma once
 // The fixture of renderer tests that draw: an activated OSMesa context, or the test skipped with
-// the reason none could be made (apart from render_fixture.hpp, which the benchmarks include too).
+// the reason none could be made (failed where the renderer is required) (apart from render_fixture.hpp, which the benchmarks include too).
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -11,10 +12,18 @@
 
 namespace vg::render::testing {
 
+// VIBROGAS_REQUIRE_RENDER=1 (scripts/test.sh sets it) makes a missing OSMesa a failure, so a
+// machine without it cannot pass the suite by skipping every drawing test.
+inline bool render_required() {
+    const char* v = std::getenv("VIBROGAS_REQUIRE_RENDER");
+    return v != nullptr && std::string(v) == "1";
+}
+
 class ContextTest : public ::testing::Test {
 protected:
     void SetUp() override {
         context_ = try_context(why_);
+        if (!context_ && render_required()) FAIL() << why_ << " (VIBROGAS_REQUIRE_RENDER=1)";
         if (!context_) GTEST_SKIP() << why_;
     }
     std::unique_ptr<GlContext> context_;

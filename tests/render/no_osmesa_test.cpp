@@ -21,6 +21,11 @@ TEST(NoOsMesa, ContextCreationAndTheCommandFailWithOneClearLine) {
         FAIL() << "expected RenderUnavailable";
     } catch (const RenderUnavailable& e) {
         EXPECT_NE(std::string(e.what()).find("no OSMesa"), std::string::npos) << e.what();
+        // It names the library it was told to open and what to do about it.
+        EXPECT_NE(std::string(e.what()).find("VIBROGAS_OSMESA_LIBRARY=libvibrogas-no-such-osmesa.so"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("unset it"), std::string::npos) << e.what();
     }
 
     const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/no_osmesa";

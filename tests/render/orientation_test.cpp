@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "render/scene.hpp"
-#include "render_fixture.hpp"
+#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -42,10 +42,9 @@ BoxLayout render_box_only(const Snapshot& s, Image& image) {
     return renderer.box_layout();
 }
 
-TEST(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) GTEST_SKIP() << why;
+class Orientation : public testing::ContextTest {};
+
+TEST_F(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
 
     // Species a low left, species b high right.
     const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}, SpeciesInfo{"b", 1, 2.0, 0.5}},
@@ -82,10 +81,7 @@ TEST(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
     EXPECT_NEAR(box.width_px(), 20 * box.scale, 1e-9);
 }
 
-TEST(Orientation, PeriodicImageAppearsAcrossTheRightEdge) {
-    std::string why;
-    auto context = testing::try_context(why);
-    if (!context) GTEST_SKIP() << why;
+TEST_F(Orientation, PeriodicImageAppearsAcrossTheRightEdge) {
     // Overlaps x = 0: 1.5 units of it show at the right edge.
     const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}}, {{0.5, 5.0}}, {0});
     Image image;
