@@ -5,6 +5,8 @@
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# EGL headers only (libEGL is opened at run time, like OSMesa), for `--backend egl`.
+pkg_check_modules(EGL REQUIRED egl)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
@@ -37,6 +39,7 @@ add_custom_command(
 add_library(vibrogas_render STATIC
   ${EMBED_CPP}
   embedded_files.cpp
+  gl_context.cpp
   osmesa_context.cpp
   egl_context.cpp
   gl_program.cpp
@@ -61,4 +64,5 @@ target_link_libraries(vibrogas_render
 # app/ compiles `vibrogas render` only when the renderer is built.
 target_compile_definitions(vibrogas_render PUBLIC VIBROGAS_HAS_RENDER=1)
 # Third-party headers are system headers: our warning flags stay strict for our own code only.
-target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
+target_include_directories(vibrogas_render SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${LIBAV_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS}
+                           ${EGL_INCLUDE_DIRS})

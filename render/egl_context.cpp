@@ -5,7 +5,6 @@
 // eglGetProcAddress.
 #include "render/gl_context.hpp"
 
-#if __has_include(<EGL/egl.h>)
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <dlfcn.h>
@@ -113,29 +112,5 @@ private:
 }  // namespace
 
 std::unique_ptr<GlContext> create_egl_context() { return std::make_unique<EglContext>(); }
-
-}  // namespace vg::render
-
-#else
-
-namespace vg::render {
-std::unique_ptr<GlContext> create_egl_context() {
-    throw RenderUnavailable("this build has no EGL support (EGL headers were missing: install libegl-dev)");
-}
-}  // namespace vg::render
-
-#endif
-
-namespace vg::render {
-
-std::optional<GlBackend> parse_gl_backend(std::string_view name) {
-    if (name == "osmesa") return GlBackend::OsMesa;
-    if (name == "egl") return GlBackend::EglSurfaceless;
-    return std::nullopt;
-}
-
-std::unique_ptr<GlContext> create_context(GlBackend backend) {
-    return backend == GlBackend::EglSurfaceless ? create_egl_context() : create_osmesa_context();
-}
 
 }  // namespace vg::render
