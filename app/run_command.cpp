@@ -63,7 +63,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     const obs::ProfileConfig pcfg = profile_config(run, world, snap);
     obs::ProfileAccumulator reference(pcfg);
     obs::SteadyStateDetector detector(run.steady.windows, run.steady.tolerance);
-    std::string start_reason = "max_time";
+    AveragingStart start = AveragingStart::MaxTime;
     progress.begin_phase();
     while (!stopped()) {
         const double t0 = world.time();
@@ -82,15 +82,15 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         }
         detector.add(energy_flows(world.time(), e_sum / std::max(e_n, 1), c0, world.counters()));
         if (detector.steady() && world.time() >= run.steady.min_time) {
-            start_reason = "steady";
+            start = AveragingStart::Steady;
             break;
         }
         if (world.time() >= max_time) break;
     }
     const double t_avg0 = world.time();
     const Counters c_avg0 = world.counters();
-    manifest["steady_state"] = steady_state_json(detector, stopped() ? "interrupted" : start_reason,
-                                                 start_reason == "steady", t_avg0, c_avg0.collisions);
+    if (stopped() && start != AveragingStart::Steady) start = AveragingStart::Interrupted;
+    manifest["steady_state"] = steady_state_json(detector, start, t_avg0, c_avg0.collisions);
 
     // --- 2. averaging ----------------------------------------------------------------------------
     obs::ProfileAccumulator profiles(pcfg);
@@ -178,6 +178,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
                     std::min(fraction_done(), 1.0), true);
     progress.finish();
     outcome.signal = signals.signal();
+    outcome.averaging_start = start;
     outcome.complete = !signals.requested();
     const double t_end = world.time();
 
@@ -255,7 +256,7 @@ int run_main(const RunOptions& o) {
                   << ", gamma_y = " << show(s["gamma_y"]["value"]) << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
     }
     // The manifest records it, but a summary that looks like every other one hid it.
-    if (r.manifest["steady_state"].value("reason", "") == "max_time") {
+    if (r.averaging_start == AveragingStart::MaxTime) {
         std::cout << "  WARNING: no steady state was found before the equilibration cap (t = "
                   << show(r.manifest["averaging"]["began_at_time"])
                   << "): the averages may still drift; raise steady.max_time or steady.tolerance, or "

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/run_file.hpp"
+#include "app/run_manifest.hpp"
 
 namespace vg::app {
 
@@ -38,6 +39,7 @@ RunFile load_with_flags(const RunOptions& options);
 struct RunOutcome {
     bool complete = false;
     int signal = 0;                  // the signal that stopped the run, 0 if none
+    AveragingStart averaging_start = AveragingStart::MaxTime;
     nlohmann::json manifest;         // run.json
     nlohmann::json summary;          // summary.json
 };

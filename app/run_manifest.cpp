@@ -45,8 +45,17 @@ nlohmann::json manifest_at_start(const RunFile& run, const World& world, const R
     return manifest;
 }
 
-nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, const std::string& reason, bool reached,
-                                 double t_avg0, std::uint64_t collisions_avg0) {
+const char* to_string(AveragingStart reason) {
+    switch (reason) {
+        case AveragingStart::Steady: return "steady";
+        case AveragingStart::MaxTime: return "max_time";
+        case AveragingStart::Interrupted: return "interrupted";
+    }
+    return "?";
+}
+
+nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason, double t_avg0,
+                                 std::uint64_t collisions_avg0) {
     nlohmann::json windows = nlohmann::json::array();
     for (const auto& w : detector.history())
         windows.push_back({{"t_end", w.t_end}, {"mean_energy", w.mean_energy}, {"injected", w.injected},
@@ -55,10 +64,10 @@ nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, const
                           "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
                           "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
                           "change| over wall hits and kicks)"},
-            {"reached", reached},
+            {"reached", reason == AveragingStart::Steady},
             {"averaging_began_at_time", t_avg0},
             {"averaging_began_at_collisions", collisions_avg0},
-            {"reason", reason},
+            {"reason", to_string(reason)},
             {"windows", windows}};
 }
 

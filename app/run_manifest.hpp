@@ -22,10 +22,14 @@ std::string utc_now();  // "2026-12-13T23:59:59Z"
 nlohmann::json manifest_at_start(const RunFile& run, const World& world, const RunTimes& times,
                                  const std::string& started_utc);
 
-// The "steady_state" entry: the criterion, every equilibration window, where averaging began and why
-// ("steady", "max_time" or "interrupted").
-nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, const std::string& reason, bool reached,
-                                 double t_avg0, std::uint64_t collisions_avg0);
+// Why averaging began: the detector found a steady state, the equilibration cap was reached, or a
+// stop was requested. Written as "steady", "max_time" or "interrupted".
+enum class AveragingStart { Steady, MaxTime, Interrupted };
+const char* to_string(AveragingStart reason);
+
+// The "steady_state" entry: the criterion, every equilibration window, where averaging began and why.
+nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason, double t_avg0,
+                                 std::uint64_t collisions_avg0);
 
 nlohmann::json counters_json(const Counters& c);
 
