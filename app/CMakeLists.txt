@@ -34,6 +34,7 @@ add_library(vibrogas_app STATIC
   run_summary.cpp
   run_times.cpp
   output_files.cpp
+  staged_folder.cpp
   stop_signal.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -41,6 +42,7 @@ add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
+  target_sources(vibrogas_app PRIVATE live_observables.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
 endif()
 

@@ -22,15 +22,13 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/make_world.hpp"
-#include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
 #include "app/run_file.hpp"
+#include "app/staged_folder.hpp"
 #include "app/stop_signal.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
-#include "engine/observables/profiles.hpp"
-#include "engine/observables/restitution.hpp"
-#include "engine/observables/velocity_pdfs.hpp"
+#include "app/live_observables.hpp"
 #include "engine/world.hpp"
 #include "render/color_modes.hpp"
 #include "render/embedded_files.hpp"
@@ -88,97 +86,6 @@ std::pair<int, int> parse_size(const std::string& text) {
     }
     return {w, h};
 }
-
-// DIR/frames is written as a fresh folder beside it and swapped in when the render is complete, so
-// a failed or interrupted render leaves the frames of the last complete one, never a mix, and a
-// shorter render leaves no stale frames behind.
-class StagedFolder {
-public:
-    explicit StagedFolder(fs::path final_dir)
-        : final_(std::move(final_dir)),
-          staging_(final_.parent_path() / ("." + final_.filename().string() + ".tmp-" + std::to_string(::getpid()))) {
-        std::error_code ec;
-        fs::remove_all(staging_, ec);
-        fs::create_directories(staging_, ec);
-        if (ec) throw UsageError("cannot create the frames folder " + staging_.string() + ": " + ec.message());
-    }
-    ~StagedFolder() {
-        std::error_code ec;
-        if (!committed_) fs::remove_all(staging_, ec);
-    }
-    StagedFolder(const StagedFolder&) = delete;
-    StagedFolder& operator=(const StagedFolder&) = delete;
-
-    const fs::path& path() const { return staging_; }
-    void commit() {
-        std::error_code ec;
-        const fs::path old = final_.parent_path() / ("." + final_.filename().string() + ".old-" + std::to_string(::getpid()));
-        const bool had_old = fs::exists(final_);
-        if (had_old) fs::rename(final_, old, ec);
-        if (!ec) fs::rename(staging_, final_, ec);
-        if (ec) {
-            const std::string reason = ec.message();
-            if (had_old && !fs::exists(final_)) fs::rename(old, final_, ec);  // put the earlier frames back
-            throw std::runtime_error("cannot move the new frames into " + final_.string() + ": " + reason);
-        }
-        committed_ = true;
-        fs::remove_all(old, ec);
-    }
-
-private:
-    fs::path final_, staging_;
-    bool committed_ = false;
-};
-
-// What one tick of the engine thread hands the renderer.
-struct LiveFrame {
-    Snapshot snapshot;
-    render::PlotPanels plots;
-    double collisions_per_second = -1.0;  // engine compute rate over this frame interval
-};
-
-// The running observables, owned and fed by the engine thread.
-class LiveObservables {
-public:
-    LiveObservables(const RunFile& run, const World& world, const Snapshot& first)
-        : profiles_(profile_config(run, world, first)),
-          pdfs_(velocity_pdf_config(run, world, first)),
-          restitution_(restitution_config(run)),
-          eta0_(packing_fraction(world.definition())) {
-        profiles_.start(first.time);
-    }
-    obs::ProfileAccumulator& profiles() { return profiles_; }
-    obs::RestitutionAccumulator& restitution() { return restitution_; }
-
-    void sample(const Snapshot& s) {
-        profiles_.sample(s);
-        pdfs_.sample(s);
-    }
-
-    render::PlotPanels panels(double t) {
-        const obs::Profiles p = profiles_.profiles(t);
-        if (p.samples > 0) {
-            obs::TemperatureField field = obs::temperature_field(p);
-            // Slices nobody has visited yet have no temperature: use the wall unit there.
-            for (auto* v : {&field.tx, &field.ty, &field.tr, &field.t_total}) {
-                for (double& x : *v) {
-                    if (!(x > 0) || !std::isfinite(x)) x = 1.0;
-                }
-            }
-            pdfs_.set_field(field);
-            restitution_.set_field(field);
-        }
-        const obs::PdfTable cx = pdfs_.cx();
-        const obs::PdfTable mu = restitution_.alpha1d();
-        return render::observable_panels(p, eta0_, &cx, &mu);
-    }
-
-private:
-    obs::ProfileAccumulator profiles_;
-    obs::VelocityPdfAccumulator pdfs_;
-    obs::RestitutionAccumulator restitution_;
-    double eta0_;
-};
 
 // The header's parameter list (N, box and walls are drawn from the snapshot itself).
 std::string key_parameters(const WorldDef& d) {

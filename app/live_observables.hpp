@@ -1,0 +1,45 @@
+#pragma once
+// The running observables of `vibrogas render`, owned and fed by the engine thread: profiles,
+// velocity distributions and effective restitution since the first frame, turned into the live
+// plot panels of each frame.
+
+#include "app/run_file.hpp"
+#include "engine/observables/profiles.hpp"
+#include "engine/observables/restitution.hpp"
+#include "engine/observables/velocity_pdfs.hpp"
+#include "engine/snapshot.hpp"
+#include "engine/world.hpp"
+#include "render/plot.hpp"
+
+namespace vg::app {
+
+// What one tick of the engine thread hands the renderer.
+struct LiveFrame {
+    Snapshot snapshot;
+    render::PlotPanels plots;
+    double collisions_per_second = -1.0;  // engine compute rate over this frame interval
+};
+
+class LiveObservables {
+public:
+    LiveObservables(const RunFile& run, const World& world, const Snapshot& first);
+
+    obs::ProfileAccumulator& profiles() { return profiles_; }
+    obs::RestitutionAccumulator& restitution() { return restitution_; }
+
+    void sample(const Snapshot& s) {
+        profiles_.sample(s);
+        pdfs_.sample(s);
+    }
+
+    // The panels at time t: profiles so far, P(c_x) and mu(alpha_1d) rescaled by the profile so far.
+    render::PlotPanels panels(double t);
+
+private:
+    obs::ProfileAccumulator profiles_;
+    obs::VelocityPdfAccumulator pdfs_;
+    obs::RestitutionAccumulator restitution_;
+    double eta0_;
+};
+
+}  // namespace vg::app
