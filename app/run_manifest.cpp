@@ -79,6 +79,7 @@ nlohmann::json counters_json(const Counters& c) {
             {"cell_crossings", c.cell_crossings},
             {"kicks", c.kicks},
             {"tc_elastic", c.tc_elastic},
+            {"validations", c.validations},
             {"energy_injected", c.energy_injected},
             {"energy_driven", c.energy_driven},
             {"energy_dissipated", c.energy_dissipated},

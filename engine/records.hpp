@@ -41,6 +41,7 @@ struct Counters {
     std::uint64_t cell_crossings = 0;
     std::uint64_t kicks = 0;           // white-noise driving kicks
     std::uint64_t tc_elastic = 0;      // collisions made elastic by the TC model
+    std::uint64_t validations = 0;     // whole-system checks passed (engine.validate_every)
     double energy_injected = 0.0;      // net energy given by the walls
     double energy_driven = 0.0;        // net energy given by homogeneous driving (kicks, drift removal)
     double energy_dissipated = 0.0;    // lost in pair collisions

@@ -15,7 +15,10 @@ namespace {
 // One event plus the periodic chores that keep the run fast and checked.
 inline void run_event(WorldState& s, std::uint64_t validate_every) {
     process_next_event(s);
-    if (validate_every && s.counters.events % validate_every == 0) validate_state(s);
+    if (validate_every && s.counters.events % validate_every == 0) {
+        validate_state(s);
+        ++s.counters.validations;
+    }
     if (s.counters.events >= s.next_sort_event) sort_slots_by_cell(s);
 }
 

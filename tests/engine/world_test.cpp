@@ -97,11 +97,18 @@ TEST(World, ObserversSeeEveryEventInTimeOrderAndCountersAgree) {
 }
 
 TEST(World, ValidationModeChecksTheWholeSystemAlongTheRun) {
+    // engine.validate_every = K: the whole system is checked after every K-th event, and passes.
     auto d = periodic_gas(500, 0.4, 0.95, 4);
     d.initial.placement = vg::Placement::Lattice;
     d.engine.validate_every = 1000;
     vg::World w(d);
     EXPECT_NO_THROW(w.advance_collisions(50000));
+    EXPECT_GT(w.counters().events, 50000u);
+    EXPECT_EQ(w.counters().validations, w.counters().events / 1000);
+    d.engine.validate_every = 0;  // off: no check at all
+    vg::World unchecked(d);
+    unchecked.advance_collisions(1000);
+    EXPECT_EQ(unchecked.counters().validations, 0u);
 }
 
 TEST(World, GrazingContactAcrossThePeriodicSideIsResolvedNotRepeatedForever) {
