@@ -1,6 +1,8 @@
 // Output files: atomic writes and the CSV layout other tools read.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,6 +25,27 @@ TEST(OutputFiles, AtomicWriteLeavesOnlyTheFinalFile) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
     EXPECT_EQ(files, 1) << "no temporary left behind";
+    fs::remove_all(dir);
+}
+
+// A write that fails part-way must leave the earlier file as it was: the text goes to a temporary
+// ".<name>.tmp.<pid>" first, renamed only when complete. A folder in the temporary's place makes
+// the write fail; a plain write to the final name would have replaced "first".
+TEST(OutputFiles, AFailedWriteLeavesTheEarlierFileIntact) {
+    const fs::path dir = vg::testing::scratch_dir();
+    const fs::path file = dir / "a.txt";
+    vg::app::write_file_atomic(file.string(), "first");
+    fs::create_directories(dir / (".a.txt.tmp." + std::to_string(::getpid())) / "blocker");
+    EXPECT_THROW(vg::app::write_file_atomic(file.string(), "second"), std::runtime_error);
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    EXPECT_EQ(s.str(), "first");
+    // A final name that cannot be replaced (a folder) fails too, leaving no temporary behind.
+    fs::remove_all(dir / (".a.txt.tmp." + std::to_string(::getpid())));
+    fs::create_directories(dir / "b.txt" / "inside");
+    EXPECT_THROW(vg::app::write_file_atomic((dir / "b.txt").string(), "x"), std::runtime_error);
+    EXPECT_FALSE(fs::exists(dir / (".b.txt.tmp." + std::to_string(::getpid()))));
     fs::remove_all(dir);
 }
 
