@@ -23,7 +23,11 @@ inline void run_event(WorldState& s, std::uint64_t validate_every) {
 }
 
 // Random streams, one per consumer (see derive_seed).
-enum Stream : std::uint64_t { kStreamInitial = 1, kStreamWalls = 2, kStreamDriving = 3 };
+// The numbers are part of every seed's trajectory: never renumber them.
+enum class Stream : std::uint64_t { Initial = 1, Walls = 2, Driving = 3 };
+std::uint64_t stream_seed(std::uint64_t seed, Stream stream) {
+    return derive_seed(seed, static_cast<std::uint64_t>(stream));
+}
 
 void build_tables(WorldState& s) {
     const WorldDef& d = s.def;
@@ -66,9 +70,9 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     s.gravity = s.def.gravity;
     build_tables(s);
 
-    Rng init_rng(derive_seed(s.def.seed, kStreamInitial));
-    s.wall_rng = Rng(derive_seed(s.def.seed, kStreamWalls));
-    s.drive_rng = Rng(derive_seed(s.def.seed, kStreamDriving));
+    Rng init_rng(stream_seed(s.def.seed, Stream::Initial));
+    s.wall_rng = Rng(stream_seed(s.def.seed, Stream::Walls));
+    s.drive_rng = Rng(stream_seed(s.def.seed, Stream::Driving));
     InitialState init = make_initial_state(s.def, init_rng);
 
     const std::size_t n = init.position.size();
