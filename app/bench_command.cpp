@@ -1,11 +1,14 @@
 // `vibrogas bench`: one engine benchmark case, printed as a JSON object (see README, Performance).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -43,6 +46,8 @@ std::uint64_t peak_rss_bytes() {
 }
 
 WorldDef bench_definition(const BenchOptions& o) {
+    // The bench runs until it has timed --collisions pair collisions; a lone disk has none.
+    if (o.n < 2) throw UsageError("--n must be at least 2: the bench times pair collisions, and one disk never collides");
     WorldDef d;
     d.species = {SpeciesDef{}};
     d.species[0].count = o.n;
@@ -81,14 +86,46 @@ World bench_world(const BenchOptions& o) {
     }
 }
 
+// A periodic gas with alpha < 1 cools without end (Haff's law). Near 1e-30 of its start only the
+// rounding residue of the total momentum is left: the disks drift together, collisions thin out and
+// the bench never ends (measured: 100 disks, eta 0.3, alpha 0.5: events per collision from 2 to
+// over 10^5 within 70000 collisions). It stops long before, at a fraction no gas a benchmark means
+// reaches (10^4 disks at alpha 0.9 kept 1e-5 after 3.3 10^6 collisions).
+constexpr double kCooledFraction = 1e-12;
+
+std::string shortest(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+}
+
+// advance_collisions in pieces of about 10 collisions per disk (the same events as one call), with
+// the cooling check in between: its O(N) energy sum costs about 0.1% of a piece.
+void advance_checked(World& world, std::uint64_t collisions, double e_start, const BenchOptions& o) {
+    const std::uint64_t piece = 10 * static_cast<std::uint64_t>(world.size());
+    for (std::uint64_t left = collisions; left > 0;) {
+        const std::uint64_t k = std::min(left, piece);
+        world.advance_collisions(k);
+        left -= k;
+        if (world.kinetic_energy() < kCooledFraction * e_start) {
+            throw std::runtime_error(
+                "the gas at --alpha " + shortest(o.alpha) + " has cooled below 1e-12 of its starting energy after " +
+                std::to_string(world.counters().collisions) +
+                " collisions (free cooling, Haff's law), where its collisions die out: time fewer --collisions, "
+                "raise --alpha, or use --case vibrated, which heats the gas");
+        }
+    }
+}
+
 int run_bench(const BenchOptions& o) {
     World world = bench_world(o);
+    const double e_start = world.kinetic_energy();
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
-    world.advance_collisions(std::max<std::uint64_t>(o.collisions / 10, 1));
+    advance_checked(world, std::max<std::uint64_t>(o.collisions / 10, 1), e_start, o);
     const Counters before = world.counters();
     const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
-    world.advance_collisions(o.collisions);
+    advance_checked(world, o.collisions, e_start, o);
     const auto t1 = std::chrono::steady_clock::now();
     const double cpu_s = cpu_seconds() - cpu0;
     const Counters& after = world.counters();

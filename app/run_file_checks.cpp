@@ -68,6 +68,25 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     }
     if (w.driving.kind == Driving::WhiteNoise) add("white-noise driving");
     if (sources.empty()) return;
+    // One disk has no partner to lose energy to, whatever alpha.
+    std::size_t n = 0;
+    bool by_fraction = false;
+    for (const auto& sp : w.species) {
+        n += sp.count;
+        by_fraction = by_fraction || sp.count == 0;
+    }
+    if (by_fraction) n = w.n_total;
+    if (n == 1) {
+        const std::string key = w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";
+        // --n rescales after the file is read: name the flag, not the file's own line.
+        const bool by_flag = std::any_of(ctx.origins.begin(), ctx.origins.end(),
+                                         [](const auto& o) { return o.key == "particles.n"; });
+        fail(ctx, by_flag ? nullptr : table.at_path(key).node(), key,
+             "one disk with " + sources +
+                 " and no thermal wall: it has no collision partner to dissipate the energy put in, so its energy "
+                 "grows without bound and there is no steady state to measure; use at least 2 disks, or make a "
+                 "wall thermal (walls.kind = \"thermal\")");
+    }
     auto every = [](const std::vector<double>& m, double scalar, auto pred) {
         return m.empty() ? pred(scalar) : std::all_of(m.begin(), m.end(), pred);
     };

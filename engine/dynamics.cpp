@@ -413,17 +413,27 @@ void resolve_kick(WorldState& s) {
 // height; a grazing pair rounding both ways; a very inelastic cluster collapsing, where the
 // collision times underflow to zero before the collapse guard's streak is reached) would repeat
 // forever: stop with a message instead.
+// The advice names what helps the event that stalled: a pair stuck colliding gets the collapse
+// guard's advice (alpha = 0 is not helped by the TC model), and nothing is offered that is already on.
 [[gnu::noinline, gnu::cold]] void clock_did_not_advance(WorldState& s, std::uint32_t slot) {
     if (++s.events_at_same_time < 1000 + 10 * static_cast<std::uint64_t>(s.p.size())) return;
     std::ostringstream os;
     os.precision(17);
     const Particle& a = s.p[slot];
+    const Event& e = s.ev[slot];
+    const double tc = s.def.engine.tc;
     os << "the clock stopped at t = " << s.now << ": " << s.events_at_same_time
-       << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y
-       << "); a disk resting on a floor under gravity, or an inelastic collapse (disks colliding again "
-          "and again at one instant, in the gas or at a wall), cannot be followed by hard-disk dynamics "
-          "(give it a bounce velocity, use a vibrating floor, lower the inelasticity, or enable the TC "
-          "model with engine.tc > 0)";
+       << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y << ")";
+    if (e.kind == EventKind::Collision) {
+        const Particle& b = s.p[e.cand.partner];
+        os << " with disk " << b.id << "; an inelastic collapse (disks colliding again and again at one instant) "
+           << "cannot be followed by hard-disk dynamics: " << collapse_advice(s.pair(a.species, b.species).law.alpha, tc);
+    } else {
+        os << "; a disk resting on a floor under gravity, or an inelastic collapse (disks colliding again "
+              "and again at one instant, in the gas or at a wall), cannot be followed by hard-disk dynamics "
+              "(give it a bounce velocity, use a vibrating floor, lower the inelasticity"
+           << (tc > 0.0 ? "" : ", or enable the TC model with engine.tc > 0") << ")";
+    }
     throw EngineError(os.str());
 }
 

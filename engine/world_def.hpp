@@ -18,7 +18,7 @@ struct SpeciesDef {
     double diameter = 1.0;         // in units of the reference diameter
     std::size_t count = 0;         // number of particles; 0 = use fraction * WorldDef::n_total
     double fraction = 0.0;         // number fraction, used only when count == 0
-    double inertia_factor = 0.5;   // q in I = q m sigma^2 / 4 (paper App. A; 1/2 for uniform disks)
+    double inertia_factor = 0.5;   // q in I = q m sigma^2 / 4, in [1e-12, 1] (paper App. A; 1/2 uniform)
 };
 
 enum class WallKind {

@@ -58,12 +58,15 @@ inline CollisionOutcome collide_rough(const PairState& pre, Vec2 n, const PairPa
     const Vec2 gt = g - dot(g, n) * n;
     const double kt = 1.0 / p.m1 + 1.0 / p.m2 + p.sigma1 * p.sigma1 / (4.0 * p.inertia1) +
                       p.sigma2 * p.sigma2 / (4.0 * p.inertia2);
-    const Vec2 dp = (-mu * (1.0 + p.alpha) * gn) * n + (-(1.0 + p.alpha_t) / kt) * gt;
+    const Vec2 dp_t = (-(1.0 + p.alpha_t) / kt) * gt;
+    const Vec2 dp = (-mu * (1.0 + p.alpha) * gn) * n + dp_t;
     CollisionOutcome out;
     out.post.v1 = pre.v1 + dp * (1.0 / p.m1);
     out.post.v2 = pre.v2 - dp * (1.0 / p.m2);
-    // (A7): w_i' = w_i - sigma_i/(2 I_i) (n x Delta P), a scalar in 2D.
-    const double nxdp = cross(n, dp);
+    // (A7): w_i' = w_i - sigma_i/(2 I_i) (n x Delta P), a scalar in 2D. Only the tangential
+    // impulse has a torque: n x (n x ...) of the normal part is zero exactly, but not in rounding,
+    // and sigma/(2 I) ~ 1/q amplifies that rounding into spin (and energy) from nothing at small q.
+    const double nxdp = cross(n, dp_t);
     out.post.w1 = pre.w1 - p.sigma1 / (2.0 * p.inertia1) * nxdp;
     out.post.w2 = pre.w2 - p.sigma2 / (2.0 * p.inertia2) * nxdp;
     out.impulse = dp;

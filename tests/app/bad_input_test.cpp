@@ -72,6 +72,32 @@ TEST(BadInput, BenchRefusesAnUnknownCase) {
     EXPECT_NE(usage_error_of({"bench", "--case", "sheared", "--collisions", "10"}).find("--case"), std::string::npos);
 }
 
+// Found by testing unusual input: `vibrogas bench --n 1` ran for ever (a lone disk never collides,
+// and the bench counts collisions), and so did a periodic bench at alpha < 1 timed long enough for
+// the gas to cool away (free cooling: at the rounding residue of the momentum the collisions die out).
+TEST(BadInput, BenchOfOneDiskIsBadInputNotAHang) {
+    auto result = std::async(std::launch::async,
+                             [] { return usage_error_of({"bench", "--n", "1", "--eta", "0.01", "--collisions", "10"}); });
+    if (result.wait_for(std::chrono::seconds(30)) == std::future_status::timeout) std::raise(SIGTERM);
+    const std::string msg = result.get();
+    EXPECT_NE(msg.find("--n must be at least 2"), std::string::npos) << msg;
+}
+
+TEST(BadInput, BenchOfACoolingGasStopsWithItsReasonNotAHang) {
+    auto result = std::async(std::launch::async, []() -> std::string {
+        try {
+            return "usage error: " +
+                   usage_error_of({"bench", "--n", "100", "--eta", "0.3", "--alpha", "0.5", "--collisions", "1000000"});
+        } catch (const std::runtime_error& e) {  // main: exit status 1, the run failed
+            return e.what();
+        }
+    });
+    if (result.wait_for(std::chrono::seconds(30)) == std::future_status::timeout) std::raise(SIGTERM);
+    const std::string msg = result.get();
+    EXPECT_NE(msg.find("cooled below 1e-12"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("--case vibrated"), std::string::npos) << msg;
+}
+
 TEST(BadInput, MoreDisksThanTheMachineHasMemoryForAreRefusedBeforeAllocating) {
     // 10^6 disks need about 260 MB; with 100 MB "available" the World must not be built at all.
     vg::WorldDef d;
@@ -140,6 +166,15 @@ TEST(BadInput, ElasticGasBetweenSawtoothWallsIsRefused) {
     EXPECT_EQ(usage_error_of(run_args({"--alpha", "1.0", "--set", "walls.kind=thermal", "--set", "average.time=1",
                                        "--set", "steady.max_time=1"})),
               "");
+}
+
+// One disk between sawtooth walls has no collision to lose energy in, inelastic or not: it heated
+// for ever and the run never ended (found by the engine's adversarial tests).
+TEST(BadInput, OneDiskBetweenSawtoothWallsIsRefusedNamingTheFlag) {
+    const std::string msg = usage_error_of(run_args({"--n", "1", "--eta0", "0.01"}));
+    EXPECT_EQ(msg.rfind("--n 1:", 0), 0u) << msg;
+    EXPECT_NE(msg.find("no steady state"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at least 2 disks"), std::string::npos) << msg;
 }
 
 TEST(BadInput, AFolderIsNotARunFile) {

@@ -68,3 +68,25 @@ TEST(InelasticCollapse, AtAlphaZeroTheMessageSaysRaiseAlphaNotEnableTheTcModel) 
     // And what it suggests works: alpha = 0.05 with the TC model runs.
     EXPECT_EQ(collapse_message(collapsing_gas(1e-4, 0.05), 2000000), "");
 }
+
+// Found by testing unusual gases: a dilute vibrated gas at alpha = 0 with the TC model on stalls the
+// clock (a pair stuck colliding at one instant) before the collapse guard's streak is reached, and
+// the clock guard's message offered the TC model, already on, and not alpha > 0, the one thing that
+// helps. It now gives the collapse guard's advice for the pair that stalled.
+TEST(InelasticCollapse, StalledClockAtAlphaZeroAdvisesRaisingAlphaNotTheTcModelAlreadyOn) {
+    vg::WorldDef d;
+    d.species[0].count = 100;
+    d.eta0 = 0.04;
+    d.alpha_all = 0.0;
+    d.engine.tc = 1e-4;
+    vg::World w(d);
+    try {
+        w.advance_to(100.0);
+        FAIL() << "expected the clock to stall, ran to t = " << w.time();
+    } catch (const vg::EngineError& e) {
+        const std::string what = e.what();
+        ASSERT_NE(what.find("clock stopped"), std::string::npos) << what;
+        EXPECT_NE(what.find("raise alpha above 0"), std::string::npos) << what;
+        EXPECT_EQ(what.find("engine.tc > 0"), std::string::npos) << "the TC model is already on: " << what;
+    }
+}

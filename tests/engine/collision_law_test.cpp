@@ -99,6 +99,28 @@ TEST(RoughLawLimits, ElasticSmoothAndPerfectlyRoughConserveEnergy) {
     }
 }
 
+// (A7): only the tangential impulse has a torque about a disk's centre (n x n = 0). Taken from the
+// whole impulse, the rounding of n x (normal part), ~1e-16, is multiplied by sigma / (2 I) ~ 1/q:
+// at q = 1e-30 a head-on impact spun the disks at ~1e14 and an elastic, perfectly rough collision
+// created energy from nothing.
+TEST(RoughLawLimits, TorqueComesFromTheTangentialImpulseAloneEvenAtTinyInertia) {
+    const double q = 1e-30;
+    vg::PairParams p{1.0, 1.0, 1.0, 1.0, q / 4, q / 4, 1.0, 1.0};
+    auto energy = [&](const vg::PairState& s) {
+        return 0.5 * (norm2(s.v1) + norm2(s.v2)) + 0.5 * p.inertia1 * (s.w1 * s.w1 + s.w2 * s.w2);
+    };
+    for (double angle = 0.1; angle < 3.0; angle += 0.37) {  // most n are not along an axis and round
+        SCOPED_TRACE(angle);
+        const Vec2 n = unit(angle);
+        const auto head_on = vg::collide_rough({n * -0.7, n * 0.6, 0.0, 0.0}, n, p);
+        EXPECT_LT(std::abs(head_on.post.w1), 1e-3);
+        const vg::PairState pre{{1.0, 0.3}, {-0.5, -0.2}, 0.0, 0.0};
+        const auto oblique = vg::collide_rough(pre, n, p);
+        EXPECT_LT(std::abs(oblique.post.w1), 1e3);  // the tangential kick spins them by O(|g_t|)
+        EXPECT_NEAR(energy(oblique.post), energy(pre), 1e-12 * energy(pre));
+    }
+}
+
 TEST(RoughLawLimits, SmoothLimitIsBitIdenticalToEquationsOneAndTwo) {
     vg::PairParams p{1.0, 2.0, 1.0, 1.0, 0.125, 0.25, 0.9, -1.0};
     const vg::PairState pre{{0.4, -0.3}, {-0.6, 0.5}, 0.7, -0.2};

@@ -109,3 +109,32 @@ TEST(WorldDef, RandomInsertionBeyondItsLimitFailsWithAClearErrorNotAHang) {
     d.initial.placement = vg::Placement::Lattice;
     EXPECT_NO_THROW(vg::World w(d));
 }
+
+// Found by testing unusual gases: at q = 1e-310 the rough law gave a disk a non-finite velocity, and
+// at 1e-30 an elastic, perfectly rough gas tripled its energy (the spin update amplifies rounding by
+// ~1/q). Such q are refused by name; the smallest accepted one keeps the energy law (next test).
+TEST(WorldDef, InertiaFactorsTooSmallForTheRoughLawAreRefusedByName) {
+    for (double q : {1e-310, 1e-30, 1e-13}) {
+        auto d = mono(100, 0.1);
+        d.species[0].inertia_factor = q;
+        d.alpha_t_all = 0.5;
+        EXPECT_EQ(parameter_of(d), "species[0].inertia_factor") << "q = " << q;
+    }
+    auto d = mono(100, 0.1);
+    d.species[0].inertia_factor = 1e-12;
+    EXPECT_FALSE(vg::check(d));
+}
+
+// Elastic (alpha = 1), perfectly rough (alpha_t = 1) disks conserve translational plus rotational
+// energy in every collision (Appendix A with alpha = alpha' = 1), also at the smallest q accepted.
+TEST(WorldDef, PerfectlyRoughElasticGasConservesEnergyAtTheSmallestInertiaFactor) {
+    auto d = mono(200, 0.2);
+    d.species[0].inertia_factor = 1e-12;
+    d.alpha_all = 1.0;
+    d.alpha_t_all = 1.0;
+    d.bottom.kind = d.top.kind = vg::WallKind::Periodic;
+    vg::World w(d);
+    const double e0 = w.kinetic_energy();
+    w.advance_collisions(100000);
+    EXPECT_NEAR(w.kinetic_energy(), e0, 1e-9 * e0);
+}
