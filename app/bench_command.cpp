@@ -47,7 +47,9 @@ std::uint64_t peak_rss_bytes() {
 
 WorldDef bench_definition(const BenchOptions& o) {
     // The bench runs until it has timed --collisions pair collisions; a lone disk has none.
-    if (o.n < 2) throw UsageError("--n must be at least 2: the bench times pair collisions, and one disk never collides");
+    if (o.n < 2)
+        throw UsageError(
+            "--n must be at least 2: the bench times pair collisions, and one disk never collides");
     WorldDef d;
     d.species = {SpeciesDef{}};
     d.species[0].count = o.n;
@@ -108,11 +110,12 @@ void advance_checked(World& world, std::uint64_t collisions, double e_start, con
         world.advance_collisions(k);
         left -= k;
         if (world.kinetic_energy() < kCooledFraction * e_start) {
-            throw std::runtime_error(
-                "the gas at --alpha " + shortest(o.alpha) + " has cooled below 1e-12 of its starting energy after " +
-                std::to_string(world.counters().collisions) +
-                " collisions (free cooling, Haff's law), where its collisions die out: time fewer --collisions, "
-                "raise --alpha, or use --case vibrated, which heats the gas");
+            throw std::runtime_error("the gas at --alpha " + shortest(o.alpha) +
+                                     " has cooled below 1e-12 of its starting energy after " +
+                                     std::to_string(world.counters().collisions) +
+                                     " collisions (free cooling, Haff's law), where its collisions die out: "
+                                     "time fewer --collisions, "
+                                     "raise --alpha, or use --case vibrated, which heats the gas");
         }
     }
 }

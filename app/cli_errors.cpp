@@ -6,9 +6,13 @@
 
 namespace vg::app {
 
-void print_error(const std::string& message) { print_error(message, std::cerr); }
+void print_error(const std::string& message) {
+    print_error(message, std::cerr);
+}
 
-void print_error(const std::string& message, std::ostream& err) { err << "vibrogas: error: " << message << '\n'; }
+void print_error(const std::string& message, std::ostream& err) {
+    err << "vibrogas: error: " << message << '\n';
+}
 
 int report_parse_error(const CLI::App& cli, const CLI::ParseError& e, std::ostream& out, std::ostream& err) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return cli.exit(e, out, err);

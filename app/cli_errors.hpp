@@ -18,7 +18,7 @@ inline constexpr int kExitBadInput = 2;
 
 // Thrown for input the user must change (bad parameter, unreadable file, unwritable folder).
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

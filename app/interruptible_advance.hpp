@@ -15,7 +15,7 @@
 namespace vg::app {
 
 class InterruptibleAdvance {
-public:
+  public:
     // About 0.05-0.2 s of wall time at the engine's 1-5 million events per second.
     static constexpr double kEventsPerPiece = 200000.0;
 
@@ -27,7 +27,7 @@ public:
     // clock is then somewhere short of t, on a piece boundary.
     bool to(World& world, double t);
 
-private:
+  private:
     std::function<bool()> stop_;
     double piece_;
 };

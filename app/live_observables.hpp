@@ -21,7 +21,7 @@ struct LiveFrame {
 };
 
 class LiveObservables {
-public:
+  public:
     LiveObservables(const RunFile& run, const World& world, const Snapshot& first);
 
     obs::ProfileAccumulator& profiles() { return profiles_; }
@@ -35,7 +35,7 @@ public:
     // The panels at time t: profiles so far, P(c_x) and mu(alpha_1d) rescaled by the profile so far.
     render::PlotPanels panels(double t);
 
-private:
+  private:
     obs::ProfileAccumulator profiles_;
     obs::VelocityPdfAccumulator pdfs_;
     obs::RestitutionAccumulator restitution_;

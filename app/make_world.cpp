@@ -37,10 +37,11 @@ World make_world(const WorldDef& def, std::size_t available_bytes) {
     const std::size_t n = disks_of(def);
     const double need = kBytesPerDisk * static_cast<double>(n);
     const std::string too_big = "the number of particles: " + std::to_string(n) + " disks need about " +
-                                gigabytes(need) + " of memory (about " + std::to_string(static_cast<int>(kBytesPerDisk)) +
-                                " bytes each)";
+                                gigabytes(need) + " of memory (about " +
+                                std::to_string(static_cast<int>(kBytesPerDisk)) + " bytes each)";
     if (available_bytes > 0 && need > static_cast<double>(available_bytes))
-        throw UsageError(too_big + ", more than this machine's " + gigabytes(static_cast<double>(available_bytes)) +
+        throw UsageError(too_big + ", more than this machine's " +
+                         gigabytes(static_cast<double>(available_bytes)) +
                          " allows; lower the number of particles");
     try {
         return World(def);

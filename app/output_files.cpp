@@ -28,7 +28,8 @@ void require_writable_dir(const fs::path& dir, const std::string& what) {
     const fs::path probe = dir / name.str();
     {
         std::ofstream out(probe);
-        if (!out || !(out << "ok") || !out.flush()) throw UsageError(what + " folder '" + dir.string() + "' is not writable");
+        if (!out || !(out << "ok") || !out.flush())
+            throw UsageError(what + " folder '" + dir.string() + "' is not writable");
     }
     fs::remove(probe, ec);
 }
@@ -59,7 +60,9 @@ void write_file_atomic(const std::string& path, const std::string& text) {
     }
 }
 
-void write_json(const std::string& path, const nlohmann::json& j) { write_file_atomic(path, j.dump(2) + "\n"); }
+void write_json(const std::string& path, const nlohmann::json& j) {
+    write_file_atomic(path, j.dump(2) + "\n");
+}
 
 namespace {
 

@@ -46,7 +46,7 @@ namespace {
 struct RenderOptions {
     std::string run_file;
     std::vector<std::string> set;
-    std::string out;          // empty = the run file's [output] dir
+    std::string out;  // empty = the run file's [output] dir
     bool frames = false;
     std::string movie;
     int fps = 30;
@@ -81,8 +81,8 @@ std::pair<int, int> parse_size(const std::string& text) {
     if (w < render::kMinFrameSide || h < render::kMinFrameSide || w > render::kMaxFrameSide ||
         h > render::kMaxFrameSide) {
         throw UsageError("--size " + text + " is impossible: each side must be " +
-                         std::to_string(render::kMinFrameSide) + ".." + std::to_string(render::kMaxFrameSide) +
-                         " pixels");
+                         std::to_string(render::kMinFrameSide) + ".." +
+                         std::to_string(render::kMaxFrameSide) + " pixels");
     }
     return {w, h};
 }
@@ -92,7 +92,8 @@ std::string key_parameters(const WorldDef& d) {
     char buf[160];
     const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
     std::snprintf(buf, sizeof buf, "eta0 = %.3g   %s = %.3g   seed = %llu", packing_fraction(d),
-                  d.species.size() > 1 ? "alpha_11" : "alpha", alpha, static_cast<unsigned long long>(d.seed));
+                  d.species.size() > 1 ? "alpha_11" : "alpha", alpha,
+                  static_cast<unsigned long long>(d.seed));
     return buf;
 }
 
@@ -106,8 +107,10 @@ int run_render(const RenderOptions& o) {
                          std::string(render::kColorModeNames) + ")");
     }
     const auto [width, height] = parse_size(o.size);
-    if (!(o.frame_dt > 0) || !std::isfinite(o.frame_dt)) throw UsageError("--frame-dt must be a positive time");
-    if (!(o.duration > 0) || !std::isfinite(o.duration)) throw UsageError("--duration must be positive (seconds of video)");
+    if (!(o.frame_dt > 0) || !std::isfinite(o.frame_dt))
+        throw UsageError("--frame-dt must be a positive time");
+    if (!(o.duration > 0) || !std::isfinite(o.duration))
+        throw UsageError("--duration must be positive (seconds of video)");
     if (o.fps < 1 || o.fps > 240) throw UsageError("--fps must be 1..240, got " + std::to_string(o.fps));
     if (!(o.start >= 0) || !std::isfinite(o.start)) throw UsageError("--start must be a time >= 0");
     if (o.trail < 0 || o.trail > 64) throw UsageError("--trail must be 0..64 frames");
@@ -121,18 +124,21 @@ int run_render(const RenderOptions& o) {
         const double t_end = o.start + static_cast<double>(frame_count) * o.frame_dt;
         const double ulp = std::nextafter(t_end, HUGE_VAL) - t_end;
         if (!(o.frame_dt / kSamplesPerFrame > 8.0 * ulp)) {
-            throw UsageError("--frame-dt " + std::to_string(o.frame_dt) + " is below the time resolution at t = " +
-                             std::to_string(t_end) + "; raise --frame-dt or lower --start");
+            throw UsageError("--frame-dt " + std::to_string(o.frame_dt) +
+                             " is below the time resolution at t = " + std::to_string(t_end) +
+                             "; raise --frame-dt or lower --start");
         }
     }
 
     const fs::path out_dir = o.out.empty() ? fs::path(run.output.dir) : fs::path(o.out);
     require_writable_dir(out_dir, "output");
     if (fs::is_directory(out_dir / "final.png")) {
-        throw UsageError((out_dir / "final.png").string() + " is a folder; move it away or choose another --out");
+        throw UsageError((out_dir / "final.png").string() +
+                         " is a folder; move it away or choose another --out");
     }
     if (o.frames && fs::exists(out_dir / "frames") && !fs::is_directory(out_dir / "frames")) {
-        throw UsageError((out_dir / "frames").string() + " is a file, not a folder; move it away or choose another --out");
+        throw UsageError((out_dir / "frames").string() +
+                         " is a file, not a folder; move it away or choose another --out");
     }
     std::optional<render::MovieOptions> movie;
     if (!o.movie.empty()) {
@@ -150,7 +156,8 @@ int run_render(const RenderOptions& o) {
         const fs::path path = fs::absolute(o.movie);
         if (fs::is_directory(path)) throw UsageError("--movie " + o.movie + " is a folder; give a file name");
         const fs::path parent = path.parent_path();
-        if (!fs::is_directory(parent)) throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
+        if (!fs::is_directory(parent))
+            throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
         require_writable_dir(parent, "movie");
     }
 
@@ -215,13 +222,15 @@ int run_render(const RenderOptions& o) {
                 }
             }
             if (live) out.plots = live->panels(world.time());
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             if (k > 0 && seconds > 0) {
                 out.collisions_per_second = static_cast<double>(world.counters().collisions - c0) / seconds;
             }
             return true;
         },
-        static_cast<std::size_t>(o.queue), o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
+        static_cast<std::size_t>(o.queue),
+        o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
 
     // --- The renderer loop on this thread; the sinks encode on their own threads.
     render::Image image;
@@ -242,7 +251,8 @@ int run_render(const RenderOptions& o) {
     try {
         while (auto item = stream.next()) {
             const LiveFrame& frame = item->frame;
-            if (progress && std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
+            if (progress &&
+                std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
                 last_progress = std::chrono::steady_clock::now();
                 std::cerr << "\rvibrogas render: frame " << rendered << " / " << frame_count << std::flush;
             }
@@ -258,13 +268,15 @@ int run_render(const RenderOptions& o) {
         }
     } catch (const std::exception& e) {
         clear_progress();
-        throw std::runtime_error(std::string(e.what()) + " (render stopped: no movie, frames or final.png written; "
+        throw std::runtime_error(std::string(e.what()) +
+                                 " (render stopped: no movie, frames or final.png written; "
                                  "earlier ones are unchanged)");
     }
     clear_progress();
     if (signals.requested()) {
-        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after " << rendered << " of "
-                  << frame_count << " frames; no movie, frames or final.png written, earlier ones are unchanged\n";
+        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after " << rendered
+                  << " of " << frame_count
+                  << " frames; no movie, frames or final.png written, earlier ones are unchanged\n";
         return 128 + signals.signal();
     }
     if (movie_sink) movie_sink->finish();
@@ -281,7 +293,8 @@ int run_render(const RenderOptions& o) {
     std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
     if (png_sink) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
     if (movie_sink) {
-        std::cout << "  " << o.movie << " (" << movie_sink->frames_encoded() << " frames, " << o.fps << " fps)\n";
+        std::cout << "  " << o.movie << " (" << movie_sink->frames_encoded() << " frames, " << o.fps
+                  << " fps)\n";
     }
     return kExitOk;
 }
@@ -299,7 +312,8 @@ int run_render(const RenderOptions&) {
 void add_render_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<RenderOptions>();
     CLI::App* sub = cli.add_subcommand(
-        "render", "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
+        "render",
+        "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
     sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
     sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
     sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
@@ -307,9 +321,11 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");
     sub->add_option("--fps", opts->fps, "movie frames per second (default 30)");
     sub->add_option("--size", opts->size, "frame size WIDTHxHEIGHT (default 1280x720)");
-    sub->add_option("--color", opts->color, "disk colours: species, temperature, speed, vx, spin (default species)");
+    sub->add_option("--color", opts->color,
+                    "disk colours: species, temperature, speed, vx, spin (default species)");
     sub->add_option("--frame-dt", opts->frame_dt, "simulated time between frames (default 0.1)");
-    sub->add_option("--duration", opts->duration, "length of the video in seconds: fps x duration frames (default 10)");
+    sub->add_option("--duration", opts->duration,
+                    "length of the video in seconds: fps x duration frames (default 10)");
     sub->add_option("--start", opts->start, "simulated time of the first frame (default 0)");
     sub->add_option("--quality", opts->quality,
                     "movie constant-rate factor, lower is better, 0 = lossless (default 23 H.264, 33 VP9)");
@@ -322,7 +338,8 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl (Mesa surfaceless)");
     sub->callback([opts, sub, &exit_code] {
         // Given but meaningless: say so rather than fall back silently.
-        if (sub->count("--out") > 0 && opts->out.empty()) throw UsageError("--out is empty: give an output folder");
+        if (sub->count("--out") > 0 && opts->out.empty())
+            throw UsageError("--out is empty: give an output folder");
         if (sub->count("--quality") > 0 && opts->movie.empty()) {
             throw UsageError("--quality sets the movie's constant-rate factor: it needs --movie");
         }

@@ -47,7 +47,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     Snapshot snap = world.snapshot();
 
     const RunTimes times = run_times(run, resolved);
-    const double tau = times.tau, dt = times.sample_interval, window = times.window, max_time = times.max_time;
+    const double tau = times.tau, dt = times.sample_interval, window = times.window,
+                 max_time = times.max_time;
 
     nlohmann::json manifest = manifest_at_start(run, world, times, started);
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
@@ -128,7 +129,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     if (!by_time) {
         const double n_disks = static_cast<double>(world.size());
         double per_collision = 2.0 * tau / n_disks;
-        if (c_avg0.collisions > 0) per_collision = std::max(per_collision, t_avg0 / static_cast<double>(c_avg0.collisions));
+        if (c_avg0.collisions > 0)
+            per_collision = std::max(per_collision, t_avg0 / static_cast<double>(c_avg0.collisions));
         collision_gap_cap = 1000.0 * per_collision;
     }
     double last_collision_time = world.time();
@@ -148,8 +150,9 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
                 last_collision_time = world.time();
             } else if (world.time() - last_collision_time > collision_gap_cap) {
                 std::ostringstream m;
-                m << "averaging by collisions stopped at t = " << world.time() << ": no pair collision in the last "
-                  << world.time() - last_collision_time << " time units (1000 mean times between collisions), "
+                m << "averaging by collisions stopped at t = " << world.time()
+                  << ": no pair collision in the last " << world.time() - last_collision_time
+                  << " time units (1000 mean times between collisions), "
                   << (world.counters().collisions - c_avg0.collisions) << " of " << run.average.collisions
                   << " collisions done; the disks do not meet: average by time (average.time), or add disks";
                 progress.finish();
@@ -199,14 +202,18 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         write_file_atomic((dist / (t.name + ".csv")).string(), pdf_csv(t));
     }
 
-    const RunAverages averages{profiles, prof, t_end, restitution, cx,
+    const RunAverages averages{profiles,
+                               prof,
+                               t_end,
+                               restitution,
+                               cx,
                                energy_flows(t_end, kNaN, c_avg0, world.counters()),
                                !is_periodic_y(resolved)};
     const nlohmann::json summary = summary_json(run, averages, outcome.complete);
     write_json((fs::path(out_dir) / "summary.json").string(), summary);
 
-    finish_manifest(manifest, world.counters(), c_avg0, t_avg0, t_end, prof, progress.elapsed(), outcome.complete,
-                    outcome.signal);
+    finish_manifest(manifest, world.counters(), c_avg0, t_avg0, t_end, prof, progress.elapsed(),
+                    outcome.complete, outcome.signal);
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
     outcome.manifest = manifest;
     outcome.summary = summary;
@@ -234,26 +241,32 @@ int run_main(const RunOptions& o) {
     const auto& s = r.summary;
     auto show = [](const nlohmann::json& j) {
         std::ostringstream o2;
-        if (j.is_number()) o2 << std::setprecision(4) << j.get<double>();
-        else o2 << j.dump();
+        if (j.is_number())
+            o2 << std::setprecision(4) << j.get<double>();
+        else
+            o2 << j.dump();
         return o2.str();
     };
-    std::cout << "vibrogas run: " << (r.complete ? "complete" : "INTERRUPTED") << ", files in " << run.output.dir << '\n'
+    std::cout << "vibrogas run: " << (r.complete ? "complete" : "INTERRUPTED") << ", files in "
+              << run.output.dir << '\n'
               << "  averaging from t = " << show(r.manifest["averaging"]["began_at_time"]) << " for "
               << show(r.manifest["averaging"]["time"]) << " (" << r.manifest["averaging"]["collisions"]
               << " collisions, " << show(r.manifest["collisions_per_second"]) << " collisions/s)\n"
-              << "  mid-cell T = " << show(s["mid_cell"]["T"]["value"]) << ", A = " << show(s["anisotropy_plateau"]["value"])
-              << ", xi_m = " << show(s["xi_m"]) << '\n'
-              << "  P_yy measured = " << show(s["P_yy"]["measured_mean"]) << " (flatness " << show(s["P_yy_flatness"])
-              << "), walls " << (s["P_yy"]["wall_bottom"].is_null() ? std::string("none (periodic)")
-                                                                     : show(s["P_yy"]["wall_bottom"]["value"]) + " / " +
-                                                                           show(s["P_yy"]["wall_top"]["value"]))
+              << "  mid-cell T = " << show(s["mid_cell"]["T"]["value"])
+              << ", A = " << show(s["anisotropy_plateau"]["value"]) << ", xi_m = " << show(s["xi_m"]) << '\n'
+              << "  P_yy measured = " << show(s["P_yy"]["measured_mean"]) << " (flatness "
+              << show(s["P_yy_flatness"]) << "), walls "
+              << (s["P_yy"]["wall_bottom"].is_null() ? std::string("none (periodic)")
+                                                     : show(s["P_yy"]["wall_bottom"]["value"]) + " / " +
+                                                           show(s["P_yy"]["wall_top"]["value"]))
               << ", eq. (4)/(7) with Ty max deviation " << show(s["P_yy"]["eos_yy_max_rel_dev"]) << '\n'
-              << "  alpha_1d tail exponent = " << show(s["alpha1d_tail_exponent"]) << ", energy balance residual "
-              << show(s["energy_balance_residual"]) << '\n';
+              << "  alpha_1d tail exponent = " << show(s["alpha1d_tail_exponent"])
+              << ", energy balance residual " << show(s["energy_balance_residual"]) << '\n';
     if (s.contains("gamma")) {
-        std::cout << "  gamma = " << show(s["gamma"]["value"]) << ", gamma_x = " << show(s["gamma_x"]["value"])
-                  << ", gamma_y = " << show(s["gamma_y"]["value"]) << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
+        std::cout << "  gamma = " << show(s["gamma"]["value"])
+                  << ", gamma_x = " << show(s["gamma_x"]["value"])
+                  << ", gamma_y = " << show(s["gamma_y"]["value"])
+                  << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
     }
     // The manifest records it, but a summary that looks like every other one hid it.
     if (r.averaging_start == AveragingStart::MaxTime) {
@@ -269,10 +282,13 @@ int run_main(const RunOptions& o) {
 
 void add_run_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<RunOptions>();
-    CLI::App* sub = cli.add_subcommand("run", "Run to a steady state, average, write profiles and distributions");
-    sub->add_option("runfile", opts->run_file, "run file (TOML), e.g. assets/presets/default.toml")->required();
+    CLI::App* sub =
+        cli.add_subcommand("run", "Run to a steady state, average, write profiles and distributions");
+    sub->add_option("runfile", opts->run_file, "run file (TOML), e.g. assets/presets/default.toml")
+        ->required();
     sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
-    sub->add_option("--set", opts->sets, "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
+    sub->add_option("--set", opts->sets,
+                    "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
     // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
     // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
     auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
@@ -281,8 +297,8 @@ void add_run_command(CLI::App& cli, int& exit_code) {
                 std::uint64_t v = 0;
                 const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
                 if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
-                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + " (" +
-                           what + "), got " + text;
+                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           " (" + what + "), got " + text;
                 }
                 return "";
             },

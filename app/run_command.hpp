@@ -25,8 +25,8 @@ namespace vg::app {
 
 struct RunOptions {
     std::string run_file;
-    std::string out;                 // empty = [output] dir of the run file
-    std::vector<std::string> sets;   // --set key=value, in order
+    std::string out;                // empty = [output] dir of the run file
+    std::vector<std::string> sets;  // --set key=value, in order
     std::optional<std::uint64_t> seed;
     std::optional<std::size_t> n;
     std::optional<double> eta0, alpha, average_time;
@@ -38,10 +38,10 @@ RunFile load_with_flags(const RunOptions& options);
 
 struct RunOutcome {
     bool complete = false;
-    int signal = 0;                  // the signal that stopped the run, 0 if none
+    int signal = 0;  // the signal that stopped the run, 0 if none
     AveragingStart averaging_start = AveragingStart::MaxTime;
-    nlohmann::json manifest;         // run.json
-    nlohmann::json summary;          // summary.json
+    nlohmann::json manifest;  // run.json
+    nlohmann::json summary;   // summary.json
 };
 
 // Runs and writes the files into out_dir (which must exist). Progress goes to `progress` (may be

@@ -30,8 +30,8 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     run.world.n_total = kDefaultN;  // when neither [particles] n nor species counts are given
     run.world.alpha_all = kDefaultAlpha;
     const TableReader root(ctx, &table, "");
-    root.only({"title", "seed", "gravity", "box", "particles", "species", "restitution", "walls", "initial", "driving", "engine",
-               "steady", "average", "observables", "output"});
+    root.only({"title", "seed", "gravity", "box", "particles", "species", "restitution", "walls", "initial",
+               "driving", "engine", "steady", "average", "observables", "output"});
     root.read("title", run.title);
     read_world(root, run.world);
     read_run_control(root, run);
@@ -39,10 +39,11 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     // must not be ignored without a word.
     for (const auto& a : sets) {
         if (assignment_key(a) == "box.eta0" && run.world.lx > 0.0) {
-            throw UsageError("--set box.eta0: the box size is given (box.lx x box.ly = " + fmt(run.world.lx) +
-                             " x " + fmt(run.world.ly) +
-                             "), so eta0 would be ignored; add --set box.lx=0 --set box.ly=0 to derive the box "
-                             "from eta0, or use --eta0");
+            throw UsageError(
+                "--set box.eta0: the box size is given (box.lx x box.ly = " + fmt(run.world.lx) + " x " +
+                fmt(run.world.ly) +
+                "), so eta0 would be ignored; add --set box.lx=0 --set box.ly=0 to derive the box "
+                "from eta0, or use --eta0");
         }
     }
     // Point at the line of the key when the file has it.
@@ -67,14 +68,14 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
 
 }  // namespace
 
-RunFile parse_run_file(const std::string& toml_text, const std::string& name, const std::vector<std::string>& sets,
-                       const LoadOptions& options) {
+RunFile parse_run_file(const std::string& toml_text, const std::string& name,
+                       const std::vector<std::string>& sets, const LoadOptions& options) {
     toml::table table;
     try {
         table = toml::parse(toml_text, name);
     } catch (const toml::parse_error& e) {
-        throw UsageError(name + ":" + std::to_string(e.source().begin.line) + ": malformed TOML: " +
-                         std::string(e.description()));
+        throw UsageError(name + ":" + std::to_string(e.source().begin.line) +
+                         ": malformed TOML: " + std::string(e.description()));
     }
     for (const auto& f : options.flags)
         for (const auto& a : f.sets) apply_override(table, a, f.flag);
@@ -82,7 +83,8 @@ RunFile parse_run_file(const std::string& toml_text, const std::string& name, co
     return build(table, name, sets, options);
 }
 
-RunFile load_run_file(const std::string& path, const std::vector<std::string>& sets, const LoadOptions& options) {
+RunFile load_run_file(const std::string& path, const std::vector<std::string>& sets,
+                      const LoadOptions& options) {
     namespace fs = std::filesystem;
     // A folder opens as an empty stream on Linux, which would read as an empty run file.
     std::error_code ec;

@@ -51,49 +51,49 @@ namespace vg::app {
 // residual |injected - dissipated| / injected of each window is below `tolerance`. Averaging
 // starts then, or at `max_time` at the latest (the manifest says which).
 struct SteadyStateDef {
-    double window_time = 0.0;   // simulated time per window; 0 = derived (about 20 mean free times)
-    int windows = 3;            // consecutive stationary windows required (>= 1)
-    double tolerance = 0.05;    // relative tolerance on window-to-window KE change and on balance
-    double min_time = 0.0;      // never start averaging before this time
-    double max_time = 0.0;      // cap: start averaging at this time regardless; 0 = 50 windows
+    double window_time = 0.0;  // simulated time per window; 0 = derived (about 20 mean free times)
+    int windows = 3;           // consecutive stationary windows required (>= 1)
+    double tolerance = 0.05;   // relative tolerance on window-to-window KE change and on balance
+    double min_time = 0.0;     // never start averaging before this time
+    double max_time = 0.0;     // cap: start averaging at this time regardless; 0 = 50 windows
 };
 
 struct AverageDef {
-    double time = 0.0;              // simulated averaging time (used when > 0; 40000 if neither is given)
-    std::uint64_t collisions = 0;   // or a number of pair collisions (used when time == 0)
-    double sample_interval = 0.0;   // sim time between profile samples; 0 = derived
-    int blocks = 10;                // blocks for the error bars (block averaging, >= 2)
+    double time = 0.0;             // simulated averaging time (used when > 0; 40000 if neither is given)
+    std::uint64_t collisions = 0;  // or a number of pair collisions (used when time == 0)
+    double sample_interval = 0.0;  // sim time between profile samples; 0 = derived
+    int blocks = 10;               // blocks for the error bars (block averaging, >= 2)
 };
 
 struct ObservablesDef {
-    int bins = 50;                                  // y slices of the profiles
-    std::pair<double, double> mid_cell{0.4, 0.6};   // pooled "mid-cell" region, in units of L
-    std::pair<double, double> bulk{0.2, 0.8};       // bulk region of P(c_x) and P_yy flatness
-    std::pair<double, double> flatness{0.1, 0.9};   // region of the P_yy flatness measure
-    std::pair<double, double> fit_window{0.5, 0.8}; // y window of the eq. (8) fit
-    int cy_slices = 10;                             // height slices of P(c_y) over [0, L/2]
-    int cx_slices = 5;                              // height slices of P(c_x) over [0, L/2]
-    int pdf_bins = 120;                             // bins of the rescaled velocity PDFs
-    double pdf_range = 6.0;                         // |c| range of the velocity PDFs
+    int bins = 50;                                   // y slices of the profiles
+    std::pair<double, double> mid_cell{0.4, 0.6};    // pooled "mid-cell" region, in units of L
+    std::pair<double, double> bulk{0.2, 0.8};        // bulk region of P(c_x) and P_yy flatness
+    std::pair<double, double> flatness{0.1, 0.9};    // region of the P_yy flatness measure
+    std::pair<double, double> fit_window{0.5, 0.8};  // y window of the eq. (8) fit
+    int cy_slices = 10;                              // height slices of P(c_y) over [0, L/2]
+    int cx_slices = 5;                               // height slices of P(c_x) over [0, L/2]
+    int pdf_bins = 120;                              // bins of the rescaled velocity PDFs
+    double pdf_range = 6.0;                          // |c| range of the velocity PDFs
     std::vector<double> gx{0.2, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0};  // mu(alpha_1d | g_x) windows
-    double gx_halfwidth = 0.1;                      // relative half-width of each g_x window
-    std::pair<double, double> alpha1d_range{-10.0, 10.0};  // linear histogram of alpha_1d
-    std::pair<double, double> tail_range{2.0, 50.0};       // alpha_1d > 1 tail fit range
+    double gx_halfwidth = 0.1;                                       // relative half-width of each g_x window
+    std::pair<double, double> alpha1d_range{-10.0, 10.0};            // linear histogram of alpha_1d
+    std::pair<double, double> tail_range{2.0, 50.0};                 // alpha_1d > 1 tail fit range
     std::pair<double, double> beta_range{0.0, 3.0};
 };
 
 enum class ProgressMode { Auto, Bar, Lines, None };
 
 struct OutputDef {
-    std::string dir = "out";          // set by the parser to out/<run file stem> when not given
+    std::string dir = "out";  // set by the parser to out/<run file stem> when not given
     ProgressMode progress = ProgressMode::Auto;
-    double progress_interval = 2.0;   // wall-clock seconds between progress lines
+    double progress_interval = 2.0;  // wall-clock seconds between progress lines
 };
 
 struct RunFile {
-    std::string path;     // file it was read from
+    std::string path;  // file it was read from
     std::string title;
-    WorldDef world;       // checked with vg::check(); not resolved
+    WorldDef world;  // checked with vg::check(); not resolved
     SteadyStateDef steady;
     AverageDef average;
     ObservablesDef observables;
@@ -109,7 +109,7 @@ struct FlagOverride {
 
 // What `vibrogas run` adds to a run file beyond --set.
 struct LoadOptions {
-    std::vector<FlagOverride> flags;     // applied first, in order (the --set overrides come after)
+    std::vector<FlagOverride> flags;  // applied first, in order (the --set overrides come after)
     // --n: the total number of disks. The composition is the one the run file resolves to at its own
     // [particles] n (species counts fixed, fractions sharing the rest), kept and scaled to n disks.
     std::optional<std::size_t> n_total;

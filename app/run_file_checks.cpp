@@ -11,12 +11,21 @@ namespace vg::app::reading {
 // Engine parameter names (DefinitionError::parameter) -> run-file keys.
 std::string run_file_key(const std::string& parameter) {
     static const std::map<std::string, std::string> keys = {
-        {"alpha", "restitution.alpha"}, {"alpha_t", "restitution.alpha_t"},
-        {"alpha_all", "restitution.alpha"}, {"alpha_t_all", "restitution.alpha_t"},
-        {"lx", "box.lx"}, {"ly", "box.ly"}, {"eta0", "box.eta0"}, {"aspect", "box.aspect"},
-        {"n_total", "particles.n"}, {"species", "species"}, {"seed", "seed"},
-        {"initial.temperature", "initial.temperature"}, {"initial.placement", "initial.placement"},
-        {"bottom", "walls.bottom"}, {"top", "walls.top"},
+        {"alpha", "restitution.alpha"},
+        {"alpha_t", "restitution.alpha_t"},
+        {"alpha_all", "restitution.alpha"},
+        {"alpha_t_all", "restitution.alpha_t"},
+        {"lx", "box.lx"},
+        {"ly", "box.ly"},
+        {"eta0", "box.eta0"},
+        {"aspect", "box.aspect"},
+        {"n_total", "particles.n"},
+        {"species", "species"},
+        {"seed", "seed"},
+        {"initial.temperature", "initial.temperature"},
+        {"initial.placement", "initial.placement"},
+        {"bottom", "walls.bottom"},
+        {"top", "walls.top"},
     };
     if (auto it = keys.find(parameter); it != keys.end()) return it->second;
     if (parameter.starts_with("bottom.") || parameter.starts_with("top.")) return "walls." + parameter;
@@ -31,20 +40,25 @@ std::string run_file_key(const std::string& parameter) {
 void scale_composition(const std::string& label, WorldDef& w, std::size_t n) {
     double fixed = 0.0, fsum = 0.0;
     for (const auto& s : w.species) {
-        if (s.count > 0) fixed += static_cast<double>(s.count);
-        else fsum += s.fraction;
+        if (s.count > 0)
+            fixed += static_cast<double>(s.count);
+        else
+            fsum += s.fraction;
     }
     const double rest = std::max(static_cast<double>(w.n_total) - fixed, 0.0);
     if (fixed > 0.0 && fsum > 0.0 && rest == 0.0) {
-        throw UsageError(label + ": the run file gives " + fmt(fixed) + " disks by species count and its particles.n = " +
-                         std::to_string(w.n_total) +
-                         " leaves none for the species given by fraction, so there is no composition to scale; "
-                         "raise particles.n in the run file, or give every species a count");
+        throw UsageError(
+            label + ": the run file gives " + fmt(fixed) +
+            " disks by species count and its particles.n = " + std::to_string(w.n_total) +
+            " leaves none for the species given by fraction, so there is no composition to scale; "
+            "raise particles.n in the run file, or give every species a count");
     }
     const double total = fixed + (fsum > 0.0 ? rest : 0.0);
     for (auto& s : w.species) {
-        if (s.count > 0) s.fraction = static_cast<double>(s.count) / total;
-        else if (fsum > 0.0) s.fraction = fixed > 0.0 ? rest * s.fraction / fsum / total : s.fraction / fsum;
+        if (s.count > 0)
+            s.fraction = static_cast<double>(s.count) / total;
+        else if (fsum > 0.0)
+            s.fraction = fixed > 0.0 ? rest * s.fraction / fsum / total : s.fraction / fsum;
         s.count = 0;
     }
     w.n_total = n;
@@ -77,14 +91,17 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     }
     if (by_fraction) n = w.n_total;
     if (n == 1) {
-        const std::string key = w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";
+        const std::string key =
+            w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";
         // --n rescales after the file is read: name the flag, not the file's own line.
         const bool by_flag = std::any_of(ctx.origins.begin(), ctx.origins.end(),
                                          [](const auto& o) { return o.key == "particles.n"; });
         fail(ctx, by_flag ? nullptr : table.at_path(key).node(), key,
              "one disk with " + sources +
-                 " and no thermal wall: it has no collision partner to dissipate the energy put in, so its energy "
-                 "grows without bound and there is no steady state to measure; use at least 2 disks, or make a "
+                 " and no thermal wall: it has no collision partner to dissipate the energy put in, so its "
+                 "energy "
+                 "grows without bound and there is no steady state to measure; use at least 2 disks, or make "
+                 "a "
                  "wall thermal (walls.kind = \"thermal\")");
     }
     auto every = [](const std::vector<double>& m, double scalar, auto pred) {
@@ -95,10 +112,12 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     const bool smooth = every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0; });
     const std::string key = "restitution.alpha";
     fail(ctx, table.at_path(key).node(), key,
-         std::string("every alpha_ij = 1 (elastic disks") + (smooth ? "" : ", alpha_t = +-1: no rotational loss") +
-             ") with " + sources +
-             " and no thermal wall: nothing dissipates the energy put in, so it grows without bound and there is "
-             "no steady state to measure; lower alpha below 1 (the paper's gas has 0.9), or make a wall thermal "
+         std::string("every alpha_ij = 1 (elastic disks") +
+             (smooth ? "" : ", alpha_t = +-1: no rotational loss") + ") with " + sources +
+             " and no thermal wall: nothing dissipates the energy put in, so it grows without bound and "
+             "there is "
+             "no steady state to measure; lower alpha below 1 (the paper's gas has 0.9), or make a wall "
+             "thermal "
              "(walls.kind = \"thermal\")");
 }
 

@@ -59,7 +59,8 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
     }
     auto path = split_key(key);
     for (auto& part : path) part = trim(part);
-    if (path.empty() || std::any_of(path.begin(), path.end(), [](const std::string& p) { return p.empty(); })) {
+    if (path.empty() ||
+        std::any_of(path.begin(), path.end(), [](const std::string& p) { return p.empty(); })) {
         throw UsageError(label + ": malformed key (dotted names, e.g. walls.bottom.kind or species[1].mass)");
     }
 
@@ -73,13 +74,15 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
             std::size_t idx = 0;
             const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), idx);
             if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size()) {
-                throw UsageError(label + ": the index in " + part + " must be a number >= 0, e.g. species[1]");
+                throw UsageError(label + ": the index in " + part +
+                                 " must be a number >= 0, e.g. species[1]");
             }
             if (arr == nullptr || idx > arr->size()) {
                 throw UsageError(label + ": no such element " + part +
-                                 (arr == nullptr ? "" : " (there are " + std::to_string(arr->size()) +
-                                                            "; the next one, [" + std::to_string(arr->size()) +
-                                                            "], adds one)"));
+                                 (arr == nullptr
+                                      ? ""
+                                      : " (there are " + std::to_string(arr->size()) + "; the next one, [" +
+                                            std::to_string(arr->size()) + "], adds one)"));
             }
             if (idx == arr->size()) arr->push_back(toml::table{});
             cur = arr->get(idx);
@@ -88,8 +91,10 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
             if (t == nullptr) throw UsageError(label + ": '" + part + "' is not a table");
             if (t->get(part) == nullptr) {
                 // An index next means an array of tables.
-                if (path[p + 1].front() == '[') t->insert(part, toml::array{});
-                else t->insert(part, toml::table{});
+                if (path[p + 1].front() == '[')
+                    t->insert(part, toml::array{});
+                else
+                    t->insert(part, toml::table{});
             }
             cur = t->get(part);
         }

@@ -19,21 +19,23 @@ inline constexpr Choice<WallKind> kWallKinds[] = {
 inline constexpr Choice<Placement> kPlacements[] = {
     {"random", Placement::Random}, {"lattice", Placement::Lattice}, {"given", Placement::Given}};
 inline constexpr Choice<VelocityStart> kVelocityStarts[] = {{"gaussian", VelocityStart::Gaussian},
-                                                     {"fixed_speed", VelocityStart::FixedSpeed}};
-inline constexpr Choice<Driving> kDrivings[] = {{"none", Driving::None}, {"white_noise", Driving::WhiteNoise}};
+                                                            {"fixed_speed", VelocityStart::FixedSpeed}};
+inline constexpr Choice<Driving> kDrivings[] = {{"none", Driving::None},
+                                                {"white_noise", Driving::WhiteNoise}};
 inline constexpr Choice<NoiseConvention> kConventions[] = {
     {"equal_velocity_kicks", NoiseConvention::EqualVelocityKicks},
     {"equal_force", NoiseConvention::EqualForce}};
 inline constexpr Choice<ProgressMode> kProgressModes[] = {{"auto", ProgressMode::Auto},
-                                                   {"bar", ProgressMode::Bar},
-                                                   {"lines", ProgressMode::Lines},
-                                                   {"none", ProgressMode::None}};
+                                                          {"bar", ProgressMode::Bar},
+                                                          {"lines", ProgressMode::Lines},
+                                                          {"none", ProgressMode::None}};
 
 // Built-in values that differ from the definition structs' zero-means-derive defaults; they are those
 // of assets/presets/default.toml (the paper's default gas), which presets_test compares key by key.
-inline constexpr double kDefaultAlpha = 0.9;            // restitution.alpha: the paper's section III gas
-inline constexpr std::size_t kDefaultN = 500;           // particles.n: the paper's N
-inline constexpr double kDefaultAverageTime = 40000.0;  // average.time when neither time nor collisions is given
+inline constexpr double kDefaultAlpha = 0.9;   // restitution.alpha: the paper's section III gas
+inline constexpr std::size_t kDefaultN = 500;  // particles.n: the paper's N
+inline constexpr double kDefaultAverageTime =
+    40000.0;  // average.time when neither time nor collisions is given
 
 // [box], [particles], [[species]], [restitution], [walls], gravity, [initial], [driving], [engine]
 // (app/run_file_world.cpp).

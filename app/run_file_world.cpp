@@ -31,17 +31,21 @@ void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::
     if (n == nullptr) return;
     if (n->is_number()) {
         scalar = r.as_double(*n, r.key(k));
-        r.require(scalar >= lo && scalar <= hi, k, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(scalar));
+        r.require(scalar >= lo && scalar <= hi, k,
+                  "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(scalar));
         matrix.clear();
         return;
     }
     const toml::array* rows = n->as_array();
-    if (rows == nullptr) fail(r.ctx(), n, r.key(k), std::string("expected a number or an array of arrays, found ") + type_name(*n));
+    if (rows == nullptr)
+        fail(r.ctx(), n, r.key(k),
+             std::string("expected a number or an array of arrays, found ") + type_name(*n));
     const std::size_t ns = rows->size();
     matrix.assign(ns * ns, 0.0);
     for (std::size_t i = 0; i < ns; ++i) {
         const toml::array* row = rows->get(i)->as_array();
-        if (row == nullptr || row->size() != ns) fail(r.ctx(), rows->get(i), r.key(k), "expected a square matrix (one row per species)");
+        if (row == nullptr || row->size() != ns)
+            fail(r.ctx(), rows->get(i), r.key(k), "expected a square matrix (one row per species)");
         for (std::size_t j = 0; j < ns; ++j) {
             const double v = r.as_double(*row->get(j), r.key(k));
             if (!(v >= lo && v <= hi)) {
@@ -53,7 +57,8 @@ void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::
     }
     for (std::size_t i = 0; i < ns; ++i)
         for (std::size_t j = 0; j < i; ++j)
-            if (matrix[i * ns + j] != matrix[j * ns + i]) fail(r.ctx(), n, r.key(k), "matrix must be symmetric (alpha_ij = alpha_ji)");
+            if (matrix[i * ns + j] != matrix[j * ns + i])
+                fail(r.ctx(), n, r.key(k), "matrix must be symmetric (alpha_ij = alpha_ji)");
 }
 
 // Species names are CSV column suffixes (T_<name>, P_<name>) and the keys observables look species up
@@ -78,10 +83,14 @@ void check_species_names(const TableReader& root, const std::vector<SpeciesDef>&
         };
         if (s.find_first_not_of(" \t") == std::string::npos)
             refuse("is blank; give a name, or leave name out to call the species " + std::to_string(i + 1));
-        if (s.find(',') != std::string::npos) refuse("contains a comma, which would split its CSV columns; rename it");
-        if (s.find('"') != std::string::npos) refuse("contains a quote, which would break its CSV columns; rename it");
-        if (std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
-            refuse("contains a control character (newline, tab), which would break its CSV columns; rename it");
+        if (s.find(',') != std::string::npos)
+            refuse("contains a comma, which would split its CSV columns; rename it");
+        if (s.find('"') != std::string::npos)
+            refuse("contains a quote, which would break its CSV columns; rename it");
+        if (std::any_of(s.begin(), s.end(),
+                        [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+            refuse(
+                "contains a control character (newline, tab), which would break its CSV columns; rename it");
         if (s == "all") refuse("is taken by the columns of all species together (P_all); rename it");
         for (std::size_t j = 0; j < i; ++j) {
             const std::string& o = species[j].name;
@@ -98,8 +107,8 @@ void check_species_names(const TableReader& root, const std::vector<SpeciesDef>&
                          std::to_string(at) + "] or name species[" + std::to_string(unnamed) + "]");
             }
             if (s == o + "_err" || o == s + "_err") {
-                refuse("collides with the error columns of species '" + (s.size() < o.size() ? s : o) + "' (T_" +
-                       (s.size() < o.size() ? s : o) + "_err); rename it");
+                refuse("collides with the error columns of species '" + (s.size() < o.size() ? s : o) +
+                       "' (T_" + (s.size() < o.size() ? s : o) + "_err); rename it");
             }
         }
     }
@@ -140,7 +149,8 @@ void read_world(const TableReader& root, WorldDef& w) {
             }
             w.species.clear();
             for (std::size_t i = 0; i < arr->size(); ++i) {
-                const TableReader r(root.ctx(), arr->get(i)->as_table(), "species[" + std::to_string(i) + "]");
+                const TableReader r(root.ctx(), arr->get(i)->as_table(),
+                                    "species[" + std::to_string(i) + "]");
                 r.only({"name", "mass", "diameter", "count", "fraction", "inertia_factor"});
                 SpeciesDef s;
                 r.read("name", s.name);
@@ -172,13 +182,15 @@ void read_world(const TableReader& root, WorldDef& w) {
         read_matrix(r, "alpha", w.alpha_all, w.alpha, 0.0, 1.0);
         read_matrix(r, "alpha_t", w.alpha_t_all, w.alpha_t, -1.0, 1.0);
         const std::size_t ns = w.species.size();
-        r.require(w.alpha.empty() || w.alpha.size() == ns * ns, "alpha", "matrix size must match the number of species");
-        r.require(w.alpha_t.empty() || w.alpha_t.size() == ns * ns, "alpha_t", "matrix size must match the number of species");
+        r.require(w.alpha.empty() || w.alpha.size() == ns * ns, "alpha",
+                  "matrix size must match the number of species");
+        r.require(w.alpha_t.empty() || w.alpha_t.size() == ns * ns, "alpha_t",
+                  "matrix size must match the number of species");
     }
     {
         const TableReader r = root.sub("walls");
-        r.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase", "bottom",
-                "top"});
+        r.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase",
+                "bottom", "top"});
         WallDef both = w.bottom;
         read_wall(r, both);
         w.bottom = both;
@@ -195,7 +207,8 @@ void read_world(const TableReader& root, WorldDef& w) {
         }
     }
     root.read("gravity", w.gravity);
-    root.require(w.gravity >= 0.0 && std::isfinite(w.gravity), "gravity", "must be >= 0 (acceleration along -y)");
+    root.require(w.gravity >= 0.0 && std::isfinite(w.gravity), "gravity",
+                 "must be >= 0 (acceleration along -y)");
     {
         const TableReader r = root.sub("initial");
         r.only({"temperature", "placement", "velocities", "given"});
@@ -213,7 +226,8 @@ void read_world(const TableReader& root, WorldDef& w) {
             out.clear();
             for (const auto& e : *a) {
                 const toml::array* xy = e.as_array();
-                if (xy == nullptr || xy->size() != 2) fail(g.ctx(), &e, g.key(k), "expected an array of [x, y] pairs");
+                if (xy == nullptr || xy->size() != 2)
+                    fail(g.ctx(), &e, g.key(k), "expected an array of [x, y] pairs");
                 out.push_back({g.as_double(*xy->get(0), g.key(k)), g.as_double(*xy->get(1), g.key(k))});
             }
         };
@@ -221,7 +235,8 @@ void read_world(const TableReader& root, WorldDef& w) {
         read_vecs("velocity", w.initial.given.velocity);
         g.read("omega", w.initial.given.omega);
         if (w.initial.placement == Placement::Given && w.initial.given.position.empty()) {
-            fail(r.ctx(), r.get("placement"), r.key("placement"), "placement = \"given\" needs [initial.given] position");
+            fail(r.ctx(), r.get("placement"), r.key("placement"),
+                 "placement = \"given\" needs [initial.given] position");
         }
         read_choice(r, "velocities", "velocities", kVelocityStarts, w.initial.velocities);
     }
@@ -238,7 +253,8 @@ void read_world(const TableReader& root, WorldDef& w) {
     }
     {
         const TableReader r = root.sub("engine");
-        r.only({"validate_every", "overlap_tolerance", "cell_occupancy", "collapse_dt", "collapse_streak", "tc"});
+        r.only({"validate_every", "overlap_tolerance", "cell_occupancy", "collapse_dt", "collapse_streak",
+                "tc"});
         r.read("validate_every", w.engine.validate_every);
         r.read("overlap_tolerance", w.engine.overlap_tolerance);
         r.read("cell_occupancy", w.engine.cell_occupancy);

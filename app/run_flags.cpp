@@ -45,8 +45,9 @@ RunFile load_with_flags(const RunOptions& o) {
     std::size_t n = 0;
     for (const auto& sp : resolved.species) n += sp.count;
     if (run.average.time == 0.0 && n < 2) {
-        throw UsageError(origin("average.collisions") + ": averaging by pair collisions needs at least 2 disks (N = " +
-                         std::to_string(n) + " has none); average by time (average.time > 0) instead");
+        throw UsageError(origin("average.collisions") +
+                         ": averaging by pair collisions needs at least 2 disks (N = " + std::to_string(n) +
+                         " has none); average by time (average.time > 0) instead");
     }
     // The sample interval and the equilibration window must advance the clock and keep the number of
     // steps finite: at time t a double resolves steps of about 2e-16 t, so t + dt == t for dt = 1e-14
@@ -61,12 +62,13 @@ RunFile load_with_flags(const RunOptions& o) {
     auto require_step = [&](const char* key, double value, double derived, const char* derived_as) {
         if (value == 0.0 || value >= least) return;
         std::ostringstream m;
-        m << origin(key) << ": " << value << " is too small for a run reaching t = " << std::setprecision(3) << length
-          << " (at most 1e8 steps, and the clock must advance); give at least " << least << ", or 0 for "
-          << derived_as << " (" << derived << ")";
+        m << origin(key) << ": " << value << " is too small for a run reaching t = " << std::setprecision(3)
+          << length << " (at most 1e8 steps, and the clock must advance); give at least " << least
+          << ", or 0 for " << derived_as << " (" << derived << ")";
         throw UsageError(m.str());
     };
-    require_step("average.sample_interval", run.average.sample_interval, 0.25 * tau, "a quarter of the mean free time");
+    require_step("average.sample_interval", run.average.sample_interval, 0.25 * tau,
+                 "a quarter of the mean free time");
     require_step("steady.window_time", run.steady.window_time, 50.0 * tau, "50 mean free times");
     return run;
 }

@@ -31,14 +31,23 @@ nlohmann::json manifest_at_start(const RunFile& run, const World& world, const R
     {
         nlohmann::json sp = nlohmann::json::array();
         for (const auto& s : resolved.species)
-            sp.push_back({{"name", s.name}, {"count", s.count}, {"mass", s.mass}, {"diameter", s.diameter},
+            sp.push_back({{"name", s.name},
+                          {"count", s.count},
+                          {"mass", s.mass},
+                          {"diameter", s.diameter},
                           {"inertia_factor", s.inertia_factor}});
-        manifest["resolved"] = {{"lx", world.lx()}, {"ly", world.ly()}, {"n", world.size()}, {"species", sp},
-                                {"alpha", resolved.alpha}, {"alpha_t", resolved.alpha_t},
+        manifest["resolved"] = {{"lx", world.lx()},
+                                {"ly", world.ly()},
+                                {"n", world.size()},
+                                {"species", sp},
+                                {"alpha", resolved.alpha},
+                                {"alpha_t", resolved.alpha_t},
                                 {"eta0", packing_fraction(resolved)}};
     }
-    manifest["derived"] = {{"mean_free_time_estimate", times.tau}, {"sample_interval", times.sample_interval},
-                           {"window_time", times.window}, {"max_equilibration_time", times.max_time}};
+    manifest["derived"] = {{"mean_free_time_estimate", times.tau},
+                           {"sample_interval", times.sample_interval},
+                           {"window_time", times.window},
+                           {"max_equilibration_time", times.max_time}};
     manifest["started_utc"] = started_utc;
     manifest["complete"] = false;
     manifest["status"] = "running";
@@ -47,23 +56,30 @@ nlohmann::json manifest_at_start(const RunFile& run, const World& world, const R
 
 const char* to_string(AveragingStart reason) {
     switch (reason) {
-        case AveragingStart::Steady: return "steady";
-        case AveragingStart::MaxTime: return "max_time";
-        case AveragingStart::Interrupted: return "interrupted";
+        case AveragingStart::Steady:
+            return "steady";
+        case AveragingStart::MaxTime:
+            return "max_time";
+        case AveragingStart::Interrupted:
+            return "interrupted";
     }
     return "?";
 }
 
-nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason, double t_avg0,
-                                 std::uint64_t collisions_avg0) {
+nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason,
+                                 double t_avg0, std::uint64_t collisions_avg0) {
     nlohmann::json windows = nlohmann::json::array();
     for (const auto& w : detector.history())
-        windows.push_back({{"t_end", w.t_end}, {"mean_energy", w.mean_energy}, {"injected", w.injected},
-                           {"dissipated", w.dissipated}, {"exchanged", w.exchanged}});
-    return {{"criterion", "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
-                          "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
-                          "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
-                          "change| over wall hits and kicks)"},
+        windows.push_back({{"t_end", w.t_end},
+                           {"mean_energy", w.mean_energy},
+                           {"injected", w.injected},
+                           {"dissipated", w.dissipated},
+                           {"exchanged", w.exchanged}});
+    return {{"criterion",
+             "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
+             "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
+             "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
+             "change| over wall hits and kicks)"},
             {"reached", reason == AveragingStart::Steady},
             {"averaging_began_at_time", t_avg0},
             {"averaging_began_at_collisions", collisions_avg0},
@@ -89,16 +105,15 @@ nlohmann::json counters_json(const Counters& c) {
 }
 
 void finish_manifest(nlohmann::json& manifest, const Counters& c, const Counters& at_avg0, double t_avg0,
-                     double t_end, const obs::Profiles& profiles, double wall_seconds, bool complete, int signal) {
+                     double t_end, const obs::Profiles& profiles, double wall_seconds, bool complete,
+                     int signal) {
     manifest["counters"] = counters_json(c);
-    manifest["averaging"] = {{"began_at_time", t_avg0},
-                             {"ended_at_time", t_end},
-                             {"time", t_end - t_avg0},
-                             {"collisions", c.collisions - at_avg0.collisions},
-                             {"samples", profiles.samples},
-                             {"blocks", profiles.blocks}};
+    manifest["averaging"] = {{"began_at_time", t_avg0},     {"ended_at_time", t_end},
+                             {"time", t_end - t_avg0},      {"collisions", c.collisions - at_avg0.collisions},
+                             {"samples", profiles.samples}, {"blocks", profiles.blocks}};
     manifest["wall_seconds"] = wall_seconds;
-    manifest["collisions_per_second"] = wall_seconds > 0.0 ? static_cast<double>(c.collisions) / wall_seconds : 0.0;
+    manifest["collisions_per_second"] =
+        wall_seconds > 0.0 ? static_cast<double>(c.collisions) / wall_seconds : 0.0;
     manifest["events_per_collision"] =
         c.collisions > 0 ? static_cast<double>(c.events) / static_cast<double>(c.collisions) : 0.0;
     manifest["finished_utc"] = utc_now();
@@ -121,8 +136,9 @@ void mark_failed(const std::string& out_dir, const std::string& reason) {
     manifest["complete"] = false;
     manifest["error"] = reason;
     manifest["finished_utc"] = utc_now();
-    manifest["note"] = "this run wrote no results: summary.json, profiles.csv and distributions/ in this "
-                       "folder, if any, are from an earlier run";
+    manifest["note"] =
+        "this run wrote no results: summary.json, profiles.csv and distributions/ in this "
+        "folder, if any, are from an earlier run";
     try {
         write_json(path.string(), manifest);
     } catch (const std::exception&) {

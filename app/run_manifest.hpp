@@ -28,15 +28,16 @@ enum class AveragingStart { Steady, MaxTime, Interrupted };
 const char* to_string(AveragingStart reason);
 
 // The "steady_state" entry: the criterion, every equilibration window, where averaging began and why.
-nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason, double t_avg0,
-                                 std::uint64_t collisions_avg0);
+nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason,
+                                 double t_avg0, std::uint64_t collisions_avg0);
 
 nlohmann::json counters_json(const Counters& c);
 
 // The end of a run: counters, the averaging window, timing, "complete" / "status" (and the signal
 // that stopped it).
 void finish_manifest(nlohmann::json& manifest, const Counters& c, const Counters& at_avg0, double t_avg0,
-                     double t_end, const obs::Profiles& profiles, double wall_seconds, bool complete, int signal);
+                     double t_end, const obs::Profiles& profiles, double wall_seconds, bool complete,
+                     int signal);
 
 // run.json says "running" from the start; a run that then fails says so there, with the reason,
 // instead of looking as if it were still going (it is the only file a failed run writes).

@@ -18,7 +18,8 @@ double Progress::elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-void Progress::update(const std::string& phase, double sim_time, std::uint64_t collisions, double fraction, bool force) {
+void Progress::update(const std::string& phase, double sim_time, std::uint64_t collisions, double fraction,
+                      bool force) {
     if (mode_ == ProgressMode::None) return;
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
@@ -40,7 +41,8 @@ void Progress::update(const std::string& phase, double sim_time, std::uint64_t c
     if (fraction >= 0.0) {
         line << " " << std::setprecision(0) << 100.0 * fraction << "%";
         const double el = elapsed() - phase_start_;
-        if (fraction > 0.0) line << " ETA " << std::setprecision(0) << el * (1.0 - fraction) / fraction << "s";
+        if (fraction > 0.0)
+            line << " ETA " << std::setprecision(0) << el * (1.0 - fraction) / fraction << "s";
     }
     if (mode_ == ProgressMode::Bar) {
         *out_ << '\r' << line.str() << "\033[K" << std::flush;

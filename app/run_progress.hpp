@@ -12,16 +12,17 @@
 namespace vg::app {
 
 class Progress {
-public:
+  public:
     // out may be null (no progress); Auto picks the bar on a terminal, lines otherwise.
     Progress(std::ostream* out, ProgressMode mode, bool terminal, double interval);
     double elapsed() const;  // wall-clock seconds since construction
     // fraction < 0: unknown (equilibration).
-    void update(const std::string& phase, double sim_time, std::uint64_t collisions, double fraction, bool force = false);
+    void update(const std::string& phase, double sim_time, std::uint64_t collisions, double fraction,
+                bool force = false);
     void begin_phase() { phase_start_ = elapsed(); }
     void finish();  // ends the bar's line
 
-private:
+  private:
     std::ostream* out_;
     ProgressMode mode_ = ProgressMode::None;
     double interval_;

@@ -38,7 +38,8 @@ Flatness flatness(const obs::Profiles& p, const std::string& c, std::pair<double
 }
 
 // Max relative deviation of column a from column b over the window.
-double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::string& b, std::pair<double, double> window) {
+double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::string& b,
+                    std::pair<double, double> window) {
     const auto& va = p.at(a).value;
     const auto& vb = p.at(b).value;
     double m = 0.0;
@@ -46,7 +47,8 @@ double max_rel_diff(const obs::Profiles& p, const std::string& a, const std::str
     for (std::size_t k = 0; k < p.y.size(); ++k) {
         const double u = p.y[k] / p.ly;
         const double x = va[k], y = vb[k];
-        if (u < window.first || u > window.second || !std::isfinite(x) || !std::isfinite(y) || y == 0.0) continue;
+        if (u < window.first || u > window.second || !std::isfinite(x) || !std::isfinite(y) || y == 0.0)
+            continue;
         m = std::max(m, std::abs(x - y) / std::abs(y));
         any = true;
     }
@@ -76,7 +78,8 @@ nlohmann::json eq8_fit_json(const RunFile& run, const obs::Profiles& prof) {
         for (const auto& name : prof.species_names) {
             const auto f = obs::fit_eq8(u, prof.at("T_" + name).value, prof.at("T_" + name).error,
                                         run.observables.fit_window.first, run.observables.fit_window.second);
-            j["species_" + name] = {{"xi_m", num(f.xi_m)}, {"T0", num(f.t0)}, {"rms_residual", num(f.rms_residual)}};
+            j["species_" + name] = {
+                {"xi_m", num(f.xi_m)}, {"T0", num(f.t0)}, {"rms_residual", num(f.rms_residual)}};
         }
     }
     return j;
@@ -113,7 +116,9 @@ nlohmann::json p_yy_json(const RunFile& run, const RunAverages& a) {
 
 }  // namespace
 
-nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json json_number(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 nlohmann::json summary_json(const RunFile& run, const RunAverages& a, bool complete) {
     nlohmann::json summary;
@@ -144,25 +149,33 @@ nlohmann::json summary_json(const RunFile& run, const RunAverages& a, bool compl
     return summary;
 }
 
-std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles& prof, double dt, bool complete) {
+std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles& prof, double dt,
+                                        bool complete) {
     std::vector<std::string> notes = {
         std::string("vibrogas ") + kVersion + " (" + kGitRevision + ") profiles, run file " + run.path,
         "time averages over " + std::to_string(prof.samples) + " samples (every " + std::to_string(dt) +
             " time units) and " + std::to_string(prof.duration) + " time units, in " +
-            std::to_string(prof.y.size()) + " slices of height dy = " + std::to_string(prof.dy) + " (L = " +
-            std::to_string(prof.ly) + ")",
-        "y: slice centre; rho: number density; eta: packing fraction (pi/4 sum rho_s sigma_s^2); T = (Tx + Ty)/2 "
-        "with Ti = <m v_i^2>; Tr = <I w^2>; A = (Ty - Tx)/(2T); u_y: mean vertical velocity (0 in a steady state)",
-        "P_ideal = sum rho_s T_s; P_eos: eq. (4) with chi_ij of Jenkins-Mancini (= eq. (7) with Henderson chi for one "
-        "species); P_virial2: eq. (4) with chi = 1; P_eq11: eq. (11) as printed (two species); P_yy_*: the same with "
+            std::to_string(prof.y.size()) + " slices of height dy = " + std::to_string(prof.dy) +
+            " (L = " + std::to_string(prof.ly) + ")",
+        "y: slice centre; rho: number density; eta: packing fraction (pi/4 sum rho_s sigma_s^2); T = (Tx + "
+        "Ty)/2 "
+        "with Ti = <m v_i^2>; Tr = <I w^2>; A = (Ty - Tx)/(2T); u_y: mean vertical velocity (0 in a steady "
+        "state)",
+        "P_ideal = sum rho_s T_s; P_eos: eq. (4) with chi_ij of Jenkins-Mancini (= eq. (7) with Henderson "
+        "chi for one "
+        "species); P_virial2: eq. (4) with chi = 1; P_eq11: eq. (11) as printed (two species); P_yy_*: the "
+        "same with "
         "Ty_s in place of T_s (yy component)",
-        "P_yy_measured = P_yy_kinetic (sum m v_y^2 / slice area) + P_yy_collisional (Irving-Kirkwood momentum flux of "
+        "P_yy_measured = P_yy_kinetic (sum m v_y^2 / slice area) + P_yy_collisional (Irving-Kirkwood "
+        "momentum flux of "
         "pair collisions and wall contacts, averaged over the slice); P_xx_measured, P_xy_measured likewise",
-        "per species columns end in _<name>; gamma = T_2/T_1, gamma_x, gamma_y, gamma_r = Tr_2/Tr_1 (two species)",
+        "per species columns end in _<name>; gamma = T_2/T_1, gamma_x, gamma_y, gamma_r = Tr_2/Tr_1 (two "
+        "species)",
         "<col>_err: standard error of the mean from " + std::to_string(prof.blocks) +
             " block averages (nan with fewer than two blocks)",
-        "mid-cell values (summary.json) pool the particles of " + std::to_string(run.observables.mid_cell.first) +
-            " L to " + std::to_string(run.observables.mid_cell.second) + " L",
+        "mid-cell values (summary.json) pool the particles of " +
+            std::to_string(run.observables.mid_cell.first) + " L to " +
+            std::to_string(run.observables.mid_cell.second) + " L",
     };
     if (!complete) notes.push_back("INCOMPLETE: the run was interrupted; averages so far");
     return notes;

@@ -19,19 +19,19 @@ namespace vg::app {
 // The averages of one run at its end, t_end.
 struct RunAverages {
     const obs::ProfileAccumulator& accumulator;
-    const obs::Profiles& profiles;                 // accumulator.profiles(t_end)
+    const obs::Profiles& profiles;  // accumulator.profiles(t_end)
     double t_end;
     const obs::RestitutionAccumulator& restitution;
-    const obs::PdfTable& cx;                       // bulk P(c_x), moments with the final field
-    obs::EnergyWindow energy;                      // walls and driving over the averaging window
-    bool walls;                                    // false in a y-periodic box: no wall force
+    const obs::PdfTable& cx;   // bulk P(c_x), moments with the final field
+    obs::EnergyWindow energy;  // walls and driving over the averaging window
+    bool walls;                // false in a y-periodic box: no wall force
 };
 
 nlohmann::json summary_json(const RunFile& run, const RunAverages& a, bool complete);
 
 // The '#' lines of profiles.csv: what the columns are and how they were averaged.
-std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles& profiles, double sample_interval,
-                                        bool complete);
+std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles& profiles,
+                                        double sample_interval, bool complete);
 
 // A finite number, or null (JSON has no nan).
 nlohmann::json json_number(double v);

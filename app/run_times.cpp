@@ -18,7 +18,8 @@ double mean_free_time(const WorldDef& r) {
     for (const WallDef* w : {&r.bottom, &r.top}) {
         if (w->kind == WallKind::Sawtooth) v = std::max(v, w->velocity);
         if (w->kind == WallKind::Thermal) v = std::max(v, std::sqrt(w->temperature));
-        if (w->kind == WallKind::Sinusoidal) v = std::max(v, 2.0 * std::numbers::pi * w->frequency * w->amplitude);
+        if (w->kind == WallKind::Sinusoidal)
+            v = std::max(v, 2.0 * std::numbers::pi * w->frequency * w->amplitude);
     }
     return lambda / v;
 }
@@ -33,7 +34,8 @@ RunTimes run_times(const RunFile& run, const WorldDef& resolved) {
 }
 
 obs::EnergyWindow energy_flows(double t_end, double mean_energy, const Counters& from, const Counters& to) {
-    return {t_end, mean_energy, (to.energy_injected + to.energy_driven) - (from.energy_injected + from.energy_driven),
+    return {t_end, mean_energy,
+            (to.energy_injected + to.energy_driven) - (from.energy_injected + from.energy_driven),
             to.energy_dissipated - from.energy_dissipated, to.energy_exchanged - from.energy_exchanged};
 }
 

@@ -16,12 +16,17 @@ namespace {
 // ".<name>.<what>-<pid>" beside `dir`.
 fs::path beside(const fs::path& dir, const char* what) {
     std::string name(1, '.');
-    name.append(dir.filename().string()).append(".").append(what).append("-").append(std::to_string(::getpid()));
+    name.append(dir.filename().string())
+        .append(".")
+        .append(what)
+        .append("-")
+        .append(std::to_string(::getpid()));
     return dir.parent_path() / name;
 }
 }  // namespace
 
-StagedFolder::StagedFolder(fs::path final_dir) : final_(std::move(final_dir)), staging_(beside(final_, "tmp")) {
+StagedFolder::StagedFolder(fs::path final_dir)
+    : final_(std::move(final_dir)), staging_(beside(final_, "tmp")) {
     std::error_code ec;
     fs::remove_all(staging_, ec);
     fs::create_directories(staging_, ec);

@@ -8,7 +8,7 @@
 namespace vg::app {
 
 class StagedFolder {
-public:
+  public:
     // Creates the empty staging folder ".<name>.tmp-<pid>" beside `final_dir`; UsageError if it cannot.
     explicit StagedFolder(std::filesystem::path final_dir);
     // Removes the staging folder unless it was committed.
@@ -22,7 +22,7 @@ public:
     // back if the move fails); throws std::runtime_error with the reason.
     void commit();
 
-private:
+  private:
     std::filesystem::path final_, staging_;
     bool committed_ = false;
 };

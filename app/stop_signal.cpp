@@ -3,7 +3,9 @@
 namespace vg::app {
 namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+    g_stop_signal = sig;
+}
 }  // namespace
 
 StopSignal::StopSignal() {
@@ -20,7 +22,11 @@ StopSignal::~StopSignal() {
     sigaction(SIGTERM, &old_term_, nullptr);
 }
 
-bool StopSignal::requested() const { return g_stop_signal != 0; }
-int StopSignal::signal() const { return g_stop_signal; }
+bool StopSignal::requested() const {
+    return g_stop_signal != 0;
+}
+int StopSignal::signal() const {
+    return g_stop_signal;
+}
 
 }  // namespace vg::app

@@ -9,7 +9,7 @@
 namespace vg::app {
 
 class StopSignal {
-public:
+  public:
     StopSignal();   // installs the handlers and clears any earlier request
     ~StopSignal();  // restores the previous handlers
     StopSignal(const StopSignal&) = delete;
@@ -18,8 +18,9 @@ public:
     bool requested() const;  // a signal arrived since construction
     int signal() const;      // which one (0 if none)
 
-private:
-    struct sigaction old_int_ {}, old_term_ {};
+  private:
+    struct sigaction old_int_ {
+    }, old_term_{};
 };
 
 }  // namespace vg::app

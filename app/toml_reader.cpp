@@ -46,13 +46,20 @@ std::string trim(const std::string& s) {
 
 const char* type_name(const toml::node& n) {
     switch (n.type()) {
-        case toml::node_type::table: return "a table";
-        case toml::node_type::array: return "an array";
-        case toml::node_type::string: return "a string";
-        case toml::node_type::integer: return "an integer";
-        case toml::node_type::floating_point: return "a number";
-        case toml::node_type::boolean: return "a boolean";
-        default: return "a date/time";
+        case toml::node_type::table:
+            return "a table";
+        case toml::node_type::array:
+            return "an array";
+        case toml::node_type::string:
+            return "a string";
+        case toml::node_type::integer:
+            return "an integer";
+        case toml::node_type::floating_point:
+            return "a number";
+        case toml::node_type::boolean:
+            return "a boolean";
+        default:
+            return "a date/time";
     }
 }
 
@@ -73,7 +80,9 @@ void TableReader::only(std::initializer_list<std::string_view> allowed) const {
     }
 }
 
-std::string TableReader::key(std::string_view k) const { return join(prefix_, k); }
+std::string TableReader::key(std::string_view k) const {
+    return join(prefix_, k);
+}
 
 TableReader TableReader::sub(std::string_view k) const {
     const toml::node* n = get(k);
@@ -127,7 +136,8 @@ void TableReader::read_int(std::string_view k, std::int64_t& out, std::int64_t l
     const std::int64_t v = n->as_integer()->get();
     if (v < lo || v > hi) {
         fail(ctx_, n, key(k),
-             "value " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+             "value " + std::to_string(v) + " out of range [" + std::to_string(lo) + ", " +
+                 std::to_string(hi) + "]");
     }
     out = v;
 }
@@ -135,7 +145,8 @@ void TableReader::read_int(std::string_view k, std::int64_t& out, std::int64_t l
 void TableReader::read(std::string_view k, bool& out) const {
     const toml::node* n = get(k);
     if (n == nullptr) return;
-    if (!n->is_boolean()) fail(ctx_, n, key(k), std::string("expected true or false, found ") + type_name(*n));
+    if (!n->is_boolean())
+        fail(ctx_, n, key(k), std::string("expected true or false, found ") + type_name(*n));
     out = n->as_boolean()->get();
 }
 
@@ -159,7 +170,8 @@ void TableReader::read(std::string_view k, std::vector<double>& out) const {
     const toml::node* n = get(k);
     if (n == nullptr) return;
     const toml::array* a = n->as_array();
-    if (a == nullptr) fail(ctx_, n, key(k), std::string("expected an array of numbers, found ") + type_name(*n));
+    if (a == nullptr)
+        fail(ctx_, n, key(k), std::string("expected an array of numbers, found ") + type_name(*n));
     out.clear();
     for (const auto& e : *a) out.push_back(as_double(e, key(k)));
 }

@@ -29,7 +29,8 @@ struct Context {
 std::string where(const Context& ctx, const toml::node* node, const std::string& key);
 
 // Throws UsageError "<where>: <what>".
-[[noreturn]] void fail(const Context& ctx, const toml::node* node, const std::string& key, const std::string& what);
+[[noreturn]] void fail(const Context& ctx, const toml::node* node, const std::string& key,
+                       const std::string& what);
 
 // Shortest text that reads back as the same double ("0.9", "1e-09").
 std::string fmt(double x);
@@ -41,14 +42,16 @@ const char* type_name(const toml::node& n);
 
 // A table being read: remembers which keys were used so that any other key is reported.
 class TableReader {
-public:
+  public:
     TableReader(const Context& ctx, const toml::table* table, std::string prefix)
         : ctx_(ctx), table_(table), prefix_(std::move(prefix)) {}
 
     // Fails on any key not in `allowed`.
     void only(std::initializer_list<std::string_view> allowed) const;
 
-    const toml::node* get(std::string_view key) const { return table_ == nullptr ? nullptr : table_->get(key); }
+    const toml::node* get(std::string_view key) const {
+        return table_ == nullptr ? nullptr : table_->get(key);
+    }
     std::string key(std::string_view k) const;
     const Context& ctx() const { return ctx_; }
 
@@ -74,7 +77,7 @@ public:
         if (!ok) fail(ctx_, get(k), key(k), what);
     }
 
-private:
+  private:
     const Context& ctx_;
     const toml::table* table_;
     std::string prefix_;

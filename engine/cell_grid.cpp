@@ -14,8 +14,8 @@ std::uint32_t cells_along(double length, double side_min, double side_target, st
 
 }  // namespace
 
-void CellGrid::build(double lx, double y_min, double y_max, bool periodic_y, double side_min, double side_target,
-                     std::size_t n) {
+void CellGrid::build(double lx, double y_min, double y_max, bool periodic_y, double side_min,
+                     double side_target, std::size_t n) {
     const double ly = y_max - y_min;
     lx_ = lx;
     ly_ = ly;
@@ -75,7 +75,8 @@ int CellGrid::neighbourhood(std::uint32_t cell, std::uint32_t out[9], CellOffset
     return neighbourhood(cx(cell), cy(cell), out, shift);
 }
 
-int CellGrid::neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[9], CellOffset shift[9]) const {
+int CellGrid::neighbourhood(std::uint32_t x, std::uint32_t y, std::uint32_t out[9],
+                            CellOffset shift[9]) const {
     if (interior(x, y)) {
         const std::uint32_t c = index(x, y);
         const std::uint32_t rows[3] = {c - nx_, c, c + nx_};
@@ -103,7 +104,8 @@ int CellGrid::entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::ui
     if (interior(x, y)) {
         const std::uint32_t c = index(x, y);
         // The far column (x + dx, rows y-1..y+1) or the far row (y + dy, columns x-1..x+1).
-        const std::uint32_t centre = dx != 0 ? c + static_cast<std::uint32_t>(dx) : c + (dy > 0 ? nx_ : 0u - nx_);
+        const std::uint32_t centre =
+            dx != 0 ? c + static_cast<std::uint32_t>(dx) : c + (dy > 0 ? nx_ : 0u - nx_);
         const std::uint32_t step = dx != 0 ? nx_ : 1u;
         for (int k = 0; k < 3; ++k) {
             out[k] = centre + static_cast<std::uint32_t>(k - 1) * step;

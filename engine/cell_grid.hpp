@@ -8,8 +8,8 @@
 // In dilute gases (the paper's eta0 = 0.015-0.04) one-diameter cells would make crossings outnumber
 // collisions many times over, so the side is chosen for a target mean occupancy instead. Measured
 // (bench, N = 500 vibrated, 10^4 at eta 0.05 and 0.3): about half a disk per cell is best; more
-// occupancy saves crossings but costs more in pair tests (re-measured with partial rescans: still best). Cells hold
-// intrusive doubly linked lists so insertion and removal are O(1) with no allocation. x is always
+// occupancy saves crossings but costs more in pair tests (re-measured with partial rescans: still best).
+// Cells hold intrusive doubly linked lists so insertion and removal are O(1) with no allocation. x is always
 // periodic; y is periodic or bounded by walls. Membership is decided by the crossing events, never
 // recomputed from positions, so rounding cannot make a particle disappear from its neighbourhood.
 
@@ -28,8 +28,7 @@ struct CellOffset {
 };
 
 class CellGrid {
-public:
-
+  public:
     // Cells cover [0, lx) x [y_min, y_max); side_min: smallest allowed cell side (largest
     // diameter); side_target: wanted side. A moving wall can dip below y = 0, hence y_min.
     void build(double lx, double y_min, double y_max, bool periodic_y, double side_min, double side_target,
@@ -74,9 +73,10 @@ public:
     // the far column (dx = +1 or -1, dy = 0) or far row (dx = 0, dy = +1 or -1) of its 3x3
     // neighbourhood, as seen from `cell`. Up to 3; none beyond a wall. Taken per periodic image,
     // this is exact for any grid size: the neighbourhood moved by one column or row.
-    int entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::uint32_t out[3], CellOffset shift[3]) const;
+    int entering(std::uint32_t x, std::uint32_t y, int dx, int dy, std::uint32_t out[3],
+                 CellOffset shift[3]) const;
 
-private:
+  private:
     // The 3 columns and up-to-3 rows of the neighbourhood of (x, y), with their periodic offsets;
     // row_ok[k] is false for a row beyond a wall.
     struct Axes {
@@ -86,7 +86,9 @@ private:
     };
     Axes axes(std::uint32_t x, std::uint32_t y) const;
     // No neighbour wraps around or lies beyond a wall: neighbours are plain index offsets.
-    bool interior(std::uint32_t x, std::uint32_t y) const { return x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_; }
+    bool interior(std::uint32_t x, std::uint32_t y) const {
+        return x > 0 && x + 1 < nx_ && y > 0 && y + 1 < ny_;
+    }
 
     double lx_ = 0, ly_ = 0, y0_ = 0, cw_ = 0, ch_ = 0;  // ly_: extent of the grid in y
     bool periodic_y_ = false;

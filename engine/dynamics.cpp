@@ -30,7 +30,8 @@ inline double scan_difference(double ri, double rj, double l) {
     return d;
 }
 inline Vec2 contact_separation(const WorldState& s, Vec2 ri, Vec2 rj) {
-    return {scan_difference(ri.x, rj.x, s.lx), s.periodic_y ? scan_difference(ri.y, rj.y, s.ly) : ri.y - rj.y};
+    return {scan_difference(ri.x, rj.x, s.lx),
+            s.periodic_y ? scan_difference(ri.y, rj.y, s.ly) : ri.y - rj.y};
 }
 
 // Wall events on curved paths or with moving walls: fixed walls by the free-flight kernels,
@@ -44,7 +45,8 @@ void wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e
         if (s.wall(side).kind == WallKind::Sinusoidal) {
             const double horizon = s.now + 16.0 / s.sine[side].frequency;  // searched ahead at most
             const double limit = std::min(e.time, horizon);
-            t = sine_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sine[side], side == 0 ? 1.0 : -1.0, limit);
+            t = sine_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sine[side], side == 0 ? 1.0 : -1.0,
+                               limit);
             if (t == kNever && e.time > horizon) e = {horizon, EventKind::Recheck, Exit::MinusX};
             if (t != kNever) t -= s.now;
         } else {
@@ -64,15 +66,18 @@ inline double straight_arrival(const WorldState& s, double distance, double velo
 // Exit through the left or right side of cell column cx (x motion is straight, gravity or not).
 inline OwnEvent x_exit(const WorldState& s, const Particle& a, std::uint32_t cx) {
     const CellGrid& g = s.grid;
-    if (a.v.x > 0.0) return {straight_arrival(s, g.x_hi(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::PlusX};
-    if (a.v.x < 0.0) return {straight_arrival(s, g.x_lo(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::MinusX};
+    if (a.v.x > 0.0)
+        return {straight_arrival(s, g.x_hi(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::PlusX};
+    if (a.v.x < 0.0)
+        return {straight_arrival(s, g.x_lo(cx) - a.r.x, a.v.x), EventKind::CellCross, Exit::MinusX};
     return {};
 }
 
 // own_event without gravity and with fixed walls, the common case: straight flight, so at most one
 // exit per axis, and a fixed wall can only be met from the row next to it (cells are at least a
 // diameter high, so the contact height of a disk lies in that row).
-inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
+inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::uint32_t cx,
+                                   std::uint32_t cy) {
     OwnEvent e = x_exit(s, a, cx);
     const CellGrid& g = s.grid;
     if (a.v.y > 0.0) {
@@ -97,13 +102,14 @@ inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::
 
 // own_event under gravity or with a moving wall.
 [[gnu::noinline]] OwnEvent own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
-                                         std::uint32_t cy) {
+                                            std::uint32_t cy) {
     OwnEvent e = x_exit(s, a, cx);
     const CellGrid& g = s.grid;
     // Vertical exits: first passage up to the top of the cell or down to its bottom (parabolic
     // under gravity); a row bounded by a wall has the wall event instead.
     const double grav = s.gravity;
-    const double t_up = s.periodic_y || cy + 1 < g.ny() ? time_to_rise(g.y_hi(cy) - a.r.y, a.v.y, grav) : kNever;
+    const double t_up =
+        s.periodic_y || cy + 1 < g.ny() ? time_to_rise(g.y_hi(cy) - a.r.y, a.v.y, grav) : kNever;
     const double t_down = s.periodic_y || cy > 0 ? time_to_fall(a.r.y - g.y_lo(cy), a.v.y, grav) : kNever;
     if (s.now + t_up < e.time) e = {s.now + t_up, EventKind::CellCross, Exit::PlusY};
     if (s.now + t_down < e.time) e = {s.now + t_down, EventKind::CellCross, Exit::MinusY};
@@ -178,11 +184,15 @@ void scan(const WorldState& s, std::uint32_t i, const std::uint32_t* cells, cons
           PairCandidate& best) {
     const Particle& a = s.p[i];
     if (s.gravity > 0.0) {
-        if (s.ns == 1) scan_pairs<true, true>(s, i, a, cells, shift, nc, best);
-        else scan_pairs<false, true>(s, i, a, cells, shift, nc, best);
+        if (s.ns == 1)
+            scan_pairs<true, true>(s, i, a, cells, shift, nc, best);
+        else
+            scan_pairs<false, true>(s, i, a, cells, shift, nc, best);
     } else {
-        if (s.ns == 1) scan_pairs<true, false>(s, i, a, cells, shift, nc, best);
-        else scan_pairs<false, false>(s, i, a, cells, shift, nc, best);
+        if (s.ns == 1)
+            scan_pairs<true, false>(s, i, a, cells, shift, nc, best);
+        else
+            scan_pairs<false, false>(s, i, a, cells, shift, nc, best);
     }
 }
 
@@ -224,8 +234,10 @@ void predict(WorldState& s, std::uint32_t i) {
 std::string collapse_advice(double pair_alpha, double tc) {
     const std::string enable_tc = tc > 0.0 ? "" : " and enable the TC model (engine.tc > 0)";
     if (pair_alpha == 0.0)
-        return "this pair has alpha = 0: perfectly inelastic disks stick and meet again at once, which the TC "
-               "model does not prevent; raise alpha above 0" + enable_tc;
+        return "this pair has alpha = 0: perfectly inelastic disks stick and meet again at once, which the "
+               "TC "
+               "model does not prevent; raise alpha above 0" +
+               enable_tc;
     if (tc > 0.0) return "lower the density or the inelasticity (the TC model is on)";
     return "lower the density or the inelasticity, or enable the TC model (engine.tc > 0)";
 }
@@ -241,9 +253,10 @@ void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
             os.precision(10);
             const Particle& a = s.p[k];
             const Particle& partner = s.p[k == i ? j : i];
-            os << "inelastic collapse at t = " << s.now << ": disk " << a.id << " near (" << a.r.x << ", " << a.r.y
-               << ") collided " << s.streak[k] << " times within " << o.collapse_dt << " of each other (last partner "
-               << partner.id << "); " << collapse_advice(s.pair(a.species, partner.species).law.alpha, o.tc);
+            os << "inelastic collapse at t = " << s.now << ": disk " << a.id << " near (" << a.r.x << ", "
+               << a.r.y << ") collided " << s.streak[k] << " times within " << o.collapse_dt
+               << " of each other (last partner " << partner.id << "); "
+               << collapse_advice(s.pair(a.species, partner.species).law.alpha, o.tc);
             throw EngineError(os.str());
         }
         s.streak[k] = 0;
@@ -320,16 +333,23 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     const WallDef& wall = side == WallSide::Bottom ? s.def.bottom : s.def.top;
     const double direction = side == WallSide::Bottom ? 1.0 : -1.0;  // into the gas
     const int k = static_cast<int>(side);
-    a.r.y = s.wall_y(k, s.now) + direction * rad;                   // exactly at contact
+    a.r.y = s.wall_y(k, s.now) + direction * rad;  // exactly at contact
     const Vec2 pre = a.v;
     switch (wall.kind) {
-        case WallKind::Sinusoidal: a.v = sawtooth_wall(a.v, s.sine[k].v(s.now)); break;  // elastic, wall frame
-        case WallKind::Elastic: a.v = elastic_wall(a.v); break;
-        case WallKind::Sawtooth: a.v = sawtooth_wall(a.v, direction * wall.velocity); break;
+        case WallKind::Sinusoidal:
+            a.v = sawtooth_wall(a.v, s.sine[k].v(s.now));
+            break;  // elastic, wall frame
+        case WallKind::Elastic:
+            a.v = elastic_wall(a.v);
+            break;
+        case WallKind::Sawtooth:
+            a.v = sawtooth_wall(a.v, direction * wall.velocity);
+            break;
         case WallKind::Thermal:
             a.v = thermal_wall(a.v, direction, wall.temperature, sp.mass, wall.redraw_tangential, s.wall_rng);
             break;
-        case WallKind::Periodic: break;  // unreachable: no wall events in a periodic box
+        case WallKind::Periodic:
+            break;  // unreachable: no wall events in a periodic box
     }
     ++a.count;
     ++s.counters.wall_hits;
@@ -339,7 +359,8 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     s.counters.energy_exchanged += std::abs(de);
     s.counters.wall_impulse_y[static_cast<int>(side)] += dpy;
     if (!s.observers.empty()) {
-        const WallRecord rec{s.now, a.id, side, a.r, pre, a.v, de, dpy, sp.mass * (a.v.x - pre.x), s.wall_y(k, s.now)};
+        const WallRecord rec{
+            s.now, a.id, side, a.r, pre, a.v, de, dpy, sp.mass * (a.v.x - pre.x), s.wall_y(k, s.now)};
         for (EventObserver* o : s.observers) o->on_wall(rec);
     }
     predict(s, i);
@@ -353,7 +374,8 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
     // branch on them mispredicts most of the time. Wrapping around a periodic side is rare.
     static constexpr int kDx[4] = {-1, 1, 0, 0}, kDy[4] = {0, 0, -1, 1};  // Exit's order
     const int dx = kDx[static_cast<int>(exit)], dy = kDy[static_cast<int>(exit)];
-    std::uint32_t x = g.cx(a.cell) + static_cast<std::uint32_t>(dx), y = g.cy(a.cell) + static_cast<std::uint32_t>(dy);
+    std::uint32_t x = g.cx(a.cell) + static_cast<std::uint32_t>(dx),
+                  y = g.cy(a.cell) + static_cast<std::uint32_t>(dy);
     if (x >= g.nx()) [[unlikely]] {  // stepped past either side (unsigned wrap below 0)
         const bool right = dx > 0;
         x = right ? 0 : g.nx() - 1;
@@ -423,11 +445,14 @@ void resolve_kick(WorldState& s) {
     const Event& e = s.ev[slot];
     const double tc = s.def.engine.tc;
     os << "the clock stopped at t = " << s.now << ": " << s.events_at_same_time
-       << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y << ")";
+       << " events in a row at that time, the last for disk " << a.id << " at (" << a.r.x << ", " << a.r.y
+       << ")";
     if (e.kind == EventKind::Collision) {
         const Particle& b = s.p[e.cand.partner];
-        os << " with disk " << b.id << "; an inelastic collapse (disks colliding again and again at one instant) "
-           << "cannot be followed by hard-disk dynamics: " << collapse_advice(s.pair(a.species, b.species).law.alpha, tc);
+        os << " with disk " << b.id
+           << "; an inelastic collapse (disks colliding again and again at one instant) "
+           << "cannot be followed by hard-disk dynamics: "
+           << collapse_advice(s.pair(a.species, b.species).law.alpha, tc);
     } else {
         os << "; a disk resting on a floor under gravity, or an inelastic collapse (disks colliding again "
               "and again at one instant, in the gas or at a wall), cannot be followed by hard-disk dynamics "
@@ -438,8 +463,10 @@ void resolve_kick(WorldState& s) {
 }
 
 inline void check_clock_advances(WorldState& s, double t, std::uint32_t slot) {
-    if (t > s.now) s.events_at_same_time = 0;
-    else clock_did_not_advance(s, slot);
+    if (t > s.now)
+        s.events_at_same_time = 0;
+    else
+        clock_did_not_advance(s, slot);
 }
 
 }  // namespace
@@ -497,11 +524,20 @@ void process_next_event(WorldState& s) {
                 resolve_collision(s, i, e.cand.partner);
             }
             break;
-        case EventKind::WallBottom: resolve_wall(s, i, WallSide::Bottom); break;
-        case EventKind::WallTop: resolve_wall(s, i, WallSide::Top); break;
-        case EventKind::CellCross: resolve_crossing(s, i, e.exit); break;
-        case EventKind::Recheck: predict(s, i); break;
-        case EventKind::None: break;
+        case EventKind::WallBottom:
+            resolve_wall(s, i, WallSide::Bottom);
+            break;
+        case EventKind::WallTop:
+            resolve_wall(s, i, WallSide::Top);
+            break;
+        case EventKind::CellCross:
+            resolve_crossing(s, i, e.exit);
+            break;
+        case EventKind::Recheck:
+            predict(s, i);
+            break;
+        case EventKind::None:
+            break;
     }
     // By now the likely next slot's record has arrived: fetch the cell-list heads its scan reads.
     if (const std::uint32_t k = s.queue.runner_up(); k < s.p.size()) s.grid.prefetch_heads(s.p[k].cell);
@@ -512,7 +548,8 @@ void validate_state(const WorldState& s) {
     auto fail = [&](const std::string& what) {
         std::ostringstream os;
         os.precision(17);
-        os << "engine validation failed at t = " << s.now << " after " << s.counters.events << " events: " << what;
+        os << "engine validation failed at t = " << s.now << " after " << s.counters.events
+           << " events: " << what;
         throw EngineError(os.str());
     };
     if (!s.queue.valid()) fail("event calendar is inconsistent");
@@ -549,8 +586,8 @@ void validate_state(const WorldState& s) {
                 const double sigma = s.pair(a.species, b.species).sigma;
                 if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
                     std::ostringstream os;
-                    os << "particles " << a.id << " and " << b.id << " overlap: distance " << norm(d) << " < " << sigma
-                       << " at (" << r.x << ", " << r.y << ")";
+                    os << "particles " << a.id << " and " << b.id << " overlap: distance " << norm(d) << " < "
+                       << sigma << " at (" << r.x << ", " << r.y << ")";
                     fail(os.str());
                 }
             }

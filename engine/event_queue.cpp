@@ -53,7 +53,8 @@ void EventQueue::unlink(std::uint32_t id) {
     const std::uint32_t k = before & ~kHeadTag;
     const std::uintptr_t head_mask = std::uintptr_t{0} - (before >> 31);
     const std::uintptr_t to_head = reinterpret_cast<std::uintptr_t>(head_.data()) + k * sizeof(std::uint32_t);
-    const std::uintptr_t to_node = reinterpret_cast<std::uintptr_t>(node_.data()) + k * sizeof(Node) + offsetof(Node, next);
+    const std::uintptr_t to_node =
+        reinterpret_cast<std::uintptr_t>(node_.data()) + k * sizeof(Node) + offsetof(Node, next);
     *reinterpret_cast<std::uint32_t*>((to_head & head_mask) | (to_node & ~head_mask)) = e.next;
     node_[e.next].prev = before;  // the sentinel's, if id was last
     in_ring_ -= e.bucket != nb_;
@@ -64,8 +65,10 @@ void EventQueue::update(std::uint32_t id, double time) {
     node_[id].time = time;
     link(id, bucket_for(time));
     if (!min_valid_) return;
-    if (id == min_id_) min_valid_ = false;  // the minimum's key changed (usually it grew)
-    else if (before(id, min_id_)) min_id_ = id;
+    if (id == min_id_)
+        min_valid_ = false;  // the minimum's key changed (usually it grew)
+    else if (before(id, min_id_))
+        min_id_ = id;
 }
 
 void EventQueue::tune(double now) {

@@ -31,11 +31,10 @@
 
 #include "engine/huge_page_allocator.hpp"
 
-
 namespace vg {
 
 class EventQueue {
-public:
+  public:
     static constexpr std::uint32_t kNil = 0xffffffffu;
     void reset(std::size_t n);
     void update(std::uint32_t id, double time);
@@ -52,13 +51,16 @@ public:
     // Off by default: tracking costs about 3% more instructions, which only pays when the slots'
     // data is far out of cache.
     std::uint32_t runner_up() const { return second_id_; }
-    void track_runner_up(bool on) { track_second_ = on; second_id_ = kNil; }
+    void track_runner_up(bool on) {
+        track_second_ = on;
+        second_id_ = kNil;
+    }
     double time_of(std::uint32_t id) const { return node_[id].time; }
     std::size_t size() const { return end_; }
     bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
     double bucket_width() const { return width_; }
 
-private:
+  private:
     static constexpr std::uint32_t kHeadTag = 0x80000000u;  // prev of a list's first node: tag | bucket
     struct alignas(32) Node {
         double time = std::numeric_limits<double>::infinity();
@@ -80,15 +82,15 @@ private:
     void retune(double width);
     void relink_all();  // every slot into the bucket of its key
 
-    BigVector<Node> node_;            // per slot, then the sentinel
-    BigVector<std::uint32_t> head_;   // nb_ ring buckets + 1 overflow list; end_ when empty
-    std::uint32_t end_ = 0;           // number of slots = index of the sentinel node
-    std::uint32_t nb_ = 1;             // ring size, a power of two
+    BigVector<Node> node_;           // per slot, then the sentinel
+    BigVector<std::uint32_t> head_;  // nb_ ring buckets + 1 overflow list; end_ when empty
+    std::uint32_t end_ = 0;          // number of slots = index of the sentinel node
+    std::uint32_t nb_ = 1;           // ring size, a power of two
     double width_ = 1.0;
     double inv_width_ = 1.0;
-    std::uint64_t cur_ = 0;            // absolute index of the current bucket
-    std::uint64_t year_end_ = 0;       // first absolute bucket beyond the ring
-    std::size_t in_ring_ = 0;          // entries in ring buckets (not in overflow)
+    std::uint64_t cur_ = 0;       // absolute index of the current bucket
+    std::uint64_t year_end_ = 0;  // first absolute bucket beyond the ring
+    std::size_t in_ring_ = 0;     // entries in ring buckets (not in overflow)
     std::uint64_t pops_in_year_ = 0;
     double last_min_time_ = 0.0;
     bool min_valid_ = false;

@@ -32,7 +32,7 @@ struct HugePageAllocator {
         const std::size_t bytes = n * sizeof(T);
         if (bytes < kHuge) return static_cast<T*>(::operator new(bytes));
         const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
-        void* p = ::operator new(rounded, std::align_val_t{kHuge});
+        void* p = ::operator new (rounded, std::align_val_t{kHuge});
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
         madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves ordinary pages
 #endif
@@ -40,8 +40,10 @@ struct HugePageAllocator {
     }
     void deallocate(T* p, std::size_t n) noexcept {
         const std::size_t bytes = n * sizeof(T);
-        if (bytes < kHuge) ::operator delete(p);
-        else ::operator delete(p, std::align_val_t{kHuge});
+        if (bytes < kHuge)
+            ::operator delete(p);
+        else
+            ::operator delete (p, std::align_val_t{kHuge});
     }
     template <class U>
     friend constexpr bool operator==(const HugePageAllocator&, const HugePageAllocator<U>&) noexcept {

@@ -71,7 +71,8 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
                         " (random sequential insertion jams near " + std::to_string(kRsaJamming) +
                         " in 2D); lower eta0 or set initial.placement = \"lattice\"");
                 const double x = rng.uniform() * def.lx;
-                const double y = py ? rng.uniform() * def.ly : lo + rad + rng.uniform() * (hi - lo - 2.0 * rad);
+                const double y =
+                    py ? rng.uniform() * def.ly : lo + rad + rng.uniform() * (hi - lo - 2.0 * rad);
                 if (!pl.fits({x, y}, rad)) continue;
                 const auto id = static_cast<std::uint32_t>(pl.pos.size());
                 pl.pos.push_back({x, y});
@@ -120,7 +121,8 @@ void place_given(const WorldDef& def, InitialState& out) {
     const std::size_t n = def.n_total;
     auto bad = [](const std::string& m) { throw std::invalid_argument("initial.given: " + m); };
     if (g.position.size() != n)
-        bad("has " + std::to_string(g.position.size()) + " positions for " + std::to_string(n) + " particles");
+        bad("has " + std::to_string(g.position.size()) + " positions for " + std::to_string(n) +
+            " particles");
     if (!g.velocity.empty() && g.velocity.size() != n) bad("needs one velocity per particle or none");
     if (!g.omega.empty() && g.omega.size() != n) bad("needs one spin per particle or none");
     out.species = species_list(def);
@@ -128,7 +130,9 @@ void place_given(const WorldDef& def, InitialState& out) {
     for (std::size_t i = 0; i < n; ++i) {
         const Vec2 r = g.position[i];
         const double rad = 0.5 * def.species[out.species[i]].diameter;
-        if (!(r.x >= 0.0 && r.x < def.lx) || !(py ? r.y >= 0.0 && r.y < def.ly : r.y >= wall_reach(def.bottom) + rad && r.y <= def.ly - wall_reach(def.top) - rad))
+        if (!(r.x >= 0.0 && r.x < def.lx) ||
+            !(py ? r.y >= 0.0 && r.y < def.ly
+                 : r.y >= wall_reach(def.bottom) + rad && r.y <= def.ly - wall_reach(def.top) - rad))
             bad("particle " + std::to_string(i) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
                 ") is outside the box");
         // O(N^2): explicit starts are small (tests, hand-made set-ups).
@@ -149,9 +153,12 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
     InitialState out;
     double max_d = 0.0;
     for (const auto& s : def.species) max_d = std::max(max_d, s.diameter);
-    if (def.initial.placement == Placement::Lattice) place_lattice(def, rng, out, max_d);
-    else if (def.initial.placement == Placement::Given) place_given(def, out);
-    else place_random(def, rng, out, max_d);
+    if (def.initial.placement == Placement::Lattice)
+        place_lattice(def, rng, out, max_d);
+    else if (def.initial.placement == Placement::Given)
+        place_given(def, out);
+    else
+        place_random(def, rng, out, max_d);
 
     const std::size_t n = out.position.size();
     bool rough = false;
@@ -172,7 +179,9 @@ InitialState make_initial_state(const WorldDef& def, Rng& rng) {
         }
         p += s.mass * out.velocity[i];
         mass += s.mass;
-        if (rough) out.omega[i] = std::sqrt(t0 / (s.inertia_factor * s.mass * s.diameter * s.diameter / 4.0)) * rng.normal();
+        if (rough)
+            out.omega[i] =
+                std::sqrt(t0 / (s.inertia_factor * s.mass * s.diameter * s.diameter / 4.0)) * rng.normal();
     }
     // An explicit start keeps what it lists (its velocities as given, not re-centred or rescaled).
     const GivenState& given = def.initial.given;

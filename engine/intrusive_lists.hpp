@@ -21,7 +21,7 @@
 namespace vg {
 
 class IntrusiveLists {
-public:
+  public:
     void reset(std::size_t lists, std::size_t elements) {
         end_ = static_cast<std::uint32_t>(elements);
         link_.assign(elements + 1 + lists, end_);
@@ -50,7 +50,7 @@ public:
     const std::uint32_t* next_data() const { return link_.data(); }
     const std::uint32_t* head_data() const { return link_.data() + end_ + 1; }
 
-private:
+  private:
     std::uint32_t end_ = 0;
     BigVector<std::uint32_t> link_, prev_;
 };

@@ -10,7 +10,7 @@
 namespace vg {
 
 class Rng {
-public:
+  public:
     using State = std::array<std::uint64_t, 4>;
 
     explicit Rng(std::uint64_t seed = 0);
@@ -26,7 +26,7 @@ public:
     const State& state() const { return s_; }
     void set_state(const State& s) { s_ = s; }
 
-private:
+  private:
     State s_{};
 };
 

@@ -35,7 +35,8 @@ void build_tables(WorldState& s) {
     s.species.clear();
     s.radius_of.clear();
     for (const auto& sp : d.species) {
-        s.species.push_back({sp.name, sp.mass, sp.diameter, sp.inertia_factor * sp.mass * sp.diameter * sp.diameter / 4.0});
+        s.species.push_back(
+            {sp.name, sp.mass, sp.diameter, sp.inertia_factor * sp.mass * sp.diameter * sp.diameter / 4.0});
         s.radius_of.push_back(0.5 * sp.diameter);
     }
     s.pairs.assign(s.ns * s.ns, {});
@@ -44,8 +45,9 @@ void build_tables(WorldState& s) {
         for (std::size_t b = 0; b < s.ns; ++b) {
             PairTable& t = s.pairs[a * s.ns + b];
             t.sigma = 0.5 * (s.species[a].diameter + s.species[b].diameter);
-            t.law = {s.species[a].mass,    s.species[b].mass,    s.species[a].diameter, s.species[b].diameter,
-                     s.species[a].inertia, s.species[b].inertia, d.alpha[a * s.ns + b], d.alpha_t[a * s.ns + b]};
+            t.law = {s.species[a].mass,     s.species[b].mass,      s.species[a].diameter,
+                     s.species[b].diameter, s.species[a].inertia,   s.species[b].inertia,
+                     d.alpha[a * s.ns + b], d.alpha_t[a * s.ns + b]};
             s.rough = s.rough || t.law.alpha_t != -1.0;
         }
 }
@@ -112,7 +114,8 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     s.queue.track_runner_up(n >= kPrefetchFrom);
     predict_all(s);
     if (s.def.driving.kind != Driving::None) {
-        s.next_kick = -std::log(s.drive_rng.uniform_pos()) / (s.def.driving.kick_rate * static_cast<double>(n));
+        s.next_kick =
+            -std::log(s.drive_rng.uniform_pos()) / (s.def.driving.kick_rate * static_cast<double>(n));
         s.queue.update(s.drive_slot, s.next_kick);
     }
     s.queue.tune(s.now);
@@ -122,7 +125,9 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
-World::World(const World& o) : s_(std::make_unique<WorldState>(*o.s_)) { s_->observers.clear(); }
+World::World(const World& o) : s_(std::make_unique<WorldState>(*o.s_)) {
+    s_->observers.clear();
+}
 World& World::operator=(const World& o) {
     if (this != &o) {
         s_ = std::make_unique<WorldState>(*o.s_);
@@ -131,12 +136,24 @@ World& World::operator=(const World& o) {
     return *this;
 }
 
-const WorldDef& World::definition() const { return s_->def; }
-double World::time() const { return s_->now; }
-std::size_t World::size() const { return s_->p.size(); }
-double World::lx() const { return s_->lx; }
-double World::ly() const { return s_->ly; }
-const Counters& World::counters() const { return s_->counters; }
+const WorldDef& World::definition() const {
+    return s_->def;
+}
+double World::time() const {
+    return s_->now;
+}
+std::size_t World::size() const {
+    return s_->p.size();
+}
+double World::lx() const {
+    return s_->lx;
+}
+double World::ly() const {
+    return s_->ly;
+}
+const Counters& World::counters() const {
+    return s_->counters;
+}
 
 void World::advance_to(double t) {
     WorldState& s = *s_;
@@ -188,11 +205,15 @@ void World::fill_snapshot(Snapshot& out) const {
     for (std::size_t i = 0; i < n; ++i) {
         const Particle& a = s.p[i];
         Vec2 r = s.position_at(a, s.now);
-        if (r.x < 0.0) r.x += s.lx;
-        else if (r.x >= s.lx) r.x -= s.lx;
+        if (r.x < 0.0)
+            r.x += s.lx;
+        else if (r.x >= s.lx)
+            r.x -= s.lx;
         if (s.periodic_y) {
-            if (r.y < 0.0) r.y += s.ly;
-            else if (r.y >= s.ly) r.y -= s.ly;
+            if (r.y < 0.0)
+                r.y += s.ly;
+            else if (r.y >= s.ly)
+                r.y -= s.ly;
         }
         out.position[a.id] = r;
         out.velocity[a.id] = s.velocity_at(a, s.now);
@@ -214,7 +235,8 @@ double World::kinetic_energy() const {
 
 double World::potential_energy() const {
     double e = 0.0;
-    for (const Particle& a : s_->p) e += s_->species[a.species].mass * s_->gravity * s_->position_at(a, s_->now).y;
+    for (const Particle& a : s_->p)
+        e += s_->species[a.species].mass * s_->gravity * s_->position_at(a, s_->now).y;
     return e;
 }
 
@@ -224,7 +246,9 @@ Vec2 World::momentum() const {
     return p;
 }
 
-void World::validate() const { validate_state(*s_); }
+void World::validate() const {
+    validate_state(*s_);
+}
 
 std::uint64_t World::state_hash() const {
     std::uint64_t h = 0xcbf29ce484222325ULL;

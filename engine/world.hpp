@@ -23,14 +23,14 @@ namespace vg {
 // Raised when the dynamics reaches an impossible state (an overlap, a particle outside the box):
 // a bug or an inelastic collapse, never something a caller should continue from.
 class EngineError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 struct WorldState;  // internal: engine/world_state.hpp
 
 class World {
-public:
+  public:
     explicit World(const WorldDef& def);
     ~World();
     World(World&&) noexcept;
@@ -57,8 +57,8 @@ public:
     void fill_snapshot(Snapshot& out) const;  // reuses out's storage
 
     const Counters& counters() const;
-    double kinetic_energy() const;            // translational + rotational
-    double potential_energy() const;          // m g y summed (0 without gravity)
+    double kinetic_energy() const;    // translational + rotational
+    double potential_energy() const;  // m g y summed (0 without gravity)
     Vec2 momentum() const;
 
     // Full check: no pair overlaps beyond the tolerance, every centre inside the box and in its
@@ -71,7 +71,7 @@ public:
     void add_observer(EventObserver* observer);
     void remove_observer(EventObserver* observer);
 
-private:
+  private:
     std::unique_ptr<WorldState> s_;
 };
 

@@ -40,10 +40,12 @@ std::optional<DefinitionError> check_matrix(const std::vector<double>& m, std::s
         for (std::size_t j = 0; j < ns; ++j) {
             const double v = m[i * ns + j];
             if (!(v >= lo && v <= hi))
-                return DefinitionError{name, std::string(name) + "[" + std::to_string(i) + "][" + std::to_string(j) +
-                                                 "] = " + fmt(v) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]"};
+                return DefinitionError{name, std::string(name) + "[" + std::to_string(i) + "][" +
+                                                 std::to_string(j) + "] = " + fmt(v) + " is outside [" +
+                                                 fmt(lo) + ", " + fmt(hi) + "]"};
             if (m[i * ns + j] != m[j * ns + i])
-                return DefinitionError{name, std::string(name) + " must be symmetric (momentum conservation): [" +
+                return DefinitionError{name, std::string(name) +
+                                                 " must be symmetric (momentum conservation): [" +
                                                  std::to_string(i) + "][" + std::to_string(j) + "] != [" +
                                                  std::to_string(j) + "][" + std::to_string(i) + "]"};
         }
@@ -53,7 +55,8 @@ std::optional<DefinitionError> check_matrix(const std::vector<double>& m, std::s
 bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>& err) {
     const std::string key = side;
     if (w.kind == WallKind::Sawtooth && !(w.velocity > 0.0 && std::isfinite(w.velocity))) {
-        err = DefinitionError{key + ".velocity", "sawtooth wall velocity v0 must be > 0, got " + fmt(w.velocity)};
+        err = DefinitionError{key + ".velocity",
+                              "sawtooth wall velocity v0 must be > 0, got " + fmt(w.velocity)};
         return false;
     }
     if (w.kind == WallKind::Thermal && !(w.temperature > 0.0 && std::isfinite(w.temperature))) {
@@ -63,11 +66,13 @@ bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>&
     }
     if (w.kind == WallKind::Sinusoidal) {
         if (!(w.amplitude > 0.0 && std::isfinite(w.amplitude))) {
-            err = DefinitionError{key + ".amplitude", "sinusoidal wall amplitude A must be > 0, got " + fmt(w.amplitude)};
+            err = DefinitionError{key + ".amplitude",
+                                  "sinusoidal wall amplitude A must be > 0, got " + fmt(w.amplitude)};
             return false;
         }
         if (!(w.frequency > 0.0 && std::isfinite(w.frequency))) {
-            err = DefinitionError{key + ".frequency", "sinusoidal wall frequency f must be > 0, got " + fmt(w.frequency)};
+            err = DefinitionError{key + ".frequency",
+                                  "sinusoidal wall frequency f must be > 0, got " + fmt(w.frequency)};
             return false;
         }
         if (!std::isfinite(w.phase)) {
@@ -98,8 +103,10 @@ std::vector<std::size_t> resolve_counts(const WorldDef& def) {
     std::size_t fixed = 0;
     double fsum = 0.0;
     for (std::size_t i = 0; i < def.species.size(); ++i) {
-        if (def.species[i].count) fixed += def.species[i].count;
-        else fsum += def.species[i].fraction;
+        if (def.species[i].count)
+            fixed += def.species[i].count;
+        else
+            fsum += def.species[i].fraction;
     }
     const std::size_t rest = def.n_total > fixed ? def.n_total - fixed : 0;
     std::vector<std::pair<double, std::size_t>> remainders;
@@ -112,11 +119,14 @@ std::vector<std::size_t> resolve_counts(const WorldDef& def) {
         remainders.emplace_back(exact - std::floor(exact), i);
     }
     std::stable_sort(remainders.begin(), remainders.end(), [](auto a, auto b) { return a.first > b.first; });
-    for (std::size_t k = 0; assigned < rest && k < remainders.size(); ++k, ++assigned) ++counts[remainders[k].second];
+    for (std::size_t k = 0; assigned < rest && k < remainders.size(); ++k, ++assigned)
+        ++counts[remainders[k].second];
     return counts;
 }
 
-bool nearly(double x, double target) { return std::abs(x - target) <= 1e-9 * target; }
+bool nearly(double x, double target) {
+    return std::abs(x - target) <= 1e-9 * target;
+}
 
 }  // namespace
 
@@ -142,12 +152,12 @@ std::optional<DefinitionError> check_fractions(const WorldDef& def) {
                                    ", not 1; change them so they do (they are shares of n_total = " +
                                    std::to_string(def.n_total) + ")"};
     if (nearly(fsum, left)) return std::nullopt;
-    return DefinitionError{species_key(last, "fraction"),
-                           "the number fractions of the species given by fraction add up to " + fmt(fsum) +
-                               "; beside the " + std::to_string(fixed) + " disks given by count, of n_total = " +
-                               std::to_string(def.n_total) + ", make them add up to " + fmt(left) +
-                               " (fractions of n_total) or 1 (shares of the " + std::to_string(def.n_total - fixed) +
-                               " disks the counts leave)"};
+    return DefinitionError{
+        species_key(last, "fraction"),
+        "the number fractions of the species given by fraction add up to " + fmt(fsum) + "; beside the " +
+            std::to_string(fixed) + " disks given by count, of n_total = " + std::to_string(def.n_total) +
+            ", make them add up to " + fmt(left) + " (fractions of n_total) or 1 (shares of the " +
+            std::to_string(def.n_total - fixed) + " disks the counts leave)"};
 }
 
 std::optional<DefinitionError> check(const WorldDef& def) {
@@ -159,7 +169,8 @@ std::optional<DefinitionError> check(const WorldDef& def) {
         if (!(s.mass > 0.0 && std::isfinite(s.mass)))
             return DefinitionError{species_key(i, "mass"), "mass must be > 0, got " + fmt(s.mass)};
         if (!(s.diameter > 0.0 && std::isfinite(s.diameter)))
-            return DefinitionError{species_key(i, "diameter"), "diameter must be > 0, got " + fmt(s.diameter)};
+            return DefinitionError{species_key(i, "diameter"),
+                                   "diameter must be > 0, got " + fmt(s.diameter)};
         if (!(s.inertia_factor >= kSmallestInertiaFactor && s.inertia_factor <= 1.0))
             return DefinitionError{species_key(i, "inertia_factor"),
                                    "inertia factor q must be in [" + fmt(kSmallestInertiaFactor) +
@@ -183,19 +194,22 @@ std::optional<DefinitionError> check(const WorldDef& def) {
                                        std::to_string(def.n_total) + "; raise n_total or the fraction"};
 
     if (def.alpha.empty() && !(def.alpha_all >= 0.0 && def.alpha_all <= 1.0))
-        return DefinitionError{"alpha", "normal restitution alpha must be in [0, 1], got " + fmt(def.alpha_all)};
+        return DefinitionError{"alpha",
+                               "normal restitution alpha must be in [0, 1], got " + fmt(def.alpha_all)};
     if (def.alpha_t.empty() && !(def.alpha_t_all >= -1.0 && def.alpha_t_all <= 1.0))
-        return DefinitionError{"alpha_t",
-                               "tangential restitution alpha_t must be in [-1, 1], got " + fmt(def.alpha_t_all)};
+        return DefinitionError{
+            "alpha_t", "tangential restitution alpha_t must be in [-1, 1], got " + fmt(def.alpha_t_all)};
     if (auto e = check_matrix(def.alpha, ns, "alpha", 0.0, 1.0)) return e;
     if (auto e = check_matrix(def.alpha_t, ns, "alpha_t", -1.0, 1.0)) return e;
 
     if ((def.bottom.kind == WallKind::Periodic) != (def.top.kind == WallKind::Periodic))
         return DefinitionError{"walls", "periodic y needs both bottom and top set to periodic"};
     if (!(def.gravity >= 0.0 && std::isfinite(def.gravity)))
-        return DefinitionError{"gravity", "gravity g must be >= 0 (it points along -y), got " + fmt(def.gravity)};
+        return DefinitionError{"gravity",
+                               "gravity g must be >= 0 (it points along -y), got " + fmt(def.gravity)};
     if (def.gravity > 0.0 && def.bottom.kind == WallKind::Periodic)
-        return DefinitionError{"gravity", "gravity needs walls at y = 0 and y = ly (a periodic y has no floor)"};
+        return DefinitionError{"gravity",
+                               "gravity needs walls at y = 0 and y = ly (a periodic y has no floor)"};
     std::optional<DefinitionError> err;
     if (!wall_ok(def.bottom, "bottom", err) || !wall_ok(def.top, "top", err)) return err;
 
@@ -206,17 +220,19 @@ std::optional<DefinitionError> check(const WorldDef& def) {
         if (!(def.aspect > 0.0 && std::isfinite(def.aspect)))
             return DefinitionError{"aspect", "aspect ratio ly/lx must be > 0, got " + fmt(def.aspect)};
     } else if (!(def.lx > 0.0 && def.ly > 0.0 && std::isfinite(def.lx) && std::isfinite(def.ly))) {
-        return DefinitionError{"lx", "box sides lx and ly must both be > 0 (or both 0 to derive them from eta0)"};
+        return DefinitionError{"lx",
+                               "box sides lx and ly must both be > 0 (or both 0 to derive them from eta0)"};
     }
     const WorldDef r = resolve(def);
     if (r.lx < 3.0 * max_d)
-        return DefinitionError{"lx", "box width lx = " + fmt(r.lx) + " must be at least 3 largest diameters (" +
-                                         fmt(3.0 * max_d) + ") for the periodic cell list"};
+        return DefinitionError{"lx", "box width lx = " + fmt(r.lx) +
+                                         " must be at least 3 largest diameters (" + fmt(3.0 * max_d) +
+                                         ") for the periodic cell list"};
     if (is_periodic_y(r) ? r.ly < 3.0 * max_d : r.ly - wall_reach(r.bottom) - wall_reach(r.top) <= max_d)
-        return DefinitionError{"ly", "box height ly = " + fmt(r.ly) + " is too small for a disk of diameter " +
-                                         fmt(max_d) +
-                                         (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)"
-                                                           : " between the walls' reach (amplitudes included)")};
+        return DefinitionError{
+            "ly", "box height ly = " + fmt(r.ly) + " is too small for a disk of diameter " + fmt(max_d) +
+                      (is_periodic_y(r) ? " (periodic y needs >= 3 diameters)"
+                                        : " between the walls' reach (amplitudes included)")};
     const double eta = r.eta0;  // resolve() sets it to the actual packing fraction
     if (!(eta < kClosePacking))
         return DefinitionError{"eta0", "packing fraction " + fmt(eta) + " is at or beyond close packing (" +
@@ -229,13 +245,15 @@ std::optional<DefinitionError> check(const WorldDef& def) {
             return DefinitionError{"driving.strength", "white-noise strength xi0^2 must be > 0, got " +
                                                            fmt(def.driving.strength)};
         if (!(def.driving.kick_rate > 0.0 && std::isfinite(def.driving.kick_rate)))
-            return DefinitionError{"driving.kick_rate", "kick rate per disk must be > 0, got " +
-                                                            fmt(def.driving.kick_rate)};
+            return DefinitionError{"driving.kick_rate",
+                                   "kick rate per disk must be > 0, got " + fmt(def.driving.kick_rate)};
     }
     if (!(def.engine.tc >= 0.0 && std::isfinite(def.engine.tc)))
-        return DefinitionError{"engine.tc", "TC-model duration must be >= 0 (0 = off), got " + fmt(def.engine.tc)};
+        return DefinitionError{"engine.tc",
+                               "TC-model duration must be >= 0 (0 = off), got " + fmt(def.engine.tc)};
     if (!(def.engine.collapse_dt >= 0.0) || def.engine.collapse_streak < 2)
-        return DefinitionError{"engine.collapse_streak", "collapse guard needs collapse_dt >= 0 and a streak >= 2"};
+        return DefinitionError{"engine.collapse_streak",
+                               "collapse guard needs collapse_dt >= 0 and a streak >= 2"};
     if (!(def.engine.cell_occupancy > 0.0))
         return DefinitionError{"engine.cell_occupancy", "cell occupancy must be > 0"};
     if (!(def.engine.overlap_tolerance >= 0.0 && def.engine.overlap_tolerance < 0.1))
@@ -265,6 +283,8 @@ WorldDef resolve(const WorldDef& def) {
     return r;
 }
 
-double packing_fraction(const WorldDef& r) { return disk_area(r) / (r.lx * r.ly); }
+double packing_fraction(const WorldDef& r) {
+    return disk_area(r) / (r.lx * r.ly);
+}
 
 }  // namespace vg

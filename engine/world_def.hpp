@@ -13,34 +13,36 @@
 namespace vg {
 
 struct SpeciesDef {
-    std::string name;              // label for outputs ("1", "big", ...); empty = index + 1
-    double mass = 1.0;             // in units of the reference mass
-    double diameter = 1.0;         // in units of the reference diameter
-    std::size_t count = 0;         // number of particles; 0 = use fraction * WorldDef::n_total
-    double fraction = 0.0;         // number fraction, used only when count == 0
-    double inertia_factor = 0.5;   // q in I = q m sigma^2 / 4, in [1e-12, 1] (paper App. A; 1/2 uniform)
+    std::string name;             // label for outputs ("1", "big", ...); empty = index + 1
+    double mass = 1.0;            // in units of the reference mass
+    double diameter = 1.0;        // in units of the reference diameter
+    std::size_t count = 0;        // number of particles; 0 = use fraction * WorldDef::n_total
+    double fraction = 0.0;        // number fraction, used only when count == 0
+    double inertia_factor = 0.5;  // q in I = q m sigma^2 / 4, in [1e-12, 1] (paper App. A; 1/2 uniform)
 };
 
 enum class WallKind {
-    Periodic,  // no wall: y is periodic (both ends must then be Periodic)
-    Elastic,   // specular reflection, v_y' = -v_y
-    Sawtooth,  // vibrating wall of paper III.A(2): fixed position, v_y' = +-2 v0 - v_y
-    Thermal,   // thermal wall of paper III.A(1), outgoing normal speed from the flux Maxwellian
+    Periodic,    // no wall: y is periodic (both ends must then be Periodic)
+    Elastic,     // specular reflection, v_y' = -v_y
+    Sawtooth,    // vibrating wall of paper III.A(2): fixed position, v_y' = +-2 v0 - v_y
+    Thermal,     // thermal wall of paper III.A(1), outgoing normal speed from the flux Maxwellian
     Sinusoidal,  // finite-amplitude vibrating wall y_w(t) = rest + A sin(2 pi f t + phase), elastic
 };
 
 struct WallDef {
     WallKind kind = WallKind::Sawtooth;
-    double velocity = 1.0;      // v0 of a sawtooth wall (> 0; the sign is set by the side)
-    double temperature = 1.0;   // T0 of a thermal wall
+    double velocity = 1.0;           // v0 of a sawtooth wall (> 0; the sign is set by the side)
+    double temperature = 1.0;        // T0 of a thermal wall
     bool redraw_tangential = false;  // thermal wall: also draw v_x from the Gaussian at T0
-    double amplitude = 0.0;     // sinusoidal wall: A (> 0)
-    double frequency = 0.0;     // sinusoidal wall: f (> 0); peak wall speed 2 pi f A
-    double phase = 0.0;         // sinusoidal wall: phase at t = 0, radians
+    double amplitude = 0.0;          // sinusoidal wall: A (> 0)
+    double frequency = 0.0;          // sinusoidal wall: f (> 0); peak wall speed 2 pi f A
+    double phase = 0.0;              // sinusoidal wall: phase at t = 0, radians
 };
 
 // How far a wall can reach into the box from its rest position (A for a sinusoidal wall).
-inline double wall_reach(const WallDef& w) { return w.kind == WallKind::Sinusoidal ? w.amplitude : 0.0; }
+inline double wall_reach(const WallDef& w) {
+    return w.kind == WallKind::Sinusoidal ? w.amplitude : 0.0;
+}
 
 enum class Placement {
     Random,   // random sequential insertion; fails with a clear error near its packing limit
@@ -51,8 +53,8 @@ enum class Placement {
 // An explicit start: one entry per particle, in species order (all of species 0 first, ...).
 struct GivenState {
     std::vector<Vec2> position;
-    std::vector<Vec2> velocity;   // empty = Gaussian at the initial temperature
-    std::vector<double> omega;    // empty = zero (smooth) or Gaussian (rough)
+    std::vector<Vec2> velocity;  // empty = Gaussian at the initial temperature
+    std::vector<double> omega;   // empty = zero (smooth) or Gaussian (rough)
 };
 
 enum class VelocityStart {
@@ -64,7 +66,7 @@ struct InitialDef {
     double temperature = 1.0;  // kinetic temperature of the start, zero total momentum
     Placement placement = Placement::Random;
     VelocityStart velocities = VelocityStart::Gaussian;
-    GivenState given;          // used with Placement::Given
+    GivenState given;  // used with Placement::Given
 };
 
 // Homogeneous driving ("stochastic thermostat", paper IV.C and its refs. [17], [25]): white-noise
@@ -93,9 +95,9 @@ struct DrivingDef {
 };
 
 struct EngineOptions {
-    std::uint64_t validate_every = 0;   // full overlap/cell check every K events (0 = never)
-    double overlap_tolerance = 1e-9;    // relative overlap a validation accepts (rounding)
-    double cell_occupancy = 0.5;        // target mean number of particles per cell (cells >= sigma_max)
+    std::uint64_t validate_every = 0;  // full overlap/cell check every K events (0 = never)
+    double overlap_tolerance = 1e-9;   // relative overlap a validation accepts (rounding)
+    double cell_occupancy = 0.5;       // target mean number of particles per cell (cells >= sigma_max)
     // Inelastic collapse guard: a disk colliding `collapse_streak` times in a row, each within
     // `collapse_dt` of its previous collision, stops the run with EngineError.
     double collapse_dt = 1e-9;
@@ -107,21 +109,21 @@ struct EngineOptions {
 
 struct WorldDef {
     std::vector<SpeciesDef> species{SpeciesDef{}};
-    std::size_t n_total = 0;                // used with species fractions
+    std::size_t n_total = 0;  // used with species fractions
     // Row-major ns x ns restitution matrices; empty = fill from the scalar below.
-    std::vector<double> alpha;              // normal restitution alpha_ij in [0, 1]
-    std::vector<double> alpha_t;            // tangential restitution in [-1, 1]; -1 = smooth
-    double alpha_all = 1.0;                 // alpha_ij when the matrix is empty
-    double alpha_t_all = -1.0;              // alpha^t_ij when the matrix is empty
+    std::vector<double> alpha;    // normal restitution alpha_ij in [0, 1]
+    std::vector<double> alpha_t;  // tangential restitution in [-1, 1]; -1 = smooth
+    double alpha_all = 1.0;       // alpha_ij when the matrix is empty
+    double alpha_t_all = -1.0;    // alpha^t_ij when the matrix is empty
 
-    double lx = 0.0;                        // box width; 0 = from eta0 and aspect
-    double ly = 0.0;                        // box height; 0 = from eta0 and aspect
-    double eta0 = 0.04;                     // mean packing fraction, used when lx, ly are 0
-    double aspect = 1.0;                    // ly / lx when derived from eta0
+    double lx = 0.0;      // box width; 0 = from eta0 and aspect
+    double ly = 0.0;      // box height; 0 = from eta0 and aspect
+    double eta0 = 0.04;   // mean packing fraction, used when lx, ly are 0
+    double aspect = 1.0;  // ly / lx when derived from eta0
 
-    double gravity = 0.0;                   // g >= 0 along -y (paper: none); needs walls in y
-    WallDef bottom{};                       // wall at y = 0
-    WallDef top{};                          // wall at y = ly
+    double gravity = 0.0;  // g >= 0 along -y (paper: none); needs walls in y
+    WallDef bottom{};      // wall at y = 0
+    WallDef top{};         // wall at y = ly
     InitialDef initial{};
     DrivingDef driving{};
     EngineOptions engine{};
@@ -150,6 +152,8 @@ WorldDef resolve(const WorldDef& def);
 // Sum of disk areas over box area for a resolved definition.
 double packing_fraction(const WorldDef& resolved);
 
-inline bool is_periodic_y(const WorldDef& def) { return def.bottom.kind == WallKind::Periodic; }
+inline bool is_periodic_y(const WorldDef& def) {
+    return def.bottom.kind == WallKind::Periodic;
+}
 
 }  // namespace vg

@@ -32,8 +32,8 @@ struct Particle {
     double horizon = kNever;
     std::uint32_t species = 0;
     std::uint32_t cell = 0;
-    std::uint32_t count = 0;      // bumped whenever v or w changes: invalidates partners' events
-    std::uint32_t id = 0;         // the particle's public index (slots are re-sorted by cell)
+    std::uint32_t count = 0;  // bumped whenever v or w changes: invalidates partners' events
+    std::uint32_t id = 0;     // the particle's public index (slots are re-sorted by cell)
 };
 
 enum class EventKind : std::uint8_t {
@@ -76,28 +76,28 @@ struct Event {
 };
 
 struct PairTable {
-    double sigma = 1.0;        // (sigma_i + sigma_j) / 2
+    double sigma = 1.0;  // (sigma_i + sigma_j) / 2
     PairParams law;
 };
 
 struct WorldState {
-    WorldDef def;              // resolved
+    WorldDef def;  // resolved
     double lx = 0.0, ly = 0.0;
     bool periodic_y = false;
     bool rough = false;
     std::vector<SpeciesInfo> species;
-    std::vector<double> radius_of;      // per species
-    std::vector<PairTable> pairs;       // ns x ns
+    std::vector<double> radius_of;  // per species
+    std::vector<PairTable> pairs;   // ns x ns
     std::size_t ns = 1;
 
     BigVector<Particle> p;
-    BigVector<Event> ev;                 // per slot
-    BigVector<double> spin;              // per slot: angular velocity
+    BigVector<Event> ev;     // per slot
+    BigVector<double> spin;  // per slot: angular velocity
     EventQueue queue;
     CellGrid grid;
     Rng wall_rng;
     Rng drive_rng;
-    std::uint32_t drive_slot = 0;        // calendar slot of the driving kicks (= N), if driven
+    std::uint32_t drive_slot = 0;  // calendar slot of the driving kicks (= N), if driven
     double next_kick = 0.0;
     std::uint64_t kicks = 0;
     BigVector<double> last_collision;  // per slot: time of the disk's previous collision
@@ -109,12 +109,14 @@ struct WorldState {
     std::vector<EventObserver*> observers;
 
     double gravity = 0.0;
-    SineWall sine[2];        // bottom, top (used when that wall is Sinusoidal)
+    SineWall sine[2];  // bottom, top (used when that wall is Sinusoidal)
     bool moving_walls = false;
 
     const PairTable& pair(std::uint32_t si, std::uint32_t sj) const { return pairs[si * ns + sj]; }
     // A particle's position and velocity at time t >= its own time (free flight, delayed state).
-    Vec2 position_at(const Particle& a, double t) const { return flight_position(a.r, a.v, t - a.t, gravity); }
+    Vec2 position_at(const Particle& a, double t) const {
+        return flight_position(a.r, a.v, t - a.t, gravity);
+    }
     Vec2 velocity_at(const Particle& a, double t) const { return flight_velocity(a.v, t - a.t, gravity); }
     const WallDef& wall(int side) const { return side == 0 ? def.bottom : def.top; }
     // Height of a wall's surface at time t (fixed walls at 0 and ly).

@@ -19,8 +19,8 @@ std::string temporary_name_for(const std::string& path) {
     std::string name = (p.parent_path() / file).string();
     const int fd = ::mkstemp(name.data());
     if (fd < 0) {
-        throw std::runtime_error("cannot write " + path + " (folder missing or not writable: " +
-                                 std::strerror(errno) + ")");
+        throw std::runtime_error("cannot write " + path +
+                                 " (folder missing or not writable: " + std::strerror(errno) + ")");
     }
     ::close(fd);
     return name;

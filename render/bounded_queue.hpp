@@ -17,7 +17,7 @@ enum class FullQueue { Block, Drop };
 
 template <class T>
 class BoundedQueue {
-public:
+  public:
     explicit BoundedQueue(std::size_t capacity, FullQueue policy = FullQueue::Block)
         : capacity_(capacity == 0 ? 1 : capacity), policy_(policy) {}
 
@@ -77,11 +77,17 @@ public:
         not_empty_.notify_all();
     }
 
-    std::uint64_t pushed() const { std::lock_guard lock(mutex_); return pushed_; }
-    std::uint64_t dropped() const { std::lock_guard lock(mutex_); return dropped_; }
+    std::uint64_t pushed() const {
+        std::lock_guard lock(mutex_);
+        return pushed_;
+    }
+    std::uint64_t dropped() const {
+        std::lock_guard lock(mutex_);
+        return dropped_;
+    }
     std::size_t capacity() const { return capacity_; }
 
-private:
+  private:
     const std::size_t capacity_;
     const FullQueue policy_;
     mutable std::mutex mutex_;

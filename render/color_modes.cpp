@@ -35,11 +35,16 @@ std::optional<ColorMode> parse_color_mode(std::string_view name) {
 
 std::string_view color_mode_name(ColorMode mode) {
     switch (mode) {
-        case ColorMode::Species: return "species";
-        case ColorMode::Temperature: return "temperature";
-        case ColorMode::Speed: return "speed";
-        case ColorMode::Vx: return "vx";
-        case ColorMode::Spin: return "spin";
+        case ColorMode::Species:
+            return "species";
+        case ColorMode::Temperature:
+            return "temperature";
+        case ColorMode::Speed:
+            return "speed";
+        case ColorMode::Vx:
+            return "vx";
+        case ColorMode::Spin:
+            return "spin";
     }
     return "?";
 }
@@ -57,7 +62,8 @@ double nice_ceiling(double v) {
     return 10.0 * decade;
 }
 
-ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range, std::vector<Rgba8>& out) {
+ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range,
+                           std::vector<Rgba8>& out) {
     const std::size_t n = s.size();
     ColorScale scale;
     if (mode == ColorMode::Species) {
@@ -78,7 +84,8 @@ ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& 
     std::vector<double> value(n);
     auto mass = [&](std::size_t i) { return s.species.empty() ? 1.0 : s.species[s.species_of[i]].mass; };
     switch (mode) {
-        case ColorMode::Species: break;  // handled above
+        case ColorMode::Species:
+            break;  // handled above
         case ColorMode::Temperature: {
             // e_i / <e>(slab of y_i): 1 is a particle as hot as its surroundings.
             const int slabs = temperature_slabs(n);

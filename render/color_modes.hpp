@@ -27,8 +27,8 @@ inline constexpr std::string_view kColorModeNames = "species, temperature, speed
 
 struct ColorScale {
     ColormapId map = ColormapId::Viridis;
-    double lo = 0.0, hi = 1.0;        // values at the two ends of the colour bar
-    std::string label;                 // colour bar label, e.g. "|v|"
+    double lo = 0.0, hi = 1.0;            // values at the two ends of the colour bar
+    std::string label;                    // colour bar label, e.g. "|v|"
     std::vector<std::string> categories;  // species names when the map is categorical
     bool categorical() const { return map == ColormapId::Tab10; }
 };
@@ -42,7 +42,8 @@ struct ColorRange {
 int temperature_slabs(std::size_t particles);
 
 // Fills `out` with one colour per particle of `s` and returns the scale used.
-ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range, std::vector<Rgba8>& out);
+ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& range,
+                           std::vector<Rgba8>& out);
 
 // Smallest of {1, 2, 2.5, 5} x 10^k that is >= v (v > 0); 1 for v <= 0.
 double nice_ceiling(double v);

@@ -11,7 +11,9 @@
 namespace vg::render {
 namespace {
 
-std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+std::uint8_t to_byte(double v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+}
 
 // The table of `id` is assets/colormaps/<name>.csv.
 Colormap parse(ColormapId id) {
@@ -25,7 +27,8 @@ Colormap parse(ColormapId id) {
         double r = 0, g = 0, b = 0;
         char c1 = 0, c2 = 0;
         std::istringstream fields(line);
-        if (!(fields >> r >> c1 >> g >> c2 >> b)) throw std::runtime_error("bad line in " + file + ": " + line);
+        if (!(fields >> r >> c1 >> g >> c2 >> b))
+            throw std::runtime_error("bad line in " + file + ": " + line);
         table.push_back({to_byte(r), to_byte(g), to_byte(b), 255});
     }
     if (table.empty()) throw std::runtime_error("colormap table " + file + " is empty");
@@ -65,18 +68,22 @@ Rgba8 Colormap::category(std::size_t k) const {
 
 std::string_view colormap_name(ColormapId id) {
     switch (id) {
-        case ColormapId::Viridis: return "viridis";
-        case ColormapId::Magma: return "magma";
-        case ColormapId::Coolwarm: return "coolwarm";
-        case ColormapId::Tab10: return "tab10";
+        case ColormapId::Viridis:
+            return "viridis";
+        case ColormapId::Magma:
+            return "magma";
+        case ColormapId::Coolwarm:
+            return "coolwarm";
+        case ColormapId::Tab10:
+            return "tab10";
     }
     return "?";
 }
 
 const Colormap& colormap(ColormapId id) {
     // In ColormapId order.
-    static const Colormap maps[] = {parse(ColormapId::Viridis), parse(ColormapId::Magma), parse(ColormapId::Coolwarm),
-                                    parse(ColormapId::Tab10)};
+    static const Colormap maps[] = {parse(ColormapId::Viridis), parse(ColormapId::Magma),
+                                    parse(ColormapId::Coolwarm), parse(ColormapId::Tab10)};
     return maps[static_cast<std::size_t>(id)];
 }
 

@@ -16,7 +16,7 @@ struct Rgba8 {
 enum class ColormapId { Viridis, Magma, Coolwarm, Tab10 };
 
 class Colormap {
-public:
+  public:
     explicit Colormap(std::vector<Rgba8> table) : table_(std::move(table)) {}
     // Colour at t in [0, 1] (clamped), linear interpolation between table entries.
     Rgba8 at(double t) const;
@@ -26,7 +26,7 @@ public:
     Rgba8 category(std::size_t k) const;
     std::size_t size() const { return table_.size(); }
 
-private:
+  private:
     std::vector<Rgba8> table_;
 };
 

@@ -9,11 +9,16 @@ namespace {
 
 constexpr int wall_code(WallKind kind) {
     switch (kind) {
-        case WallKind::Sawtooth: return 0;
-        case WallKind::Sinusoidal: return 4;
-        case WallKind::Thermal: return 1;
-        case WallKind::Elastic: return 2;
-        case WallKind::Periodic: return 3;
+        case WallKind::Sawtooth:
+            return 0;
+        case WallKind::Sinusoidal:
+            return 4;
+        case WallKind::Thermal:
+            return 1;
+        case WallKind::Elastic:
+            return 2;
+        case WallKind::Periodic:
+            return 3;
     }
     return 0;
 }
@@ -24,7 +29,8 @@ struct WallHeights {
     double bottom, top;
 };
 WallHeights wall_heights(const Snapshot& s) {
-    return {s.bottom == WallKind::Sinusoidal ? s.wall_y[0] : 0.0, s.top == WallKind::Sinusoidal ? s.wall_y[1] : s.ly};
+    return {s.bottom == WallKind::Sinusoidal ? s.wall_y[0] : 0.0,
+            s.top == WallKind::Sinusoidal ? s.wall_y[1] : s.ly};
 }
 
 // Scissor to the gas between the walls as they are now, inside the heights laid out: the box
@@ -36,8 +42,10 @@ void scissor_gas(const Snapshot& s, const BoxLayout& box) {
         lo = box.y_min;
         hi = box.y_max;
     }
-    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())), static_cast<GLint>(std::lround(box.gl_y(lo))),
-              static_cast<GLsizei>(std::lround(box.width_px())), static_cast<GLsizei>(std::lround(box.scale * (hi - lo))));
+    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())),
+              static_cast<GLint>(std::lround(box.gl_y(lo))),
+              static_cast<GLsizei>(std::lround(box.width_px())),
+              static_cast<GLsizei>(std::lround(box.scale * (hi - lo))));
 }
 
 // Where a disk of radius r at p is drawn: itself, and once more one period across each periodic
@@ -77,7 +85,8 @@ double radius_of(const Snapshot& s, std::size_t i) {
 }
 
 void set_box_uniforms(const Program& p, const BoxLayout& box, int width, int height) {
-    glUniform2f(p.uniform("u_origin"), static_cast<float>(box.gl_origin_x()), static_cast<float>(box.gl_origin_y()));
+    glUniform2f(p.uniform("u_origin"), static_cast<float>(box.gl_origin_x()),
+                static_cast<float>(box.gl_origin_y()));
     glUniform1f(p.uniform("u_scale"), static_cast<float>(box.scale));
     glUniform2f(p.uniform("u_viewport"), static_cast<float>(width), static_cast<float>(height));
 }
@@ -144,8 +153,8 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
     set_box_uniforms(disks_, box, width, height);
     glBindVertexArray(disk_buffers_.vao);
     glBindBuffer(GL_ARRAY_BUFFER, disk_buffers_.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances_.size() * sizeof(Instance)), instances_.data(),
-                 GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances_.size() * sizeof(Instance)),
+                 instances_.data(), GL_STREAM_DRAW);
     glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(instances_.size()));
 
     // Trails (oldest faintest) and velocity arrows.
@@ -198,7 +207,8 @@ void DiskRenderer::add_arrows(const Snapshot& s) {
             add_line(a, b, ink);
             if (norm(d) > 0) {
                 const Vec2 u = (-0.3) * d;
-                for (double sgn : {1.0, -1.0}) add_line(b, b + Vec2{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y}, ink);
+                for (double sgn : {1.0, -1.0})
+                    add_line(b, b + Vec2{c * u.x - sgn * sn * u.y, sgn * sn * u.x + c * u.y}, ink);
             }
         }
     }

@@ -20,17 +20,17 @@ struct BoxDrawOptions {
 };
 
 class DiskRenderer {
-public:
+  public:
     DiskRenderer();
     ~DiskRenderer();
     DiskRenderer(const DiskRenderer&) = delete;
     DiskRenderer& operator=(const DiskRenderer&) = delete;
 
     // `box` gives the box in framebuffer pixels (bottom-left origin); viewport is the frame size.
-    void draw(const Snapshot& s, const std::vector<Rgba8>& colours, const BoxLayout& box, int width, int height,
-              const BoxDrawOptions& options);
+    void draw(const Snapshot& s, const std::vector<Rgba8>& colours, const BoxLayout& box, int width,
+              int height, const BoxDrawOptions& options);
 
-private:
+  private:
     struct Instance {
         float x, y, r;
         Rgba8 colour;

@@ -50,13 +50,14 @@ const EglApi& egl_api() {
             reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(a.get_proc_address("eglGetPlatformDisplayEXT"));
         return a;
     }();
-    if (api.handle == nullptr) throw RenderUnavailable("no EGL: cannot open libEGL.so.1 (install libegl1 and libegl-mesa0)");
+    if (api.handle == nullptr)
+        throw RenderUnavailable("no EGL: cannot open libEGL.so.1 (install libegl1 and libegl-mesa0)");
     if (api.get_platform_display == nullptr) throw RenderUnavailable("EGL has no eglGetPlatformDisplayEXT");
     return api;
 }
 
 class EglContext final : public GlContext {
-public:
+  public:
     EglContext() : api_(egl_api()) {
         display_ = api_.get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         EGLint major = 0, minor = 0;
@@ -67,16 +68,29 @@ public:
         // driver's allocations) stay mapped even if glvnd would unload it.
         dlopen("libEGL_mesa.so.0", RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
         if (!api_.bind_api(EGL_OPENGL_API)) throw RenderUnavailable("EGL: desktop OpenGL is not available");
-        const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                         EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
+        const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                         EGL_PBUFFER_BIT,
+                                         EGL_RENDERABLE_TYPE,
+                                         EGL_OPENGL_BIT,
+                                         EGL_RED_SIZE,
+                                         8,
+                                         EGL_GREEN_SIZE,
+                                         8,
+                                         EGL_BLUE_SIZE,
+                                         8,
+                                         EGL_NONE};
         EGLConfig config = nullptr;
         EGLint count = 0;
         if (!api_.choose_config(display_, config_attribs, &config, 1, &count) || count < 1) {
             api_.terminate(display_);
             throw RenderUnavailable("EGL: no OpenGL config on the surfaceless platform");
         }
-        const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                          EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+        const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                          3,
+                                          EGL_CONTEXT_MINOR_VERSION,
+                                          3,
+                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                           EGL_NONE};
         context_ = api_.create_context(display_, config, EGL_NO_CONTEXT, context_attribs);
         if (context_ == EGL_NO_CONTEXT) {
@@ -103,7 +117,7 @@ public:
     }
     std::string backend() const override { return "EGL surfaceless"; }
 
-private:
+  private:
     const EglApi& api_;
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
@@ -111,6 +125,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_egl_context() { return std::make_unique<EglContext>(); }
+std::unique_ptr<GlContext> create_egl_context() {
+    return std::make_unique<EglContext>();
+}
 
 }  // namespace vg::render

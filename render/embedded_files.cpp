@@ -10,7 +10,8 @@ namespace vg::render {
 
 std::optional<std::string_view> embedded_file(std::string_view name) {
     for (std::size_t i = 0; i < kEmbeddedFileCount; ++i) {
-        if (name == kEmbeddedFiles[i].name) return std::string_view(kEmbeddedFiles[i].data, kEmbeddedFiles[i].size);
+        if (name == kEmbeddedFiles[i].name)
+            return std::string_view(kEmbeddedFiles[i].data, kEmbeddedFiles[i].size);
     }
     return std::nullopt;
 }
@@ -23,8 +24,9 @@ std::optional<std::string> shader_dir() {
 
 std::string shader_source(std::string_view name) {
     if (const auto dir = shader_dir()) {
-        const std::string fix = "; point it at a folder with every shaders/*.vert|frag file, or unset it to use "
-                                "the built-in shaders";
+        const std::string fix =
+            "; point it at a folder with every shaders/*.vert|frag file, or unset it to use "
+            "the built-in shaders";
         std::error_code ec;
         if (!std::filesystem::is_directory(*dir, ec)) {
             throw ShaderDirError("VIBROGAS_SHADER_DIR=" + *dir + " is not a folder" + fix);
@@ -32,7 +34,8 @@ std::string shader_source(std::string_view name) {
         const std::string path = *dir + "/" + std::string(name);
         std::ifstream in(path, std::ios::binary);
         if (!in || std::filesystem::is_directory(path, ec)) {
-            throw ShaderDirError("VIBROGAS_SHADER_DIR=" + *dir + " has no readable " + std::string(name) + fix);
+            throw ShaderDirError("VIBROGAS_SHADER_DIR=" + *dir + " has no readable " + std::string(name) +
+                                 fix);
         }
         std::ostringstream text;
         text << in.rdbuf();

@@ -26,7 +26,7 @@ std::optional<std::string_view> embedded_file(std::string_view name);
 // input the user must change (the variable), not a fault of the program. One line, naming the
 // variable and what to do.
 class ShaderDirError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -16,7 +16,7 @@ namespace vg::render {
 
 // Writes each frame as DIR/000000.png, DIR/000001.png, ... (fast zlib level), atomically.
 class PngSequenceSink {
-public:
+  public:
     explicit PngSequenceSink(std::string directory, std::size_t queue_capacity = 4);
     PngSequenceSink(const PngSequenceSink&) = delete;
     PngSequenceSink& operator=(const PngSequenceSink&) = delete;
@@ -25,7 +25,7 @@ public:
     void finish() { worker_.finish(); }  // waits for every frame to be on disk; throws the first error
     std::uint64_t written() const { return worker_.written(); }
 
-private:
+  private:
     std::string directory_;
     FrameWorker worker_;
 };
@@ -34,9 +34,9 @@ private:
 std::string frame_path(const std::string& directory, std::uint64_t index);
 
 enum class MovieFormat {
-    Mp4H264,   // H.264 (libx264) in MP4, yuv420p: the default
-    WebmVp9,   // VP9 (libvpx) in WebM
-    Gif,       // animated GIF, 3-3-2 bit colour
+    Mp4H264,  // H.264 (libx264) in MP4, yuv420p: the default
+    WebmVp9,  // VP9 (libvpx) in WebM
+    Gif,      // animated GIF, 3-3-2 bit colour
 };
 
 struct MovieOptions {
@@ -47,7 +47,7 @@ struct MovieOptions {
     // for H.264, 33 for VP9. A GIF has none. Lossless is of the YUV 4:2:0 picture the RGB frame
     // is converted to.
     std::optional<int> quality;
-    std::string preset = "veryfast"; // x264 speed preset
+    std::string preset = "veryfast";  // x264 speed preset
 };
 
 // The format implied by a file name: .mp4 / .webm / .gif; nothing for anything else.
@@ -59,17 +59,19 @@ std::string check_movie_options(const MovieOptions& options);
 // Encodes frames into a movie at `path`, written under a temporary name and renamed by finish():
 // every pushed frame is one video frame with a duration of 1/fps.
 class MovieSink {
-public:
+  public:
     MovieSink(std::string path, const MovieOptions& options, std::size_t queue_capacity = 4);  // throws
     ~MovieSink();
     MovieSink(const MovieSink&) = delete;
     MovieSink& operator=(const MovieSink&) = delete;
 
-    void push(Image frame) { worker_.push(std::move(frame)); }  // throws the encoder's error, if it has failed
-    void finish();            // flushes the encoder, writes the trailer, renames; throws on failure
+    void push(Image frame) {
+        worker_.push(std::move(frame));
+    }               // throws the encoder's error, if it has failed
+    void finish();  // flushes the encoder, writes the trailer, renames; throws on failure
     std::uint64_t frames_encoded() const { return worker_.written(); }
 
-private:
+  private:
     struct Encoder;
     std::string path_;
     std::unique_ptr<Encoder> encoder_;

@@ -16,7 +16,7 @@
 namespace vg::render {
 
 class FrameWorker {
-public:
+  public:
     using Write = std::function<void(const Image&)>;
     FrameWorker(std::size_t queue_capacity, Write write);
     ~FrameWorker();  // closes the queue and waits for the frames already in it
@@ -27,7 +27,7 @@ public:
     void finish();           // waits for every frame to be written; throws the first error
     std::uint64_t written() const { return written_; }
 
-private:
+  private:
     void run();
     Write write_;
     BoundedQueue<Image> queue_;

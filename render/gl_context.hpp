@@ -14,12 +14,12 @@ namespace vg::render {
 
 // No usable renderer on this machine (no OSMesa, context creation refused, GL too old).
 class RenderUnavailable : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class GlContext {
-public:
+  public:
     using Proc = void (*)();
     virtual ~GlContext() = default;
     // Makes the context current on the calling thread.

@@ -111,7 +111,8 @@ Program::Program(std::string_view vertex, std::string_view fragment) {
     if (const auto log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
         glDeleteProgram(id_);
         id_ = 0;
-        shader_failure("shaders " + std::string(vertex) + " + " + std::string(fragment) + " do not link", *log);
+        shader_failure("shaders " + std::string(vertex) + " + " + std::string(fragment) + " do not link",
+                       *log);
     }
 }
 

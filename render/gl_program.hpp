@@ -14,20 +14,23 @@
 namespace vg::render {
 
 class Program {
-public:
+  public:
     Program() = default;
     // Compiles and links shaders/<vertex> and shaders/<fragment>; throws std::runtime_error with
     // the compiler log and the file name.
     Program(std::string_view vertex, std::string_view fragment);
     ~Program();
     Program(Program&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
-    Program& operator=(Program&& o) noexcept { std::swap(id_, o.id_); return *this; }
+    Program& operator=(Program&& o) noexcept {
+        std::swap(id_, o.id_);
+        return *this;
+    }
 
     void use() const { glUseProgram(id_); }
     GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }
     GLuint id() const { return id_; }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 
@@ -40,7 +43,7 @@ struct VertexBuffers {
 
 // An RGBA8 colour attachment of a given size; drawing goes here, readback comes from here.
 class Framebuffer {
-public:
+  public:
     Framebuffer() = default;
     Framebuffer(int width, int height);  // throws std::runtime_error when incomplete
     ~Framebuffer();
@@ -53,7 +56,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     GLuint fbo_ = 0, colour_ = 0;
     int width_ = 0, height_ = 0;
 };

@@ -13,7 +13,9 @@ struct Image {
 
     void resize(int w, int h);
     // Pixel (x, y) with y counted from the top; no bounds check.
-    const std::uint8_t* at(int x, int y) const { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
+    const std::uint8_t* at(int x, int y) const {
+        return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4;
+    }
     std::uint8_t* at(int x, int y) { return rgba.data() + (static_cast<std::size_t>(y) * width + x) * 4; }
 };
 

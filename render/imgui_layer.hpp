@@ -10,7 +10,7 @@
 namespace vg::render {
 
 class ImGuiLayer {
-public:
+  public:
     ImGuiLayer();
     ~ImGuiLayer();
     ImGuiLayer(const ImGuiLayer&) = delete;
@@ -24,7 +24,7 @@ public:
     ImFont* font() const { return font_; }
     float font_size() const { return font_size_; }
 
-private:
+  private:
     ImGuiContext* context_ = nullptr;
     ImFont* font_ = nullptr;
     float font_size_ = 13.0f;

@@ -50,8 +50,8 @@ std::string level_problem(const MovieOptions& o) {
     const long long pixels = static_cast<long long>(o.width) * o.height;
     if (o.format == MovieFormat::WebmVp9 && pixels > kVp9MaxPixels) {
         return "a VP9 frame holds at most " + std::to_string(kVp9MaxPixels) +
-               " pixels (level 6.2, e.g. 8192x4352 or 7680x4320), " + size + " has " + std::to_string(pixels) +
-               "; lower --size, or use .gif";
+               " pixels (level 6.2, e.g. 8192x4352 or 7680x4320), " + size + " has " +
+               std::to_string(pixels) + "; lower --size, or use .gif";
     }
     return {};
 }
@@ -67,7 +67,8 @@ std::optional<MovieFormat> movie_format_for(const std::string& path) {
 }
 
 std::string check_movie_options(const MovieOptions& o) {
-    if (o.fps < 1 || o.fps > 240) return "--fps must be an integer from 1 to 240, got " + std::to_string(o.fps);
+    if (o.fps < 1 || o.fps > 240)
+        return "--fps must be an integer from 1 to 240, got " + std::to_string(o.fps);
     // GIF frame delays are whole hundredths of a second, and players show delays under 2/100 s as
     // 10/100 s: above 50 fps a GIF plays slowly, above 100 FFmpeg cannot write it at all.
     if (o.format == MovieFormat::Gif && o.fps > 50) {
@@ -75,7 +76,8 @@ std::string check_movie_options(const MovieOptions& o) {
                " (lower --fps, or use .mp4 or .webm)";
     }
     if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192) {
-        return "movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) + " is outside 16..8192";
+        return "movie size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+               " is outside 16..8192";
     }
     if (std::string problem = level_problem(o); !problem.empty()) return problem;
     if (o.format != MovieFormat::Gif && (o.width % 2 != 0 || o.height % 2 != 0)) {
@@ -87,8 +89,10 @@ std::string check_movie_options(const MovieOptions& o) {
         // x264 takes at most 51 for 8-bit video and silently clamps above it.
         const int top = o.format == MovieFormat::Mp4H264 ? 51 : 63;
         if (*o.quality < 0 || *o.quality > top) {
-            return "--quality (the constant-rate factor) must be 0..51 for MP4 (H.264), 0..63 for WebM (VP9), "
-                   "got " + std::to_string(*o.quality);
+            return "--quality (the constant-rate factor) must be 0..51 for MP4 (H.264), 0..63 for WebM "
+                   "(VP9), "
+                   "got " +
+                   std::to_string(*o.quality);
         }
     }
     return {};
@@ -118,25 +122,35 @@ struct MovieSink::Encoder {
     Encoder& operator=(const Encoder&) = delete;
 
     void open(const std::string& path, const MovieOptions& o) {
-        if (const std::string problem = check_movie_options(o); !problem.empty()) throw std::invalid_argument(problem);
+        if (const std::string problem = check_movie_options(o); !problem.empty())
+            throw std::invalid_argument(problem);
         av_log_set_level(AV_LOG_ERROR);  // the encoders are chatty; errors still reach stderr
         temporary = temporary_name_for(path);
-        const char* muxer = o.format == MovieFormat::Mp4H264 ? "mp4" : o.format == MovieFormat::WebmVp9 ? "webm" : "gif";
-        check(avformat_alloc_output_context2(&format, nullptr, muxer, temporary.c_str()), "no " + std::string(muxer) + " muxer");
+        const char* muxer = o.format == MovieFormat::Mp4H264   ? "mp4"
+                            : o.format == MovieFormat::WebmVp9 ? "webm"
+                                                               : "gif";
+        check(avformat_alloc_output_context2(&format, nullptr, muxer, temporary.c_str()),
+              "no " + std::string(muxer) + " muxer");
         const AVCodec* encoder = nullptr;
         AVPixelFormat pix = AV_PIX_FMT_YUV420P;
         switch (o.format) {
-            case MovieFormat::Mp4H264: encoder = avcodec_find_encoder_by_name("libx264"); break;
-            case MovieFormat::WebmVp9: encoder = avcodec_find_encoder_by_name("libvpx-vp9"); break;
+            case MovieFormat::Mp4H264:
+                encoder = avcodec_find_encoder_by_name("libx264");
+                break;
+            case MovieFormat::WebmVp9:
+                encoder = avcodec_find_encoder_by_name("libvpx-vp9");
+                break;
             case MovieFormat::Gif:
                 encoder = avcodec_find_encoder(AV_CODEC_ID_GIF);
                 pix = AV_PIX_FMT_RGB8;
                 break;
         }
-        if (encoder == nullptr) throw std::runtime_error(std::string("this FFmpeg has no encoder for ") + muxer);
+        if (encoder == nullptr)
+            throw std::runtime_error(std::string("this FFmpeg has no encoder for ") + muxer);
         stream = avformat_new_stream(format, nullptr);
         codec = avcodec_alloc_context3(encoder);
-        if (stream == nullptr || codec == nullptr) throw std::runtime_error("out of memory opening the encoder");
+        if (stream == nullptr || codec == nullptr)
+            throw std::runtime_error("out of memory opening the encoder");
         codec->width = o.width;
         codec->height = o.height;
         codec->time_base = AVRational{1, o.fps};
@@ -164,13 +178,14 @@ struct MovieSink::Encoder {
 
         frame = av_frame_alloc();
         packet = av_packet_alloc();
-        if (frame == nullptr || packet == nullptr) throw std::runtime_error("out of memory opening the encoder");
+        if (frame == nullptr || packet == nullptr)
+            throw std::runtime_error("out of memory opening the encoder");
         frame->format = pix;
         frame->width = o.width;
         frame->height = o.height;
         check(av_frame_get_buffer(frame, 0), "frame buffer");
-        sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, pix, SWS_BILINEAR, nullptr,
-                             nullptr, nullptr);
+        sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, pix, SWS_BILINEAR,
+                             nullptr, nullptr, nullptr);
         if (sws == nullptr) throw std::runtime_error("no RGBA to video pixel format conversion");
         if (!(format->oformat->flags & AVFMT_NOFILE)) {
             check(avio_open(&format->pb, temporary.c_str(), AVIO_FLAG_WRITE),
@@ -210,9 +225,9 @@ struct MovieSink::Encoder {
 
     void encode(const Image& image) {
         if (image.width != codec->width || image.height != codec->height) {
-            throw std::runtime_error("frame of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                                     " for a movie of " + std::to_string(codec->width) + "x" +
-                                     std::to_string(codec->height));
+            throw std::runtime_error("frame of " + std::to_string(image.width) + "x" +
+                                     std::to_string(image.height) + " for a movie of " +
+                                     std::to_string(codec->width) + "x" + std::to_string(codec->height));
         }
         check(av_frame_make_writable(frame), "frame buffer");
         const std::uint8_t* src[1] = {image.rgba.data()};

@@ -49,11 +49,11 @@ const OsMesaApi& osmesa_api() {
             if (const char* e = dlerror()) reason = e;
         }
         if (a.handle == nullptr) {
-            a.failure = names.size() == 1
-                            ? "cannot open VIBROGAS_OSMESA_LIBRARY=" + names[0] + " (" + reason +
-                                  "); fix the path or unset it"
-                            : "cannot open libOSMesa (" + reason + "); install libosmesa6, or set "
-                                                                   "VIBROGAS_OSMESA_LIBRARY to the library";
+            a.failure = names.size() == 1 ? "cannot open VIBROGAS_OSMESA_LIBRARY=" + names[0] + " (" +
+                                                reason + "); fix the path or unset it"
+                                          : "cannot open libOSMesa (" + reason +
+                                                "); install libosmesa6, or set "
+                                                "VIBROGAS_OSMESA_LIBRARY to the library";
             return a;
         }
         resolve(a.handle, "OSMesaCreateContextAttribs", a.create);
@@ -69,16 +69,25 @@ const OsMesaApi& osmesa_api() {
 }
 
 class OsMesaContext final : public GlContext {
-public:
+  public:
     OsMesaContext() : api_(osmesa_api()) {
-        const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,  OSMESA_DEPTH_BITS,
-                               0,                    OSMESA_STENCIL_BITS, 0,
-                               OSMESA_PROFILE,       OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION,
-                               3,                    OSMESA_CONTEXT_MINOR_VERSION, 3,
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_STENCIL_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION,
+                               3,
+                               OSMESA_CONTEXT_MINOR_VERSION,
+                               3,
                                0};
         ctx_ = api_.create(attribs, nullptr);
         if (ctx_ == nullptr) {
-            throw RenderUnavailable("OSMesa refused a GL 3.3 core context (is libOSMesa from Mesa >= 12 installed?)");
+            throw RenderUnavailable(
+                "OSMesa refused a GL 3.3 core context (is libOSMesa from Mesa >= 12 installed?)");
         }
         // The drawing goes to an FBO; OSMesa still wants a colour buffer to make the context current.
         buffer_.assign(kSide * kSide * 4, 0);
@@ -97,7 +106,7 @@ public:
     }
     std::string backend() const override { return "OSMesa"; }
 
-private:
+  private:
     static constexpr int kSide = 16;
     const OsMesaApi& api_;
     OSMesaContext ctx_ = nullptr;
@@ -106,6 +115,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<GlContext> create_osmesa_context() { return std::make_unique<OsMesaContext>(); }
+std::unique_ptr<GlContext> create_osmesa_context() {
+    return std::make_unique<OsMesaContext>();
+}
 
 }  // namespace vg::render

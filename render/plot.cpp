@@ -16,7 +16,9 @@ ImU32 to_imu32(std::uint32_t rgb, std::uint8_t alpha = 255) {
     return IM_COL32((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff, alpha);
 }
 
-bool usable(double v, AxisScale scale) { return std::isfinite(v) && (scale == AxisScale::Linear || v > 0); }
+bool usable(double v, AxisScale scale) {
+    return std::isfinite(v) && (scale == AxisScale::Linear || v > 0);
+}
 
 // Data range of one coordinate over all series, padded; decades for log axes.
 std::pair<double, double> data_range(const PlotData& p, bool want_x, const Axis& axis) {
@@ -61,17 +63,20 @@ struct Mapping {
     AxisScale scale;
     float p0, p1;  // pixels of lo and hi
     float operator()(double v) const {
-        const double t = scale == AxisScale::Log ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
-                                                 : (v - lo) / (hi - lo);
+        const double t = scale == AxisScale::Log
+                             ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                             : (v - lo) / (hi - lo);
         return p0 + static_cast<float>(t) * (p1 - p0);
     }
 };
 
 }  // namespace
 
-void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y) {
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
+               float align_y) {
     const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str());
-    list.AddText(font, size, ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
+    list.AddText(font, size,
+                 ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
                  s.c_str());
 }
 
@@ -140,8 +145,10 @@ std::vector<std::string> wrap_words(const std::string& text, float room,
         if (end == std::string::npos) end = text.size();
         const std::string word = text.substr(start, end - start);
         if (!word.empty()) {
-            if (!lines.empty() && width(lines.back() + " " + word) <= room) lines.back() += " " + word;
-            else lines.push_back(word);
+            if (!lines.empty() && width(lines.back() + " " + word) <= room)
+                lines.back() += " " + word;
+            else
+                lines.push_back(word);
         }
         start = end + 1;
     }
@@ -155,8 +162,10 @@ std::string tick_label(double v) {
     if (a >= 1e4 || a < 1e-3) {
         const int e = static_cast<int>(std::floor(std::log10(a) + 1e-9));
         const double m = v / std::pow(10.0, e);
-        if (std::fabs(std::fabs(m) - 1.0) < 1e-9) std::snprintf(buf, sizeof buf, "%s1e%d", m < 0 ? "-" : "", e);
-        else std::snprintf(buf, sizeof buf, "%.3ge%d", m, e);
+        if (std::fabs(std::fabs(m) - 1.0) < 1e-9)
+            std::snprintf(buf, sizeof buf, "%s1e%d", m < 0 ? "-" : "", e);
+        else
+            std::snprintf(buf, sizeof buf, "%.3ge%d", m, e);
     } else {
         std::snprintf(buf, sizeof buf, "%.4g", v);
     }
@@ -189,9 +198,12 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         for (std::size_t k : fitting_ticks(widths, r.x1 - r.x0)) kept.push_back(xt[k]);
         xt = std::move(kept);
     }
-    const auto yt = layout.y_ticks ? *layout.y_ticks
-                                   : axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
-    auto text_width = [&](const std::string& text) { return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x; };
+    const auto yt = layout.y_ticks
+                        ? *layout.y_ticks
+                        : axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
+    auto text_width = [&](const std::string& text) {
+        return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x;
+    };
     // Centre of a label of width w at px, kept inside the label room (a neighbour's labels beyond).
     auto label_centre = [&](float px, float w) {
         if (!layout.x_label_room) return px;
@@ -202,7 +214,8 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         const float px = std::round(mx(t.value)) + 0.5f;
         list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
         list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
-        draw_text(list, font, fs, ImVec2(label_centre(px, text_width(t.label)), r.y1 + 5), t.label, 0.5f, 0.0f);
+        draw_text(list, font, fs, ImVec2(label_centre(px, text_width(t.label)), r.y1 + 5), t.label, 0.5f,
+                  0.0f);
     }
     for (double t : yt) {
         const float py = std::round(my(t)) + 0.5f;
@@ -224,7 +237,8 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
             if (s.line && run.size() == 1 && !s.markers) list.AddCircleFilled(run[0], 2.0f, col, 8);
             if (s.line && run.size() >= 2) {
                 if (s.dashed) {
-                    for (std::size_t k = 0; k + 1 < run.size(); k += 2) list.AddLine(run[k], run[k + 1], col, 1.5f);
+                    for (std::size_t k = 0; k + 1 < run.size(); k += 2)
+                        list.AddLine(run[k], run[k + 1], col, 1.5f);
                 } else {
                     list.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None, 1.5f);
                 }
@@ -254,23 +268,27 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
         std::vector<std::string> lines{plot.x.label};
         if (layout.x_label_room && text_width(plot.x.label) > hi - lo) {
             auto wrapped = wrap_words(plot.x.label, hi - lo, text_width);
-            if (wrapped.size() <= static_cast<std::size_t>(std::max(layout.x_label_lines, 1))) lines = std::move(wrapped);
+            if (wrapped.size() <= static_cast<std::size_t>(std::max(layout.x_label_lines, 1)))
+                lines = std::move(wrapped);
         }
         const auto n = static_cast<float>(lines.size());
         list.PushClipRect(ImVec2(lo, r.y1), ImVec2(hi, r.y1 + 8 + (n + 1) * fs), true);
         for (std::size_t k = 0; k < lines.size(); ++k) {
             const float x = label_centre(0.5f * (r.x0 + r.x1), text_width(lines[k]));
-            draw_text(list, font, fs, ImVec2(x, r.y1 + 6 + fs * static_cast<float>(k + 1)), lines[k], 0.5f, 0.0f);
+            draw_text(list, font, fs, ImVec2(x, r.y1 + 6 + fs * static_cast<float>(k + 1)), lines[k], 0.5f,
+                      0.0f);
         }
         list.PopClipRect();
     }
     std::string top = plot.title;
-    if (!plot.y.label.empty() && !layout.y_range) top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
+    if (!plot.y.label.empty() && !layout.y_range)
+        top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
     if (!top.empty()) draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
 
     // Legend in the top-right corner, unless the panel is too narrow to hold it.
     float w = 0;
-    for (const auto& [label, col] : legend) w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+    for (const auto& [label, col] : legend)
+        w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
     if (!legend.empty() && w + 32 <= r.x1 - r.x0) {
         const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
         const ImVec2 corner(x1, y0 + line_h * static_cast<float>(legend.size()) + 4);

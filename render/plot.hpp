@@ -20,12 +20,12 @@ struct Axis {
 };
 
 struct Series {
-    std::string label;            // legend entry; empty = not in the legend
-    std::vector<double> x, y;     // same length; non-finite points (and <= 0 on a log axis) break the line
-    std::uint32_t colour = 0;     // 0xRRGGBB; 0 = next colour of the categorical palette
+    std::string label;         // legend entry; empty = not in the legend
+    std::vector<double> x, y;  // same length; non-finite points (and <= 0 on a log axis) break the line
+    std::uint32_t colour = 0;  // 0xRRGGBB; 0 = next colour of the categorical palette
     bool line = true;
     bool markers = false;
-    bool dashed = false;          // e.g. a reference curve (the Gaussian)
+    bool dashed = false;  // e.g. a reference curve (the Gaussian)
 };
 
 struct PlotData {

@@ -18,8 +18,8 @@ struct PixelRect {
 };
 
 struct PlotLayout {
-    PixelRect data;                       // the area inside the axes
-    bool y_tick_labels = true;            // false when the y axis is shared with a neighbour
+    PixelRect data;                                    // the area inside the axes
+    bool y_tick_labels = true;                         // false when the y axis is shared with a neighbour
     std::optional<std::pair<double, double>> y_range;  // forces the y range (shared height axis)
     std::optional<std::vector<double>> y_ticks;        // forces the y grid (the box's height ticks)
     // Pixel columns the x tick labels and the x label must stay in (panels side by side): tick
@@ -31,11 +31,13 @@ struct PlotLayout {
 
 // Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
 // `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
-void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot, const PlotLayout& layout);
+void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot,
+               const PlotLayout& layout);
 
 // `s` in the ink colour, placed so that the point (align_x, align_y) of its extent (0 = left/top,
 // 1 = right/bottom) lands on `at`, rounded to whole pixels.
-void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x, float align_y);
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
+               float align_y);
 
 // The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
 std::uint32_t series_colour(std::size_t k);

@@ -14,25 +14,31 @@
 namespace vg::render {
 namespace {
 
-constexpr float kHeaderPx = 20.0f;     // a one-line header
-constexpr float kHeaderLinePx = 15.0f; // each further header line
-constexpr int kMaxHeaderLines = 4;     // fields beyond are dropped (a very narrow frame)
+constexpr float kHeaderPx = 20.0f;      // a one-line header
+constexpr float kHeaderLinePx = 15.0f;  // each further header line
+constexpr int kMaxHeaderLines = 4;      // fields beyond are dropped (a very narrow frame)
 constexpr float kMargin = 8.0f;
-constexpr float kAxisPx = 44.0f;      // room left of the box for its height tick labels
-constexpr float kBottomPx = 36.0f;    // room below for tick labels and axis labels
-constexpr float kColourBarPx = 86.0f; // bar, ticks, labels
-constexpr double kMinBoxRoom = 48.0;  // least room (px) for the box beside the labels, else box alone
+constexpr float kAxisPx = 44.0f;       // room left of the box for its height tick labels
+constexpr float kBottomPx = 36.0f;     // room below for tick labels and axis labels
+constexpr float kColourBarPx = 86.0f;  // bar, ticks, labels
+constexpr double kMinBoxRoom = 48.0;   // least room (px) for the box beside the labels, else box alone
 constexpr double kBoxOnlyWallPx = 4.0, kBoxOnlyMargin = 2.0;  // wall bands and side margins, box alone
 constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 
 std::string wall_name(WallKind k) {
     switch (k) {
-        case WallKind::Sawtooth: return "vibrating";
-        case WallKind::Sinusoidal: return "sinusoidal";
-        case WallKind::Thermal: return "thermal";
-        case WallKind::Elastic: return "elastic";
-        case WallKind::Periodic: return "periodic";
-        default: return "moving";
+        case WallKind::Sawtooth:
+            return "vibrating";
+        case WallKind::Sinusoidal:
+            return "sinusoidal";
+        case WallKind::Thermal:
+            return "thermal";
+        case WallKind::Elastic:
+            return "elastic";
+        case WallKind::Periodic:
+            return "periodic";
+        default:
+            return "moving";
     }
 }
 
@@ -51,10 +57,12 @@ std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info)
     std::vector<HeaderField> fields;
     std::snprintf(buf, sizeof buf, "t = %.2f", s.time);
     fields.push_back({buf, 13});  // t = 100000.00
-    std::snprintf(buf, sizeof buf, "collisions = %llu", static_cast<unsigned long long>(s.counters.collisions));
+    std::snprintf(buf, sizeof buf, "collisions = %llu",
+                  static_cast<unsigned long long>(s.counters.collisions));
     fields.push_back({buf, 23});  // 10^10 collisions
     buf[0] = '\0';
-    if (info.collisions_per_second >= 0) std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
+    if (info.collisions_per_second >= 0)
+        std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
     fields.push_back({buf, 15});  // 1.23e+06 coll/s
     std::snprintf(buf, sizeof buf, "N = %zu", s.size());
     fields.push_back({buf});
@@ -73,11 +81,12 @@ std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info)
 
 // The header's lines: fields wrapped to the frame (at their reserved widths), at most max_lines
 // (the fields beyond are dropped). An empty field (no rate yet) keeps its place but is not drawn.
-std::vector<std::string> header_lines(const std::vector<HeaderField>& fields, ImFont* font, float fs, float room,
-                                      int max_lines) {
+std::vector<std::string> header_lines(const std::vector<HeaderField>& fields, ImFont* font, float fs,
+                                      float room, int max_lines) {
     auto width = [&](const std::string& t) { return font->CalcTextSizeA(fs, 1e9f, 0.0f, t.c_str()).x; };
     std::vector<float> widths;
-    for (const HeaderField& f : fields) widths.push_back(std::max(width(f.text), width(std::string(f.reserve, '0'))));
+    for (const HeaderField& f : fields)
+        widths.push_back(std::max(width(f.text), width(std::string(f.reserve, '0'))));
     const std::vector<int> line_of = wrap_items(widths, width(kHeaderGap), room);
     std::vector<std::string> lines;
     for (std::size_t k = 0; k < fields.size(); ++k) {
@@ -92,7 +101,9 @@ std::vector<std::string> header_lines(const std::vector<HeaderField>& fields, Im
 
 // Header height for `lines` lines of text: the first line keeps the room a one-line header always
 // had, each further one adds a line of the font.
-double header_px(int lines) { return lines > 0 ? kHeaderPx + kHeaderLinePx * static_cast<double>(lines - 1) : 0.0; }
+double header_px(int lines) {
+    return lines > 0 ? kHeaderPx + kHeaderLinePx * static_cast<double>(lines - 1) : 0.0;
+}
 
 }  // namespace
 
@@ -149,7 +160,8 @@ BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels&
     // accepted, and someone asking for a tiny picture wants the gas in it, not a box spilling out.
     b.box_only = true;
     b.wall_px = kBoxOnlyWallPx;
-    const double room_w = std::max(1.0, width - 2.0 * kBoxOnlyMargin), room_h = std::max(1.0, o.height - 2.0 * b.wall_px);
+    const double room_w = std::max(1.0, width - 2.0 * kBoxOnlyMargin),
+                 room_h = std::max(1.0, o.height - 2.0 * b.wall_px);
     b.scale = std::min(room_h / height, room_w / lx);
     b.left = std::floor(0.5 * (width - b.scale * lx));
     b.top = std::floor(0.5 * (o.height - b.scale * height));
@@ -160,8 +172,9 @@ Renderer::Renderer(const SceneOptions& options) : options_(options) {
     if (options.width < kMinFrameSide || options.height < kMinFrameSide || options.width > kMaxFrameSide ||
         options.height > kMaxFrameSide) {
         throw std::invalid_argument("frame size " + std::to_string(options.width) + "x" +
-                                    std::to_string(options.height) + " is outside " + std::to_string(kMinFrameSide) +
-                                    ".." + std::to_string(kMaxFrameSide) + " pixels per side");
+                                    std::to_string(options.height) + " is outside " +
+                                    std::to_string(kMinFrameSide) + ".." + std::to_string(kMaxFrameSide) +
+                                    " pixels per side");
     }
     impl_ = std::make_unique<Impl>(options.width, options.height);
 }
@@ -173,8 +186,8 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
     ImGuiLayer& ui = impl_->overlay;
     std::vector<std::string> header;
     if (options_.header) {
-        header = header_lines(header_fields(s, info), ui.font(), ui.font_size(), static_cast<float>(W) - 2 * kMargin,
-                              kMaxHeaderLines);
+        header = header_lines(header_fields(s, info), ui.font(), ui.font_size(),
+                              static_cast<float>(W) - 2 * kMargin, kMaxHeaderLines);
         // Never fewer lines than an earlier frame had: the box does not jump back and forth.
         header_lines_ = std::max(header_lines_, static_cast<int>(header.size()));
     }
@@ -200,13 +213,14 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
     const float by1 = static_cast<float>(box_.top + box_.height_px());
 
     for (std::size_t k = 0; k < header.size(); ++k) {
-        list.AddText(font, fs, ImVec2(kMargin, 4.0f + kHeaderLinePx * static_cast<float>(k)), kInk, header[k].c_str());
+        list.AddText(font, fs, ImVec2(kMargin, 4.0f + kHeaderLinePx * static_cast<float>(k)), kInk,
+                     header[k].c_str());
     }
 
     // Height axis of the box (shared by the profile plots): ticks on the left in units of sigma,
     // over every height drawn (below 0 and above ly where sinusoidal walls reach).
-    const std::vector<double> height_ticks =
-        axis_ticks(box_.y_min, box_.y_max, AxisScale::Linear, std::max(2, static_cast<int>((by1 - by0) / 50)));
+    const std::vector<double> height_ticks = axis_ticks(box_.y_min, box_.y_max, AxisScale::Linear,
+                                                        std::max(2, static_cast<int>((by1 - by0) / 50)));
     for (double t : height_ticks) {
         const float py = std::round(static_cast<float>(box_.pixel_row(t))) + 0.5f;
         list.AddLine(ImVec2(bx0 - 12, py), ImVec2(bx0 - 8, py), kInk);
@@ -246,7 +260,10 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
             }
             list.AddRect(ImVec2(cx0, cy0), ImVec2(cx1 + 1, cy1 + 1), kInk);
             for (double t : axis_ticks(scale_.lo, scale_.hi, AxisScale::Linear, 5)) {
-                const float py = std::round(cy1 - static_cast<float>((t - scale_.lo) / (scale_.hi - scale_.lo)) * (cy1 - cy0)) + 0.5f;
+                const float py =
+                    std::round(cy1 -
+                               static_cast<float>((t - scale_.lo) / (scale_.hi - scale_.lo)) * (cy1 - cy0)) +
+                    0.5f;
                 list.AddLine(ImVec2(cx1, py), ImVec2(cx1 + 4, py), kInk);
                 const std::string l = tick_label(t);
                 list.AddText(font, fs, ImVec2(cx1 + 6, std::round(py - 0.5f * fs)), kInk, l.c_str());
@@ -301,7 +318,8 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
                 PlotLayout pl;
                 // Room below each plot for its tick labels and x label, above the next for its title.
                 const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? fs + 8 : 0.0f));
-                pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (2 * fs + 12))};
+                pl.data = {std::round(x0), y0, x1,
+                           std::round(top + static_cast<float>(k + 1) * h - (2 * fs + 12))};
                 if (pl.data.y1 - pl.data.y0 > 20) draw_plot(list, font, fs, plots.others[k], pl);
             }
         }

@@ -1,7 +1,7 @@
 #pragma once
-// The renderer: one frame = header (one line, or more in a narrow frame), the box (walls by kind, disks coloured by a mode, optional
-// arrows and trails), a colour bar, and plots beside the box sharing its y axis. Draws into its own
-// framebuffer and reads the picture back into an Image.
+// The renderer: one frame = header (one line, or more in a narrow frame), the box (walls by kind, disks
+// coloured by a mode, optional arrows and trails), a colour bar, and plots beside the box sharing its y axis.
+// Draws into its own framebuffer and reads the picture back into an Image.
 //
 //   auto context = vg::render::create_osmesa_context();   // throws RenderUnavailable
 //   vg::render::activate(*context);
@@ -21,12 +21,12 @@
 namespace vg::render {
 
 struct SceneOptions {
-    int width = 1280, height = 720;   // frame size in pixels
+    int width = 1280, height = 720;  // frame size in pixels
     ColorMode color = ColorMode::Species;
-    ColorRange range;                 // fixed colour range (unset = from each frame's data)
-    bool arrows = false;              // velocity arrows
-    int trail = 0;                    // number of past frames joined into trails (0 = none)
-    bool header = true;               // header line with time, collisions, rate and parameters
+    ColorRange range;     // fixed colour range (unset = from each frame's data)
+    bool arrows = false;  // velocity arrows
+    int trail = 0;        // number of past frames joined into trails (0 = none)
+    bool header = true;   // header line with time, collisions, rate and parameters
     bool colour_bar = true;
 };
 
@@ -41,7 +41,7 @@ inline constexpr int kMinFrameSide = 64;
 inline constexpr int kMaxFrameSide = 8192;
 
 class Renderer {
-public:
+  public:
     // Requires a current GL context on which activate() succeeded. Throws std::invalid_argument for
     // a size outside [kMinFrameSide, kMaxFrameSide].
     explicit Renderer(const SceneOptions& options);
@@ -56,7 +56,7 @@ public:
     const ColorScale& colour_scale() const { return scale_; }
     const SceneOptions& options() const { return options_; }
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
     SceneOptions options_;
@@ -71,7 +71,8 @@ private:
 // in the picture and the layout is the same in every frame of a run. A frame too small for the
 // labels gets the box alone (BoxLayout::box_only), fitted inside it.
 // The header takes `header_lines` lines of text (it wraps in frames too narrow for one line).
-BoxLayout layout_box(const SceneOptions& options, const Snapshot& s, const PlotPanels& plots, int header_lines = 1);
+BoxLayout layout_box(const SceneOptions& options, const Snapshot& s, const PlotPanels& plots,
+                     int header_lines = 1);
 
 // Greedy line filling, as the header wraps its fields: the line (0, 1, ...) of each item of these
 // widths, `gap` apart on a line, so that no line is wider than `room`; an item wider than the room

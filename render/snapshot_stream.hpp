@@ -21,12 +21,15 @@ namespace vg::render {
 // Frame is what one tick carries: a Snapshot, or a Snapshot with the running observables.
 template <class Frame>
 class FrameStream {
-public:
+  public:
     // Fills frame number `frame` (0, 1, 2, ...); returns false when there is no such frame.
     using Producer = std::function<bool(std::uint64_t frame, Frame& out)>;
 
     FrameStream(Producer producer, std::size_t capacity, FullQueue policy = FullQueue::Block)
-        : policy_(policy), queue_(capacity, policy), producer_(std::move(producer)), thread_([this] { run(); }) {}
+        : policy_(policy),
+          queue_(capacity, policy),
+          producer_(std::move(producer)),
+          thread_([this] { run(); }) {}
 
     // Stops the producer after its current frame and joins it.
     ~FrameStream() {
@@ -53,7 +56,7 @@ public:
     std::uint64_t dropped() const { return queue_.dropped() - redelivered_; }
     std::uint64_t produced() const { return produced_; }
 
-private:
+  private:
     void run() {
         // A dropped frame is kept until the next one is made: if it was the last, it is delivered
         // after all, waiting for room.

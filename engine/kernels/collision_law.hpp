@@ -8,8 +8,8 @@
 namespace vg {
 
 struct PairState {
-    Vec2 v1, v2;        // translational velocities
-    double w1 = 0.0;    // angular velocities (about z)
+    Vec2 v1, v2;      // translational velocities
+    double w1 = 0.0;  // angular velocities (about z)
     double w2 = 0.0;
 };
 
@@ -17,13 +17,13 @@ struct PairParams {
     double m1 = 1.0, m2 = 1.0;
     double sigma1 = 1.0, sigma2 = 1.0;
     double inertia1 = 0.125, inertia2 = 0.125;  // I_i = q_i m_i sigma_i^2 / 4
-    double alpha = 1.0;     // normal restitution alpha_12 in [0, 1]
-    double alpha_t = -1.0;  // tangential restitution alpha'_12 in [-1, 1]; -1 = smooth
+    double alpha = 1.0;                         // normal restitution alpha_12 in [0, 1]
+    double alpha_t = -1.0;                      // tangential restitution alpha'_12 in [-1, 1]; -1 = smooth
 };
 
 struct CollisionOutcome {
     PairState post;
-    Vec2 impulse;            // Delta P = m1 (v1' - v1), eq. (A3)
+    Vec2 impulse;  // Delta P = m1 (v1' - v1), eq. (A3)
     double energy_loss = 0.0;
 };
 
@@ -72,8 +72,9 @@ inline CollisionOutcome collide_rough(const PairState& pre, Vec2 n, const PairPa
     out.impulse = dp;
     const double e_pre = 0.5 * (p.m1 * norm2(pre.v1) + p.m2 * norm2(pre.v2) + p.inertia1 * pre.w1 * pre.w1 +
                                 p.inertia2 * pre.w2 * pre.w2);
-    const double e_post = 0.5 * (p.m1 * norm2(out.post.v1) + p.m2 * norm2(out.post.v2) +
-                                 p.inertia1 * out.post.w1 * out.post.w1 + p.inertia2 * out.post.w2 * out.post.w2);
+    const double e_post =
+        0.5 * (p.m1 * norm2(out.post.v1) + p.m2 * norm2(out.post.v2) +
+               p.inertia1 * out.post.w1 * out.post.w1 + p.inertia2 * out.post.w2 * out.post.w2);
     out.energy_loss = e_pre - e_post;
     return out;
 }

@@ -14,7 +14,9 @@ inline Vec2 flight_position(Vec2 r, Vec2 v, double dt, double g) {
     return {r.x + v.x * dt, r.y + v.y * dt - 0.5 * g * dt * dt};
 }
 
-inline Vec2 flight_velocity(Vec2 v, double dt, double g) { return {v.x, v.y - g * dt}; }
+inline Vec2 flight_velocity(Vec2 v, double dt, double g) {
+    return {v.x, v.y - g * dt};
+}
 
 // Time until the height has risen by h >= 0, moving up at vy (first passage).
 inline double time_to_rise(double h, double vy, double g) {
@@ -27,7 +29,11 @@ inline double time_to_rise(double h, double vy, double g) {
 
 // Time until the height has dropped by h >= 0.
 inline double time_to_fall(double h, double vy, double g) {
-    if (h <= 0.0) return vy < 0.0 || (vy == 0.0 && g > 0.0) ? 0.0 : (g > 0.0 ? 2.0 * vy / g : kNever);  // at rest on it: 0, forever (the World stops on a stalled clock)
+    if (h <= 0.0)
+        return vy < 0.0 || (vy == 0.0 && g > 0.0)
+                   ? 0.0
+                   : (g > 0.0 ? 2.0 * vy / g
+                              : kNever);  // at rest on it: 0, forever (the World stops on a stalled clock)
     if (g == 0.0) return vy < 0.0 ? h / -vy : kNever;
     const double root = std::sqrt(vy * vy + 2.0 * g * h);
     return vy <= 0.0 ? 2.0 * h / (root - vy) : (vy + root) / g;  // both forms free of cancellation

@@ -22,12 +22,16 @@ inline double top_wall_time(double y, double vy, double y_contact, double g = 0.
 }
 
 // Specular, elastic reflection.
-inline Vec2 elastic_wall(Vec2 v) { return {v.x, -v.y}; }
+inline Vec2 elastic_wall(Vec2 v) {
+    return {v.x, -v.y};
+}
 
 // Sawtooth vibrating wall, paper III.A(2): the wall always moves into the gas at speed v0 when a
 // particle meets it, v_y' = 2 v_wall - v_y with v_wall = +v0 at the bottom and -v0 at the top;
 // v_x unchanged. The energy given, m/2 (v_y'^2 - v_y^2), equals v_wall * Delta p_y.
-inline Vec2 sawtooth_wall(Vec2 v, double wall_velocity) { return {v.x, 2.0 * wall_velocity - v.y}; }
+inline Vec2 sawtooth_wall(Vec2 v, double wall_velocity) {
+    return {v.x, 2.0 * wall_velocity - v.y};
+}
 
 // Thermal wall, paper III.A(1). The paper prints the outgoing density as
 // v/sqrt(T0) exp[-v^2/(2 sqrt(T0))], which is not normalised and has the wrong dimensions: we read

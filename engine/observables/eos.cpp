@@ -4,7 +4,9 @@
 
 namespace vg::obs {
 
-double henderson_chi(double eta) { return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta)); }
+double henderson_chi(double eta) {
+    return (1.0 - 7.0 * eta / 16.0) / ((1.0 - eta) * (1.0 - eta));
+}
 
 double pressure_eq7(double rho, double temperature, double alpha, double eta, double chi) {
     return rho * temperature * (1.0 + (1.0 + alpha) * eta * chi);
@@ -52,8 +54,8 @@ double pressure_eq4(const std::vector<SpeciesState>& s, const std::vector<double
         for (std::size_t j = 0; j < ns; ++j) {
             const double xi = s[i].rho / rho, xj = s[j].rho / rho;
             const double sij = 0.5 * (s[i].diameter + s[j].diameter);
-            ex += xi * xj * s[j].mass / (s[i].mass + s[j].mass) * (1.0 + alpha[i * ns + j]) * s[i].temperature *
-                  sij * sij / sig2 * contact_value(mode, s, i, j);
+            ex += xi * xj * s[j].mass / (s[i].mass + s[j].mass) * (1.0 + alpha[i * ns + j]) *
+                  s[i].temperature * sij * sij / sig2 * contact_value(mode, s, i, j);
         }
     }
     return pressure_ideal(s) + rho * eta * 2.0 * ex;

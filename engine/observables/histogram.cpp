@@ -54,7 +54,9 @@ double Histogram::center(std::size_t k) const {
     return scale_ == Scale::Log ? std::sqrt(edge(k) * edge(k + 1)) : 0.5 * (edge(k) + edge(k + 1));
 }
 
-double Histogram::width(std::size_t k) const { return edge(k + 1) - edge(k); }
+double Histogram::width(std::size_t k) const {
+    return edge(k + 1) - edge(k);
+}
 
 double Histogram::density(std::size_t k) const {
     return total_ > 0.0 ? counts_[k] / (total_ * width(k)) : 0.0;
@@ -90,8 +92,14 @@ double Moments::raw(int k) const {
     return s_[k - 1] / static_cast<double>(n_);
 }
 
-double Moments::mean() const { return raw(1); }
-double Moments::variance() const { return raw(2) - raw(1) * raw(1); }
-double Moments::kurtosis() const { return raw(4) / (raw(2) * raw(2)); }
+double Moments::mean() const {
+    return raw(1);
+}
+double Moments::variance() const {
+    return raw(2) - raw(1) * raw(1);
+}
+double Moments::kurtosis() const {
+    return raw(4) / (raw(2) * raw(2));
+}
 
 }  // namespace vg::obs

@@ -1,10 +1,10 @@
 #include "engine/observables/hydro_fit.hpp"
 
 #include <Eigen/Dense>
-#include <unsupported/Eigen/NonLinearOptimization>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unsupported/Eigen/NonLinearOptimization>
 
 namespace vg::obs {
 
@@ -16,8 +16,10 @@ double eq8_xi(double u, double xi_m) {
     double lo = 0.0, hi = xi_m, xi = u * xi_m;
     for (int it = 0; it < 200; ++it) {
         const double f = y_of(xi) - u;
-        if (f > 0.0) hi = xi;
-        else lo = xi;
+        if (f > 0.0)
+            hi = xi;
+        else
+            lo = xi;
         const double c = std::cosh(xi - 0.5 * xi_m);
         const double step = f / (2.0 * c * c / denom);
         double next = xi - step;

@@ -27,10 +27,10 @@ double eq8_xi(double y_over_l, double xi_m);
 
 struct Eq8Fit {
     double xi_m = 0.0;
-    double xi_m_error = 0.0;   // from the curvature of chi^2 (with the reduced chi^2 as variance)
+    double xi_m_error = 0.0;  // from the curvature of chi^2 (with the reduced chi^2 as variance)
     double t0 = 0.0;
     double t0_error = 0.0;
-    double rms_residual = 0.0; // sqrt(mean (T_fit - T)^2) over the fitted points
+    double rms_residual = 0.0;  // sqrt(mean (T_fit - T)^2) over the fitted points
     double max_abs_residual = 0.0;
     int points = 0;
     bool converged = false;

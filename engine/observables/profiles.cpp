@@ -81,7 +81,9 @@ void add_sums(ProfileSums& a, const ProfileSums& b) {
     a.wall_hits += b.wall_hits;
 }
 
-double ratio(double a, double b) { return b > 0.0 ? a / b : kNaN; }
+double ratio(double a, double b) {
+    return b > 0.0 ? a / b : kNaN;
+}
 
 // Temperatures of one group of particles from its sums.
 struct Temps {
@@ -287,7 +289,8 @@ std::vector<Scalar> compute_region(const ProfileConfig& cfg, const ProfileSums& 
 
 ProfileAccumulator::ProfileAccumulator(const ProfileConfig& config) : config_(config) {
     if (config_.bins < 1 || !(config_.lx > 0.0) || !(config_.ly > 0.0) || config_.species.empty()) {
-        throw std::invalid_argument("ProfileAccumulator: need bins >= 1, lx, ly > 0 and at least one species");
+        throw std::invalid_argument(
+            "ProfileAccumulator: need bins >= 1, lx, ly > 0 and at least one species");
     }
     ns_ = config_.species.size();
     if (config_.alpha.size() != ns_ * ns_) {
@@ -340,7 +343,8 @@ void ProfileAccumulator::sample(const Snapshot& snap) {
 
 // Spreads one momentum transfer over the slices crossed by the segment from height y_a to y_b
 // (any order; may leave [0, ly) when y is periodic, in which case it is wrapped).
-void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, double dpy, double dx, double dy) {
+void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, double dpy, double dx,
+                                         double dy) {
     const double cxx = dpx * dx, cyy = dpy * dy, cxy = dpx * dy;
     const double lo = std::min(y_a, y_b), hi = std::max(y_a, y_b);
     const double len = hi - lo;
@@ -457,8 +461,8 @@ std::vector<RegionValues> ProfileAccumulator::regions(double t) const {
 Scalar ProfileAccumulator::wall_pressure(int side, double t) const {
     const double sign = side == 0 ? 1.0 : -1.0;
     const ProfileSums sum = total(t);
-    Scalar out{side == 0 ? "P_wall_bottom" : "P_wall_top", sign * sum.wall_impulse[side] / (config_.lx * sum.duration),
-               kNaN};
+    Scalar out{side == 0 ? "P_wall_bottom" : "P_wall_top",
+               sign * sum.wall_impulse[side] / (config_.lx * sum.duration), kNaN};
     std::vector<double> v;
     for (const auto& b : closed_) v.push_back(sign * b.wall_impulse[side] / (config_.lx * b.duration));
     out.error = standard_error(v);

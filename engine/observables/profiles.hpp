@@ -34,19 +34,19 @@ namespace vg::obs {
 
 // One named column of a profile table: a value and its error (block averaging) per slice.
 struct Column {
-    std::string name;          // CSV header name: "rho", "T_1", "P_yy_measured", ...
+    std::string name;  // CSV header name: "rho", "T_1", "P_yy_measured", ...
     std::vector<double> value;
-    std::vector<double> error; // standard error of the mean from block averages (NaN if unknown)
+    std::vector<double> error;  // standard error of the mean from block averages (NaN if unknown)
 };
 
 // A complete profile table: slice centres and named columns (per species names end in "_<name>").
 struct Profiles {
-    std::vector<double> y;        // slice centres
-    double dy = 0.0;              // slice height
+    std::vector<double> y;  // slice centres
+    double dy = 0.0;        // slice height
     double lx = 0.0, ly = 0.0;
-    std::size_t samples = 0;      // sampling ticks averaged
-    double duration = 0.0;        // simulated averaging time tau
-    int blocks = 0;               // blocks used for the error bars
+    std::size_t samples = 0;  // sampling ticks averaged
+    double duration = 0.0;    // simulated averaging time tau
+    int blocks = 0;           // blocks used for the error bars
     std::vector<std::string> species_names;
     std::vector<Column> columns;
 
@@ -66,13 +66,13 @@ struct Scalar {
 // A pooled region [lo, hi] * ly (e.g. "mid_cell" 0.4-0.6): all particles in it pooled, per species.
 struct RegionDef {
     std::string name;
-    double lo = 0.4, hi = 0.6;    // in units of ly
+    double lo = 0.4, hi = 0.6;  // in units of ly
 };
 
 struct RegionValues {
     std::string name;
-    double lo = 0.0, hi = 0.0;    // units of ly
-    std::vector<Scalar> values;   // rho, T, Tx, Ty, Tr, A (+ _<species>), gamma* for 2 species
+    double lo = 0.0, hi = 0.0;   // units of ly
+    std::vector<Scalar> values;  // rho, T, Tx, Ty, Tr, A (+ _<species>), gamma* for 2 species
     const Scalar& at(std::string_view name) const;
 };
 
@@ -83,8 +83,8 @@ struct ProfileConfig {
     // there: a sinusoidal wall dips below 0 (rises above ly), and the part of a wall-contact segment
     // beyond the profile crosses no line of it.
     bool periodic_y = false;
-    std::vector<SpeciesInfo> species;   // from the Snapshot / resolved definition
-    std::vector<double> alpha;          // resolved ns x ns normal restitution (for the EOS columns)
+    std::vector<SpeciesInfo> species;  // from the Snapshot / resolved definition
+    std::vector<double> alpha;         // resolved ns x ns normal restitution (for the EOS columns)
     std::vector<RegionDef> regions{{"mid_cell", 0.4, 0.6}};
 };
 
@@ -96,7 +96,7 @@ struct ProfileSums {
     std::vector<double> n, mvx2, mvy2, mvxvy, iw2, vy;
     // Per slice: collisional + wall-contact stress sums (momentum x length, before / (A_b tau)).
     std::vector<double> coll_xx, coll_yy, coll_xy;
-    double wall_impulse[2] = {0.0, 0.0};   // momentum given by bottom / top walls (top < 0)
+    double wall_impulse[2] = {0.0, 0.0};  // momentum given by bottom / top walls (top < 0)
     double energy_injected = 0.0, energy_dissipated = 0.0;
     double energy_exchanged = 0.0;  // sum of |energy change| over wall hits (steady_state.hpp)
     std::uint64_t collisions = 0, wall_hits = 0;
@@ -110,7 +110,7 @@ std::string species_label(const std::vector<SpeciesInfo>& species, std::size_t s
 // Accumulates profiles. Feed it snapshots with sample() at fixed sim-time intervals and register it
 // as an EventObserver for the collisional and wall-contact stress; end_block() closes a block.
 class ProfileAccumulator : public EventObserver {
-public:
+  public:
     explicit ProfileAccumulator(const ProfileConfig& config);
 
     // Starts (or restarts) averaging at sim time t: forgets everything accumulated.
@@ -134,7 +134,7 @@ public:
     int bin_of(double y) const;
     std::size_t closed_blocks() const { return closed_.size(); }
 
-private:
+  private:
     void deposit_segment(double y_a, double y_b, double dpx, double dpy, double dx, double dy);
     ProfileSums total(double t) const;
 

@@ -50,7 +50,8 @@ PowerLawFit fit_power_law(const Histogram& h) {
 RestitutionAccumulator::RestitutionAccumulator(const RestitutionConfig& config)
     : config_(config),
       field_(TemperatureField::uniform(1, 1.0, 1, 1.0, 1.0, 1.0)),
-      alpha1d_(config.alpha1d_range.first, config.alpha1d_range.second, static_cast<std::size_t>(config.alpha1d_bins)),
+      alpha1d_(config.alpha1d_range.first, config.alpha1d_range.second,
+               static_cast<std::size_t>(config.alpha1d_bins)),
       tail_(config.tail_range.first, config.tail_range.second, static_cast<std::size_t>(config.tail_bins),
             Histogram::Scale::Log),
       beta_(config.beta_range.first, config.beta_range.second, static_cast<std::size_t>(config.beta_bins)) {

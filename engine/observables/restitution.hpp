@@ -49,7 +49,7 @@ struct RestitutionConfig {
 };
 
 class RestitutionAccumulator : public EventObserver {
-public:
+  public:
     explicit RestitutionAccumulator(const RestitutionConfig& config);
 
     void set_field(const TemperatureField& field) { field_ = field; }
@@ -66,7 +66,7 @@ public:
     PdfTable alpha1d_given_gx() const;  // one column per g_x window
     PdfTable beta() const;
 
-private:
+  private:
     RestitutionConfig config_;
     TemperatureField field_;
     Histogram alpha1d_, tail_, beta_;

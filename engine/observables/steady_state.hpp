@@ -19,9 +19,9 @@ namespace vg::obs {
 struct EnergyWindow {
     double t_end = 0.0;
     double mean_energy = 0.0;
-    double injected = 0.0;    // net, walls and driving
+    double injected = 0.0;  // net, walls and driving
     double dissipated = 0.0;
-    double exchanged = 0.0;   // gross, walls and driving (0 = not measured: |injected| is used)
+    double exchanged = 0.0;  // gross, walls and driving (0 = not measured: |injected| is used)
 };
 
 // (I - D) / max(X, |I|): the signed balance residual of the rule above; NaN when nothing was
@@ -29,7 +29,7 @@ struct EnergyWindow {
 double energy_balance(double injected, double dissipated, double exchanged);
 
 class SteadyStateDetector {
-public:
+  public:
     SteadyStateDetector(int windows, double tolerance) : windows_(windows), tolerance_(tolerance) {}
 
     // Adds a window; returns true when the state is steady after it.
@@ -40,7 +40,7 @@ public:
     double last_drift() const { return drift_; }
     double last_balance() const { return balance_; }
 
-private:
+  private:
     int windows_;
     double tolerance_;
     int run_ = 0;  // consecutive stationary windows

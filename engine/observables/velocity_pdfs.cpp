@@ -13,7 +13,8 @@ int TemperatureField::bin_of(double y) const {
     return std::clamp(static_cast<int>(std::floor(y / ly * bins)), 0, bins - 1);
 }
 
-TemperatureField TemperatureField::uniform(int bins, double ly, std::size_t species, double tx, double ty, double tr) {
+TemperatureField TemperatureField::uniform(int bins, double ly, std::size_t species, double tx, double ty,
+                                           double tr) {
     TemperatureField f;
     f.bins = bins;
     f.ly = ly;
@@ -45,7 +46,8 @@ TemperatureField temperature_field(const Profiles& p) {
 
 VelocityPdfAccumulator::VelocityPdfAccumulator(const VelocityPdfConfig& config)
     : config_(config), ns_(config.species.size()) {
-    if (ns_ == 0 || config_.bins < 2 || config_.cx_slices < 1 || config_.cy_slices < 1 || !(config_.range > 0.0)) {
+    if (ns_ == 0 || config_.bins < 2 || config_.cx_slices < 1 || config_.cy_slices < 1 ||
+        !(config_.range > 0.0)) {
         throw std::invalid_argument("VelocityPdfAccumulator: bad configuration");
     }
     field_ = TemperatureField::uniform(1, config_.ly, ns_, 1.0, 1.0, 1.0);
@@ -133,8 +135,8 @@ void VelocityPdfAccumulator::sample(const Snapshot& snap) {
     }
 }
 
-Moments VelocityPdfAccumulator::rescaled(std::vector<Moments> RawSums::*pick, std::size_t column, std::size_t s,
-                                         Component component) const {
+Moments VelocityPdfAccumulator::rescaled(std::vector<Moments> RawSums::*pick, std::size_t column,
+                                         std::size_t s, Component component) const {
     const std::vector<double>& temp = component == Component::X   ? field_.tx
                                       : component == Component::Y ? field_.ty
                                                                   : field_.tr;

@@ -50,12 +50,13 @@ struct TemperatureField {
     int bins = 1;
     double ly = 1.0;
     std::size_t species = 1;
-    std::vector<double> tx, ty, tr;   // per species and slice
-    std::vector<double> t_total;      // per slice, (Tx + Ty) / 2 of all particles
+    std::vector<double> tx, ty, tr;  // per species and slice
+    std::vector<double> t_total;     // per slice, (Tx + Ty) / 2 of all particles
 
     int bin_of(double y) const;
     // Uniform field (tests, or before anything is measured).
-    static TemperatureField uniform(int bins, double ly, std::size_t species, double tx, double ty, double tr);
+    static TemperatureField uniform(int bins, double ly, std::size_t species, double tx, double ty,
+                                    double tr);
 };
 
 // From the columns Tx_<s>, Ty_<s>, Tr_<s> and T of a profile table.
@@ -68,11 +69,11 @@ struct VelocityPdfConfig {
     int cx_slices = 5;
     int cy_slices = 5;
     int bins = 200;
-    double range = 6.0;                        // histograms over [-range, range]
+    double range = 6.0;  // histograms over [-range, range]
 };
 
 class VelocityPdfAccumulator {
-public:
+  public:
     explicit VelocityPdfAccumulator(const VelocityPdfConfig& config);
 
     void set_field(const TemperatureField& field) { field_ = field; }
@@ -85,7 +86,7 @@ public:
     PdfTable cy_slices() const;
     PdfTable omega() const;
 
-private:
+  private:
     // One table column's histogram of c.
     using Dist = Histogram;
     // The sums of every column on one field slicing (bins slices over ly): Moments of the raw
@@ -123,11 +124,11 @@ private:
     VelocityPdfConfig config_;
     TemperatureField field_;
     std::size_t ns_;
-    std::vector<Dist> cx_;            // per species, then all species at index ns
-    std::vector<Dist> omega_;         // per species, then all
-    std::vector<Dist> cx_slice_;      // (ns + 1) * slices
+    std::vector<Dist> cx_;        // per species, then all species at index ns
+    std::vector<Dist> omega_;     // per species, then all
+    std::vector<Dist> cx_slice_;  // (ns + 1) * slices
     std::vector<Dist> cy_slice_;
-    std::vector<RawSums> raw_;        // one per field slicing used since clear(), the current last
+    std::vector<RawSums> raw_;  // one per field slicing used since clear(), the current last
 };
 
 }  // namespace vg::obs

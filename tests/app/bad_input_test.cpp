@@ -45,19 +45,23 @@ std::string usage_error_of(std::vector<std::string> args) {
     return "";
 }
 
-std::string out_dir() { return vg::testing::scratch_dir().string(); }
+std::string out_dir() {
+    return vg::testing::scratch_dir().string();
+}
 
 TEST(BadInput, RandomInsertionBeyondItsJammingLimitIsBadInputNamingEta0) {
     const std::string out = out_dir();
-    const std::string msg = usage_error_of({"run", "assets/presets/default.toml", "--out", out, "--eta0", "0.6"});
+    const std::string msg =
+        usage_error_of({"run", "assets/presets/default.toml", "--out", out, "--eta0", "0.6"});
     EXPECT_NE(msg.find("eta0"), std::string::npos) << msg;
     EXPECT_NE(msg.find("lattice"), std::string::npos) << msg;  // says what to change
-    EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "run.json")) << "refused before any output";
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "run.json"))
+        << "refused before any output";
 }
 
 TEST(BadInput, LatticeThatDoesNotFitIsBadInputNamingEta0) {
-    const std::string msg = usage_error_of({"run", "assets/presets/default.toml", "--out", out_dir(), "--eta0", "0.88",
-                                            "--set", "initial.placement=lattice"});
+    const std::string msg = usage_error_of({"run", "assets/presets/default.toml", "--out", out_dir(),
+                                            "--eta0", "0.88", "--set", "initial.placement=lattice"});
     EXPECT_NE(msg.find("eta0"), std::string::npos) << msg;
 }
 
@@ -69,15 +73,17 @@ TEST(BadInput, BenchBeyondTheLatticeLimitIsBadInput) {
 }
 
 TEST(BadInput, BenchRefusesAnUnknownCase) {
-    EXPECT_NE(usage_error_of({"bench", "--case", "sheared", "--collisions", "10"}).find("--case"), std::string::npos);
+    EXPECT_NE(usage_error_of({"bench", "--case", "sheared", "--collisions", "10"}).find("--case"),
+              std::string::npos);
 }
 
 // Found by testing unusual input: `vibrogas bench --n 1` ran for ever (a lone disk never collides,
 // and the bench counts collisions), and so did a periodic bench at alpha < 1 timed long enough for
 // the gas to cool away (free cooling: at the rounding residue of the momentum the collisions die out).
 TEST(BadInput, BenchOfOneDiskIsBadInputNotAHang) {
-    auto result = std::async(std::launch::async,
-                             [] { return usage_error_of({"bench", "--n", "1", "--eta", "0.01", "--collisions", "10"}); });
+    auto result = std::async(std::launch::async, [] {
+        return usage_error_of({"bench", "--n", "1", "--eta", "0.01", "--collisions", "10"});
+    });
     if (result.wait_for(std::chrono::seconds(30)) == std::future_status::timeout) std::raise(SIGTERM);
     const std::string msg = result.get();
     EXPECT_NE(msg.find("--n must be at least 2"), std::string::npos) << msg;
@@ -86,8 +92,8 @@ TEST(BadInput, BenchOfOneDiskIsBadInputNotAHang) {
 TEST(BadInput, BenchOfACoolingGasStopsWithItsReasonNotAHang) {
     auto result = std::async(std::launch::async, []() -> std::string {
         try {
-            return "usage error: " +
-                   usage_error_of({"bench", "--n", "100", "--eta", "0.3", "--alpha", "0.5", "--collisions", "1000000"});
+            return "usage error: " + usage_error_of({"bench", "--n", "100", "--eta", "0.3", "--alpha", "0.5",
+                                                     "--collisions", "1000000"});
         } catch (const std::runtime_error& e) {  // main: exit status 1, the run failed
             return e.what();
         }
@@ -115,12 +121,15 @@ TEST(BadInput, MoreDisksThanTheMachineHasMemoryForAreRefusedBeforeAllocating) {
     EXPECT_NO_THROW(vg::app::make_world(d, 100000000));
 }
 
-TEST(BadInput, PhysicalMemoryIsKnownOnLinux) { EXPECT_GT(vg::app::physical_memory(), 100000000u); }
+TEST(BadInput, PhysicalMemoryIsKnownOnLinux) {
+    EXPECT_GT(vg::app::physical_memory(), 100000000u);
+}
 
 // Keeps a run short if it is not refused (the old code ran these; the test then fails, not hangs).
 std::vector<std::string> run_args(std::vector<std::string> extra) {
-    std::vector<std::string> a = {"run", "assets/presets/default.toml", "--out", out_dir(), "--set", "steady.max_time=20",
-                                  "--set", "average.time=5", "--set", "output.progress=none"};
+    std::vector<std::string> a = {"run",   "assets/presets/default.toml", "--out", out_dir(),
+                                  "--set", "steady.max_time=20",          "--set", "average.time=5",
+                                  "--set", "output.progress=none"};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
 }
@@ -163,8 +172,8 @@ TEST(BadInput, ElasticGasBetweenSawtoothWallsIsRefused) {
     EXPECT_NE(msg.find("no steady state"), std::string::npos) << msg;
     EXPECT_NE(msg.find("lower alpha"), std::string::npos) << msg;
     EXPECT_NE(msg.find("thermal"), std::string::npos) << msg;
-    EXPECT_EQ(usage_error_of(run_args({"--alpha", "1.0", "--set", "walls.kind=thermal", "--set", "average.time=1",
-                                       "--set", "steady.max_time=1"})),
+    EXPECT_EQ(usage_error_of(run_args({"--alpha", "1.0", "--set", "walls.kind=thermal", "--set",
+                                       "average.time=1", "--set", "steady.max_time=1"})),
               "");
 }
 
@@ -264,7 +273,8 @@ progress = "none"
 TEST(BadInput, BenchCountFlagsSayWhatToGive) {
     for (const char* flag : {"--n", "--collisions"}) {
         const std::string msg = usage_error_of({"bench", flag, "abc"});
-        EXPECT_NE(msg.find(std::string(flag) + ": must be a whole number >= 1, not 'abc'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find(std::string(flag) + ": must be a whole number >= 1, not 'abc'"), std::string::npos)
+            << msg;
     }
 }
 
@@ -301,15 +311,16 @@ TEST(BadInput, BadFlagsGiveOneLineAndExitTwoForEverySubcommand) {
         std::vector<std::string> args;
         std::string help;
     };
-    for (const Case& c : std::vector<Case>{{{"run", "assets/presets/default.toml", "--bogus"}, "vibrogas run --help"},
-                                           {{"run"}, "vibrogas run --help"},
-                                           {{"run", "assets/presets/default.toml", "--n", "0"}, "vibrogas run --help"},
-                                           {{"render", "assets/presets/default.toml", "--bogus"}, "vibrogas render --help"},
-                                           {{"render", "assets/presets/default.toml", "--fps"}, "vibrogas render --help"},
-                                           {{"bench", "--bogus"}, "vibrogas bench --help"},
-                                           {{"bench", "--collisions", "many"}, "vibrogas bench --help"},
-                                           {{"bench", "--n", "0"}, "vibrogas bench --help"},
-                                           {{}, "vibrogas --help"}}) {
+    for (const Case& c :
+         std::vector<Case>{{{"run", "assets/presets/default.toml", "--bogus"}, "vibrogas run --help"},
+                           {{"run"}, "vibrogas run --help"},
+                           {{"run", "assets/presets/default.toml", "--n", "0"}, "vibrogas run --help"},
+                           {{"render", "assets/presets/default.toml", "--bogus"}, "vibrogas render --help"},
+                           {{"render", "assets/presets/default.toml", "--fps"}, "vibrogas render --help"},
+                           {{"bench", "--bogus"}, "vibrogas bench --help"},
+                           {{"bench", "--collisions", "many"}, "vibrogas bench --help"},
+                           {{"bench", "--n", "0"}, "vibrogas bench --help"},
+                           {{}, "vibrogas --help"}}) {
         std::string label;
         for (const auto& a : c.args) label += a + " ";
         SCOPED_TRACE(label);

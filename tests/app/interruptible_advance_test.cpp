@@ -41,7 +41,8 @@ TEST(InterruptibleAdvance, AStopIsSeenWithinAboutOnePieceOfEvents) {
     EXPECT_FALSE(advance.to(w, 1e6));
     EXPECT_LT(w.time(), 1e6);
     EXPECT_GE(w.counters().events, kAt);
-    EXPECT_LT(w.counters().events, kAt + 2 * static_cast<std::uint64_t>(InterruptibleAdvance::kEventsPerPiece));
+    EXPECT_LT(w.counters().events,
+              kAt + 2 * static_cast<std::uint64_t>(InterruptibleAdvance::kEventsPerPiece));
 }
 
 TEST(InterruptibleAdvance, NextPieceHoldsTheTargetEventsButAtMostDoubles) {

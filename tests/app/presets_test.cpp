@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+#include <nlohmann/json.hpp>
 
 #include "app/run_file.hpp"
 #include "engine/world.hpp"
@@ -66,7 +66,8 @@ TEST(Presets, BuiltInDefaultsAreTheValuesOfDefaultToml) {
     const auto builtin = parameters(vg::app::parse_run_file("", kDefaultPreset, {}));
     for (const auto& [key, value] : builtin) {
         ASSERT_TRUE(preset.contains(key)) << key;
-        EXPECT_EQ(preset.at(key), value) << "built-in default of '" << key << "' differs from " << kDefaultPreset;
+        EXPECT_EQ(preset.at(key), value)
+            << "built-in default of '" << key << "' differs from " << kDefaultPreset;
     }
     EXPECT_EQ(preset.size(), builtin.size());
 }
@@ -80,6 +81,7 @@ TEST(Presets, DefaultTomlShowsEveryKey) {
         for (const char* side : {"walls.bottom.", "walls.top."})
             if (path.starts_with(side)) path = "walls." + path.substr(std::string(side).size());
         if (path == "initial.given_particles") continue;
-        EXPECT_TRUE(file.at_path(path).node() != nullptr) << kDefaultPreset << " does not show '" << path << "'";
+        EXPECT_TRUE(file.at_path(path).node() != nullptr)
+            << kDefaultPreset << " does not show '" << path << "'";
     }
 }

@@ -1,8 +1,8 @@
 // `vibrogas run` end to end on small systems: files, manifest, flags, interruption.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,7 +20,9 @@ using namespace vg::app;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) { return vg::testing::scratch_dir(name); }
+fs::path fresh_dir(const std::string& name) {
+    return vg::testing::scratch_dir(name);
+}
 
 std::string slurp(const fs::path& p) {
     std::ifstream in(p);
@@ -60,9 +62,10 @@ TEST(RunCommand, WritesEveryDocumentedFile) {
     const fs::path out = fresh_dir("run_files");
     const RunOutcome r = execute_run(small_run(), out.string(), nullptr, false);
     ASSERT_TRUE(r.complete);
-    for (const char* f : {"run.json", "profiles.csv", "summary.json", "distributions/cx.csv", "distributions/cx_slices.csv",
-                          "distributions/cy_slices.csv", "distributions/omega.csv", "distributions/alpha1d.csv",
-                          "distributions/alpha1d_tail.csv", "distributions/alpha1d_given_gx.csv", "distributions/beta.csv"}) {
+    for (const char* f :
+         {"run.json", "profiles.csv", "summary.json", "distributions/cx.csv", "distributions/cx_slices.csv",
+          "distributions/cy_slices.csv", "distributions/omega.csv", "distributions/alpha1d.csv",
+          "distributions/alpha1d_tail.csv", "distributions/alpha1d_given_gx.csv", "distributions/beta.csv"}) {
         EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
     }
     const auto manifest = nlohmann::json::parse(slurp(out / "run.json"));
@@ -95,8 +98,9 @@ TEST(RunCommand, WritesEveryDocumentedFile) {
     }
     EXPECT_TRUE(mid_cell_note);
     EXPECT_EQ(rows, 12);
-    for (const char* c : {"y,", ",rho,", ",eta,", ",T,", ",Tx,", ",Ty,", ",Tr,", ",A,", ",P_ideal,", ",P_eos,",
-                          ",P_yy_eos,", ",P_yy_measured,", ",rho_1,", ",T_1,", ",Tx_1,", ",P_yy_measured_err,"}) {
+    for (const char* c :
+         {"y,", ",rho,", ",eta,", ",T,", ",Tx,", ",Ty,", ",Tr,", ",A,", ",P_ideal,", ",P_eos,", ",P_yy_eos,",
+          ",P_yy_measured,", ",rho_1,", ",T_1,", ",Tx_1,", ",P_yy_measured_err,"}) {
         EXPECT_NE(header.find(c), std::string::npos) << c;
     }
     const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -122,7 +126,8 @@ fraction = 0.5
     const RunOutcome r = execute_run(run, out.string(), nullptr, false);
     ASSERT_TRUE(r.complete);
     const std::string header = slurp(out / "profiles.csv");
-    for (const char* c : {",gamma,", ",gamma_x,", ",gamma_y,", ",gamma_r,", ",P_eq11,", ",T_heavy,", ",Tr_light,"}) {
+    for (const char* c :
+         {",gamma,", ",gamma_x,", ",gamma_y,", ",gamma_r,", ",P_eq11,", ",T_heavy,", ",Tr_light,"}) {
         EXPECT_NE(header.find(c), std::string::npos) << c;
     }
     // Section IV.B: the heavier species is hotter, gamma = T_light / T_heavy < 1; rough disks rotate.
@@ -249,7 +254,8 @@ TEST(RunCommand, SigtermStopsTheRunAndWritesIncompleteAverages) {
     RunOutcome r;
     std::thread worker([&] { r = execute_run(run, out.string(), nullptr, false); });
     // run.json is written (status "running") once the signal handlers are installed.
-    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     std::raise(SIGTERM);
     worker.join();
@@ -271,7 +277,8 @@ TEST(RunCommand, SigtermTakesEffectWithinASecondWhenOneSampleIntervalIsLong) {
     run.average.sample_interval = 3e5;
     RunOutcome r;
     std::thread worker([&] { r = execute_run(run, out.string(), nullptr, false); });
-    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // equilibration takes about 30 ms
     const auto t0 = std::chrono::steady_clock::now();
     std::raise(SIGTERM);

@@ -196,7 +196,8 @@ TEST(RunFile, MalformedTomlNamesTheLine) {
 
 TEST(RunFile, EngineCheckErrorsNameTheParameter) {
     // Two species with counts and a 1x1 alpha matrix mismatch, caught before the engine.
-    const std::string e = error_of("[[species]]\ncount = 10\n[[species]]\ncount = 10\n[restitution]\nalpha = [[0.9]]\n");
+    const std::string e =
+        error_of("[[species]]\ncount = 10\n[[species]]\ncount = 10\n[restitution]\nalpha = [[0.9]]\n");
     EXPECT_TRUE(mentions(e, "restitution.alpha"));
     // A box too narrow for the cell list: refused by vg::check(), reported at the key's line.
     const std::string narrow = error_of("[box]\nlx = 2.0\nly = 100.0\n");
@@ -206,8 +207,8 @@ TEST(RunFile, EngineCheckErrorsNameTheParameter) {
 
 TEST(RunFile, SetOverridesUseDottedKeys) {
     const auto run = parse_run_file("[walls]\nkind = \"sawtooth\"\n[[species]]\nmass = 1.0\n", "t.toml",
-                                    {"walls.bottom.kind=thermal", "species[0].mass=2.5", "restitution.alpha=0.8",
-                                     "observables.gx=[1.0, 2.0]", "seed=42"});
+                                    {"walls.bottom.kind=thermal", "species[0].mass=2.5",
+                                     "restitution.alpha=0.8", "observables.gx=[1.0, 2.0]", "seed=42"});
     EXPECT_EQ(run.world.bottom.kind, vg::WallKind::Thermal);
     EXPECT_EQ(run.world.top.kind, vg::WallKind::Sawtooth);
     EXPECT_DOUBLE_EQ(run.world.species[0].mass, 2.5);
@@ -242,7 +243,9 @@ vg::app::LoadOptions for_run() {
     return o;
 }
 
-std::filesystem::path scratch(const std::string& name) { return vg::testing::scratch_dir(name); }
+std::filesystem::path scratch(const std::string& name) {
+    return vg::testing::scratch_dir(name);
+}
 
 std::vector<std::size_t> counts(const vg::WorldDef& w) {
     std::vector<std::size_t> c;
@@ -263,44 +266,53 @@ TEST(RunFile, ARunFileMustBeARegularFile) {
         EXPECT_TRUE(mentions(e.what(), dir.string()));
         EXPECT_TRUE(mentions(e.what(), "folder"));
     }
-    EXPECT_TRUE(mentions([&] {
-        try {
-            vg::app::load_run_file((dir / "missing.toml").string(), {});
-        } catch (const UsageError& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    }(), "no such run file"));
+    EXPECT_TRUE(mentions(
+        [&] {
+            try {
+                vg::app::load_run_file((dir / "missing.toml").string(), {});
+            } catch (const UsageError& e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        }(),
+        "no such run file"));
 }
 
 // Species names label CSV columns (T_<name>) and observables look species up by them: two species
 // may not share a name, whether given or the number an unnamed species is called by.
 TEST(RunFile, SpeciesNamesAreDistinctCsvSafeLabels) {
-    const std::string two_x = "[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x\"\nfraction = 0.5\n";
+    const std::string two_x =
+        "[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x\"\nfraction = 0.5\n";
     EXPECT_TRUE(mentions(error_of(two_x), "test.toml:5: key 'species[1].name'"));
     EXPECT_TRUE(mentions(error_of(two_x), "'x'"));
     // name = "2" and an unnamed species[1], which is called "2": the message points at the given name.
-    const std::string e = error_of("[[species]]\nname = \"2\"\nfraction = 0.5\n[[species]]\nfraction = 0.5\n");
+    const std::string e =
+        error_of("[[species]]\nname = \"2\"\nfraction = 0.5\n[[species]]\nfraction = 0.5\n");
     EXPECT_TRUE(mentions(e, "test.toml:2: key 'species[0].name'"));
     EXPECT_TRUE(mentions(e, "species[1]"));
     EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"a,b\"\n"), "comma"));
     EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"   \"\n"), "blank"));
     EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"all\"\n"), "P_all"));
     EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"a\\nb\"\n"), "control character"));
-    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x_err\"\nfraction = 0.5\n"),
-                         "error columns"));
-    EXPECT_TRUE(mentions(error_of("[[species]]\nname = \"x\"\n", {"species[0].name=all"}), "--set species[0].name"));
+    EXPECT_TRUE(mentions(
+        error_of(
+            "[[species]]\nname = \"x\"\nfraction = 0.5\n[[species]]\nname = \"x_err\"\nfraction = 0.5\n"),
+        "error columns"));
+    EXPECT_TRUE(
+        mentions(error_of("[[species]]\nname = \"x\"\n", {"species[0].name=all"}), "--set species[0].name"));
     // Unnamed species are called by their number, as in the outputs.
-    const auto run = parse_run_file("[[species]]\nfraction = 0.5\n[[species]]\nname = \"big\"\nfraction = 0.5\n", "t.toml", {});
+    const auto run = parse_run_file(
+        "[[species]]\nfraction = 0.5\n[[species]]\nname = \"big\"\nfraction = 0.5\n", "t.toml", {});
     EXPECT_EQ(run.world.species[0].name, "1");
     EXPECT_EQ(run.world.species[1].name, "big");
 }
 
 // TOML allows inf and nan; a time, window or range that is not finite never ends or makes NaN.
 TEST(RunFile, EveryNumberMustBeFinite) {
-    for (const char* set : {"average.time=inf", "steady.window_time=inf", "steady.max_time=inf", "steady.min_time=inf",
-                            "average.sample_interval=inf", "observables.pdf_range=inf", "observables.tail_range=[2.0, inf]",
-                            "restitution.alpha=nan", "box.eta0=nan", "walls.velocity=inf"}) {
+    for (const char* set :
+         {"average.time=inf", "steady.window_time=inf", "steady.max_time=inf", "steady.min_time=inf",
+          "average.sample_interval=inf", "observables.pdf_range=inf", "observables.tail_range=[2.0, inf]",
+          "restitution.alpha=nan", "box.eta0=nan", "walls.velocity=inf"}) {
         SCOPED_TRACE(set);
         const std::string e = error_of("", {set});
         EXPECT_TRUE(mentions(e, "finite"));
@@ -311,11 +323,13 @@ TEST(RunFile, EveryNumberMustBeFinite) {
 
 // --set: spaces around key and value are ignored; an index must be a number (strtol read "x" as 0).
 TEST(RunFile, SetOverridesTrimSpacesAndNeedNumericIndices) {
-    const auto run = parse_run_file("", "t.toml", {"box.eta0 = 0.03", " restitution.alpha=  0.8 ", "walls.kind = thermal"});
+    const auto run = parse_run_file("", "t.toml",
+                                    {"box.eta0 = 0.03", " restitution.alpha=  0.8 ", "walls.kind = thermal"});
     EXPECT_DOUBLE_EQ(run.world.eta0, 0.03);
     EXPECT_DOUBLE_EQ(run.world.alpha_all, 0.8);
     EXPECT_EQ(run.world.bottom.kind, vg::WallKind::Thermal);
-    for (const char* bad : {"species[x].mass=7", "species[].mass=7", "species[-1].mass=7", "species[1x].mass=7"}) {
+    for (const char* bad :
+         {"species[x].mass=7", "species[].mass=7", "species[-1].mass=7", "species[1x].mass=7"}) {
         SCOPED_TRACE(bad);
         const std::string e = error_of("[[species]]\nmass = 1.0\n", {bad});
         EXPECT_TRUE(mentions(e, "must be a number"));
@@ -375,23 +389,31 @@ TEST(RunFile, RunRefusesAGasWithASourceOfEnergyAndNoSink) {
     EXPECT_TRUE(mentions(e, "thermal"));
     EXPECT_EQ(error_of("[restitution]\nalpha = 1.0\n"), "") << "render may show a gas heating up";
     // Sources without a sink: one sinusoidal wall; white-noise driving; perfectly rough elastic disks.
-    EXPECT_NE(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n[walls.top]\nkind = \"sinusoidal\"\n"
-                         "amplitude = 0.1\nfrequency = 1.0\n",
-                         for_run()),
-              "");
-    EXPECT_NE(error_with("[restitution]\nalpha = [[1.0, 1.0], [1.0, 1.0]]\n[[species]]\nfraction = 0.5\n[[species]]\n"
-                         "fraction = 0.5\n",
-                         for_run()),
-              "");
-    EXPECT_NE(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"periodic\"\n[driving]\nkind = \"white_noise\"\n",
-                         for_run()),
-              "");
+    EXPECT_NE(
+        error_with(
+            "[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n[walls.top]\nkind = \"sinusoidal\"\n"
+            "amplitude = 0.1\nfrequency = 1.0\n",
+            for_run()),
+        "");
+    EXPECT_NE(
+        error_with(
+            "[restitution]\nalpha = [[1.0, 1.0], [1.0, 1.0]]\n[[species]]\nfraction = 0.5\n[[species]]\n"
+            "fraction = 0.5\n",
+            for_run()),
+        "");
+    EXPECT_NE(
+        error_with(
+            "[restitution]\nalpha = 1.0\n[walls]\nkind = \"periodic\"\n[driving]\nkind = \"white_noise\"\n",
+            for_run()),
+        "");
     EXPECT_NE(error_with("[restitution]\nalpha = 1.0\nalpha_t = 1.0\n", for_run()), "");
     EXPECT_TRUE(mentions(error_with("", for_run(), {"restitution.alpha=1"}), "--set restitution.alpha"));
     // A sink, or no source: accepted.
     EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\n[walls.top]\nkind = \"thermal\"\n", for_run()), "");
-    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\nalpha_t = 0.0\n", for_run()), "") << "rough disks dissipate";
-    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n", for_run()), "") << "conserved";
+    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\nalpha_t = 0.0\n", for_run()), "")
+        << "rough disks dissipate";
+    EXPECT_EQ(error_with("[restitution]\nalpha = 1.0\n[walls]\nkind = \"elastic\"\n", for_run()), "")
+        << "conserved";
     EXPECT_EQ(error_with("[restitution]\nalpha = 0.99\n", for_run()), "");
     EXPECT_EQ(error_with("", for_run()), "") << "the default gas (alpha = 0.9) has a steady state";
 }
@@ -400,7 +422,8 @@ TEST(RunFile, RunRefusesAGasWithASourceOfEnergyAndNoSink) {
 // 3/8). Refused with the sum and what to change, --n included (it rescales after reading); beside
 // counts, the fractions may be of n (adding up to what the counts leave) or shares of the rest (1).
 TEST(RunFile, FractionsThatDoNotAddUpAreRefusedWithTheirSum) {
-    const std::string two = "[particles]\nn = 200\n[[species]]\nfraction = 0.5\n[[species]]\nfraction = 0.3\n";
+    const std::string two =
+        "[particles]\nn = 200\n[[species]]\nfraction = 0.5\n[[species]]\nfraction = 0.3\n";
     const std::string e = error_of(two);
     EXPECT_TRUE(mentions(e, "test.toml:6: key 'species[1].fraction'"));
     EXPECT_TRUE(mentions(e, "add up to 0.8"));
@@ -418,8 +441,8 @@ TEST(RunFile, FractionsThatDoNotAddUpAreRefusedWithTheirSum) {
     // Beside a count: of n (0.25 + 0.25 of 200 beside 100), or shares of the 100 left (0.5 + 0.5).
     const std::string a100 = "[particles]\nn = 200\n[[species]]\ncount = 100\n";
     for (const char* f : {"0.25", "0.5"}) {
-        const auto run = parse_run_file(a100 + "[[species]]\nfraction = " + f + "\n[[species]]\nfraction = " + f + "\n",
-                                        "t.toml", {});
+        const auto run = parse_run_file(
+            a100 + "[[species]]\nfraction = " + f + "\n[[species]]\nfraction = " + f + "\n", "t.toml", {});
         EXPECT_EQ(counts(run.world), (std::vector<std::size_t>{100, 50, 50})) << f;
     }
     const std::string mixed = error_of(a100 + "[[species]]\nfraction = 0.3\n");

@@ -17,7 +17,9 @@
 
 namespace {
 
-double exponential(vg::Rng& rng) { return -std::log(rng.uniform_pos()); }
+double exponential(vg::Rng& rng) {
+    return -std::log(rng.uniform_pos());
+}
 
 // Random relative positions at 1-3 diameters and relative velocities, half of them approaching,
 // as the pair scan meets them.

@@ -13,7 +13,9 @@ struct Case {
     double m1, m2, alpha;
 };
 
-Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+Vec2 unit(double angle) {
+    return {std::cos(angle), std::sin(angle)};
+}
 
 }  // namespace
 
@@ -48,8 +50,8 @@ TEST_P(SmoothLaw, ConservesMomentumScalesNormalVelocityAndLosesClosedFormEnergy)
 }
 
 INSTANTIATE_TEST_SUITE_P(MassesAndRestitutions, SmoothLaw,
-                         ::testing::Values(Case{1, 1, 1.0}, Case{1, 1, 0.9}, Case{1, 3, 0.7}, Case{5, 0.2, 0.0},
-                                           Case{2.5, 1, 0.95}));
+                         ::testing::Values(Case{1, 1, 1.0}, Case{1, 1, 0.9}, Case{1, 3, 0.7},
+                                           Case{5, 0.2, 0.0}, Case{2.5, 1, 0.95}));
 
 class RoughLaw : public ::testing::TestWithParam<double> {};
 
@@ -67,8 +69,8 @@ TEST_P(RoughLaw, ConservesLinearAndAngularMomentumAboutAnyPoint) {
     EXPECT_NEAR(lin_post.y, lin_pre.y, 1e-14);
     for (const Vec2 origin : {Vec2{0, 0}, Vec2{5.0, -3.0}, Vec2{-10.0, 7.5}}) {
         auto l = [&](const vg::PairState& s) {
-            return p.m1 * vg::cross(r1 - origin, s.v1) + p.m2 * vg::cross(r2 - origin, s.v2) + p.inertia1 * s.w1 +
-                   p.inertia2 * s.w2;
+            return p.m1 * vg::cross(r1 - origin, s.v1) + p.m2 * vg::cross(r2 - origin, s.v2) +
+                   p.inertia1 * s.w1 + p.inertia2 * s.w2;
         };
         EXPECT_NEAR(l(out.post), l(pre), 1e-13) << "about origin " << origin.x << "," << origin.y;
     }
@@ -83,9 +85,11 @@ TEST_P(RoughLaw, ConservesLinearAndAngularMomentumAboutAnyPoint) {
     // Closed-form loss: mu/2 [(1 - alpha^2) g_n^2 + (1 - alpha_t^2) g_t^2 / (mu k_t)] with the
     // tangential effective inverse mass k_t of (A11).
     const double mu = p.m1 * p.m2 / (p.m1 + p.m2);
-    const double kt = 1 / p.m1 + 1 / p.m2 + p.sigma1 * p.sigma1 / (4 * p.inertia1) + p.sigma2 * p.sigma2 / (4 * p.inertia2);
+    const double kt =
+        1 / p.m1 + 1 / p.m2 + p.sigma1 * p.sigma1 / (4 * p.inertia1) + p.sigma2 * p.sigma2 / (4 * p.inertia2);
     const double gn = vg::dot(g, n), gt = vg::dot(g, t);
-    const double expected = 0.5 * mu * (1 - p.alpha * p.alpha) * gn * gn + 0.5 * (1 - alpha_t * alpha_t) * gt * gt / kt;
+    const double expected =
+        0.5 * mu * (1 - p.alpha * p.alpha) * gn * gn + 0.5 * (1 - alpha_t * alpha_t) * gt * gt / kt;
     EXPECT_NEAR(out.energy_loss, expected, 1e-13);
 }
 

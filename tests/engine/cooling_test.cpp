@@ -58,8 +58,8 @@ TEST(FreeCooling, SmoothDisksFollowHaffsLaw) {
         double t0, tr;
         temperatures(w, t0, tr);
         const double start = w.time();
-        const double inv_t0 = (1.0 - alpha * alpha) * rho * henderson_chi(eta) * std::sqrt(std::numbers::pi * t0) *
-                              (1.0 + 3.0 * a2 / 16.0) / 2.0;
+        const double inv_t0 = (1.0 - alpha * alpha) * rho * henderson_chi(eta) *
+                              std::sqrt(std::numbers::pi * t0) * (1.0 + 3.0 * a2 / 16.0) / 2.0;
         for (int m = 0; m < 3; ++m) {
             w.advance_to(start + fractions[m] / inv_t0);
             double t;

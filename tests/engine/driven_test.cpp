@@ -17,7 +17,8 @@ using vg::test::periodic_gas;
 // van Noije & Ernst, Granular Matter 1, 57 (1998), white-noise heating in d dimensions:
 // a2 = 16 (1 - a)(1 - 2 a^2) / (9 + 24 d - a (41 - 8 d) + 30 (1 - a) a^2).
 double sonine_a2_white_noise(double a, double d) {
-    return 16.0 * (1.0 - a) * (1.0 - 2.0 * a * a) / (9.0 + 24.0 * d - a * (41.0 - 8.0 * d) + 30.0 * (1.0 - a) * a * a);
+    return 16.0 * (1.0 - a) * (1.0 - 2.0 * a * a) /
+           (9.0 + 24.0 * d - a * (41.0 - 8.0 * d) + 30.0 * (1.0 - a) * a * a);
 }
 
 vg::WorldDef driven_gas(std::size_t n, double eta, double alpha, std::uint64_t seed) {
@@ -74,8 +75,8 @@ TEST_P(WhiteNoise, SteadyTemperatureBalancesInjectionAndDissipationWithSonineSha
     const double t_pred = std::pow(1.0 / ((1.0 - alpha * alpha) * rho * henderson_chi(eta) *
                                           std::sqrt(std::numbers::pi) * (1.0 + 3.0 * a2 / 16.0)),
                                    2.0 / 3.0);
-    std::printf("alpha %.2f: T / T_pred = %.4f, a2 = %.4f (Sonine %.4f), |P| = %.2e\n", alpha, m.temperature / t_pred,
-                m.a2, a2, vg::norm(w.momentum()));
+    std::printf("alpha %.2f: T / T_pred = %.4f, a2 = %.4f (Sonine %.4f), |P| = %.2e\n", alpha,
+                m.temperature / t_pred, m.a2, a2, vg::norm(w.momentum()));
     EXPECT_NEAR(m.temperature / t_pred, 1.0, GetParam().temperature_tolerance);
     EXPECT_EQ(m.a2 > 0.0, a2 > 0.0) << "measured a2 = " << m.a2 << ", Sonine " << a2;
     EXPECT_NEAR(m.a2, a2, 0.5 * std::abs(a2) + 0.01);
@@ -84,7 +85,8 @@ TEST_P(WhiteNoise, SteadyTemperatureBalancesInjectionAndDissipationWithSonineSha
 // alpha = 0.9: the balance holds within 3% (measured 0.4%). alpha = 0.5: the measured T is 5%
 // above Enskog + first Sonine theory, which neglects the velocity correlations a strongly
 // inelastic driven gas builds up; the check there is looser and the a2 sign is the point.
-INSTANTIATE_TEST_SUITE_P(Restitutions, WhiteNoise, ::testing::Values(NoiseCase{0.9, 0.03}, NoiseCase{0.5, 0.08}));
+INSTANTIATE_TEST_SUITE_P(Restitutions, WhiteNoise,
+                         ::testing::Values(NoiseCase{0.9, 0.03}, NoiseCase{0.5, 0.08}));
 
 TEST(WhiteNoise, HeavierSpeciesIsHotterInADrivenMixture) {
     // m1 = 3 m2, equal velocity-kick variance (default): the heavy disks receive 3x the power.

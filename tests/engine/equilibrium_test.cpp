@@ -52,7 +52,8 @@ TEST(ElasticEquilibrium, MillionCollisionsConserveEnergyAndMomentumAndRelaxToMax
     const double samples = 100.0 * 2000.0;
     const double kurtosis = (m4 / samples) / ((m2 / samples) * (m2 / samples));
     EXPECT_NEAR(kurtosis, 2.0, 0.02);
-    std::printf("relative energy drift %.3e, kurtosis %.4f\n", std::abs(w.kinetic_energy() / e0 - 1.0), kurtosis);
+    std::printf("relative energy drift %.3e, kurtosis %.4f\n", std::abs(w.kinetic_energy() / e0 - 1.0),
+                kurtosis);
 }
 
 class EnskogEquilibrium : public ::testing::TestWithParam<double> {};
@@ -74,7 +75,8 @@ TEST_P(EnskogEquilibrium, CollisionRateAndVirialPressureMatchHendersonChi) {
     // Enskog collision frequency per disk, omega = 2 n sigma chi sqrt(pi T / m); each collision
     // involves two disks, so the count rate is N omega / 2.
     const double omega_enskog = 2.0 * rho * chi * std::sqrt(std::numbers::pi * temperature);
-    const double omega = 2.0 * static_cast<double>(c1.collisions - c0.collisions) / (static_cast<double>(n) * dt);
+    const double omega =
+        2.0 * static_cast<double>(c1.collisions - c0.collisions) / (static_cast<double>(n) * dt);
     EXPECT_NEAR(omega / omega_enskog, 1.0, 0.02) << "eta = " << eta;
     // Virial pressure from the collision record: P A = N T + (1/2t) sum r_ij . dp_i, and the
     // hard-disk equation of state Z = P / (rho T) = 1 + 2 eta chi.

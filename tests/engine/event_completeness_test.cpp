@@ -406,8 +406,8 @@ TEST(EventCompleteness, SimultaneousContactsAndCrossingsInRows) {
             const double x = 0.25 * static_cast<double>(gen() % 64);
             bool free = true;
             for (std::size_t k = 0; k < given.position.size(); ++k)
-                free = free &&
-                       (given.position[k].y != y || std::abs(vg::min_image(x - given.position[k].x, 16.0)) >= 1.25);
+                free = free && (given.position[k].y != y ||
+                                std::abs(vg::min_image(x - given.position[k].x, 16.0)) >= 1.25);
             if (!free) continue;
             given.position.push_back({x, y});
             given.velocity.push_back({static_cast<double>(gen() % 3) - 1.0, 0.0});
@@ -427,8 +427,9 @@ TEST(EventCompleteness, SimultaneousContactsAndCrossingsOnALattice) {
         const vg::Vec2 r{0.25 * static_cast<double>(gen() % 64), 0.25 * static_cast<double>(gen() % 64)};
         bool free = true;
         for (const vg::Vec2& q : given.position)
-            free = free &&
-                   std::pow(vg::min_image(r.x - q.x, 16.0), 2) + std::pow(vg::min_image(r.y - q.y, 16.0), 2) >= 1.25 * 1.25;
+            free = free && std::pow(vg::min_image(r.x - q.x, 16.0), 2) +
+                                   std::pow(vg::min_image(r.y - q.y, 16.0), 2) >=
+                               1.25 * 1.25;
         if (!free) continue;
         given.position.push_back(r);
         given.velocity.push_back(dirs[gen() % 4]);
@@ -451,7 +452,8 @@ TEST(EventCompleteness, RandomDefinitions) {
     range.min_alpha = 0.7;
     range.impossible_values = false;
     int checked = 0, skipped = 0, contacts = 0;
-    for (std::uint64_t seed = 5000; checked < want && seed < 5000 + 20 * static_cast<std::uint64_t>(want); ++seed) {
+    for (std::uint64_t seed = 5000; checked < want && seed < 5000 + 20 * static_cast<std::uint64_t>(want);
+         ++seed) {
         vg::WorldDef def = vg::test::random_definition(seed, range);
         def.engine.validate_every = 0;  // the forecast is the stricter check here
         // Nothing feeds energy in: make the gas conservative. A freely cooling one reaches times
@@ -475,8 +477,9 @@ TEST(EventCompleteness, RandomDefinitions) {
             continue;
         }
         try {
-            const WindowResult r = expect_every_contact_on_time(def, "random definition " + std::to_string(seed),
-                                                                {.contacts = 400, .warmup = 200, .all_images = true, .may_run_dry = true});
+            const WindowResult r = expect_every_contact_on_time(
+                def, "random definition " + std::to_string(seed),
+                {.contacts = 400, .warmup = 200, .all_images = true, .may_run_dry = true});
             if (::testing::Test::HasFailure()) return;
             contacts += r.met;
             ++checked;

@@ -103,7 +103,8 @@ TEST(EventQueue, RunnerUpIsTheNextMinimumAndTrackingDoesNotChangeTheOrder) {
         key[top] = next;
         tracked.update(top, next);
         plain.update(top, next);
-        if (hint != vg::EventQueue::kNil && hint != top && (next > key[hint] || (next == key[hint] && top > hint))) {
+        if (hint != vg::EventQueue::kNil && hint != top &&
+            (next > key[hint] || (next == key[hint] && top > hint))) {
             ASSERT_EQ(tracked.top(), hint) << "step " << step;
             ++hinted;
         }

@@ -11,7 +11,7 @@ TEST(FreeFlight, RiseAndFallTimesSolveTheParabola) {
     // Launched up at 3 from rest height: rises 0.2 at t solving 0.2 = 3 t - g t^2 / 2 (first root).
     const double t = vg::time_to_rise(0.2, 3.0, g);
     EXPECT_NEAR(3.0 * t - 0.5 * g * t * t, 0.2, 1e-14);
-    EXPECT_LT(t, 3.0 / g);  // before the apex
+    EXPECT_LT(t, 3.0 / g);                                 // before the apex
     EXPECT_EQ(vg::time_to_rise(1.0, 3.0, g), vg::kNever);  // apex 9/(2g) = 0.46 < 1
     // Falls by 1 from upward speed 2: 1 = -2 t + g t^2 / 2.
     const double tf = vg::time_to_fall(1.0, 2.0, g);

@@ -14,8 +14,8 @@ namespace {
 
 // First time the gap side (y_p - y_w) - r changes sign from + to -, by dense sampling and
 // bisection: slow and simple, independent of the conservative advancement under test.
-double brute_force_contact(double t0, double y0, double vy, double g, double r, const vg::SineWall& w, double side,
-                           double t_end) {
+double brute_force_contact(double t0, double y0, double vy, double g, double r, const vg::SineWall& w,
+                           double side, double t_end) {
     auto gap = [&](double t) {
         const double dt = t - t0;
         return side * (y0 + vy * dt - 0.5 * g * dt * dt - w.y(t)) - r;
@@ -43,7 +43,8 @@ TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
     vg::Rng rng(91);
     int hits = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        const vg::SineWall w{0.0, 0.05 + 0.5 * rng.uniform(), 0.2 + 2.0 * rng.uniform(), 6.28 * rng.uniform()};
+        const vg::SineWall w{0.0, 0.05 + 0.5 * rng.uniform(), 0.2 + 2.0 * rng.uniform(),
+                             6.28 * rng.uniform()};
         const double g = trial % 2 ? 0.0 : 2.0 * rng.uniform();
         const double r = 0.5;
         const double t0 = 10.0 * rng.uniform();
@@ -55,7 +56,8 @@ TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
         const double brute = brute_force_contact(t0, y0, vy, g, r, w, 1.0, t_end);
         if (brute == vg::kNever) {
             // A root the sampling missed would be a grazing touch shorter than the sample step.
-            EXPECT_TRUE(exact == vg::kNever || exact > t_end - 1e-3) << "trial " << trial << ": exact " << exact;
+            EXPECT_TRUE(exact == vg::kNever || exact > t_end - 1e-3)
+                << "trial " << trial << ": exact " << exact;
             continue;
         }
         ++hits;
@@ -96,7 +98,8 @@ TEST(SineWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
     d.alpha_all = 0.9;
     d.seed = 92;
     // Peak wall speed 2 pi f A = 1, the sawtooth's v0.
-    d.bottom = d.top = vg::WallDef{vg::WallKind::Sinusoidal, 1.0, 1.0, false, 0.2, 1.0 / (2.0 * std::numbers::pi * 0.2), 0.0};
+    d.bottom = d.top = vg::WallDef{
+        vg::WallKind::Sinusoidal, 1.0, 1.0, false, 0.2, 1.0 / (2.0 * std::numbers::pi * 0.2), 0.0};
     d.top.phase = std::numbers::pi / 3;
     d.engine.validate_every = 5000;
     vg::World w(d);

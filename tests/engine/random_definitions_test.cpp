@@ -36,7 +36,8 @@ TEST(RandomDefinitions, AreRefusedByNameOrRunValidatedUntilTheEndOrAnInelasticCo
             w.validate();
             ++ran;
         } catch (const std::invalid_argument& e) {
-            EXPECT_NE(std::string(e.what()).find("eta0"), std::string::npos) << "case " << c << ": " << e.what();
+            EXPECT_NE(std::string(e.what()).find("eta0"), std::string::npos)
+                << "case " << c << ": " << e.what();
             ++refused;
         } catch (const vg::EngineError& e) {
             const std::string what = e.what();

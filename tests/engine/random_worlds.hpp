@@ -13,9 +13,9 @@ namespace vg::test {
 
 struct RandomRange {
     int max_species = 3;
-    int max_count = 300;              // disks per species
-    double min_alpha = 0.3;           // normal restitution drawn from [min_alpha, 1]
-    bool impossible_values = true;    // now and then a value check() must refuse
+    int max_count = 300;            // disks per species
+    double min_alpha = 0.3;         // normal restitution drawn from [min_alpha, 1]
+    bool impossible_values = true;  // now and then a value check() must refuse
     bool gravity = true;
     bool driving = true;
 };
@@ -25,7 +25,9 @@ struct Draw {
     bool wild = true;  // impossible values allowed
     double uniform(double a, double b) { return a + (b - a) * rng.uniform(); }
     double log_uniform(double a, double b) { return std::exp(uniform(std::log(a), std::log(b))); }
-    int integer(int a, int b) { return a + static_cast<int>(rng.next_u64() % static_cast<std::uint64_t>(b - a + 1)); }
+    int integer(int a, int b) {
+        return a + static_cast<int>(rng.next_u64() % static_cast<std::uint64_t>(b - a + 1));
+    }
     bool one_in(int k) { return integer(1, k) == 1; }
     // Now and then (1 in k) an impossible value, if allowed.
     bool bad(int k) { return wild && one_in(k); }
@@ -79,7 +81,8 @@ inline WorldDef random_definition(std::uint64_t seed, const RandomRange& range =
         w.driving.kind = Driving::WhiteNoise;
         w.driving.strength = d.log_uniform(0.001, 10);
         w.driving.kick_rate = d.log_uniform(0.01, 100);
-        w.driving.convention = d.one_in(2) ? NoiseConvention::EqualForce : NoiseConvention::EqualVelocityKicks;
+        w.driving.convention =
+            d.one_in(2) ? NoiseConvention::EqualForce : NoiseConvention::EqualVelocityKicks;
     }
     w.engine.validate_every = 50;
     if (d.one_in(6)) w.engine.cell_occupancy = d.log_uniform(0.01, 20);

@@ -46,6 +46,7 @@ TEST(VibratedGas, PinnedStateHashGuardsBitExactDeterminism) {
     vg::World w(paper_gas(7));
     w.advance_collisions(100000);
     const std::uint64_t h = w.state_hash();
-    if (std::getenv("VIBROGAS_PRINT_HASH")) std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
+    if (std::getenv("VIBROGAS_PRINT_HASH"))
+        std::printf("state hash: 0x%016llx\n", static_cast<unsigned long long>(h));
     EXPECT_EQ(h, 0x9c9df432620e12dfULL) << std::hex << "state hash is 0x" << h;
 }

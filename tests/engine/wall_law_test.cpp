@@ -9,7 +9,7 @@
 using vg::Vec2;
 
 TEST(SawtoothWall, ReflectsAboutTheWallVelocityAndKeepsVx) {
-    EXPECT_EQ(vg::sawtooth_wall({0.3, -0.5}, 1.0), (Vec2{0.3, 2.5}));    // bottom: v' = 2 v0 - v
+    EXPECT_EQ(vg::sawtooth_wall({0.3, -0.5}, 1.0), (Vec2{0.3, 2.5}));     // bottom: v' = 2 v0 - v
     EXPECT_EQ(vg::sawtooth_wall({-0.2, 0.7}, -1.0), (Vec2{-0.2, -2.7}));  // top: v' = -2 v0 - v
 }
 
@@ -27,7 +27,9 @@ TEST(SawtoothWall, InjectsWallVelocityTimesMomentumTransfer) {
     }
 }
 
-TEST(ElasticWall, IsSpecular) { EXPECT_EQ(vg::elastic_wall({0.3, -0.5}), (Vec2{0.3, 0.5})); }
+TEST(ElasticWall, IsSpecular) {
+    EXPECT_EQ(vg::elastic_wall({0.3, -0.5}), (Vec2{0.3, 0.5}));
+}
 
 TEST(WallTimes, ContactWhenTheCentreReachesOneRadius) {
     EXPECT_DOUBLE_EQ(vg::bottom_wall_time(2.5, -1.0, 0.5), 2.0);

@@ -108,7 +108,8 @@ TEST(ElasticGasObservables, FlatProfilesAndMeasuredPressureFollowsHendersonEos) 
     const double eta = std::numbers::pi / 4.0 * rho_bulk;
     const double henderson = pressure_eq7(rho_bulk, t_bulk, 1.0, eta, henderson_chi(eta));
     double pyy_mean = 0.0;
-    for (std::size_t b = 0; b < p.y.size(); ++b) pyy_mean += p.at("P_yy_measured").value[b] / static_cast<double>(p.y.size());
+    for (std::size_t b = 0; b < p.y.size(); ++b)
+        pyy_mean += p.at("P_yy_measured").value[b] / static_cast<double>(p.y.size());
     std::printf("elastic eta0=0.2: P_yy measured %.5f, Henderson %.5f (%.2f%%), walls %.5f %.5f\n", pyy_mean,
                 henderson, 100.0 * (pyy_mean / henderson - 1.0), m.wall[0].value, m.wall[1].value);
     EXPECT_NEAR(pyy_mean / henderson, 1.0, 0.02);
@@ -154,10 +155,11 @@ TEST(VibratedGasObservables, PaperSectionIIIProfilesPressureAndAlpha1dTail) {
         // Fig. 4(b): eq. (7) with Ty (Henderson chi) gives the yy pressure.
         eos = std::max(eos, std::abs(p.at("P_yy_eos").value[b] / p.at("P_yy_measured").value[b] - 1.0));
     }
-    std::printf("vibrated: P_yy flatness %.4f, walls %.4f %.4f vs %.5f, eq.(7) with Ty max dev %.4f, "
-                "tail exponent %.3f +- %.3f, P(alpha_1d > 1) = %.3f\n",
-                flat, m.wall[0].value / mean - 1.0, m.wall[1].value / mean - 1.0, mean, eos, m.tail.exponent,
-                m.tail.exponent_error, m.fraction_above_one);
+    std::printf(
+        "vibrated: P_yy flatness %.4f, walls %.4f %.4f vs %.5f, eq.(7) with Ty max dev %.4f, "
+        "tail exponent %.3f +- %.3f, P(alpha_1d > 1) = %.3f\n",
+        flat, m.wall[0].value / mean - 1.0, m.wall[1].value / mean - 1.0, mean, eos, m.tail.exponent,
+        m.tail.exponent_error, m.fraction_above_one);
     EXPECT_LT(flat, 0.02);
     EXPECT_NEAR(m.wall[0].value / mean, 1.0, 0.01);
     EXPECT_NEAR(m.wall[1].value / mean, 1.0, 0.01);
@@ -177,9 +179,10 @@ TEST(BinaryMixtureObservables, TableIMidCellTemperatureRatios) {
     const Measured m = measure(d, 200000, 20000.0, 3.0, 20);
     const RegionValues& mid = m.regions[0];
     const double g = mid.at("gamma").value, gx = mid.at("gamma_x").value, gy = mid.at("gamma_y").value;
-    std::printf("Table I (alpha_t = -1): gamma %.4f +- %.4f (paper 0.88), gamma_x %.4f +- %.4f (paper 0.92), "
-                "gamma_y %.4f\n",
-                g, mid.at("gamma").error, gx, mid.at("gamma_x").error, gy);
+    std::printf(
+        "Table I (alpha_t = -1): gamma %.4f +- %.4f (paper 0.88), gamma_x %.4f +- %.4f (paper 0.92), "
+        "gamma_y %.4f\n",
+        g, mid.at("gamma").error, gx, mid.at("gamma_x").error, gy);
     EXPECT_NEAR(g, 0.88, 0.03);
     EXPECT_NEAR(gx, 0.92, 0.03);
     EXPECT_GT(gx, g);
@@ -195,8 +198,8 @@ TEST(ElasticGasObservables, MeasuredPressureObeysHydrostaticBalanceUnderGravity)
     const Measured m = measure(d, 50000, 3000.0, 0.2, 10);
     const Profiles& p = m.profiles;
     const double weight = d.gravity * 200.0 / p.lx;
-    std::printf("gravity: P_bottom - P_top = %.5f, weight per length %.5f\n", m.wall[0].value - m.wall[1].value,
-                weight);
+    std::printf("gravity: P_bottom - P_top = %.5f, weight per length %.5f\n",
+                m.wall[0].value - m.wall[1].value, weight);
     EXPECT_NEAR((m.wall[0].value - m.wall[1].value) / weight, 1.0, 0.02);
     // Slice by slice: P_yy(b) - P_yy(b+1) = m g * (mass per length between the slice centres),
     // the latter from the density profile (trapezoid rule), within 1.5% of the weight per length.

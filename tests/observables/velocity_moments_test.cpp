@@ -123,9 +123,13 @@ Expected direct(const VelocityPdfConfig& cfg, const std::vector<Disk>& disks, co
     return {n, c2 / n, (c4 / n) / ((c2 / n) * (c2 / n))};
 }
 
-bool bulk(const Disk& d) { return d.y >= 0.2 * kLy && d.y < 0.8 * kLy; }
+bool bulk(const Disk& d) {
+    return d.y >= 0.2 * kLy && d.y < 0.8 * kLy;
+}
 // Folded slice 0 of 5: y' = min(y, L - y) < 0.1 L.
-bool bottom(const Disk& d) { return std::min(d.y, kLy - d.y) < 0.1 * kLy; }
+bool bottom(const Disk& d) {
+    return std::min(d.y, kLy - d.y) < 0.1 * kLy;
+}
 
 void expect_moments(const PdfTable& t, const std::string& column, const Expected& e) {
     SCOPED_TRACE(t.name + " " + column);
@@ -229,8 +233,7 @@ TEST(VelocityMoments, SurviveAChangeOfFieldSlicing) {
     for (const Snapshot& s : draw(cfg, flat, 5, 2000, 32, disks)) acc.sample(s);
     const PdfTable cx = acc.cx();
     expect_moments(cx, "P_all", direct(cfg, disks, flat, 'x', bulk));
-    expect_moments(acc.cy_slices(), "P_b_y0.400-0.500",
-                   direct(cfg, disks, flat, 'y', [](const Disk& d) {
+    expect_moments(acc.cy_slices(), "P_b_y0.400-0.500", direct(cfg, disks, flat, 'y', [](const Disk& d) {
                        return d.s == 1 && std::min(d.y, kLy - d.y) >= 0.4 * kLy;
                    }));
 }

@@ -96,10 +96,15 @@ TEST(ColorMode, SpeciesUsesThePaletteAndNamesCategories) {
 TEST(Colormap, CategoriesBeyondTenHaveColoursOfTheirOwn) {
     const Colormap& tab10 = colormap(ColormapId::Tab10);
     EXPECT_EQ(tab10.category(0), (Rgba8{31, 119, 180, 255}));  // the first ten are tab10's
-    auto distance = [](Rgba8 a, Rgba8 b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); };
+    auto distance = [](Rgba8 a, Rgba8 b) {
+        return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b);
+    };
     for (std::size_t i = 0; i < 64; ++i) {
         for (std::size_t j = 0; j < i; ++j) {
-            EXPECT_GE(distance(tab10.category(i), tab10.category(j)), i < 20 ? 60 : i < 30 ? 40 : 1) << i << " vs " << j;
+            EXPECT_GE(distance(tab10.category(i), tab10.category(j)), i < 20   ? 60
+                                                                      : i < 30 ? 40
+                                                                               : 1)
+                << i << " vs " << j;
         }
     }
     Snapshot s = two_slabs();

@@ -1,6 +1,7 @@
 #pragma once
 // The fixture of renderer tests that draw: an activated OSMesa context, or the test skipped with
-// the reason none could be made (failed where the renderer is required) (apart from render_fixture.hpp, which the benchmarks include too).
+// the reason none could be made (failed where the renderer is required) (apart from render_fixture.hpp, which
+// the benchmarks include too).
 
 #include <gtest/gtest.h>
 
@@ -20,7 +21,7 @@ inline bool render_required() {
 }
 
 class ContextTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         context_ = try_context(why_);
         if (!context_ && render_required()) FAIL() << why_ << " (VIBROGAS_REQUIRE_RENDER=1)";

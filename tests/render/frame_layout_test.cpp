@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "render/scene.hpp"
 #include "context_test.hpp"
+#include "render/scene.hpp"
 
 namespace vg::render {
 namespace {
@@ -19,13 +19,17 @@ constexpr int kMarginPx = 8;  // scene.cpp's margin at the frame's right edge
 
 // Text and frame lines are drawn in one ink colour, (40, 40, 40); anti-aliased text is darker
 // than the light backgrounds, whatever its exact shade.
-bool inky(const std::uint8_t* p) { return p[0] < 160 && p[1] < 160 && p[2] < 160; }
+bool inky(const std::uint8_t* p) {
+    return p[0] < 160 && p[1] < 160 && p[2] < 160;
+}
 // A panel's frame: the ink itself, not a blend of crossing series lines.
 bool is_ink(const std::uint8_t* p) {
     return std::abs(p[0] - 40) <= 4 && std::abs(p[1] - 40) <= 4 && std::abs(p[2] - 40) <= 4;
 }
 // Grid lines are light grey, (225, 225, 225), blended over the white panel where they straddle rows.
-bool is_grid(const std::uint8_t* p) { return p[0] == p[1] && p[1] == p[2] && p[0] >= 200 && p[0] < 250; }
+bool is_grid(const std::uint8_t* p) {
+    return p[0] == p[1] && p[1] == p[2] && p[0] >= 200 && p[0] < 250;
+}
 
 FrameInfo busy_info() {
     FrameInfo info;
@@ -42,7 +46,8 @@ SceneOptions sized(int width, int height) {
 }
 
 // One profile panel with a single series of these points (x in [0, 1]).
-PlotPanels one_profile(std::vector<double> x, std::vector<double> y, bool line = true, std::uint32_t colour = 0) {
+PlotPanels one_profile(std::vector<double> x, std::vector<double> y, bool line = true,
+                       std::uint32_t colour = 0) {
     PlotPanels p;
     Series s{"", std::move(x), std::move(y), colour, line, false, false};
     p.profiles.push_back({"", {"x", AxisScale::Linear, 0.0, 1.0}, {"y", AxisScale::Linear, {}, {}}, {s}});
@@ -63,7 +68,8 @@ TEST_F(FrameLayout, HeaderWrapsInsideNarrowFramesAndStaysOneLineAt1280) {
         const int header_bottom = static_cast<int>(box.top - box.wall_px) - kMarginPx;
         int ink_rows = 0, last_ink_row = -1;
         for (int y = 0; y < header_bottom; ++y) {
-            for (int x = w - kMarginPx; x < w; ++x) EXPECT_FALSE(inky(image.at(x, y))) << "text in the margin at " << x << ", " << y;
+            for (int x = w - kMarginPx; x < w; ++x)
+                EXPECT_FALSE(inky(image.at(x, y))) << "text in the margin at " << x << ", " << y;
             bool any = false;
             for (int x = 0; x < w && !any; ++x) any = inky(image.at(x, y));
             if (any) ++ink_rows, last_ink_row = y;
@@ -177,7 +183,8 @@ TEST_F(FrameLayout, ProfileGridLinesContinueTheBoxHeightTicks) {
         int x1 = w - 1;
         while (x1 > 0 && !inky(image.at(x1, mid))) --x1;
         const int column = x1 - 10;
-        for (int y = static_cast<int>(box.top) + 2; y < static_cast<int>(box.top + box.height_px()) - 1; ++y) {
+        for (int y = static_cast<int>(box.top) + 2; y < static_cast<int>(box.top + box.height_px()) - 1;
+             ++y) {
             if (is_grid(image.at(column, y))) grid.push_back(y);
         }
         ASSERT_GE(ticks.size(), 3u);

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "context_test.hpp"
 #include "engine/world.hpp"
 #include "render/scene.hpp"
-#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -22,8 +22,12 @@ bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
     return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
 }
 
-int column(const BoxLayout& box, double x) { return static_cast<int>(std::floor(box.pixel_x(x))); }
-int row(const BoxLayout& box, double y) { return static_cast<int>(std::floor(box.pixel_row(y))); }
+int column(const BoxLayout& box, double x) {
+    return static_cast<int>(std::floor(box.pixel_x(x)));
+}
+int row(const BoxLayout& box, double y) {
+    return static_cast<int>(std::floor(box.pixel_row(y)));
+}
 
 // Disks of one species (diameter `diameter`) at rest at `positions` in a 20 x 10 box, walls `kind`.
 Snapshot box_with(WallKind kind, std::vector<Vec2> positions, double diameter) {
@@ -86,7 +90,8 @@ TEST_F(Geometry, DiskInACornerOfAYPeriodicBoxShowsInAllFourCorners) {
     // 0.8 units inside each corner: 1.7 from the nearest image's centre, inside its radius 2.
     for (double x : {0.8, 19.2}) {
         for (double y : {0.8, 9.2}) {
-            EXPECT_TRUE(is_colour(image.at(column(box, x), row(box, y)), kSpeciesA)) << "corner " << x << ", " << y;
+            EXPECT_TRUE(is_colour(image.at(column(box, x), row(box, y)), kSpeciesA))
+                << "corner " << x << ", " << y;
         }
     }
 }
@@ -176,7 +181,8 @@ TEST_F(Geometry, TrailAcrossYInAPeriodicBoxIsNotALineThroughTheBox) {
     // Disk 1's trail is drawn (the check sees trails) ...
     EXPECT_LT(darkest_near(image, column(box, 15.0), row(box, 5.0)), 200);
     // ... and none runs through the middle of the box at disk 0's column: background there.
-    for (double y : {2.0, 5.0, 8.0}) EXPECT_GT(darkest_near(image, column(box, 5.0), row(box, y)), 230) << "y = " << y;
+    for (double y : {2.0, 5.0, 8.0})
+        EXPECT_GT(darkest_near(image, column(box, 5.0), row(box, y)), 230) << "y = " << y;
 }
 
 // A 99 x 99 box (the default preset) between sinusoidal walls of amplitude 10.

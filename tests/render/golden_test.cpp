@@ -14,9 +14,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "context_test.hpp"
 #include "render/png_io.hpp"
 #include "render/scene.hpp"
-#include "context_test.hpp"
 
 namespace vg::render {
 namespace {
@@ -30,7 +30,7 @@ bool regenerating() {
 }
 
 class Golden : public testing::ContextTest {
-protected:
+  protected:
     void check(const std::string& name, const SceneOptions& options, const PlotPanels& panels = {}) {
         Renderer renderer(options);
         Image image;
@@ -61,7 +61,8 @@ protected:
         for (int y = 0; y < image.height; ++y) {
             for (int x = 0; x < image.width; ++x) {
                 int d = 0;
-                for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(int{image.at(x, y)[c]} - int{expected.at(x, y)[c]}));
+                for (int c = 0; c < 4; ++c)
+                    d = std::max(d, std::abs(int{image.at(x, y)[c]} - int{expected.at(x, y)[c]}));
                 worst = std::max(worst, d);
                 std::uint8_t* out = diff.at(x, y);
                 const bool over = d > kChannelTolerance;
@@ -79,8 +80,8 @@ protected:
             write_png(out + ".actual.png", image);
             write_png(out + ".diff.png", diff);
             ADD_FAILURE() << name << ": " << bad << " pixels (" << 100 * fraction << "%) differ by more than "
-                          << kChannelTolerance << " (worst " << worst << "); see " << out << ".actual.png and "
-                          << out << ".diff.png. Renderer: " << gl_version_string();
+                          << kChannelTolerance << " (worst " << worst << "); see " << out
+                          << ".actual.png and " << out << ".diff.png. Renderer: " << gl_version_string();
         }
     }
 
@@ -106,7 +107,7 @@ protected:
 
 // The same drawing code behind the EGL surfaceless context must match the same goldens.
 class GoldenEgl : public Golden {
-protected:
+  protected:
     void SetUp() override {
         context_ = testing::try_context(why_, GlBackend::EglSurfaceless);
         if (!context_) GTEST_SKIP() << why_;
@@ -114,10 +115,18 @@ protected:
     }
 };
 
-TEST_F(Golden, SpeciesColours) { check("species", options(ColorMode::Species)); }
-TEST_F(Golden, TemperatureRelativeToLocalMean) { check("temperature", options(ColorMode::Temperature)); }
-TEST_F(Golden, Speed) { check("speed", options(ColorMode::Speed)); }
-TEST_F(Golden, HorizontalVelocity) { check("vx", options(ColorMode::Vx)); }
+TEST_F(Golden, SpeciesColours) {
+    check("species", options(ColorMode::Species));
+}
+TEST_F(Golden, TemperatureRelativeToLocalMean) {
+    check("temperature", options(ColorMode::Temperature));
+}
+TEST_F(Golden, Speed) {
+    check("speed", options(ColorMode::Speed));
+}
+TEST_F(Golden, HorizontalVelocity) {
+    check("vx", options(ColorMode::Vx));
+}
 TEST_F(Golden, SpinWithArrows) {
     SceneOptions o = options(ColorMode::Spin);
     o.arrows = true;
@@ -135,7 +144,8 @@ TEST_F(Golden, TrailsAndElasticWalls) {
     for (int k = 0; k < 4; ++k) {
         for (std::size_t i = 0; i < s.size(); ++i) {
             s.position[i].x = std::fmod(s.position[i].x + 0.5 + 0.1 * s.velocity[i].x + s.lx, s.lx);
-            s.position[i].y += 0.1 * s.velocity[i].y * (s.position[i].y > 2 && s.position[i].y < s.ly - 2 ? 1 : 0);
+            s.position[i].y +=
+                0.1 * s.velocity[i].y * (s.position[i].y > 2 && s.position[i].y < s.ly - 2 ? 1 : 0);
         }
         renderer.render(s, {}, {}, image);
     }
@@ -145,18 +155,24 @@ TEST_F(Golden, TrailsAndElasticWalls) {
 TEST_F(Golden, SinusoidalWallsDrawnWhereTheyAre) {
     Snapshot s = testing::fixed_state();
     s.bottom = s.top = WallKind::Sinusoidal;
-    s.wall_y[0] = -0.4;         // bottom wall below its rest position
-    s.wall_y[1] = s.ly + 0.3;   // top wall above it
+    s.wall_y[0] = -0.4;        // bottom wall below its rest position
+    s.wall_y[1] = s.ly + 0.3;  // top wall above it
     Renderer renderer(options(ColorMode::Species));
     Image image;
     renderer.render(s, {}, {}, image);
     compare("walls_sinusoidal", image);
 }
 
-TEST_F(Golden, PlotsPanel) { check_plots("plots"); }
+TEST_F(Golden, PlotsPanel) {
+    check_plots("plots");
+}
 
-TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) { check("species", options(ColorMode::Species)); }
-TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) { check_plots("plots"); }
+TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) {
+    check("species", options(ColorMode::Species));
+}
+TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) {
+    check_plots("plots");
+}
 
 }  // namespace
 }  // namespace vg::render

@@ -47,11 +47,14 @@ Image frame(int w, int h, int k) {
 // Each file in a folder of its own: ctest runs these tests in parallel processes, and the
 // no-temporaries checks must not see another test's file in progress.
 std::string out_dir(const std::string& name) {
-    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + fs::path(name).stem().string();
+    const std::string dir =
+        std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + fs::path(name).stem().string();
     fs::create_directories(dir);
     return dir;
 }
-std::string out_path(const std::string& name) { return out_dir(name) + "/" + name; }
+std::string out_path(const std::string& name) {
+    return out_dir(name) + "/" + name;
+}
 
 bool no_temporaries(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir)) {
@@ -111,8 +114,11 @@ std::vector<std::vector<std::uint8_t>> decoded_yuv(const std::string& path) {
         while (avcodec_receive_frame(codec, f) == 0) {
             std::vector<std::uint8_t> planes;
             for (int k = 0; k < 3; ++k) {
-                const int w = k == 0 ? f->width : (f->width + 1) / 2, h = k == 0 ? f->height : (f->height + 1) / 2;
-                for (int y = 0; y < h; ++y) planes.insert(planes.end(), f->data[k] + y * f->linesize[k], f->data[k] + y * f->linesize[k] + w);
+                const int w = k == 0 ? f->width : (f->width + 1) / 2,
+                          h = k == 0 ? f->height : (f->height + 1) / 2;
+                for (int y = 0; y < h; ++y)
+                    planes.insert(planes.end(), f->data[k] + y * f->linesize[k],
+                                  f->data[k] + y * f->linesize[k] + w);
             }
             frames.push_back(std::move(planes));
         }
@@ -172,7 +178,8 @@ TEST(MovieSink, QualityZeroIsLosslessAndUnsetIsTheDefault) {
 // libvpx encode 8192x8192 anyway (x264 warns), into a stream beyond every level.
 TEST(MovieSink, SizesBeyondTheCodecsHighestLevelAreRefused) {
     MovieOptions o = options(8192, 8192);
-    EXPECT_NE(check_movie_options(o).find("at most 139264 macroblocks"), std::string::npos) << check_movie_options(o);
+    EXPECT_NE(check_movie_options(o).find("at most 139264 macroblocks"), std::string::npos)
+        << check_movie_options(o);
     EXPECT_NE(check_movie_options(o).find("8192x8192 has 262144"), std::string::npos);
     EXPECT_THROW(MovieSink(out_path("huge.mp4"), o), std::invalid_argument);
     o.height = 4368;  // 273 rows of macroblocks
@@ -185,7 +192,8 @@ TEST(MovieSink, SizesBeyondTheCodecsHighestLevelAreRefused) {
     o.format = MovieFormat::WebmVp9;
     EXPECT_EQ(check_movie_options(o), "");
     o.width = o.height = 8192;
-    EXPECT_NE(check_movie_options(o).find("at most 35651584 pixels"), std::string::npos) << check_movie_options(o);
+    EXPECT_NE(check_movie_options(o).find("at most 35651584 pixels"), std::string::npos)
+        << check_movie_options(o);
     o.format = MovieFormat::Gif;  // 65535 a side
     EXPECT_EQ(check_movie_options(o), "");
 }

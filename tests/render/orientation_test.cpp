@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "render/scene.hpp"
 #include "context_test.hpp"
+#include "render/scene.hpp"
 
 namespace vg::render {
 namespace {
@@ -45,7 +45,6 @@ BoxLayout render_box_only(const Snapshot& s, Image& image) {
 class Orientation : public testing::ContextTest {};
 
 TEST_F(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
-
     // Species a low left, species b high right.
     const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}, SpeciesInfo{"b", 1, 2.0, 0.5}},
                                      {{5.0, 2.5}, {15.0, 7.5}}, {0, 1});
@@ -70,8 +69,8 @@ TEST_F(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
     // Scale: the run of disk a's colour through its centre row is its diameter, 4 s pixels (+-2:
     // the dark rim and the anti-aliased edge).
     int run = 0;
-    for (int x = 0; x < image.width; ++x) run += (std::abs(image.at(x, ay)[2] - a.b) <= 60 &&
-                                                  std::abs(image.at(x, ay)[0] - a.r) <= 60) ? 1 : 0;
+    for (int x = 0; x < image.width; ++x)
+        run += (std::abs(image.at(x, ay)[2] - a.b) <= 60 && std::abs(image.at(x, ay)[0] - a.r) <= 60) ? 1 : 0;
     EXPECT_NEAR(run, 4.0 * box.scale, 3.0);
     // Just outside the rim, 2.1 + 0.1 units right of the centre: box background.
     const auto outside = static_cast<int>(std::round(box.pixel_x(5.0 + 2.2)));

@@ -9,7 +9,8 @@ namespace vg::render {
 namespace {
 
 TEST(AxisTicks, LinearTicksAreNiceStepsInsideTheRange) {
-    EXPECT_EQ(axis_ticks(0.0, 1.0, AxisScale::Linear, 5), (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
+    EXPECT_EQ(axis_ticks(0.0, 1.0, AxisScale::Linear, 5),
+              (std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0}));
     const auto t = axis_ticks(-3.7, 12.2, AxisScale::Linear, 4);
     ASSERT_FALSE(t.empty());
     EXPECT_GE(t.front(), -3.7);

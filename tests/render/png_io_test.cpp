@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 Image pattern(int w, int h, int seed) {
     Image img;
     img.resize(w, h);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = static_cast<std::uint8_t>((i * 31 + seed) % 251);
+    for (std::size_t i = 0; i < img.rgba.size(); ++i)
+        img.rgba[i] = static_cast<std::uint8_t>((i * 31 + seed) % 251);
     return img;
 }
 

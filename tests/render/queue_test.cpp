@@ -74,7 +74,8 @@ TEST(SnapshotStream, EngineThreadAndRendererAgreeOnOrderAndLoseNothing) {
         serial.advance_to(static_cast<double>(received) * kDt);
         const Snapshot expected = serial.snapshot();
         ASSERT_EQ(s->index, received) << "frame " << received << " out of order";
-        ASSERT_EQ(s->frame.time, static_cast<double>(received) * kDt) << "frame " << received << " out of order";
+        ASSERT_EQ(s->frame.time, static_cast<double>(received) * kDt)
+            << "frame " << received << " out of order";
         ASSERT_EQ(s->frame.position, expected.position) << "frame " << received;
         ASSERT_EQ(s->frame.counters.collisions, expected.counters.collisions);
         ++received;

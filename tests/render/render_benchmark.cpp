@@ -34,10 +34,16 @@ void BM_DrawAndReadback(benchmark::State& state) {
         renderer.render(s, {}, {}, image);
         benchmark::DoNotOptimize(image.rgba.data());
     }
-    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["frames/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_DrawAndReadback)->Args({10000, 0})->Args({100000, 0})->Args({10000, 1})->Args({100000, 1})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawAndReadback)
+    ->Args({10000, 0})
+    ->Args({100000, 0})
+    ->Args({10000, 1})
+    ->Args({100000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_PlotsPanel(benchmark::State& state) {
     const auto context = context_or_skip(state);
@@ -48,7 +54,8 @@ void BM_PlotsPanel(benchmark::State& state) {
     Renderer renderer(o);
     Image image;
     for (auto _ : state) renderer.render(s, {}, panels, image);
-    state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    state.counters["frames/s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PlotsPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 

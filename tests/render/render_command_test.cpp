@@ -3,8 +3,8 @@
 // is interrupted or replaced never leaves a mix of old and new files.
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -104,7 +104,8 @@ std::size_t files_in(const std::string& dir) {
 TEST(RenderCommand, BadShaderDirIsBadInputNamingTheVariable) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/shader_dir";
-    const std::vector<std::string> args{rf, "--out", out, "--size", "160x120", "--duration", "0.1", "--no-plots"};
+    const std::vector<std::string> args{rf,        "--out",      out,   "--size",
+                                        "160x120", "--duration", "0.1", "--no-plots"};
     ::setenv("VIBROGAS_SHADER_DIR", (kOut + "/no-such-folder").c_str(), 1);
     expect_usage_error(args, "VIBROGAS_SHADER_DIR=" + kOut + "/no-such-folder is not a folder");
     const std::string dir = kOut + "/shaders-copy";
@@ -126,8 +127,10 @@ TEST(RenderCommand, MovieSizeBeyondTheCodecsLevelsIsRefusedBeforeRendering) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/too_big";
     fs::remove_all(out);
-    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.mp4"}, "139264 macroblocks");
-    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.webm"}, "35651584 pixels");
+    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.mp4"},
+                       "139264 macroblocks");
+    expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.webm"},
+                       "35651584 pixels");
     EXPECT_FALSE(fs::exists(out + "/final.png"));
 }
 
@@ -136,7 +139,8 @@ TEST(RenderCommand, QualityZeroIsALosslessMovie) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/lossless";
     fs::remove_all(out);
-    const std::vector<std::string> common{rf, "--out", out, "--size", "160x120", "--duration", "0.2", "--no-plots"};
+    const std::vector<std::string> common{rf,        "--out",      out,   "--size",
+                                          "160x120", "--duration", "0.2", "--no-plots"};
     auto with = [&](std::vector<std::string> extra) {
         std::vector<std::string> args = common;
         args.insert(args.end(), extra.begin(), extra.end());
@@ -144,11 +148,13 @@ TEST(RenderCommand, QualityZeroIsALosslessMovie) {
     };
     ASSERT_EQ(run_quietly(with({"--movie", out + "/lossless.mp4", "--quality", "0"})), kExitOk);
     ASSERT_EQ(run_quietly(with({"--movie", out + "/default.mp4"})), kExitOk);
-    EXPECT_EQ(render::testing::probe_movie(out + "/lossless.mp4").profile, FF_PROFILE_H264_HIGH_444_PREDICTIVE)
+    EXPECT_EQ(render::testing::probe_movie(out + "/lossless.mp4").profile,
+              FF_PROFILE_H264_HIGH_444_PREDICTIVE)
         << "x264's lossless mode";
     EXPECT_EQ(render::testing::probe_movie(out + "/default.mp4").profile, FF_PROFILE_H264_HIGH);
     expect_usage_error(with({"--movie", out + "/m.mp4", "--quality", "52"}), "0..51 for MP4");
-    expect_usage_error(with({"--movie", out + "/m.gif", "--quality", "0"}), "GIF has no constant-rate factor");
+    expect_usage_error(with({"--movie", out + "/m.gif", "--quality", "0"}),
+                       "GIF has no constant-rate factor");
 }
 
 // The profile of one or two disks spans a few rounding steps; its axis ticks once looped forever
@@ -158,8 +164,8 @@ TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
     for (const char* n : {"1", "2"}) {
         const std::string out = kOut + "/tiny" + n;
         fs::remove_all(out);
-        EXPECT_EQ(run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "5", "--duration", "1", "--set",
-                               std::string("particles.n=") + n}),
+        EXPECT_EQ(run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "5", "--duration", "1",
+                               "--set", std::string("particles.n=") + n}),
                   kExitOk);
         EXPECT_TRUE(fs::exists(out + "/final.png")) << "n = " << n;
     }
@@ -171,12 +177,12 @@ TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/frames_replaced";
     fs::remove_all(out);
-    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "1", "--frames",
-                           "--no-plots"}),
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "1",
+                           "--frames", "--no-plots"}),
               kExitOk);
     EXPECT_EQ(files_in(out + "/frames"), 10u);
-    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.4", "--frames",
-                           "--no-plots"}),
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.4",
+                           "--frames", "--no-plots"}),
               kExitOk);
     EXPECT_EQ(files_in(out + "/frames"), 4u);
     EXPECT_EQ(files_in(out), 2u) << "final.png and frames/ only";
@@ -190,8 +196,8 @@ TEST(RenderCommand, DroppedFramesKeepTheMovieLengthAndTheLastFrame) {
     fs::remove_all(out);
     fs::create_directories(out);
     testing::internal::CaptureStdout();
-    const int code = run({rf, "--out", out, "--size", "640x480", "--fps", "20", "--duration", "1.5", "--frame-dt",
-                          "0.1", "--drop-frames", "--queue", "1", "--movie", out + "/m.mp4"});
+    const int code = run({rf, "--out", out, "--size", "640x480", "--fps", "20", "--duration", "1.5",
+                          "--frame-dt", "0.1", "--drop-frames", "--queue", "1", "--movie", out + "/m.mp4"});
     const std::string said = testing::internal::GetCapturedStdout();
     ASSERT_EQ(code, kExitOk);
     EXPECT_NE(said.find(".. 2.9)"), std::string::npos) << "the last frame is at t = 29 x 0.1: " << said;
@@ -203,24 +209,26 @@ TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/interrupted";
     fs::remove_all(out);
-    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.5", "--frames",
-                           "--no-plots", "--movie", out + "/m.mp4"}),
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.5",
+                           "--frames", "--no-plots", "--movie", out + "/m.mp4"}),
               kExitOk);
     const auto final_size = fs::file_size(out + "/final.png");
     const auto movie_size = fs::file_size(out + "/m.mp4");
     int code = -1;
     std::thread worker([&] {
-        code = run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "30", "--duration", "600", "--frames",
-                            "--no-plots", "--movie", out + "/m.mp4"});
+        code = run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "30", "--duration", "600",
+                            "--frames", "--no-plots", "--movie", out + "/m.mp4"});
     });
     // Frames arrive in the staging folder once the stream (and its signal handler) runs.
     auto staged_frames = [&] {
         for (const auto& e : fs::directory_iterator(out))
-            if (e.is_directory() && e.path().filename().string().rfind(".frames.tmp-", 0) == 0 && files_in(e.path().string()) > 2)
+            if (e.is_directory() && e.path().filename().string().rfind(".frames.tmp-", 0) == 0 &&
+                files_in(e.path().string()) > 2)
                 return true;
         return false;
     };
-    for (int k = 0; k < 1000 && !staged_frames(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int k = 0; k < 1000 && !staged_frames(); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     std::raise(SIGTERM);
     worker.join();
     EXPECT_EQ(code, 128 + SIGTERM);
@@ -240,8 +248,8 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     int code = -1;
     std::string error;
     try {
-        code = run({rf, "--out", out, "--size", "320x240", "--fps", "10", "--duration", "1.5", "--frame-dt", "0.2",
-                    "--movie", movie, "--frames", "--color", "speed"});
+        code = run({rf, "--out", out, "--size", "320x240", "--fps", "10", "--duration", "1.5", "--frame-dt",
+                    "0.2", "--movie", movie, "--frames", "--color", "speed"});
     } catch (const std::exception& e) {
         error = e.what();
     }

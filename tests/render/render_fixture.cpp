@@ -106,8 +106,10 @@ PlotPanels fixed_panels(double ly) {
         a.x.push_back(0.1 - 0.008 * y);
         for (Series* s : {&t, &tx, &ty, &a}) s->y.push_back(y);
     }
-    p.profiles.push_back({"", {"eta/eta0", AxisScale::Linear, 0.0, {}}, {"y", AxisScale::Linear, {}, {}}, {eta}});
-    p.profiles.push_back({"", {"T, Tx, Ty", AxisScale::Linear, 0.0, {}}, {"y", AxisScale::Linear, {}, {}}, {t, tx, ty}});
+    p.profiles.push_back(
+        {"", {"eta/eta0", AxisScale::Linear, 0.0, {}}, {"y", AxisScale::Linear, {}, {}}, {eta}});
+    p.profiles.push_back(
+        {"", {"T, Tx, Ty", AxisScale::Linear, 0.0, {}}, {"y", AxisScale::Linear, {}, {}}, {t, tx, ty}});
     p.profiles.push_back({"", {"A", AxisScale::Linear, {}, {}}, {"y", AxisScale::Linear, {}, {}}, {a}});
 
     Series pdf{"P(c_x)", {}, {}, 0, false, true, false};
@@ -119,13 +121,15 @@ PlotPanels fixed_panels(double ly) {
         pdf.x.push_back(c);
         pdf.y.push_back(std::exp(-std::pow(std::fabs(c), 1.5)) / 1.8);
     }
-    p.others.push_back({"velocity pdf", {"c_x", AxisScale::Linear, {}, {}}, {"P", AxisScale::Log, 1e-4, 1.0}, {pdf, gauss}});
+    p.others.push_back(
+        {"velocity pdf", {"c_x", AxisScale::Linear, {}, {}}, {"P", AxisScale::Log, 1e-4, 1.0}, {pdf, gauss}});
     Series mu{"mu(alpha_1d)", {}, {}, 0, true, true, false};
     for (int k = 0; k <= 10; ++k) {
         mu.x.push_back(0.1 * k);
         mu.y.push_back(0.3 + 0.5 * 0.1 * k * 0.1 * k);
     }
-    p.others.push_back({"", {"alpha_1d", AxisScale::Linear, 0.0, 1.0}, {"mu", AxisScale::Linear, {}, {}}, {mu}});
+    p.others.push_back(
+        {"", {"alpha_1d", AxisScale::Linear, 0.0, 1.0}, {"mu", AxisScale::Linear, {}, {}}, {mu}});
     return p;
 }
 
