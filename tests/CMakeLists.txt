@@ -27,3 +27,16 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
+
+# The committed .clang-format is the code's layout: a test fails when a file strays from it
+# (fix with `clang-format -i FILE`). Debian 12's clang-format 14 is the reference version.
+find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format-14 clang-format)
+if(CLANG_FORMAT_EXECUTABLE)
+  file(GLOB_RECURSE VIBROGAS_FORMATTED CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
+       ${PROJECT_SOURCE_DIR}/render/*.cpp ${PROJECT_SOURCE_DIR}/render/*.hpp
+       ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME format_check COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run --Werror ${VIBROGAS_FORMATTED})
+  set_tests_properties(format_check PROPERTIES LABELS unit)
+endif()
