@@ -8,6 +8,7 @@ add_library(vibrogas_engine STATIC
   cell_grid.cpp
   event_queue.cpp
   dynamics.cpp
+  validation.cpp
   slot_order.cpp
   world.cpp
 )

@@ -6,6 +6,7 @@
 
 #include "engine/kernels/pair_time.hpp"
 #include "engine/kernels/wall_law.hpp"
+#include "engine/periodic_images.hpp"
 #include "engine/world.hpp"
 
 namespace vg {
@@ -15,23 +16,6 @@ inline void drift(const WorldState& s, Particle& a, double now) {
     a.r = s.position_at(a, now);
     a.v = s.velocity_at(a, now);
     a.t = now;
-}
-
-// ri - rj at the nearest periodic image (resolver and validation), rounded as the pair scan
-// rounds it: the image is applied to ri first,
-// (ri - l) - rj, not to the difference, (ri - rj) - l. The approach test at contact must agree
-// bit for bit with the prediction made right after it: where they differed, a grazing pair across
-// a periodic side was "approaching, in contact" for the scan (collide now) and "receding" for the
-// resolver (no impulse), and the same collision came back at the same instant forever.
-inline double scan_difference(double ri, double rj, double l) {
-    const double d = ri - rj;
-    if (d > 0.5 * l) return (ri - l) - rj;
-    if (d < -0.5 * l) return (ri + l) - rj;
-    return d;
-}
-inline Vec2 contact_separation(const WorldState& s, Vec2 ri, Vec2 rj) {
-    return {scan_difference(ri.x, rj.x, s.lx),
-            s.periodic_y ? scan_difference(ri.y, rj.y, s.ly) : ri.y - rj.y};
 }
 
 // Wall events on curved paths or with moving walls: fixed walls by the free-flight kernels,
@@ -541,57 +525,6 @@ void process_next_event(WorldState& s) {
     }
     // By now the likely next slot's record has arrived: fetch the cell-list heads its scan reads.
     if (const std::uint32_t k = s.queue.runner_up(); k < s.p.size()) s.grid.prefetch_heads(s.p[k].cell);
-}
-
-void validate_state(const WorldState& s) {
-    const double tol = s.def.engine.overlap_tolerance;
-    auto fail = [&](const std::string& what) {
-        std::ostringstream os;
-        os.precision(17);
-        os << "engine validation failed at t = " << s.now << " after " << s.counters.events
-           << " events: " << what;
-        throw EngineError(os.str());
-    };
-    if (!s.queue.valid()) fail("event calendar is inconsistent");
-    for (std::uint32_t i = 0; i < s.p.size(); ++i) {
-        if (s.queue.time_of(i) != s.ev[i].time)
-            fail("calendar key of particle " + std::to_string(s.p[i].id) + " differs from its event's time");
-        const double horizon = s.ev[i].kind == EventKind::CellCross ? kNever : s.ev[i].time;
-        if (s.p[i].horizon != horizon)
-            fail("horizon of particle " + std::to_string(s.p[i].id) + " is not its next event's time");
-    }
-    const CellGrid& g = s.grid;
-    const double slack_x = 1e-9 * g.cell_width(), slack_y = 1e-9 * g.cell_height();
-    for (std::uint32_t i = 0; i < s.p.size(); ++i) {
-        const Particle& a = s.p[i];
-        const Vec2 r = s.position_at(a, s.now);
-        const double rad = s.radius_of[a.species];
-        if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(a.v.x) || !std::isfinite(a.v.y) ||
-            !std::isfinite(s.spin[i]))
-            fail("particle " + std::to_string(a.id) + " has a non-finite position or velocity");
-        if (!s.periodic_y && (r.y < s.wall_y(0, s.now) + rad * (1.0 - tol) - slack_y ||
-                              r.y > s.wall_y(1, s.now) - rad * (1.0 - tol) + slack_y))
-            fail("particle " + std::to_string(a.id) + " is through a wall (y = " + std::to_string(r.y) + ")");
-        const std::uint32_t cx = g.cx(a.cell), cy = g.cy(a.cell);
-        if (r.x < g.x_lo(cx) - slack_x || r.x > g.x_hi(cx) + slack_x || r.y < g.y_lo(cy) - slack_y ||
-            r.y > g.y_hi(cy) + slack_y)
-            fail("particle " + std::to_string(a.id) + " is outside its cell");
-        std::uint32_t cells[9];
-        const int nc = g.neighbourhood(a.cell, cells);
-        for (int c = 0; c < nc; ++c)
-            for (std::uint32_t j = g.head(cells[c]); j != g.end(); j = g.next(j)) {
-                if (j <= i) continue;
-                const Particle& b = s.p[j];
-                const Vec2 d = contact_separation(s, r, s.position_at(b, s.now));
-                const double sigma = s.pair(a.species, b.species).sigma;
-                if (norm2(d) < sigma * sigma * (1.0 - tol) * (1.0 - tol)) {
-                    std::ostringstream os;
-                    os << "particles " << a.id << " and " << b.id << " overlap: distance " << norm(d) << " < "
-                       << sigma << " at (" << r.x << ", " << r.y << ")";
-                    fail(os.str());
-                }
-            }
-    }
 }
 
 }  // namespace vg

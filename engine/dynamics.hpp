@@ -39,8 +39,4 @@ void remove_drift(WorldState& s);
 // Pops and resolves the earliest event; advances the clock to its time.
 void process_next_event(WorldState& s);
 
-// Throws EngineError on any overlap, particle outside the box or outside its cell, or a broken
-// calendar.
-void validate_state(const WorldState& s);
-
 }  // namespace vg

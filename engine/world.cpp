@@ -8,6 +8,7 @@
 #include "engine/initial_state.hpp"
 #include "engine/kernels/pair_time.hpp"
 #include "engine/slot_order.hpp"
+#include "engine/validation.hpp"
 
 namespace vg {
 namespace {
