@@ -21,13 +21,16 @@
 namespace vg::app {
 namespace {
 
+// The benchmark geometries: a fully periodic box, or the paper's box between two sawtooth walls.
+enum class BenchCase { Periodic, Vibrated };
+
 struct BenchOptions {
     std::size_t n = 10000;
     double eta = 0.3;
     double alpha = 1.0;
     std::uint64_t collisions = 2000000;
     std::uint64_t seed = 1;
-    std::string kase = "periodic";
+    BenchCase kase = BenchCase::Periodic;
     double occupancy = 0.0;  // 0 = engine default
 };
 
@@ -57,12 +60,13 @@ WorldDef bench_definition(const BenchOptions& o) {
     d.alpha_all = o.alpha;
     d.seed = o.seed;
     if (o.occupancy > 0.0) d.engine.cell_occupancy = o.occupancy;
-    if (o.kase == "periodic") {
-        d.bottom.kind = d.top.kind = WallKind::Periodic;
-    } else if (o.kase == "vibrated") {
-        d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
-    } else {
-        throw UsageError("--case must be 'periodic' or 'vibrated', got '" + o.kase + "'");
+    switch (o.kase) {
+        case BenchCase::Periodic:
+            d.bottom.kind = d.top.kind = WallKind::Periodic;
+            break;
+        case BenchCase::Vibrated:
+            d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
+            break;
     }
     // Dense starts are placed on a lattice: random insertion slows down long before it jams.
     if (o.eta > 0.35) d.initial.placement = Placement::Lattice;
@@ -136,7 +140,7 @@ int run_bench(const BenchOptions& o) {
     const auto coll = after.collisions - before.collisions;
     const auto events = after.events - before.events;
     nlohmann::json j;
-    j["case"] = o.kase;
+    j["case"] = o.kase == BenchCase::Periodic ? "periodic" : "vibrated";
     j["n"] = world.size();
     j["eta"] = packing_fraction(world.definition());
     j["alpha"] = o.alpha;
@@ -183,7 +187,12 @@ void add_bench_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--collisions", opts->collisions, "collisions to time (after a 10% warm-up)")
         ->check(positive("a whole number >= 1"));
     sub->add_option("--seed", opts->seed, "random seed");
-    sub->add_option("--case", opts->kase, "periodic | vibrated (two sawtooth walls, v0 = 1)")
+    sub->add_option_function<std::string>(
+           "--case",
+           [opts](const std::string& name) {
+               opts->kase = name == "vibrated" ? BenchCase::Vibrated : BenchCase::Periodic;
+           },
+           "periodic | vibrated (two sawtooth walls, v0 = 1)")
         ->check(CLI::IsMember({"periodic", "vibrated"}));
     sub->add_option("--cell-occupancy", opts->occupancy, "target particles per cell (engine tuning)")
         ->check(positive("a number > 0"));
