@@ -72,7 +72,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
         reference.start(t0);
         double e_sum = 0.0;
         int e_n = 0;
-        const double t_end = t0 + window;
+        // The last window ends at the cap: a steady.max_time shorter than a window is the time asked for.
+        const double t_end = std::min(t0 + window, std::max(max_time, t0 + dt));
         while (world.time() < t_end && !stopped()) {
             if (!advance.to(world, std::min(world.time() + dt, t_end))) break;
             world.fill_snapshot(snap);

@@ -184,6 +184,30 @@ TEST(RunCommand, ASummaryWithoutSteadyStateSaysSo) {
     EXPECT_NE(said.find("WARNING: no steady state"), std::string::npos) << said;
 }
 
+// steady.max_time caps equilibration: averaging begins there, not at the end of the window that
+// crosses it (max_time 200 with 500-long windows began averaging at t = 500).
+TEST(RunCommand, EquilibrationStopsAtMaxTimeEvenInsideAWindow) {
+    const fs::path out = fresh_dir("run_max_time");
+    const RunFile run = parse_run_file(R"(
+seed = 4
+[particles]
+n = 150
+[steady]
+window_time = 500.0
+max_time = 200.0
+[average]
+time = 100.0
+[output]
+progress = "none"
+)",
+                                       "cap.toml", {});
+    const RunOutcome r = execute_run(run, out.string(), nullptr, false);
+    ASSERT_TRUE(r.complete);
+    EXPECT_EQ(r.averaging_start, AveragingStart::MaxTime);
+    EXPECT_NEAR(r.manifest["steady_state"]["averaging_began_at_time"].get<double>(), 200.0, 1e-9)
+        << "averaging must begin at the cap";
+}
+
 // A run that fails (here an inelastic collapse) left run.json saying "running" forever.
 TEST(RunCommand, AFailedRunSaysSoInItsManifest) {
     const fs::path out = fresh_dir("run_failed");
