@@ -82,14 +82,9 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     }
     if (w.driving.kind == Driving::WhiteNoise) add("white-noise driving");
     if (sources.empty()) return;
-    // One disk has no partner to lose energy to, whatever alpha.
+    // One disk has no partner to lose energy to, whatever alpha (w has passed check(): resolvable).
     std::size_t n = 0;
-    bool by_fraction = false;
-    for (const auto& sp : w.species) {
-        n += sp.count;
-        by_fraction = by_fraction || sp.count == 0;
-    }
-    if (by_fraction) n = w.n_total;
+    for (const auto& sp : resolve(w).species) n += sp.count;
     if (n == 1) {
         const std::string key =
             w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";

@@ -162,8 +162,9 @@ void read_world(const TableReader& root, WorldDef& w) {
                 r.require(s.mass > 0.0, "mass", "must be > 0");
                 r.require(s.diameter > 0.0, "diameter", "must be > 0");
                 r.require(s.fraction >= 0.0 && s.fraction <= 1.0, "fraction", "must be in [0, 1]");
-                r.require(s.inertia_factor >= 1e-12 && s.inertia_factor <= 1.0, "inertia_factor",
-                          "must be in [1e-12, 1] (1/2 for uniform disks)");
+                r.require(s.inertia_factor >= kSmallestInertiaFactor && s.inertia_factor <= 1.0,
+                          "inertia_factor",
+                          "must be in [" + fmt(kSmallestInertiaFactor) + ", 1] (1/2 for uniform disks)");
                 w.species.push_back(s);
             }
         }

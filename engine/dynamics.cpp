@@ -219,8 +219,7 @@ std::string collapse_advice(double pair_alpha, double tc) {
     const std::string enable_tc = tc > 0.0 ? "" : " and enable the TC model (engine.tc > 0)";
     if (pair_alpha == 0.0)
         return "this pair has alpha = 0: perfectly inelastic disks stick and meet again at once, which the "
-               "TC "
-               "model does not prevent; raise alpha above 0" +
+               "TC model does not prevent; raise alpha above 0" +
                enable_tc;
     if (tc > 0.0) return "lower the density or the inelasticity (the TC model is on)";
     return "lower the density or the inelasticity, or enable the TC model (engine.tc > 0)";

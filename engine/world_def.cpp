@@ -11,14 +11,6 @@ namespace {
 // Densest packing of equal disks (hexagonal); no box can hold more.
 constexpr double kClosePacking = std::numbers::pi / (2.0 * std::numbers::sqrt3);
 
-// The smallest inertia factor q (I = q m sigma^2 / 4; q -> 0 puts all the mass at the centre, q = 1
-// on the rim). The spin update scales as sigma / (2 I) ~ 1/q and spins as 1/sqrt(q). Before the rough
-// law took its torque from the tangential impulse alone, rounding of n x (normal impulse) became
-// spin from nothing: an elastic, perfectly rough gas drifted 4e-7 in energy at q = 1e-20 and tripled
-// it at 1e-30. It now keeps 2-3e-13 down to 1e-200, but spins that large overflow the w^4 moments
-// below about 1e-150; 1e-12 is far below any physical disk and keeps every output finite.
-constexpr double kSmallestInertiaFactor = 1e-12;
-
 std::string fmt(double x) {
     std::ostringstream os;
     os << x;

@@ -74,11 +74,6 @@ void add_sums(ProfileSums& a, const ProfileSums& b) {
     for (SumArray v : kRegionArrays) add(v);
     a.wall_impulse[0] += b.wall_impulse[0];
     a.wall_impulse[1] += b.wall_impulse[1];
-    a.energy_injected += b.energy_injected;
-    a.energy_exchanged += b.energy_exchanged;
-    a.energy_dissipated += b.energy_dissipated;
-    a.collisions += b.collisions;
-    a.wall_hits += b.wall_hits;
 }
 
 double ratio(double a, double b) {
@@ -377,8 +372,6 @@ void ProfileAccumulator::deposit_segment(double y_a, double y_b, double dpx, dou
 void ProfileAccumulator::on_collision(const CollisionRecord& c) {
     const Vec2 rij = c.r_i - c.r_j;
     deposit_segment(c.r_i.y, c.r_j.y, c.impulse.x, c.impulse.y, rij.x, rij.y);
-    open_.energy_dissipated += c.energy_loss;
-    ++open_.collisions;
 }
 
 void ProfileAccumulator::on_wall(const WallRecord& w) {
@@ -387,9 +380,6 @@ void ProfileAccumulator::on_wall(const WallRecord& w) {
     // surface at that moment (0 or ly for fixed walls; where a sinusoidal wall is) to the centre.
     deposit_segment(w.wall_y, w.r.y, w.impulse_x, w.impulse_y, 0.0, w.r.y - w.wall_y);
     open_.wall_impulse[side] += w.impulse_y;
-    open_.energy_injected += w.energy_change;
-    open_.energy_exchanged += std::abs(w.energy_change);
-    ++open_.wall_hits;
 }
 
 void ProfileAccumulator::end_block(double t) {

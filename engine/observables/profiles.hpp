@@ -97,9 +97,6 @@ struct ProfileSums {
     // Per slice: collisional + wall-contact stress sums (momentum x length, before / (A_b tau)).
     std::vector<double> coll_xx, coll_yy, coll_xy;
     double wall_impulse[2] = {0.0, 0.0};  // momentum given by bottom / top walls (top < 0)
-    double energy_injected = 0.0, energy_dissipated = 0.0;
-    double energy_exchanged = 0.0;  // sum of |energy change| over wall hits (steady_state.hpp)
-    std::uint64_t collisions = 0, wall_hits = 0;
     // Per region and species, index r * ns + s (over the same `samples` ticks).
     std::vector<double> rn, rmvx2, rmvy2, riw2;
 };
