@@ -3,7 +3,15 @@
 #include <algorithm>
 #include <utility>
 
+#include "app/run_times.hpp"
+
 namespace vg::app {
+
+double first_piece(const World& world) {
+    const double tau = mean_free_time(world.definition());
+    return 0.01 * InterruptibleAdvance::kEventsPerPiece * 2.0 * tau /
+           static_cast<double>(std::max<std::size_t>(world.size(), 1));
+}
 
 double next_piece(double previous, double length, std::uint64_t events) {
     const double done = static_cast<double>(std::max<std::uint64_t>(events, 1));

@@ -32,6 +32,11 @@ class InterruptibleAdvance {
     double piece_;
 };
 
+// The first piece for `world`, meant to hold about 1% of kEventsPerPiece: a guess from the
+// estimated collision rate N / (2 tau) with tau the start's mean free time (run_times.hpp), which a
+// clustered gas exceeds many times, hence short.
+double first_piece(const World& world);
+
 // The next piece's length: as many events as kEventsPerPiece at the rate of the piece just done
 // (`length` simulated time, `events` events), but no more than twice the `previous` length, so a
 // rate measured over a few events cannot make one piece run away.

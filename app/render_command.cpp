@@ -21,6 +21,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/output_files.hpp"
 #include "app/run_file.hpp"
@@ -199,6 +200,8 @@ int run_render(const RenderOptions& o) {
     std::unique_ptr<LiveObservables> live;
     const bool plots = !o.no_plots;
     const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
+    // In pieces of bounded work, so a stop is seen within a second even in a long frame interval.
+    InterruptibleAdvance advance([&signals] { return signals.requested(); }, first_piece(world));
     render::FrameStream<LiveFrame> stream(
         [&](std::uint64_t k, LiveFrame& out) {
             if (k >= frame_count || signals.requested()) return false;
@@ -206,7 +209,7 @@ int run_render(const RenderOptions& o) {
             const std::uint64_t c0 = world.counters().collisions;
             const double t_frame = o.start + static_cast<double>(k) * o.frame_dt;
             if (k == 0) {
-                world.advance_to(t_frame);
+                if (!advance.to(world, t_frame)) return false;
                 world.fill_snapshot(out.snapshot);
                 if (plots) {
                     live = std::make_unique<LiveObservables>(run, world, out.snapshot);
@@ -216,7 +219,8 @@ int run_render(const RenderOptions& o) {
                 }
             } else {
                 for (int j = 1; j <= kSamplesPerFrame; ++j) {
-                    world.advance_to(t_frame - o.frame_dt + o.frame_dt * j / kSamplesPerFrame);
+                    if (!advance.to(world, t_frame - o.frame_dt + o.frame_dt * j / kSamplesPerFrame))
+                        return false;
                     world.fill_snapshot(out.snapshot);
                     if (live) live->sample(out.snapshot);
                 }

@@ -35,11 +35,10 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-                     bool progress_is_terminal) {
+                     bool progress_is_terminal, const std::string& started) {
     namespace fs = std::filesystem;
     const StopSignal signals;
     RunOutcome outcome;
-    const std::string started = utc_now();
     Progress progress(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval);
 
     World world = make_world(run.world);
@@ -54,11 +53,8 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
     write_json((fs::path(out_dir) / "run.json").string(), manifest);
 
     auto stopped = [&signals] { return signals.requested(); };
-    // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second
-    // at any N; the first piece is meant to hold about 1% of kEventsPerPiece (a guess from the
-    // estimated collision rate N / 2 tau, which a clustered gas exceeds many times).
-    InterruptibleAdvance advance(stopped, 0.01 * InterruptibleAdvance::kEventsPerPiece * 2.0 * tau /
-                                              static_cast<double>(std::max<std::size_t>(world.size(), 1)));
+    // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second at any N.
+    InterruptibleAdvance advance(stopped, first_piece(world));
 
     // --- 1. equilibration ----------------------------------------------------------------------
     const obs::ProfileConfig pcfg = profile_config(run, world, snap);
@@ -82,6 +78,7 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
             ++e_n;
             progress.update("equilibrating", world.time(), world.counters().collisions, -1.0);
         }
+        if (stopped()) break;  // a window cut short is no window (and may hold no sample at all)
         detector.add(energy_flows(world.time(), e_sum / std::max(e_n, 1), c0, world.counters()));
         if (detector.steady() && world.time() >= run.steady.min_time) {
             start = AveragingStart::Steady;
@@ -225,10 +222,11 @@ RunOutcome run_steps(const RunFile& run, const std::string& out_dir, std::ostrea
 
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
                        bool progress_is_terminal) {
+    const std::string started = utc_now();
     try {
-        return run_steps(run, out_dir, progress_out, progress_is_terminal);
+        return run_steps(run, out_dir, progress_out, progress_is_terminal, started);
     } catch (const std::exception& e) {
-        mark_failed(out_dir, e.what());
+        mark_failed(out_dir, started, e.what());
         throw;
     }
 }

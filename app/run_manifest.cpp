@@ -122,7 +122,7 @@ void finish_manifest(nlohmann::json& manifest, const Counters& c, const Counters
     if (!complete) manifest["signal"] = signal;
 }
 
-void mark_failed(const std::string& out_dir, const std::string& reason) {
+void mark_failed(const std::string& out_dir, const std::string& started_utc, const std::string& reason) {
     const std::filesystem::path path = std::filesystem::path(out_dir) / "run.json";
     nlohmann::json manifest;
     try {
@@ -131,7 +131,8 @@ void mark_failed(const std::string& out_dir, const std::string& reason) {
     } catch (const std::exception&) {
         return;  // not written yet (the run failed before starting): nothing to correct
     }
-    if (manifest.value("status", "") != "running") return;  // an earlier run's manifest
+    // An earlier run's manifest: complete, or left "running" by a run that was killed.
+    if (manifest.value("status", "") != "running" || manifest.value("started_utc", "") != started_utc) return;
     manifest["status"] = "failed";
     manifest["complete"] = false;
     manifest["error"] = reason;

@@ -41,6 +41,8 @@ void finish_manifest(nlohmann::json& manifest, const Counters& c, const Counters
 
 // run.json says "running" from the start; a run that then fails says so there, with the reason,
 // instead of looking as if it were still going (it is the only file a failed run writes).
-void mark_failed(const std::string& out_dir, const std::string& reason);
+// Only this run's manifest (started at `started_utc`) is touched: one an earlier run left at
+// "running" (killed) is not this run's to mark when this one failed before writing its own.
+void mark_failed(const std::string& out_dir, const std::string& started_utc, const std::string& reason);
 
 }  // namespace vg::app

@@ -1,9 +1,9 @@
 #include "render/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -11,19 +11,26 @@
 namespace vg::render {
 
 std::string temporary_name_for(const std::string& path) {
-    // mkstemp picks a name no other writer holds (thread or process) and creates the file, so no
-    // counter has to be kept; the writer then reopens it by name.
+    // Created here with O_EXCL, so no other writer (thread or process) holds the name, and with mode
+    // 0666 under the umask, as a plain fopen would give (mkstemp's 0600 stayed on the renamed file).
     const std::filesystem::path p(path);
-    std::string file(1, '.');  // (appended: GCC 12 -O3 warns falsely on "." + string)
-    file.append(p.filename().string()).append(".tmp-XXXXXX");
-    std::string name = (p.parent_path() / file).string();
-    const int fd = ::mkstemp(name.data());
-    if (fd < 0) {
-        throw std::runtime_error("cannot write " + path +
-                                 " (folder missing or not writable: " + std::strerror(errno) + ")");
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+        std::string file(1, '.');  // (appended: GCC 12 -O3 warns falsely on "." + string)
+        file.append(p.filename().string())
+            .append(".tmp-")
+            .append(std::to_string(::getpid()))
+            .append("-")
+            .append(std::to_string(attempt));
+        const std::string name = (p.parent_path() / file).string();
+        const int fd = ::open(name.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            ::close(fd);
+            return name;
+        }
+        if (errno != EEXIST) break;
     }
-    ::close(fd);
-    return name;
+    throw std::runtime_error("cannot write " + path +
+                             " (folder missing or not writable: " + std::strerror(errno) + ")");
 }
 
 void commit_file(const std::string& temporary, const std::string& path) {

@@ -6,7 +6,7 @@
 
 namespace vg::render {
 
-// A new empty file "<dir>/.<name>.tmp-XXXXXX" beside `path`, its name unique (mkstemp); throws
+// A new empty file "<dir>/.<name>.tmp-<pid>-<k>" beside `path`, no other writer's (O_EXCL); throws
 // std::runtime_error saying so when the folder is missing or not writable.
 std::string temporary_name_for(const std::string& path);
 

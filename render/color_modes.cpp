@@ -75,8 +75,13 @@ ColorScale color_particles(const Snapshot& s, ColorMode mode, const ColorRange& 
         scale.lo = 0;
         scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));
         const Colormap& palette = colormap(ColormapId::Tab10);
+        std::vector<Rgba8> of_species;  // one per species, not per disk (beyond 10 a colour is computed)
+        for (std::size_t k = 0; k < std::max<std::size_t>(s.species.size(), 1); ++k)
+            of_species.push_back(palette.category(k));
         out.resize(n);
-        for (std::size_t i = 0; i < n; ++i) out[i] = palette.category(s.species_of[i]);
+        for (std::size_t i = 0; i < n; ++i)
+            out[i] = s.species_of[i] < of_species.size() ? of_species[s.species_of[i]]
+                                                         : palette.category(s.species_of[i]);
         return scale;
     }
 

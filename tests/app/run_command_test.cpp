@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/run_command.hpp"
 #include "app/run_file.hpp"
+#include "app/run_manifest.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -206,6 +207,40 @@ progress = "none"
     EXPECT_EQ(r.averaging_start, AveragingStart::MaxTime);
     EXPECT_NEAR(r.manifest["steady_state"]["averaging_began_at_time"].get<double>(), 200.0, 1e-9)
         << "averaging must begin at the cap";
+}
+
+// A stop during equilibration ends it without recording the window it cut short (the stop now
+// lands inside a window, and a cut window could hold no sample: mean energy 0).
+TEST(RunCommand, AStopDuringEquilibrationRecordsOnlyWholeWindows) {
+    const fs::path out = fresh_dir("run_interrupted_equilibrating");
+    RunFile run = small_run();
+    run.steady.window_time = 1e5;  // about 3 s per window
+    run.steady.max_time = 1e9;
+    RunOutcome r;
+    std::thread worker([&] { r = execute_run(run, out.string(), nullptr, false); });
+    for (int k = 0; k < 500 && !fs::exists(out / "run.json"); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::raise(SIGTERM);
+    worker.join();
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.averaging_start, AveragingStart::Interrupted);
+    EXPECT_TRUE(r.manifest["steady_state"]["windows"].empty())
+        << r.manifest["steady_state"]["windows"].dump();
+}
+
+// A run that fails before writing its own run.json must not mark an earlier run's: one killed
+// (SIGKILL) leaves its manifest at "running", and a later failure used to stamp it "failed".
+TEST(RunCommand, AFailureMarksOnlyItsOwnManifest) {
+    const fs::path out = fresh_dir("run_failed_other");
+    const std::string earlier = R"({"status": "running", "started_utc": "2026-01-01T00:00:00Z"})";
+    std::ofstream(out / "run.json") << earlier;
+    mark_failed(out.string(), "2026-12-14T00:00:00Z", "boom");
+    EXPECT_EQ(slurp(out / "run.json"), earlier);
+    mark_failed(out.string(), "2026-01-01T00:00:00Z", "boom");
+    const auto marked = nlohmann::json::parse(slurp(out / "run.json"));
+    EXPECT_EQ(marked["status"].get<std::string>(), "failed");
+    EXPECT_EQ(marked["error"].get<std::string>(), "boom");
 }
 
 // A run that fails (here an inelastic collapse) left run.json saying "running" forever.

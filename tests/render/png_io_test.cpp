@@ -1,5 +1,6 @@
 // PNG files: lossless round trip, atomic writes, frame sequence naming, clear errors.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 
@@ -27,6 +28,18 @@ TEST(PngIo, RoundTripIsLosslessAndTopRowFirst) {
     EXPECT_EQ(back.width, 37);
     EXPECT_EQ(back.height, 23);
     EXPECT_EQ(back.rgba, img.rgba);
+}
+
+// A written file gets the mode any program's would, 0666 under the umask: a temporary made
+// with mkstemp kept its 0600 through the rename, so others could not read the frames.
+TEST(PngIo, WrittenFilesHonourTheUmask) {
+    const mode_t old = ::umask(022);
+    const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/mode.png";
+    write_png(path, pattern(2, 2, 1));
+    ::umask(old);
+    struct stat st {};
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0644u);
 }
 
 TEST(PngIo, UnwritableFolderIsAClearErrorAndLeavesNothing) {

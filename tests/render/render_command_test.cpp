@@ -238,6 +238,26 @@ TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
     EXPECT_EQ(files_in(out + "/frames"), 5u);
 }
 
+// The engine thread advances in pieces of bounded work: a stop during a long advance (here to a
+// late --start, tens of seconds of simulation before the first frame) takes effect within a second.
+TEST(RenderCommand, SigtermDuringALongAdvanceStopsWithinASecond) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/long_advance";
+    fs::remove_all(out);
+    int code = -1;
+    std::thread worker([&] {
+        code = run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "1",
+                            "--no-plots", "--start", "3e6"});
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // the signal handler is up by then
+    const auto t0 = std::chrono::steady_clock::now();
+    std::raise(SIGTERM);
+    worker.join();
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+    EXPECT_EQ(code, 128 + SIGTERM);
+    EXPECT_FALSE(fs::exists(out + "/final.png"));
+}
+
 TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     const std::string rf = small_run_file();
     const std::string out = kOut + "/good";
