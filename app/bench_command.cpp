@@ -106,9 +106,11 @@ std::string shortest(double x) {
 }
 
 // advance_collisions in pieces of about 10 collisions per disk (the same events as one call), with
-// the cooling check in between: its O(N) energy sum costs about 0.1% of a piece.
+// the cooling check in between (its O(N) energy sum costs about 0.1% of a piece); in one piece
+// where the gas cannot cool away (sawtooth walls heat it, an elastic gas keeps its energy).
 void advance_checked(World& world, std::uint64_t collisions, double e_start, const BenchOptions& o) {
-    const std::uint64_t piece = 10 * static_cast<std::uint64_t>(world.size());
+    const bool can_cool = o.kase == BenchCase::Periodic && o.alpha < 1.0;
+    const std::uint64_t piece = can_cool ? 10 * static_cast<std::uint64_t>(world.size()) : collisions;
     for (std::uint64_t left = collisions; left > 0;) {
         const std::uint64_t k = std::min(left, piece);
         world.advance_collisions(k);

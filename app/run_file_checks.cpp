@@ -29,7 +29,6 @@ std::string run_file_key(const std::string& parameter) {
     };
     if (auto it = keys.find(parameter); it != keys.end()) return it->second;
     if (parameter.starts_with("bottom.") || parameter.starts_with("top.")) return "walls." + parameter;
-    if (parameter.starts_with("engine.") || parameter.starts_with("species")) return parameter;
     return parameter;
 }
 
@@ -83,9 +82,7 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     if (w.driving.kind == Driving::WhiteNoise) add("white-noise driving");
     if (sources.empty()) return;
     // One disk has no partner to lose energy to, whatever alpha (w has passed check(): resolvable).
-    std::size_t n = 0;
-    for (const auto& sp : resolve(w).species) n += sp.count;
-    if (n == 1) {
+    if (resolve(w).n_total == 1) {  // resolve() sets n_total to the sum of the counts
         const std::string key =
             w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";
         // --n rescales after the file is read: name the flag, not the file's own line.

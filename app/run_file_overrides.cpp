@@ -44,7 +44,7 @@ std::vector<std::string> split_key(const std::string& key) {
 // that stands for it; empty = "--set key").
 void apply_override(toml::table& root, const std::string& assignment, const std::string& flag_label) {
     const auto eq = assignment.find('=');
-    const std::string key = eq == std::string::npos ? trim(assignment) : assignment_key(assignment);
+    const std::string key = assignment_key(assignment);
     const std::string label = flag_label.empty() ? "--set " + key : flag_label;
     if (eq == std::string::npos || key.empty()) {
         throw UsageError("--set " + assignment + ": expected key=value, e.g. --set restitution.alpha=0.8");

@@ -42,8 +42,7 @@ RunFile load_with_flags(const RunOptions& o) {
         return run.path + ": key '" + key + "'";
     };
     const WorldDef resolved = resolve(run.world);
-    std::size_t n = 0;
-    for (const auto& sp : resolved.species) n += sp.count;
+    const std::size_t n = resolved.n_total;  // the sum of the resolved counts
     if (run.average.time == 0.0 && n < 2) {
         throw UsageError(origin("average.collisions") +
                          ": averaging by pair collisions needs at least 2 disks (N = " + std::to_string(n) +
