@@ -10,7 +10,7 @@ struct BoxLayout {
     double left = 0.0;   // pixel column of x = 0
     double top = 0.0;    // pixel row (from the top of the picture) of y = y_max
     double scale = 1.0;  // pixels per box unit (reference diameter)
-    double lx = 0.0, ly = 0.0;
+    double lx = 0.0;
     double y_min = 0.0, y_max = 0.0;  // heights drawn, box units
     double wall_px = 8.0;             // thickness of the wall bands drawn outside the box
     int frame_height = 0;

@@ -136,7 +136,6 @@ std::vector<int> wrap_items(const std::vector<float>& widths, float gap, float r
 BoxLayout layout_box(const SceneOptions& o, const Snapshot& s, const PlotPanels& plots, int header_lines) {
     BoxLayout b;
     b.lx = s.lx;
-    b.ly = s.ly;
     // The whole reach of moving walls, not where they are now: the box does not jump between frames.
     b.y_min = s.y_min();
     b.y_max = s.y_max();

@@ -5,10 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <memory>
 #include <string>
 
+#include "render/colormap.hpp"
 #include "render_fixture.hpp"
 
 namespace vg::render::testing {
@@ -18,6 +20,11 @@ namespace vg::render::testing {
 inline bool render_required() {
     const char* v = std::getenv("VIBROGAS_REQUIRE_RENDER");
     return v != nullptr && std::string(v) == "1";
+}
+
+// Whether the pixel at p is colour c within `tol` per channel (anti-aliasing, colour rounding).
+inline bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
+    return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
 }
 
 class ContextTest : public ::testing::Test {

@@ -18,9 +18,7 @@
 namespace vg::render {
 namespace {
 
-bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
-    return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
-}
+using testing::is_colour;
 
 int column(const BoxLayout& box, double x) {
     return static_cast<int>(std::floor(box.pixel_x(x)));

@@ -11,9 +11,7 @@
 namespace vg::render {
 namespace {
 
-bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
-    return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
-}
+using testing::is_colour;
 
 // A 20 x 10 box between elastic walls holding disks of `species` at rest at `positions`.
 Snapshot resting_disks(std::vector<SpeciesInfo> species, std::vector<Vec2> positions,
