@@ -15,34 +15,35 @@ add_custom_target(vibrogas_version
 # Everything but main() is a library so tests can drive the commands.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
-  bench_command.cpp
   interruptible_advance.cpp
   make_world.cpp
+  number_format.cpp
   observable_configs.cpp
-  run_file.cpp
-  run_file_checks.cpp
-  run_file_control.cpp
-  run_file_json.cpp
-  run_file_overrides.cpp
-  run_file_world.cpp
-  toml_reader.cpp
-  render_command.cpp
-  run_command.cpp
-  run_flags.cpp
-  run_manifest.cpp
-  run_progress.cpp
-  run_summary.cpp
-  run_times.cpp
   output_files.cpp
-  staged_folder.cpp
   stop_signal.cpp
+  run_file/checks.cpp
+  run_file/control.cpp
+  run_file/json.cpp
+  run_file/overrides.cpp
+  run_file/run_file.cpp
+  run_file/toml_reader.cpp
+  run_file/world.cpp
+  run/command.cpp
+  run/flags.cpp
+  run/manifest.cpp
+  run/progress.cpp
+  run/summary.cpp
+  run/times.cpp
+  render/command.cpp
+  render/staged_folder.cpp
+  bench/command.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
-  target_sources(vibrogas_app PRIVATE live_observables.cpp)
+  target_sources(vibrogas_app PRIVATE render/live_observables.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
 endif()
 

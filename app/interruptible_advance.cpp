@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "app/run_times.hpp"
+#include "app/run/times.hpp"
 
 namespace vg::app {
 

@@ -33,7 +33,7 @@ class InterruptibleAdvance {
 };
 
 // The first piece for `world`, meant to hold about 1% of kEventsPerPiece: a guess from the
-// estimated collision rate N / (2 tau) with tau the start's mean free time (run_times.hpp), which a
+// estimated collision rate N / (2 tau) with tau the start's mean free time (app/run/times.hpp), which a
 // clustered gas exceeds many times, hence short.
 double first_piece(const World& world);
 

@@ -2,20 +2,18 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <new>
 #include <stdexcept>
 #include <string>
 
 #include "app/cli_errors.hpp"
+#include "app/number_format.hpp"
 
 namespace vg::app {
 namespace {
 
 std::string gigabytes(double bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
-    return text;
+    return fixed(bytes / 1e9, 1) + " GB";
 }
 
 std::size_t disks_of(const WorldDef& def) {

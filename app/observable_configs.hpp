@@ -2,7 +2,7 @@
 // What a run file asks the observables to measure, for the world it describes: one place for
 // `vibrogas run` and the live plots of `vibrogas render`.
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"
 #include "engine/observables/velocity_pdfs.hpp"

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/cli_errors.hpp"
+#include "app/number_format.hpp"
 
 namespace vg::app {
 
@@ -75,9 +75,7 @@ void put(std::ostream& out, double v) {
         out << (v > 0 ? "inf" : "-inf");
         return;
     }
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    out << buf;
+    out << significant(v, 10);
 }
 
 void put_columns(std::ostream& out, const std::string& x_name, const std::vector<double>& x,

@@ -16,8 +16,8 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/make_world.hpp"
-#include "app/run_command.hpp"
-#include "app/run_file.hpp"
+#include "app/run/command.hpp"
+#include "app/run_file/run_file.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace {

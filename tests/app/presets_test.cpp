@@ -9,7 +9,7 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/world.hpp"
 
 namespace fs = std::filesystem;

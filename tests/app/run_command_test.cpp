@@ -11,9 +11,9 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
-#include "app/run_command.hpp"
-#include "app/run_file.hpp"
-#include "app/run_manifest.hpp"
+#include "app/run/command.hpp"
+#include "app/run_file/run_file.hpp"
+#include "app/run/manifest.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;

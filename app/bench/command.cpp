@@ -4,17 +4,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/enum_names.hpp"
 #include "app/make_world.hpp"
+#include "app/number_format.hpp"
 #include "app/version.hpp"
 #include "engine/world.hpp"
 
@@ -23,6 +25,8 @@ namespace {
 
 // The benchmark geometries: a fully periodic box, or the paper's box between two sawtooth walls.
 enum class BenchCase { Periodic, Vibrated };
+constexpr Choice<BenchCase> kBenchCases[] = {{"periodic", BenchCase::Periodic},
+                                             {"vibrated", BenchCase::Vibrated}};
 
 struct BenchOptions {
     std::size_t n = 10000;
@@ -99,12 +103,6 @@ World bench_world(const BenchOptions& o) {
 // reaches (10^4 disks at alpha 0.9 kept 1e-5 after 3.3 10^6 collisions).
 constexpr double kCooledFraction = 1e-12;
 
-std::string shortest(double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", x);
-    return text;
-}
-
 // advance_collisions in pieces of about 10 collisions per disk (the same events as one call), with
 // the cooling check in between (its O(N) energy sum costs about 0.1% of a piece); in one piece
 // where the gas cannot cool away (sawtooth walls heat it, an elastic gas keeps its energy).
@@ -116,7 +114,7 @@ void advance_checked(World& world, std::uint64_t collisions, double e_start, con
         world.advance_collisions(k);
         left -= k;
         if (world.kinetic_energy() < kCooledFraction * e_start) {
-            throw std::runtime_error("the gas at --alpha " + shortest(o.alpha) +
+            throw std::runtime_error("the gas at --alpha " + significant(o.alpha, 6) +
                                      " has cooled below 1e-12 of its starting energy after " +
                                      std::to_string(world.counters().collisions) +
                                      " collisions (free cooling, Haff's law), where its collisions die out: "
@@ -142,7 +140,7 @@ int run_bench(const BenchOptions& o) {
     const auto coll = after.collisions - before.collisions;
     const auto events = after.events - before.events;
     nlohmann::json j;
-    j["case"] = o.kase == BenchCase::Periodic ? "periodic" : "vibrated";
+    j["case"] = name_of(kBenchCases, o.kase);
     j["n"] = world.size();
     j["eta"] = packing_fraction(world.definition());
     j["alpha"] = o.alpha;
@@ -178,6 +176,13 @@ CLI::Validator positive(const std::string& what) {
         what);
 }
 
+// The names --case accepts, from the table.
+std::vector<std::string> case_names() {
+    std::vector<std::string> names;
+    for (const auto& c : kBenchCases) names.emplace_back(c.name);
+    return names;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& cli, int& exit_code) {
@@ -190,12 +195,9 @@ void add_bench_command(CLI::App& cli, int& exit_code) {
         ->check(positive("a whole number >= 1"));
     sub->add_option("--seed", opts->seed, "random seed");
     sub->add_option_function<std::string>(
-           "--case",
-           [opts](const std::string& name) {
-               opts->kase = name == "vibrated" ? BenchCase::Vibrated : BenchCase::Periodic;
-           },
+           "--case", [opts](const std::string& name) { opts->kase = *value_of(kBenchCases, name); },
            "periodic | vibrated (two sawtooth walls, v0 = 1)")
-        ->check(CLI::IsMember({"periodic", "vibrated"}));
+        ->check(CLI::IsMember(case_names()));
     sub->add_option("--cell-occupancy", opts->occupancy, "target particles per cell (engine tuning)")
         ->check(positive("a number > 0"));
     sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });

@@ -7,7 +7,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 
 namespace vg::app {
 

@@ -1,15 +1,11 @@
 // Every parameter of a run file after defaults, for the manifest (run.json).
 #include <nlohmann/json.hpp>
 
-#include "app/run_file_parts.hpp"
+#include "app/run_file/parts.hpp"
 
 namespace vg::app {
 
-using namespace reading;  // name_of and the names of app/run_file_parts.hpp
-
-const char* to_string(WallKind kind) {
-    return name_of(kWallKinds, kind);
-}
+using namespace reading;  // name_of and the names of app/run_file/parts.hpp
 
 namespace {
 nlohmann::json wall_json(const WallDef& w) {

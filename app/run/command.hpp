@@ -12,29 +12,15 @@
 // the averages so far are written with "complete": false and the exit status is 128 + signal.
 
 #include <iosfwd>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "app/run_file.hpp"
-#include "app/run_manifest.hpp"
+#include "app/run/flags.hpp"
+#include "app/run/manifest.hpp"
+#include "app/run_file/run_file.hpp"
 
 namespace vg::app {
-
-struct RunOptions {
-    std::string run_file;
-    std::string out;                // empty = [output] dir of the run file
-    std::vector<std::string> sets;  // --set key=value, in order
-    std::optional<std::uint64_t> seed;
-    std::optional<std::size_t> n;
-    std::optional<double> eta0, alpha, average_time;
-    std::optional<int> bins;
-};
-
-// The run file with the flags applied (flags first, then --set, so --set has the last word).
-RunFile load_with_flags(const RunOptions& options);
 
 struct RunOutcome {
     bool complete = false;

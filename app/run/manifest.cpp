@@ -1,13 +1,21 @@
-#include "app/run_manifest.hpp"
+#include "app/run/manifest.hpp"
 
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 
+#include "app/enum_names.hpp"
 #include "app/output_files.hpp"
 #include "app/version.hpp"
 
 namespace vg::app {
+namespace {
+
+constexpr Choice<AveragingStart> kAveragingStarts[] = {{"steady", AveragingStart::Steady},
+                                                       {"max_time", AveragingStart::MaxTime},
+                                                       {"interrupted", AveragingStart::Interrupted}};
+
+}  // namespace
 
 std::string utc_now() {
     const std::time_t t = std::time(nullptr);
@@ -55,15 +63,7 @@ nlohmann::json manifest_at_start(const RunFile& run, const World& world, const R
 }
 
 const char* to_string(AveragingStart reason) {
-    switch (reason) {
-        case AveragingStart::Steady:
-            return "steady";
-        case AveragingStart::MaxTime:
-            return "max_time";
-        case AveragingStart::Interrupted:
-            return "interrupted";
-    }
-    return "?";
+    return name_of(kAveragingStarts, reason);
 }
 
 nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, AveragingStart reason,

@@ -3,7 +3,7 @@
 #include <charconv>
 
 #include "app/cli_errors.hpp"
-#include "app/run_file_parts.hpp"
+#include "app/run_file/parts.hpp"
 
 namespace vg::app {
 

@@ -1,6 +1,5 @@
-#include "app/toml_reader.hpp"
+#include "app/run_file/toml_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -30,12 +29,6 @@ std::string where(const Context& ctx, const toml::node* node, const std::string&
 
 void fail(const Context& ctx, const toml::node* node, const std::string& key, const std::string& what) {
     throw UsageError(where(ctx, node, key) + ": " + what);
-}
-
-std::string fmt(double x) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, r.ptr);
 }
 
 std::string trim(const std::string& s) {
@@ -101,7 +94,7 @@ double TableReader::as_double(const toml::node& n, const std::string& full) cons
     if (n.is_integer()) return static_cast<double>(n.as_integer()->get());
     if (n.is_floating_point()) {
         const double v = n.as_floating_point()->get();
-        if (!std::isfinite(v)) fail(ctx_, &n, full, "expected a finite number, found " + fmt(v));
+        if (!std::isfinite(v)) fail(ctx_, &n, full, "expected a finite number, found " + shortest(v));
         return v;
     }
     fail(ctx_, &n, full, std::string("expected a number, found ") + type_name(n));

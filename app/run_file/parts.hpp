@@ -1,15 +1,16 @@
 #pragma once
-// The pieces a run file is put together from (internal to app/run_file*.cpp): the names of its
-// string values, its built-in defaults, the readers of its tables, the --set overrides and the
-// checks that need more than one table. app/run_file.cpp (build) calls them in that order.
+// The pieces a run file is put together from (internal to app/run_file/): the names of its
+// string values (one table per enum, app/enum_names.hpp), its built-in defaults, the readers of its tables,
+// the --set overrides and the checks that need more than one table. app/run_file/run_file.cpp (build) calls
+// them in that order.
 
 #include <cstddef>
 #include <string>
 
 #include <toml++/toml.h>
 
-#include "app/run_file.hpp"
-#include "app/toml_reader.hpp"
+#include "app/run_file/run_file.hpp"
+#include "app/run_file/toml_reader.hpp"
 
 namespace vg::app::reading {
 
@@ -30,6 +31,21 @@ inline constexpr Choice<ProgressMode> kProgressModes[] = {{"auto", ProgressMode:
                                                           {"lines", ProgressMode::Lines},
                                                           {"none", ProgressMode::None}};
 
+// The run-file key of species i (0-based, as in --set species[1].mass=3): "species[1]".
+inline std::string species_key(std::size_t i) {
+    return "species[" + std::to_string(i) + "]";
+}
+
+// What an unnamed species i is called, in messages and output columns: its number from 1, as the
+// engine calls it (vg::resolve(), obs::species_label()).
+inline std::string unnamed_species_name(std::size_t i) {
+    return std::to_string(i + 1);
+}
+
+inline const char* to_string(WallKind kind) {
+    return name_of(kWallKinds, kind);
+}
+
 // Built-in values that differ from the definition structs' zero-means-derive defaults; they are those
 // of assets/presets/default.toml (the paper's default gas), which presets_test compares key by key.
 inline constexpr double kDefaultAlpha = 0.9;   // restitution.alpha: the paper's section III gas
@@ -38,23 +54,23 @@ inline constexpr double kDefaultAverageTime =
     40000.0;  // average.time when neither time nor collisions is given
 
 // [box], [particles], [[species]], [restitution], [walls], gravity, [initial], [driving], [engine]
-// (app/run_file_world.cpp).
+// (app/run_file/world.cpp).
 void read_world(const TableReader& root, WorldDef& w);
 
-// [steady], [average], [observables], [output] (app/run_file_control.cpp).
+// [steady], [average], [observables], [output] (app/run_file/control.cpp).
 void read_run_control(const TableReader& root, RunFile& run);
 
 // Applies "key=value" (spaces around key and value ignored); `flag_label` names it in messages (the
-// flag that stands for it; empty = "--set key") (app/run_file_overrides.cpp).
+// flag that stands for it; empty = "--set key") (app/run_file/overrides.cpp).
 void apply_override(toml::table& root, const std::string& assignment, const std::string& flag_label);
 
-// Engine parameter names (DefinitionError::parameter) -> run-file keys (app/run_file_checks.cpp).
+// Engine parameter names (DefinitionError::parameter) -> run-file keys (app/run_file/checks.cpp).
 std::string run_file_key(const std::string& parameter);
 
-// --n: the run file's composition scaled to n disks (app/run_file_checks.cpp).
+// --n: the run file's composition scaled to n disks (app/run_file/checks.cpp).
 void scale_composition(const std::string& label, WorldDef& w, std::size_t n);
 
-// Refuses a world with a source of energy and no sink (app/run_file_checks.cpp).
+// Refuses a world with a source of energy and no sink (app/run_file/checks.cpp).
 void require_steady_state(const Context& ctx, const toml::table& table, const WorldDef& w);
 
 }  // namespace vg::app::reading

@@ -1,4 +1,4 @@
-#include "app/live_observables.hpp"
+#include "app/render/live_observables.hpp"
 
 #include <cmath>
 

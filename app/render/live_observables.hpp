@@ -3,7 +3,7 @@
 // velocity distributions and effective restitution since the first frame, turned into the live
 // plot panels of each frame.
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"
 #include "engine/observables/velocity_pdfs.hpp"

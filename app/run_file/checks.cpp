@@ -4,7 +4,7 @@
 #include <map>
 
 #include "app/cli_errors.hpp"
-#include "app/run_file_parts.hpp"
+#include "app/run_file/parts.hpp"
 
 namespace vg::app::reading {
 
@@ -47,7 +47,7 @@ void scale_composition(const std::string& label, WorldDef& w, std::size_t n) {
     const double rest = std::max(static_cast<double>(w.n_total) - fixed, 0.0);
     if (fixed > 0.0 && fsum > 0.0 && rest == 0.0) {
         throw UsageError(
-            label + ": the run file gives " + fmt(fixed) +
+            label + ": the run file gives " + shortest(fixed) +
             " disks by species count and its particles.n = " + std::to_string(w.n_total) +
             " leaves none for the species given by fraction, so there is no composition to scale; "
             "raise particles.n in the run file, or give every species a count");
@@ -84,7 +84,7 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
     // One disk has no partner to lose energy to, whatever alpha (w has passed check(): resolvable).
     if (resolve(w).n_total == 1) {  // resolve() sets n_total to the sum of the counts
         const std::string key =
-            w.species.size() == 1 && w.species[0].count == 1 ? "species[0].count" : "particles.n";
+            w.species.size() == 1 && w.species[0].count == 1 ? species_key(0) + ".count" : "particles.n";
         // --n rescales after the file is read: name the flag, not the file's own line.
         const bool by_flag = std::any_of(ctx.origins.begin(), ctx.origins.end(),
                                          [](const auto& o) { return o.key == "particles.n"; });

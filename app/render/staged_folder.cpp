@@ -1,4 +1,4 @@
-#include "app/staged_folder.hpp"
+#include "app/render/staged_folder.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "app/run_summary.hpp"
+#include "app/run/summary.hpp"
 
 #include <algorithm>
 #include <cmath>

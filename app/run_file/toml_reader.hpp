@@ -1,5 +1,5 @@
 #pragma once
-// Reading the tables of a run file (internal to app/run_file*.cpp): typed reads with range checks,
+// Reading the tables of a run file (internal to app/run_file/): typed reads with range checks,
 // unknown keys refused, and every message located as "file:line: key 'a.b': what is wrong", or by
 // the flag or --set that gave the key when it has no line.
 
@@ -11,6 +11,9 @@
 #include <vector>
 
 #include <toml++/toml.h>
+
+#include "app/enum_names.hpp"
+#include "app/number_format.hpp"
 
 namespace vg::app::reading {
 
@@ -31,9 +34,6 @@ std::string where(const Context& ctx, const toml::node* node, const std::string&
 // Throws UsageError "<where>: <what>".
 [[noreturn]] void fail(const Context& ctx, const toml::node* node, const std::string& key,
                        const std::string& what);
-
-// Shortest text that reads back as the same double ("0.9", "1e-09").
-std::string fmt(double x);
 
 std::string trim(const std::string& s);
 
@@ -83,21 +83,6 @@ class TableReader {
     std::string prefix_;
 };
 
-// Named values of a run-file string key. The first name of a value is the one written to the
-// manifest and listed in messages; later names of the same value are accepted aliases.
-template <class E>
-struct Choice {
-    std::string_view name;
-    E value;
-};
-
-template <class E, std::size_t N>
-const char* name_of(const Choice<E> (&choices)[N], E value) {
-    for (const auto& c : choices)
-        if (c.value == value) return c.name.data();  // string literals: NUL-terminated
-    return "?";
-}
-
 // Reads string key k into out when present and not empty; any other name fails with
 // "unknown <what> '<name>' (<the names>)".
 template <class E, std::size_t N>
@@ -106,15 +91,13 @@ void read_choice(const TableReader& r, std::string_view k, std::string_view what
     std::string s;
     r.read(k, s);
     if (s.empty()) return;
-    for (const auto& c : choices) {
-        if (c.name == s) {
-            out = c.value;
-            return;
-        }
+    if (const auto v = value_of(choices, s)) {
+        out = *v;
+        return;
     }
     std::string list;
     for (const auto& c : choices) {
-        if (c.name != name_of(choices, c.value)) continue;  // an alias
+        if (!is_primary(choices, c)) continue;  // an alias
         if (!list.empty()) list += ", ";
         list += c.name;
     }

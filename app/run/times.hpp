@@ -2,7 +2,7 @@
 // The times of a run that a run file leaves at 0 (sample interval, equilibration window and cap),
 // from the mean free time of the start, and the energy flows between two counter readings.
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/observables/steady_state.hpp"
 #include "engine/records.hpp"
 #include "engine/world_def.hpp"

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/observables/pdf_table.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"

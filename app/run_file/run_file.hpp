@@ -45,15 +45,20 @@
 
 namespace vg::app {
 
-// Steady-state criterion (see run_command.cpp): consecutive windows of `window_time`; the state is
-// steady once, over the last `windows` windows, the total kinetic energy per window (time average)
-// changes by less than `tolerance` (relative) from one window to the next AND the energy balance
-// residual |injected - dissipated| / injected of each window is below `tolerance`. Averaging
-// starts then, or at `max_time` at the latest (the manifest says which).
+// Steady-state criterion (engine/observables/steady_state.hpp, applied by app/run/command.cpp):
+// the run equilibrates in consecutive windows of `window_time`. Window k is stationary when its
+// time-averaged kinetic energy E_k is within `tolerance` of the previous window's,
+// |E_k - E_{k-1}| <= tolerance E_{k-1}, AND its energy balance holds, |injected - dissipated| <=
+// tolerance max(exchanged, |injected|) (injected: net energy from walls and driving; exchanged: the
+// gross |energy change| of wall hits and kicks; with nothing exchanged this test is skipped). The
+// state is steady once the last `windows` windows are all stationary (the first window has no
+// predecessor, so it takes at least windows + 1). Averaging starts at the end of the first window
+// that is steady at a time >= `min_time`, or at `max_time` at the latest (the last window is cut
+// there), or when a stop is requested; run.json says which ("steady", "max_time", "interrupted").
 struct SteadyStateDef {
-    double window_time = 0.0;  // simulated time per window; 0 = derived (about 20 mean free times)
+    double window_time = 0.0;  // simulated time per window; 0 = derived (50 mean free times)
     int windows = 3;           // consecutive stationary windows required (>= 1)
-    double tolerance = 0.05;   // relative tolerance on window-to-window KE change and on balance
+    double tolerance = 0.05;   // relative tolerance on window-to-window KE change and on the balance
     double min_time = 0.0;     // never start averaging before this time
     double max_time = 0.0;     // cap: start averaging at this time regardless; 0 = 50 windows
 };
@@ -136,7 +141,5 @@ RunFile parse_run_file(const std::string& toml_text, const std::string& name,
 
 // Every parameter after defaults, for the run manifest.
 nlohmann::json to_json(const RunFile& run);
-
-const char* to_string(WallKind kind);
 
 }  // namespace vg::app

@@ -1,7 +1,7 @@
 // Reading the run-control tables of a run file: [steady], [average], [observables], [output].
 #include <filesystem>
 
-#include "app/run_file_parts.hpp"
+#include "app/run_file/parts.hpp"
 
 namespace vg::app::reading {
 namespace {

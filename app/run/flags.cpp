@@ -1,23 +1,14 @@
-// `vibrogas run`'s flags: each stands for run-file keys (--alpha for restitution.alpha, ...), applied
-// before --set, then the run-control times are checked against the length of the run.
-#include <charconv>
-#include <iomanip>
-#include <sstream>
+// `vibrogas run`'s flags (see app/run/flags.hpp).
+#include "app/run/flags.hpp"
 
 #include "app/cli_errors.hpp"
-#include "app/run_command.hpp"
-#include "app/run_times.hpp"
+#include "app/number_format.hpp"
+#include "app/run/times.hpp"
 
 namespace vg::app {
 
 RunFile load_with_flags(const RunOptions& o) {
-    // Shortest text that reads back as the same double, kept a TOML float ("1" -> "1.0").
-    auto num = [](double v) {
-        char buf[32];
-        std::string t(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-        if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
-        return t;
-    };
+    const auto num = toml_float;
     LoadOptions lo;
     auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
         lo.flags.push_back({name + " " + value, std::move(sets)});
@@ -60,11 +51,11 @@ RunFile load_with_flags(const RunOptions& o) {
     const double least = 1e-8 * length;
     auto require_step = [&](const char* key, double value, double derived, const char* derived_as) {
         if (value == 0.0 || value >= least) return;
-        std::ostringstream m;
-        m << origin(key) << ": " << value << " is too small for a run reaching t = " << std::setprecision(3)
-          << length << " (at most 1e8 steps, and the clock must advance); give at least " << least
-          << ", or 0 for " << derived_as << " (" << derived << ")";
-        throw UsageError(m.str());
+        throw UsageError(origin(key) + ": " + significant(value, 6) +
+                         " is too small for a run reaching t = " + significant(length, 3) +
+                         " (at most 1e8 steps, and the clock must advance); give at least " +
+                         significant(least, 3) + ", or 0 for " + derived_as + " (" + significant(derived, 3) +
+                         ")");
     };
     require_step("average.sample_interval", run.average.sample_interval, 0.25 * tau,
                  "a quarter of the mean free time");

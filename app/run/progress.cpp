@@ -1,4 +1,4 @@
-#include "app/run_progress.hpp"
+#include "app/run/progress.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "app/run_times.hpp"
+#include "app/run/times.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// Run files (app/run_file.hpp): build() reads the tables with the pieces of app/run_file_parts.hpp,
+// Run files (app/run_file/run_file.hpp): build() reads the tables with the pieces of app/run_file/parts.hpp,
 // applies --n and checks the world.
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -9,11 +9,11 @@
 #include <toml++/toml.h>
 
 #include "app/cli_errors.hpp"
-#include "app/run_file_parts.hpp"
+#include "app/run_file/parts.hpp"
 
 namespace vg::app {
 
-using namespace reading;  // the pieces of app/run_file_parts.hpp
+using namespace reading;  // the pieces of app/run_file/parts.hpp
 
 namespace {
 
@@ -40,8 +40,8 @@ RunFile build(const toml::table& table, const std::string& name, const std::vect
     for (const auto& a : sets) {
         if (assignment_key(a) == "box.eta0" && run.world.lx > 0.0) {
             throw UsageError(
-                "--set box.eta0: the box size is given (box.lx x box.ly = " + fmt(run.world.lx) + " x " +
-                fmt(run.world.ly) +
+                "--set box.eta0: the box size is given (box.lx x box.ly = " + shortest(run.world.lx) + " x " +
+                shortest(run.world.ly) +
                 "), so eta0 would be ignored; add --set box.lx=0 --set box.ly=0 to derive the box "
                 "from eta0, or use --eta0");
         }

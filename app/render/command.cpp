@@ -1,0 +1,450 @@
+// `vibrogas render RUNFILE.toml`: runs the simulation of a run file on an engine thread and renders
+// it offscreen (OSMesa) into DIR/final.png, optionally every frame (DIR/frames/000000.png, ...) and a
+// movie (H.264 MP4, VP9 WebM or GIF by the file's extension). The picture shows the box, a colour
+// bar and live plots: running averages of the profiles and distributions since the first frame.
+//
+// Timing: frame k shows simulated time start + k * frame_dt; the movie has round(fps * duration)
+// frames, so --fps 30 --duration 20 is exactly 600 frames whatever the simulation costs.
+// Bad input (unknown colour mode, impossible size, unwritable output, no renderer) is one line on
+// stderr and exit code 2; outputs are written under temporary names and renamed when complete.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/interruptible_advance.hpp"
+#include "app/make_world.hpp"
+#include "app/number_format.hpp"
+#include "app/output_files.hpp"
+#include "app/render/staged_folder.hpp"
+#include "app/run_file/run_file.hpp"
+#include "app/stop_signal.hpp"
+
+#ifdef VIBROGAS_HAS_RENDER
+#include "app/render/live_observables.hpp"
+#include "engine/world.hpp"
+#include "render/color_modes.hpp"
+#include "render/embedded_files.hpp"
+#include "render/frame_sinks.hpp"
+#include "render/gl_context.hpp"
+#include "render/obs_plots.hpp"
+#include "render/png_io.hpp"
+#include "render/scene.hpp"
+#include "render/snapshot_stream.hpp"
+#endif
+
+namespace vg::app {
+namespace {
+
+struct RenderOptions {
+    std::string run_file;
+    std::vector<std::string> set;
+    std::string out;  // empty = the run file's [output] dir
+    bool frames = false;
+    std::string movie;
+    int fps = 30;
+    std::string size = "1280x720";
+    std::string color = "species";
+    double frame_dt = 0.1;
+    double duration = 10.0;
+    double start = 0.0;
+    std::optional<int> quality;  // unset = the codec's default
+    bool arrows = false;
+    int trail = 0;
+    bool no_plots = false;
+    bool drop_frames = false;
+    int queue = 4;
+    std::string backend = "osmesa";
+};
+
+#ifdef VIBROGAS_HAS_RENDER
+
+namespace fs = std::filesystem;
+
+std::pair<int, int> parse_size(const std::string& text) {
+    // Digits, 'x', digits (at most 5 each, so no overflow).
+    const auto x = text.find('x');
+    auto digits = [](const std::string& t) {
+        return !t.empty() && t.size() <= 5 && t.find_first_not_of("0123456789") == std::string::npos;
+    };
+    if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1))) {
+        throw UsageError("--size must be WIDTHxHEIGHT in pixels (e.g. 1280x720), got '" + text + "'");
+    }
+    const int w = std::stoi(text.substr(0, x)), h = std::stoi(text.substr(x + 1));
+    if (w < render::kMinFrameSide || h < render::kMinFrameSide || w > render::kMaxFrameSide ||
+        h > render::kMaxFrameSide) {
+        throw UsageError("--size " + text + " is impossible: each side must be " +
+                         std::to_string(render::kMinFrameSide) + ".." +
+                         std::to_string(render::kMaxFrameSide) + " pixels");
+    }
+    return {w, h};
+}
+
+// The header's parameter list (N, box and walls are drawn from the snapshot itself).
+std::string key_parameters(const WorldDef& d) {
+    const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
+    return "eta0 = " + significant(packing_fraction(d), 3) + "   " +
+           (d.species.size() > 1 ? "alpha_11" : "alpha") + " = " + significant(alpha, 3) +
+           "   seed = " + std::to_string(d.seed);
+}
+
+// Everything the user can get wrong, checked before any work: the run file, the picture, the
+// timing, the output folder and the movie.
+struct RenderPlan {
+    RunFile run;
+    render::ColorMode color = render::ColorMode::Species;
+    int width = 0, height = 0;
+    std::uint64_t frame_count = 0;
+    fs::path out_dir;
+    std::optional<render::MovieOptions> movie;
+};
+
+// The engine is sampled kSamplesPerFrame times per frame (the live plots).
+constexpr int kSamplesPerFrame = 4;
+
+std::uint64_t checked_frame_count(const RenderOptions& o) {
+    if (!(o.frame_dt > 0) || !std::isfinite(o.frame_dt))
+        throw UsageError("--frame-dt must be a positive time");
+    if (!(o.duration > 0) || !std::isfinite(o.duration))
+        throw UsageError("--duration must be positive (seconds of video)");
+    if (o.fps < 1 || o.fps > 240) throw UsageError("--fps must be 1..240, got " + std::to_string(o.fps));
+    if (!(o.start >= 0) || !std::isfinite(o.start)) throw UsageError("--start must be a time >= 0");
+    if (o.trail < 0 || o.trail > 64) throw UsageError("--trail must be 0..64 frames");
+    if (o.queue < 1 || o.queue > 256) throw UsageError("--queue must be 1..256 frames");
+    const auto frame_count = static_cast<std::uint64_t>(std::llround(o.fps * o.duration));
+    if (frame_count < 1) throw UsageError("--fps x --duration gives no frame");
+    // The sampling times must stay distinct doubles up to the last frame.
+    const double t_end = o.start + static_cast<double>(frame_count) * o.frame_dt;
+    const double ulp = std::nextafter(t_end, HUGE_VAL) - t_end;
+    if (!(o.frame_dt / kSamplesPerFrame > 8.0 * ulp)) {
+        throw UsageError("--frame-dt " + std::to_string(o.frame_dt) +
+                         " is below the time resolution at t = " + std::to_string(t_end) +
+                         "; raise --frame-dt or lower --start");
+    }
+    return frame_count;
+}
+
+fs::path checked_out_dir(const RenderOptions& o, const RunFile& run) {
+    const fs::path out_dir = o.out.empty() ? fs::path(run.output.dir) : fs::path(o.out);
+    require_writable_dir(out_dir, "output");
+    if (fs::is_directory(out_dir / "final.png")) {
+        throw UsageError((out_dir / "final.png").string() +
+                         " is a folder; move it away or choose another --out");
+    }
+    if (o.frames && fs::exists(out_dir / "frames") && !fs::is_directory(out_dir / "frames")) {
+        throw UsageError((out_dir / "frames").string() +
+                         " is a file, not a folder; move it away or choose another --out");
+    }
+    return out_dir;
+}
+
+std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int width, int height) {
+    if (o.movie.empty()) return std::nullopt;
+    const auto format = render::movie_format_for(o.movie);
+    if (!format) throw UsageError("--movie " + o.movie + ": the name must end in .mp4, .webm or .gif");
+    render::MovieOptions movie;
+    movie.format = *format;
+    movie.width = width;
+    movie.height = height;
+    movie.fps = o.fps;
+    movie.quality = o.quality;
+    if (const std::string problem = render::check_movie_options(movie); !problem.empty()) {
+        throw UsageError("--movie: " + problem);
+    }
+    const fs::path path = fs::absolute(o.movie);
+    if (fs::is_directory(path)) throw UsageError("--movie " + o.movie + " is a folder; give a file name");
+    const fs::path parent = path.parent_path();
+    if (!fs::is_directory(parent))
+        throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
+    require_writable_dir(parent, "movie");
+    return movie;
+}
+
+RenderPlan plan_render(const RenderOptions& o) {
+    RenderPlan plan;
+    plan.run = load_run_file(o.run_file, o.set);
+    const auto mode = render::parse_color_mode(o.color);
+    if (!mode) {
+        throw UsageError("unknown colour mode '" + o.color + "' for --color (choose from " +
+                         std::string(render::kColorModeNames) + ")");
+    }
+    plan.color = *mode;
+    std::tie(plan.width, plan.height) = parse_size(o.size);
+    plan.frame_count = checked_frame_count(o);
+    plan.out_dir = checked_out_dir(o, plan.run);
+    plan.movie = checked_movie(o, plan.width, plan.height);
+    return plan;
+}
+
+// The GL context on this thread and the renderer in it.
+struct Gl {
+    std::unique_ptr<render::GlContext> context;
+    std::optional<render::Renderer> renderer;
+};
+
+// (Filled in place: a Renderer is not moved.)
+void start_renderer(const RenderOptions& o, const RenderPlan& plan, Gl& gl) {
+    const auto backend = render::parse_gl_backend(o.backend);
+    if (!backend) throw UsageError("unknown --backend '" + o.backend + "' (choose osmesa or egl)");
+    try {
+        gl.context = render::create_context(*backend);
+        render::activate(*gl.context);
+    } catch (const render::RenderUnavailable& e) {
+        throw UsageError(std::string("no offscreen renderer: ") + e.what());
+    }
+    render::SceneOptions scene;
+    scene.width = plan.width;
+    scene.height = plan.height;
+    scene.color = plan.color;
+    scene.arrows = o.arrows;
+    scene.trail = o.trail;
+    // The shaders are built here: a VIBROGAS_SHADER_DIR the user set to a wrong place is bad input.
+    try {
+        gl.renderer.emplace(scene);
+    } catch (const render::ShaderDirError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+// The movie and the frames folder, each encoding on its own threads; the frames are written into a
+// staging folder that replaces DIR/frames only when the render completes.
+struct Outputs {
+    std::unique_ptr<render::MovieSink> movie;
+    std::optional<StagedFolder> frames_dir;
+    std::unique_ptr<render::PngSequenceSink> frames;
+
+    Outputs(const RenderOptions& o, const RenderPlan& plan) {
+        if (plan.movie) movie = std::make_unique<render::MovieSink>(o.movie, *plan.movie);
+        if (o.frames) {
+            frames_dir.emplace(plan.out_dir / "frames");
+            frames = std::make_unique<render::PngSequenceSink>(frames_dir->path().string());
+        }
+    }
+    void push(const render::Image& image) {
+        if (movie) movie->push(image);
+        if (frames) frames->push(image);
+    }
+    void finish() {
+        if (movie) movie->finish();
+        if (frames) frames->finish();
+        if (frames_dir) frames_dir->commit();
+    }
+};
+
+// The engine thread: advances the world to each frame's time, samples the live observables and
+// hands over one frame per call (FrameStream's producer).
+class EngineSide {
+  public:
+    EngineSide(const RenderOptions& o, const RunFile& run, World& world, const StopSignal& signals,
+               std::uint64_t frame_count)
+        : o_(o),
+          run_(run),
+          world_(world),
+          signals_(signals),
+          frame_count_(frame_count),
+          // In pieces of bounded work, so a stop is seen within a second even in a long frame interval.
+          advance_([this] { return signals_.requested(); }, first_piece(world)) {}
+
+    bool produce(std::uint64_t k, LiveFrame& out) {
+        if (k >= frame_count_ || signals_.requested()) return false;
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::uint64_t c0 = world_.counters().collisions;
+        const double t_frame = o_.start + static_cast<double>(k) * o_.frame_dt;
+        if (!(k == 0 ? first_frame(t_frame, out) : next_frame(t_frame, out))) return false;
+        if (live_) out.plots = live_->panels(world_.time());
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (k > 0 && seconds > 0) {
+            out.collisions_per_second = static_cast<double>(world_.counters().collisions - c0) / seconds;
+        }
+        return true;
+    }
+
+  private:
+    // To --start; the live observables start there.
+    bool first_frame(double t_frame, LiveFrame& out) {
+        if (!advance_.to(world_, t_frame)) return false;
+        world_.fill_snapshot(out.snapshot);
+        if (!o_.no_plots) {
+            live_ = std::make_unique<LiveObservables>(run_, world_, out.snapshot);
+            world_.add_observer(&live_->profiles());
+            world_.add_observer(&live_->restitution());
+            live_->sample(out.snapshot);
+        }
+        return true;
+    }
+
+    // From the frame before, sampling kSamplesPerFrame times on the way.
+    bool next_frame(double t_frame, LiveFrame& out) {
+        for (int j = 1; j <= kSamplesPerFrame; ++j) {
+            if (!advance_.to(world_, t_frame - o_.frame_dt + o_.frame_dt * j / kSamplesPerFrame))
+                return false;
+            world_.fill_snapshot(out.snapshot);
+            if (live_) live_->sample(out.snapshot);
+        }
+        return true;
+    }
+
+    const RenderOptions& o_;
+    const RunFile& run_;
+    World& world_;
+    const StopSignal& signals_;
+    std::uint64_t frame_count_;
+    InterruptibleAdvance advance_;
+    std::unique_ptr<LiveObservables> live_;
+};
+
+struct RenderedFrames {
+    std::uint64_t rendered = 0;  // frames drawn
+    double last_time = 0.0;      // simulated time of the last one
+};
+
+// The renderer loop on this thread: draws each frame the engine hands over and passes it to the
+// outputs, with a progress line on a terminal.
+RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Renderer& renderer,
+                             Outputs& outputs, std::uint64_t frame_count, const std::string& parameters,
+                             render::Image& image) {
+    RenderedFrames done;
+    std::uint64_t written = 0;  // frames handed to the outputs (dropped ones repeat the frame before)
+    double last_rate = -1.0;
+    const bool progress = ::isatty(STDERR_FILENO) == 1;
+    auto clear_progress = [&] {
+        if (progress) std::cerr << "\r\033[K" << std::flush;
+    };
+    auto last_progress = std::chrono::steady_clock::now();
+    auto to_outputs = [&] {
+        outputs.push(image);
+        ++written;
+    };
+    try {
+        while (auto item = stream.next()) {
+            const LiveFrame& frame = item->frame;
+            if (progress &&
+                std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
+                last_progress = std::chrono::steady_clock::now();
+                std::cerr << "\rvibrogas render: frame " << done.rendered << " / " << frame_count
+                          << std::flush;
+            }
+            // Frames dropped on the way (--drop-frames) are filled with the frame before them, so the
+            // movie keeps fps x duration frames and its timing.
+            while (done.rendered > 0 && written < item->index) to_outputs();
+            if (frame.collisions_per_second >= 0) last_rate = frame.collisions_per_second;
+            render::FrameInfo info{last_rate, parameters};
+            renderer.render(frame.snapshot, info, frame.plots, image);
+            to_outputs();
+            done.last_time = frame.snapshot.time;
+            ++done.rendered;
+        }
+    } catch (const std::exception& e) {
+        clear_progress();
+        throw std::runtime_error(std::string(e.what()) +
+                                 " (render stopped: no movie, frames or final.png written; "
+                                 "earlier ones are unchanged)");
+    }
+    clear_progress();
+    return done;
+}
+
+void print_report(const RenderOptions& o, const Outputs& outputs, const RenderedFrames& done,
+                  std::uint64_t dropped, const fs::path& out_dir, const std::string& final_png, double wall) {
+    std::cout << "vibrogas render: " << done.rendered << " frames (t = " << o.start << " .. "
+              << done.last_time << ")";
+    if (dropped > 0) std::cout << ", " << dropped << " dropped (full queue) and filled with the frame before";
+    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
+    if (outputs.frames) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
+    if (outputs.movie) {
+        std::cout << "  " << o.movie << " (" << outputs.movie->frames_encoded() << " frames, " << o.fps
+                  << " fps)\n";
+    }
+}
+
+int run_render(const RenderOptions& o) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const RenderPlan plan = plan_render(o);
+    Gl gl;
+    start_renderer(o, plan, gl);
+    Outputs outputs(o, plan);
+
+    World world = make_world(plan.run.world);
+    const std::string parameters = key_parameters(world.definition());
+    const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
+    EngineSide engine(o, plan.run, world, signals, plan.frame_count);
+    render::FrameStream<LiveFrame> stream(
+        [&engine](std::uint64_t k, LiveFrame& out) { return engine.produce(k, out); },
+        static_cast<std::size_t>(o.queue),
+        o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
+
+    render::Image image;
+    const RenderedFrames done =
+        render_frames(stream, *gl.renderer, outputs, plan.frame_count, parameters, image);
+    if (signals.requested()) {
+        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after "
+                  << done.rendered << " of " << plan.frame_count
+                  << " frames; no movie, frames or final.png written, earlier ones are unchanged\n";
+        return 128 + signals.signal();
+    }
+    outputs.finish();
+    const std::string final_png = (plan.out_dir / "final.png").string();
+    if (done.rendered > 0) render::write_png(final_png, image, 6);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    print_report(o, outputs, done, stream.dropped(), plan.out_dir, final_png, wall);
+    return kExitOk;
+}
+
+#else
+
+int run_render(const RenderOptions&) {
+    throw UsageError("this vibrogas was built without the renderer (VIBROGAS_BUILD_RENDER=OFF)");
+}
+
+#endif
+
+}  // namespace
+
+void add_render_command(CLI::App& cli, int& exit_code) {
+    auto opts = std::make_shared<RenderOptions>();
+    CLI::App* sub = cli.add_subcommand(
+        "render",
+        "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
+    sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
+    sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
+    sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
+    sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");
+    sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");
+    sub->add_option("--fps", opts->fps, "movie frames per second (default 30)");
+    sub->add_option("--size", opts->size, "frame size WIDTHxHEIGHT (default 1280x720)");
+    sub->add_option("--color", opts->color,
+                    "disk colours: species, temperature, speed, vx, spin (default species)");
+    sub->add_option("--frame-dt", opts->frame_dt, "simulated time between frames (default 0.1)");
+    sub->add_option("--duration", opts->duration,
+                    "length of the video in seconds: fps x duration frames (default 10)");
+    sub->add_option("--start", opts->start, "simulated time of the first frame (default 0)");
+    sub->add_option("--quality", opts->quality,
+                    "movie constant-rate factor, lower is better, 0 = lossless (default 23 H.264, 33 VP9)");
+    sub->add_flag("--arrows", opts->arrows, "draw velocity arrows");
+    sub->add_option("--trail", opts->trail, "draw trails over this many past frames (default 0)");
+    sub->add_flag("--no-plots", opts->no_plots, "box only: no live profile and distribution plots");
+    sub->add_flag("--drop-frames", opts->drop_frames,
+                  "never make the engine wait for the renderer: drop frames when the queue is full");
+    sub->add_option("--queue", opts->queue, "snapshots buffered between engine and renderer (default 4)");
+    sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl (Mesa surfaceless)");
+    sub->callback([opts, sub, &exit_code] {
+        // Given but meaningless: say so rather than fall back silently.
+        if (sub->count("--out") > 0 && opts->out.empty())
+            throw UsageError("--out is empty: give an output folder");
+        if (sub->count("--quality") > 0 && opts->movie.empty()) {
+            throw UsageError("--quality sets the movie's constant-rate factor: it needs --movie");
+        }
+        exit_code = run_render(*opts);
+    });
+}
+
+}  // namespace vg::app

@@ -1,0 +1,401 @@
+// `vibrogas run`: equilibrate, average, write the observables (see app/run/command.hpp).
+#include "app/run/command.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/interruptible_advance.hpp"
+#include "app/make_world.hpp"
+#include "app/number_format.hpp"
+#include "app/observable_configs.hpp"
+#include "app/output_files.hpp"
+#include "app/run/manifest.hpp"
+#include "app/run/progress.hpp"
+#include "app/run/summary.hpp"
+#include "app/run/times.hpp"
+#include "app/stop_signal.hpp"
+#include "engine/observables/profiles.hpp"
+#include "engine/observables/restitution.hpp"
+#include "engine/observables/steady_state.hpp"
+#include "engine/observables/velocity_pdfs.hpp"
+#include "engine/world.hpp"
+
+namespace vg::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The accumulators of the averaging stage. P(c) and mu(alpha_1d) are binned in units of the local
+// temperature, a field refreshed from the profile measured so far at each block end.
+struct Averages {
+    obs::ProfileAccumulator profiles;
+    obs::VelocityPdfAccumulator velocities;
+    obs::RestitutionAccumulator restitution;
+
+    void set_field(const obs::Profiles& so_far) {
+        const obs::TemperatureField field = obs::temperature_field(so_far);
+        velocities.set_field(field);
+        restitution.set_field(field);
+    }
+};
+
+// Averaging by collisions ends only if disks collide. A gas whose disks no longer meet (one or two
+// disks on paths that never cross, between elastic walls) would run for ever, so the run stops
+// (exit 1) after 1000 mean times between pair collisions without one: the longer of the estimate
+// 2 tau / N and the time per collision measured while equilibrating. A Poisson process goes that
+// long without an event with probability e^-1000.
+class CollisionWatch {
+  public:
+    CollisionWatch(const World& world, double tau, double t_avg0, std::uint64_t collisions_avg0)
+        : collisions_avg0_(collisions_avg0), last_time_(world.time()), last_(world.counters().collisions) {
+        double per_collision = 2.0 * tau / static_cast<double>(world.size());
+        if (collisions_avg0 > 0)
+            per_collision = std::max(per_collision, t_avg0 / static_cast<double>(collisions_avg0));
+        cap_ = 1000.0 * per_collision;
+    }
+
+    // Throws (after `before_throw`) when the cap has passed since the last collision.
+    template <class F>
+    void check(const World& world, std::uint64_t target, F&& before_throw) {
+        const std::uint64_t now = world.counters().collisions;
+        if (now != last_) {
+            last_ = now;
+            last_time_ = world.time();
+            return;
+        }
+        if (world.time() - last_time_ <= cap_) return;
+        before_throw();
+        throw std::runtime_error("averaging by collisions stopped at t = " + significant(world.time(), 6) +
+                                 ": no pair collision in the last " +
+                                 significant(world.time() - last_time_, 6) +
+                                 " time units (1000 mean times between collisions), " +
+                                 std::to_string(now - collisions_avg0_) + " of " + std::to_string(target) +
+                                 " collisions done; the disks do not meet: average by time (average.time), "
+                                 "or add disks");
+    }
+
+  private:
+    std::uint64_t collisions_avg0_;
+    double last_time_;
+    std::uint64_t last_;
+    double cap_ = 0.0;
+};
+
+// One `vibrogas run`, in the stages of app/run/command.hpp: start (world, run.json), equilibrate,
+// average, write the results. Members in the order they are made: the stop request first, so a
+// signal during make_world already counts.
+class RunSteps {
+  public:
+    RunSteps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
+             bool progress_is_terminal, const std::string& started)
+        : run_(run),
+          out_dir_(out_dir),
+          progress_(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval),
+          world_(make_world(run.world)),
+          snap_(world_.snapshot()),
+          times_(run_times(run, world_.definition())),
+          manifest_(written_start_manifest(started)),
+          advance_([this] { return stopped(); }, first_piece(world_)),
+          profile_config_(profile_config(run, world_, snap_)),
+          detector_(run.steady.windows, run.steady.tolerance) {}
+
+    RunOutcome execute() {
+        equilibrate();
+        average();
+        return write_results();
+    }
+
+  private:
+    bool stopped() const { return signals_.requested(); }
+    std::string path(const std::string& name) const { return (fs::path(out_dir_) / name).string(); }
+
+    // run.json says "running" from here on (a failure after this point marks it "failed").
+    nlohmann::json written_start_manifest(const std::string& started) const {
+        nlohmann::json manifest = manifest_at_start(run_, world_, times_, started);
+        write_json(path("run.json"), manifest);
+        return manifest;
+    }
+
+    // --- 1. equilibration: windows until the detector finds a steady state (or the cap, or a stop).
+    void equilibrate() {
+        obs::ProfileAccumulator reference(profile_config_);
+        progress_.begin_phase();
+        while (!stopped()) {
+            if (!equilibration_window(reference)) break;  // a window cut short is no window
+            if (detector_.steady() && world_.time() >= run_.steady.min_time) {
+                start_ = AveragingStart::Steady;
+                break;
+            }
+            if (world_.time() >= times_.max_time) break;
+        }
+        t_avg0_ = world_.time();
+        c_avg0_ = world_.counters();
+        if (stopped() && start_ != AveragingStart::Steady) start_ = AveragingStart::Interrupted;
+        manifest_["steady_state"] = steady_state_json(detector_, start_, t_avg0_, c_avg0_.collisions);
+        reference_ = reference.profiles(t_avg0_);
+    }
+
+    // One window: samples the profile and the mean kinetic energy, then hands the window to the
+    // detector. False when a stop cut it short (it may hold no sample at all).
+    bool equilibration_window(obs::ProfileAccumulator& reference) {
+        const double t0 = world_.time(), dt = times_.sample_interval;
+        const Counters c0 = world_.counters();
+        reference.start(t0);
+        double e_sum = 0.0;
+        int e_n = 0;
+        // The last window ends at the cap: a steady.max_time shorter than a window is the time asked for.
+        const double t_end = std::min(t0 + times_.window, std::max(times_.max_time, t0 + dt));
+        while (world_.time() < t_end && !stopped()) {
+            if (!advance_.to(world_, std::min(world_.time() + dt, t_end))) break;
+            world_.fill_snapshot(snap_);
+            reference.sample(snap_);
+            e_sum += world_.kinetic_energy();
+            ++e_n;
+            progress_.update("equilibrating", world_.time(), world_.counters().collisions, -1.0);
+        }
+        if (stopped()) return false;
+        detector_.add(energy_flows(world_.time(), e_sum / std::max(e_n, 1), c0, world_.counters()));
+        return true;
+    }
+
+    // --- 2. averaging: sample every sample_interval for average.time (or average.collisions), in
+    // average.blocks blocks.
+    void average() {
+        averages_.emplace(Averages{obs::ProfileAccumulator(profile_config_),
+                                   obs::VelocityPdfAccumulator(velocity_pdf_config(run_, world_, snap_)),
+                                   obs::RestitutionAccumulator(restitution_config(run_))});
+        Averages& a = *averages_;
+        a.profiles.start(t_avg0_);
+        a.set_field(reference_);
+        world_.add_observer(&a.profiles);
+        world_.add_observer(&a.restitution);
+        progress_.begin_phase();
+        std::optional<CollisionWatch> watch;
+        if (!by_time()) watch.emplace(world_, times_.tau, t_avg0_, c_avg0_.collisions);
+        int blocks_done = 0;
+        while (!stopped() && more_to_average()) {
+            if (!advance_.to(world_, next_sample_time())) break;  // stopped between two sampling times
+            if (watch) watch->check(world_, run_.average.collisions, [this] { progress_.finish(); });
+            world_.fill_snapshot(snap_);
+            a.profiles.sample(snap_);
+            a.velocities.sample(snap_);
+            const double f = std::min(fraction_done(), 1.0);
+            // Close a block when the run has passed its end.
+            const int blocks = run_.average.blocks;
+            if (blocks_done < blocks - 1 && f >= static_cast<double>(blocks_done + 1) / blocks) {
+                a.profiles.end_block(world_.time());
+                ++blocks_done;
+                a.set_field(a.profiles.profiles(world_.time()));
+            }
+            progress_.update("averaging", world_.time(), world_.counters().collisions, f);
+        }
+        if (!stopped()) a.profiles.end_block(world_.time());
+        world_.remove_observer(&a.profiles);
+        world_.remove_observer(&a.restitution);
+        progress_.update(stopped() ? "interrupted" : "done", world_.time(), world_.counters().collisions,
+                         std::min(fraction_done(), 1.0), true);
+        progress_.finish();
+    }
+
+    bool by_time() const { return run_.average.time > 0.0; }
+    double fraction_done() const {
+        return by_time() ? (world_.time() - t_avg0_) / run_.average.time
+                         : static_cast<double>(world_.counters().collisions - c_avg0_.collisions) /
+                               static_cast<double>(run_.average.collisions);
+    }
+    // (By time, the loop tests the clock itself: the fraction may round to just below 1 at the end.)
+    bool more_to_average() const {
+        return by_time() ? world_.time() < t_avg0_ + run_.average.time : fraction_done() < 1.0;
+    }
+    double next_sample_time() {
+        const double dt = times_.sample_interval;
+        const double t_next =
+            by_time() ? std::min(world_.time() + dt, t_avg0_ + run_.average.time) : world_.time() + dt;
+        if (!(t_next > world_.time())) {
+            progress_.finish();
+            throw std::runtime_error("averaging stopped at t = " + std::to_string(world_.time()) +
+                                     ": the sample interval " + std::to_string(dt) +
+                                     " no longer advances the clock; raise average.sample_interval");
+        }
+        return t_next;
+    }
+
+    // --- 3. results: profiles.csv, distributions/*.csv, summary.json, the finished run.json.
+    RunOutcome write_results() {
+        RunOutcome outcome;
+        outcome.signal = signals_.signal();
+        outcome.averaging_start = start_;
+        outcome.complete = !signals_.requested();
+        const double t_end = world_.time();
+        Averages& a = *averages_;
+        const obs::Profiles prof = a.profiles.profiles(t_end);
+        // The velocity moments are rescaled by the field in effect when the tables are made: the final
+        // profile of the whole averaging window (the histograms keep the running field they were binned
+        // with).
+        a.velocities.set_field(obs::temperature_field(prof));
+        write_file_atomic(
+            path("profiles.csv"),
+            profiles_csv(prof, profiles_notes(run_, prof, times_.sample_interval, outcome.complete)));
+        const obs::PdfTable cx = write_distributions(a);
+
+        const RunAverages averages{a.profiles,
+                                   prof,
+                                   t_end,
+                                   a.restitution,
+                                   cx,
+                                   energy_flows(t_end, kNaN, c_avg0_, world_.counters()),
+                                   !is_periodic_y(world_.definition())};
+        outcome.summary = summary_json(run_, averages, outcome.complete);
+        write_json(path("summary.json"), outcome.summary);
+
+        finish_manifest(manifest_, world_.counters(), c_avg0_, t_avg0_, t_end, prof, progress_.elapsed(),
+                        outcome.complete, outcome.signal);
+        write_json(path("run.json"), manifest_);
+        outcome.manifest = manifest_;
+        return outcome;
+    }
+
+    // distributions/<table>.csv; returns the bulk P(c_x), whose moments go into the summary.
+    obs::PdfTable write_distributions(const Averages& a) const {
+        const fs::path dist = fs::path(out_dir_) / "distributions";
+        fs::create_directories(dist);
+        obs::PdfTable cx = a.velocities.cx();
+        for (const obs::PdfTable& t :
+             {cx, a.velocities.cx_slices(), a.velocities.cy_slices(), a.velocities.omega(),
+              a.restitution.alpha1d(), a.restitution.alpha1d_tail(), a.restitution.alpha1d_given_gx(),
+              a.restitution.beta()}) {
+            write_file_atomic((dist / (t.name + ".csv")).string(), pdf_csv(t));
+        }
+        return cx;
+    }
+
+    const StopSignal signals_;
+    const RunFile& run_;
+    const std::string out_dir_;
+    Progress progress_;
+    World world_;
+    Snapshot snap_;
+    const RunTimes times_;
+    nlohmann::json manifest_;
+    // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second at any N.
+    InterruptibleAdvance advance_;
+    const obs::ProfileConfig profile_config_;
+    obs::SteadyStateDetector detector_;
+    AveragingStart start_ = AveragingStart::MaxTime;
+    double t_avg0_ = 0.0;  // where averaging began
+    Counters c_avg0_{};
+    obs::Profiles reference_;  // the equilibration's last window: the first temperature field
+    std::optional<Averages> averages_;
+};
+
+}  // namespace
+
+RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
+                       bool progress_is_terminal) {
+    const std::string started = utc_now();
+    try {
+        return RunSteps(run, out_dir, progress_out, progress_is_terminal, started).execute();
+    } catch (const std::exception& e) {
+        mark_failed(out_dir, started, e.what());
+        throw;
+    }
+}
+
+namespace {
+
+// A finite number with 4 significant digits, anything else (null, an integer) as JSON.
+std::string show(const nlohmann::json& j) {
+    return j.is_number() ? significant(j.get<double>(), 4) : j.dump();
+}
+
+// The few numbers a user looks at first, on stdout (the files hold everything).
+void print_summary(const RunFile& run, const RunOutcome& r) {
+    const auto& s = r.summary;
+    const auto& averaging = r.manifest["averaging"];
+    std::cout << "vibrogas run: " << (r.complete ? "complete" : "INTERRUPTED") << ", files in "
+              << run.output.dir << '\n'
+              << "  averaging from t = " << show(averaging["began_at_time"]) << " for "
+              << show(averaging["time"]) << " (" << averaging["collisions"] << " collisions, "
+              << show(r.manifest["collisions_per_second"]) << " collisions/s)\n"
+              << "  mid-cell T = " << show(s["mid_cell"]["T"]["value"])
+              << ", A = " << show(s["anisotropy_plateau"]["value"]) << ", xi_m = " << show(s["xi_m"]) << '\n'
+              << "  P_yy measured = " << show(s["P_yy"]["measured_mean"]) << " (flatness "
+              << show(s["P_yy_flatness"]) << "), walls "
+              << (s["P_yy"]["wall_bottom"].is_null() ? std::string("none (periodic)")
+                                                     : show(s["P_yy"]["wall_bottom"]["value"]) + " / " +
+                                                           show(s["P_yy"]["wall_top"]["value"]))
+              << ", eq. (4)/(7) with Ty max deviation " << show(s["P_yy"]["eos_yy_max_rel_dev"]) << '\n'
+              << "  alpha_1d tail exponent = " << show(s["alpha1d_tail_exponent"])
+              << ", energy balance residual " << show(s["energy_balance_residual"]) << '\n';
+    if (s.contains("gamma")) {
+        std::cout << "  gamma = " << show(s["gamma"]["value"])
+                  << ", gamma_x = " << show(s["gamma_x"]["value"])
+                  << ", gamma_y = " << show(s["gamma_y"]["value"])
+                  << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
+    }
+    // The manifest records it, but a summary that looks like every other one hid it.
+    if (r.averaging_start == AveragingStart::MaxTime) {
+        std::cout << "  WARNING: no steady state was found before the equilibration cap (t = "
+                  << show(averaging["began_at_time"])
+                  << "): the averages may still drift; raise steady.max_time or steady.tolerance, or "
+                     "check the energy balance in run.json\n";
+    }
+}
+
+int run_main(const RunOptions& o) {
+    const RunFile run = load_with_flags(o);
+    prepare_output_dir(run.output.dir);
+    const RunOutcome r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0);
+    print_summary(run, r);
+    return r.complete ? kExitOk : 128 + r.signal;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& cli, int& exit_code) {
+    auto opts = std::make_shared<RunOptions>();
+    CLI::App* sub =
+        cli.add_subcommand("run", "Run to a steady state, average, write profiles and distributions");
+    sub->add_option("runfile", opts->run_file, "run file (TOML), e.g. assets/presets/default.toml")
+        ->required();
+    sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
+    sub->add_option("--set", opts->sets,
+                    "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
+    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
+    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
+    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
+        return CLI::Validator(
+            [lo, hi, what](std::string& text) -> std::string {
+                std::uint64_t v = 0;
+                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           " (" + what + "), got " + text;
+                }
+                return "";
+            },
+            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    sub->add_option("--seed", opts->seed, "random seed")
+        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                      "2^63 - 1, the largest integer a run file holds"));
+    sub->add_option("--n", opts->n, "total number of particles (the run file's composition, scaled)")
+        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
+    sub->add_option("--eta0", opts->eta0, "mean packing fraction (box from eta0 and aspect)");
+    sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
+    sub->add_option("--average-time", opts->average_time, "simulated averaging time");
+    sub->add_option("--bins", opts->bins, "number of y slices of the profiles");
+    sub->callback([opts, &exit_code] { exit_code = run_main(*opts); });
+}
+
+}  // namespace vg::app
