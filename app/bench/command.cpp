@@ -69,7 +69,7 @@ WorldDef bench_definition(const BenchOptions& o) {
             d.bottom.kind = d.top.kind = WallKind::Periodic;
             break;
         case BenchCase::Vibrated:
-            d.bottom = d.top = WallDef{WallKind::Sawtooth, 1.0, 1.0, false};
+            d.bottom = d.top = WallDef{.kind = WallKind::Sawtooth, .velocity = 1.0};
             break;
     }
     // Dense starts are placed on a lattice: random insertion slows down long before it jams.

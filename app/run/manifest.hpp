@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/run_file/run_file.hpp"
 #include "app/run/times.hpp"
+#include "app/run_file/run_file.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/steady_state.hpp"
 #include "engine/world.hpp"

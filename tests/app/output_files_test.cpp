@@ -69,7 +69,8 @@ TEST(OutputFiles, BlockedDistributionsFolderIsAUsageErrorBeforeTheRun) {
 TEST(OutputFiles, ProfilesCsvHasNamedHeaderAndOneRowPerSlice) {
     vg::obs::Profiles p;
     p.y = {0.5, 1.5};
-    p.columns = {{"rho", {1.0, 2.0}, {0.1, 0.2}}, {"T", {3.0, std::nan("")}, {0.3, 0.4}}};
+    p.columns = {{.name = "rho", .value = {1.0, 2.0}, .error = {0.1, 0.2}},
+                 {.name = "T", .value = {3.0, std::nan("")}, .error = {0.3, 0.4}}};
     const std::string csv = vg::app::profiles_csv(p, {"note one"});
     EXPECT_EQ(csv, "# note one\ny,rho,rho_err,T,T_err\n0.5,1,0.1,3,0.3\n1.5,2,0.2,nan,0.4\n");
 }

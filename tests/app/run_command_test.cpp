@@ -12,8 +12,8 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/run/command.hpp"
-#include "app/run_file/run_file.hpp"
 #include "app/run/manifest.hpp"
+#include "app/run_file/run_file.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
