@@ -126,9 +126,8 @@ std::uint64_t checked_frame_count(const RenderOptions& o) {
     const double t_end = o.start + static_cast<double>(frame_count) * o.frame_dt;
     const double ulp = std::nextafter(t_end, HUGE_VAL) - t_end;
     if (!(o.frame_dt / kSamplesPerFrame > 8.0 * ulp)) {
-        throw UsageError("--frame-dt " + std::to_string(o.frame_dt) +
-                         " is below the time resolution at t = " + std::to_string(t_end) +
-                         "; raise --frame-dt or lower --start");
+        throw UsageError("--frame-dt " + fixed(o.frame_dt, 6) + " is below the time resolution at t = " +
+                         fixed(t_end, 6) + "; raise --frame-dt or lower --start");
     }
     return frame_count;
 }

@@ -223,8 +223,8 @@ class RunSteps {
             by_time() ? std::min(world_.time() + dt, t_avg0_ + run_.average.time) : world_.time() + dt;
         if (!(t_next > world_.time())) {
             progress_.finish();
-            throw std::runtime_error("averaging stopped at t = " + std::to_string(world_.time()) +
-                                     ": the sample interval " + std::to_string(dt) +
+            throw std::runtime_error("averaging stopped at t = " + fixed(world_.time(), 6) +
+                                     ": the sample interval " + fixed(dt, 6) +
                                      " no longer advances the clock; raise average.sample_interval");
         }
         return t_next;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/number_format.hpp"
 #include "app/version.hpp"
 #include "engine/observables/block_average.hpp"
 #include "engine/observables/hydro_fit.hpp"
@@ -153,10 +154,10 @@ std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles&
                                         bool complete) {
     std::vector<std::string> notes = {
         std::string("vibrogas ") + kVersion + " (" + kGitRevision + ") profiles, run file " + run.path,
-        "time averages over " + std::to_string(prof.samples) + " samples (every " + std::to_string(dt) +
-            " time units) and " + std::to_string(prof.duration) + " time units, in " +
-            std::to_string(prof.y.size()) + " slices of height dy = " + std::to_string(prof.dy) +
-            " (L = " + std::to_string(prof.ly) + ")",
+        "time averages over " + std::to_string(prof.samples) + " samples (every " + fixed(dt, 6) +
+            " time units) and " + fixed(prof.duration, 6) + " time units, in " +
+            std::to_string(prof.y.size()) + " slices of height dy = " + fixed(prof.dy, 6) +
+            " (L = " + fixed(prof.ly, 6) + ")",
         "y: slice centre; rho: number density; eta: packing fraction (pi/4 sum rho_s sigma_s^2); T = (Tx + "
         "Ty)/2 "
         "with Ti = <m v_i^2>; Tr = <I w^2>; A = (Ty - Tx)/(2T); u_y: mean vertical velocity (0 in a steady "
@@ -173,9 +174,8 @@ std::vector<std::string> profiles_notes(const RunFile& run, const obs::Profiles&
         "species)",
         "<col>_err: standard error of the mean from " + std::to_string(prof.blocks) +
             " block averages (nan with fewer than two blocks)",
-        "mid-cell values (summary.json) pool the particles of " +
-            std::to_string(run.observables.mid_cell.first) + " L to " +
-            std::to_string(run.observables.mid_cell.second) + " L",
+        "mid-cell values (summary.json) pool the particles of " + fixed(run.observables.mid_cell.first, 6) +
+            " L to " + fixed(run.observables.mid_cell.second, 6) + " L",
     };
     if (!complete) notes.push_back("INCOMPLETE: the run was interrupted; averages so far");
     return notes;
