@@ -11,6 +11,7 @@ endif()
 
 option(VIBROGAS_WERROR "Treat warnings as errors" ON)
 option(VIBROGAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VIBROGAS_TSAN "Build with ThreadSanitizer (the threaded tests, label threads; not with VIBROGAS_SANITIZE)" OFF)
 option(VIBROGAS_BUILD_RENDER "Build the offscreen renderer (OSMesa, libpng, FFmpeg, Dear ImGui)" ON)
 option(VIBROGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 
@@ -19,6 +20,7 @@ include(cmake/Warnings.cmake)
 enable_testing()
 
 add_subdirectory(engine)
+add_subdirectory(fileio)
 if(VIBROGAS_BUILD_RENDER AND EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 else()

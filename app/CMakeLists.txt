@@ -39,7 +39,7 @@ add_library(vibrogas_app STATIC
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
-target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
   target_sources(vibrogas_app PRIVATE live_observables.cpp)

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "app/observable_configs.hpp"
-#include "render/obs_plots.hpp"
+#include "render/draw/obs_plots.hpp"
 
 namespace vg::app {
 

@@ -9,7 +9,7 @@
 #include "engine/observables/velocity_pdfs.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/world.hpp"
-#include "render/plot.hpp"
+#include "render/draw/plot.hpp"
 
 namespace vg::app {
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -23,13 +22,12 @@ void require_writable_dir(const fs::path& dir, const std::string& what) {
         throw UsageError(what + " folder '" + dir.string() + "' cannot be created: " +
                          (ec ? ec.message() : std::string("a file of that name is in the way")));
     }
-    std::ostringstream name;
-    name << ".vibrogas_write_test." << ::getpid();
-    const fs::path probe = dir / name.str();
-    {
-        std::ofstream out(probe);
-        if (!out || !(out << "ok") || !out.flush())
-            throw UsageError(what + " folder '" + dir.string() + "' is not writable");
+    // A file is written there the way every output is (fileio's atomic writer), then removed.
+    const fs::path probe = dir / (".vibrogas_write_test." + std::to_string(::getpid()));
+    try {
+        fileio::write_file_atomic(probe.string(), "ok");
+    } catch (const std::runtime_error&) {
+        throw UsageError(what + " folder '" + dir.string() + "' is not writable");
     }
     fs::remove(probe, ec);
 }
@@ -38,26 +36,6 @@ void prepare_output_dir(const std::string& dir) {
     // Both folders the run writes into are proven writable now, not after the simulation.
     require_writable_dir(dir, "output");
     require_writable_dir(fs::path(dir) / "distributions", "distributions");
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-    const fs::path final_path(path);
-    std::ostringstream name;  // (built by a stream: GCC 12 -O3 warns falsely on operator+ chains)
-    name << '.' << final_path.filename().string() << ".tmp." << ::getpid();
-    const fs::path tmp = final_path.parent_path() / name.str();
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw std::runtime_error("cannot write " + tmp.string());
-        out << text;
-        out.flush();
-        if (!out) throw std::runtime_error("error while writing " + tmp.string());
-    }
-    std::error_code ec;
-    fs::rename(tmp, final_path, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw std::runtime_error("cannot rename to " + path);
-    }
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {

@@ -10,6 +10,7 @@
 
 #include "engine/observables/pdf_table.hpp"
 #include "engine/observables/profiles.hpp"
+#include "fileio/atomic_file.hpp"
 
 namespace vg::app {
 
@@ -20,9 +21,9 @@ void require_writable_dir(const std::filesystem::path& dir, const std::string& w
 // The folders of a run: `dir` and dir/distributions, by require_writable_dir.
 void prepare_output_dir(const std::string& dir);
 
-// Writes `text` to `path` atomically (temp file in the same folder + rename). Throws
-// std::runtime_error naming the path on failure.
-void write_file_atomic(const std::string& path, const std::string& text);
+// Writes `text` to `path` atomically (O_EXCL temporary in the same folder + rename): the one
+// writer of fileio/, named here for the run's callers. Throws std::runtime_error naming the path.
+using fileio::write_file_atomic;
 
 void write_json(const std::string& path, const nlohmann::json& j);
 

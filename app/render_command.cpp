@@ -31,14 +31,15 @@
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/live_observables.hpp"
 #include "engine/world.hpp"
-#include "render/color_modes.hpp"
-#include "render/embedded_files.hpp"
-#include "render/frame_sinks.hpp"
-#include "render/gl_context.hpp"
-#include "render/obs_plots.hpp"
-#include "render/png_io.hpp"
-#include "render/scene.hpp"
-#include "render/snapshot_stream.hpp"
+#include "render/draw/colour_modes.hpp"
+#include "render/draw/obs_plots.hpp"
+#include "render/draw/renderer.hpp"
+#include "render/gl/embedded_files.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/output/movie_sink.hpp"
+#include "render/output/png_io.hpp"
+#include "render/output/png_sink.hpp"
+#include "render/stream/frame_stream.hpp"
 #endif
 
 namespace vg::app {
@@ -52,7 +53,7 @@ struct RenderOptions {
     std::string movie;
     int fps = 30;
     std::string size = "1280x720";
-    std::string color = "species";
+    std::string colour = "species";  // --color
     double frame_dt = 0.1;
     double duration = 10.0;
     double start = 0.0;
@@ -102,10 +103,10 @@ int run_render(const RenderOptions& o) {
     const auto wall_start = std::chrono::steady_clock::now();
     // --- Everything the user can get wrong is checked before any work.
     const RunFile run = load_run_file(o.run_file, o.set);
-    const auto mode = render::parse_color_mode(o.color);
+    const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
-        throw UsageError("unknown colour mode '" + o.color + "' for --color (choose from " +
-                         std::string(render::kColorModeNames) + ")");
+        throw UsageError("unknown colour mode '" + o.colour + "' for --color (choose from " +
+                         std::string(render::kColourModeNames) + ")");
     }
     const auto [width, height] = parse_size(o.size);
     if (!(o.frame_dt > 0) || !std::isfinite(o.frame_dt))
@@ -172,10 +173,10 @@ int run_render(const RenderOptions& o) {
     } catch (const render::RenderUnavailable& e) {
         throw UsageError(std::string("no offscreen renderer: ") + e.what());
     }
-    render::SceneOptions scene;
+    render::RendererOptions scene;
     scene.width = width;
     scene.height = height;
-    scene.color = *mode;
+    scene.colour = *mode;
     scene.arrows = o.arrows;
     scene.trail = o.trail;
     // The shaders are built here: a VIBROGAS_SHADER_DIR the user set to a wrong place is bad input.
@@ -325,7 +326,7 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");
     sub->add_option("--fps", opts->fps, "movie frames per second (default 30)");
     sub->add_option("--size", opts->size, "frame size WIDTHxHEIGHT (default 1280x720)");
-    sub->add_option("--color", opts->color,
+    sub->add_option("--color", opts->colour,
                     "disk colours: species, temperature, speed, vx, spin (default species)");
     sub->add_option("--frame-dt", opts->frame_dt, "simulated time between frames (default 0.1)");
     sub->add_option("--duration", opts->duration,

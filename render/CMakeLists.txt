@@ -1,7 +1,7 @@
 # The offscreen renderer: GL context (OSMesa), disks and plots, PNG and movie sinks.
 # GL entry points come from a glad2 loader generated at build time from Debian's python3-glad;
 # libGL is never linked (it would shadow OSMesa's entry points, see shared STACK.md), and libOSMesa
-# is opened at run time (osmesa_context.cpp) so that a machine without it gets a clear error.
+# is opened at run time (gl/osmesa_context.cpp) so that a machine without it gets a clear error.
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -23,43 +23,47 @@ add_library(vibrogas_glad STATIC ${GLAD_DIR}/src/gl.c)
 target_include_directories(vibrogas_glad SYSTEM PUBLIC ${GLAD_DIR}/include)
 set_target_properties(vibrogas_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# --- Shaders and colormaps embedded into the binary.
+# --- Shaders and colourmaps embedded into the binary.
 file(GLOB VIBROGAS_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert
      ${PROJECT_SOURCE_DIR}/shaders/*.frag)
-file(GLOB VIBROGAS_COLORMAPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/colormaps/*.csv)
+file(GLOB VIBROGAS_COLOURMAPS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/colourmaps/*.csv)
 set(EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_files.cpp)
 add_custom_command(
   OUTPUT ${EMBED_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${VIBROGAS_SHADERS};${VIBROGAS_COLORMAPS}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${VIBROGAS_SHADERS};${VIBROGAS_COLOURMAPS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${VIBROGAS_SHADERS} ${VIBROGAS_COLORMAPS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding shaders and colormaps"
+  DEPENDS ${VIBROGAS_SHADERS} ${VIBROGAS_COLOURMAPS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding shaders and colourmaps"
   VERBATIM)
 
 add_library(vibrogas_render STATIC
   ${EMBED_CPP}
-  embedded_files.cpp
-  gl_context.cpp
-  osmesa_context.cpp
-  egl_context.cpp
-  gl_program.cpp
-  colormap.cpp
-  color_modes.cpp
-  disk_renderer.cpp
-  imgui_gl.cpp
-  plot.cpp
-  scene.cpp
-  image.cpp
-  png_io.cpp
-  atomic_file.cpp
-  frame_worker.cpp
-  png_sink.cpp
-  movie_sink.cpp
-  obs_plots.cpp
+  # gl/: contexts, the loader, shader programs and the framebuffer, embedded files
+  gl/embedded_files.cpp
+  gl/gl_context.cpp
+  gl/osmesa_context.cpp
+  gl/egl_context.cpp
+  gl/gl_program.cpp
+  # draw/: what a frame shows and where
+  draw/colourmap.cpp
+  draw/colour_modes.cpp
+  draw/disk_renderer.cpp
+  draw/imgui_layer.cpp
+  draw/plot.cpp
+  draw/plot_draw.cpp
+  draw/obs_plots.cpp
+  draw/renderer.cpp
+  # output/: frames in memory and their sinks
+  output/image.cpp
+  output/png_io.cpp
+  output/frame_worker.cpp
+  output/png_sink.cpp
+  output/movie_sink.cpp
 )
 target_include_directories(vibrogas_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_render
   PUBLIC vibrogas_engine vibrogas_observables Threads::Threads
+  PRIVATE vibrogas_fileio
   PRIVATE vibrogas_glad ${CMAKE_DL_LIBS} PkgConfig::PNG PkgConfig::LIBAV PkgConfig::IMGUI vibrogas_warnings)
 # app/ compiles `vibrogas render` only when the renderer is built.
 target_compile_definitions(vibrogas_render PUBLIC VIBROGAS_HAS_RENDER=1)

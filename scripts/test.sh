@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds vibrogas and runs the whole test suite: a Release build with every test, then an
-# AddressSanitizer + UndefinedBehaviorSanitizer build running the fast unit tests.
+# AddressSanitizer + UndefinedBehaviorSanitizer build running the fast unit tests, then a
+# ThreadSanitizer build of the renderer running its threaded tests (label "threads").
 # This is the README's second command and what CI (.ci/run) runs.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,3 +18,11 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVIBROGAS_SANITIZE=O
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir build-asan -j "$jobs" --output-on-failure -L unit --timeout 600
+
+# ThreadSanitizer: the bounded queue, the snapshot stream, the frame worker and the sinks, and the
+# engine -> renderer -> sinks pipeline. Only the test binaries of label "threads" are built.
+# tests/tsan_suppressions.txt names Mesa's and FFmpeg's libraries only, never our code.
+cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIBROGAS_TSAN=ON
+cmake --build build-tsan -j "$jobs" --target render_thread_tests render_sink_tests
+TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$root/tests/tsan_suppressions.txt" \
+  VIBROGAS_REQUIRE_RENDER=1 ctest --test-dir build-tsan -j "$jobs" --output-on-failure -L threads --timeout 600

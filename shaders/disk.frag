@@ -3,17 +3,17 @@
 // tiny, a darker one-pixel outline so that touching disks and pale colours stay readable.
 in vec2 v_local_px;
 in float v_radius_px;
-in vec4 v_color;
+in vec4 v_colour;
 out vec4 frag;
 
 void main() {
     float d = length(v_local_px);
     float coverage = clamp(v_radius_px - d + 0.5, 0.0, 1.0);
     if (coverage <= 0.0) discard;
-    vec3 rgb = v_color.rgb;
+    vec3 rgb = v_colour.rgb;
     if (v_radius_px >= 1.5) {
         float rim = smoothstep(v_radius_px - 1.75, v_radius_px - 0.75, d);
         rgb = mix(rgb, rgb * 0.45, rim);
     }
-    frag = vec4(rgb, v_color.a * coverage);
+    frag = vec4(rgb, v_colour.a * coverage);
 }

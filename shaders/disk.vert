@@ -4,7 +4,7 @@
 // fragment shader can anti-alias the edge.
 layout(location = 0) in vec2 a_center;   // box units
 layout(location = 1) in float a_radius;  // box units
-layout(location = 2) in vec4 a_color;
+layout(location = 2) in vec4 a_colour;
 
 uniform vec2 u_origin;     // pixel position of box point (0, 0), bottom-left origin
 uniform float u_scale;     // pixels per box unit
@@ -12,7 +12,7 @@ uniform vec2 u_viewport;   // framebuffer size in pixels
 
 out vec2 v_local_px;
 out float v_radius_px;
-out vec4 v_color;
+out vec4 v_colour;
 
 void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)) * 2.0 - 1.0;
@@ -22,5 +22,5 @@ void main() {
     gl_Position = vec4(px / u_viewport * 2.0 - 1.0, 0.0, 1.0);
     v_local_px = local;
     v_radius_px = r_px;
-    v_color = a_color;
+    v_colour = a_colour;
 }

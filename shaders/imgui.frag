@@ -1,6 +1,6 @@
 #version 330 core
 in vec2 v_uv;
-in vec4 v_color;
+in vec4 v_colour;
 uniform sampler2D u_texture;
 out vec4 frag;
-void main() { frag = v_color * texture(u_texture, v_uv); }
+void main() { frag = v_colour * texture(u_texture, v_uv); }

@@ -17,6 +17,7 @@ function(vibrogas_add_test name)
 endfunction()
 
 add_subdirectory(engine)
+add_subdirectory(fileio)
 add_subdirectory(benchmarks)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/observables/CMakeLists.txt)
   add_subdirectory(observables)
@@ -35,6 +36,7 @@ if(CLANG_FORMAT_EXECUTABLE)
   file(GLOB_RECURSE VIBROGAS_FORMATTED CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/engine/*.cpp ${PROJECT_SOURCE_DIR}/engine/*.hpp
        ${PROJECT_SOURCE_DIR}/render/*.cpp ${PROJECT_SOURCE_DIR}/render/*.hpp
+       ${PROJECT_SOURCE_DIR}/fileio/*.cpp ${PROJECT_SOURCE_DIR}/fileio/*.hpp
        ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
   add_test(NAME format_check COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run --Werror ${VIBROGAS_FORMATTED})

@@ -95,145 +95,195 @@ Temps temps(double n, double mvx2, double mvy2, double iw2) {
     return r;
 }
 
-// All profile columns from one set of sums (values only).
-std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums& s) {
-    const std::size_t ns = cfg.species.size();
-    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
-    const double dy = cfg.ly / static_cast<double>(cfg.bins);
-    const double area = cfg.lx * dy;
-    const double samples = static_cast<double>(s.samples);
-    const double tau = s.duration;
-
-    std::vector<Column> cols;
-    cols.reserve(40 + 8 * ns);  // col() hands out references: no reallocation may happen
-    auto col = [&](const std::string& name) -> std::vector<double>& {
-        cols.push_back(Column{name, std::vector<double>(nb, kNaN), {}});
-        return cols.back().value;
+// Where each profile column is in the list, by index: adding a column may reallocate the list,
+// which an index survives and a reference or pointer into it would not.
+constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
+struct ColumnIndex {
+    std::size_t rho, eta, eta_rel, T, Tx, Ty, Tr, A, uy;
+    std::size_t p_ideal, pyy_ideal, p_eos, pyy_eos, p_v2, pyy_v2;
+    std::size_t p_11 = kAbsent, pyy_11 = kAbsent;  // binary mixtures only
+    std::size_t pyy_meas, pyy_kin, pyy_coll, pxx_meas, pxy_meas;
+    struct Species {
+        std::size_t rho, eta, T, Tx, Ty, Tr, A;
     };
+    std::vector<Species> species;
+    std::size_t g = kAbsent, gx = kAbsent, gy = kAbsent, gr = kAbsent;  // binary mixtures only
+};
 
-    // Global packing fraction from the mean number of particles.
-    double eta0 = 0.0;
+// Appends every column (all NaN) in the order of the CSV header and says where each one went.
+ColumnIndex add_columns(const ProfileConfig& cfg, std::size_t nb, std::vector<Column>& cols) {
+    auto col = [&](const std::string& name) {
+        cols.push_back(Column{name, std::vector<double>(nb, kNaN), {}});
+        return cols.size() - 1;
+    };
+    const std::size_t ns = cfg.species.size();
+    ColumnIndex c;
+    c.rho = col("rho");
+    c.eta = col("eta");
+    c.eta_rel = col("eta_over_eta0");
+    c.T = col("T");
+    c.Tx = col("Tx");
+    c.Ty = col("Ty");
+    c.Tr = col("Tr");
+    c.A = col("A");
+    c.uy = col("u_y");
+    c.p_ideal = col("P_ideal");
+    c.pyy_ideal = col("P_yy_ideal");
+    c.p_eos = col("P_eos");
+    c.pyy_eos = col("P_yy_eos");
+    c.p_v2 = col("P_virial2");
+    c.pyy_v2 = col("P_yy_virial2");
+    if (ns == 2) {
+        c.p_11 = col("P_eq11");
+        c.pyy_11 = col("P_yy_eq11");
+    }
+    c.pyy_meas = col("P_yy_measured");
+    c.pyy_kin = col("P_yy_kinetic");
+    c.pyy_coll = col("P_yy_collisional");
+    c.pxx_meas = col("P_xx_measured");
+    c.pxy_meas = col("P_xy_measured");
     for (std::size_t sp = 0; sp < ns; ++sp) {
+        const std::string l = species_label(cfg.species, sp);
+        ColumnIndex::Species p{};
+        p.rho = col(suffixed("rho", l));
+        p.eta = col(suffixed("eta", l));
+        p.T = col(suffixed("T", l));
+        p.Tx = col(suffixed("Tx", l));
+        p.Ty = col(suffixed("Ty", l));
+        p.Tr = col(suffixed("Tr", l));
+        p.A = col(suffixed("A", l));
+        c.species.push_back(p);
+    }
+    if (ns == 2) {
+        c.g = col("gamma");
+        c.gx = col("gamma_x");
+        c.gy = col("gamma_y");
+        c.gr = col("gamma_r");
+    }
+    return c;
+}
+
+// Global packing fraction from the mean number of particles.
+double mean_packing_fraction(const ProfileConfig& cfg, const ProfileSums& s) {
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    const double samples = static_cast<double>(s.samples);
+    double eta0 = 0.0;
+    for (std::size_t sp = 0; sp < cfg.species.size(); ++sp) {
         double nsum = 0.0;
         for (std::size_t b = 0; b < nb; ++b) nsum += s.n[sp * nb + b];
         const double sigma = cfg.species[sp].diameter;
         eta0 += ratio(nsum, samples) * std::numbers::pi / 4.0 * sigma * sigma / (cfg.lx * cfg.ly);
     }
+    return eta0;
+}
 
-    auto& rho = col("rho");
-    auto& eta = col("eta");
-    auto& eta_rel = col("eta_over_eta0");
-    auto& T = col("T");
-    auto& Tx = col("Tx");
-    auto& Ty = col("Ty");
-    auto& Tr = col("Tr");
-    auto& A = col("A");
-    auto& uy = col("u_y");
-    auto& p_ideal = col("P_ideal");
-    auto& pyy_ideal = col("P_yy_ideal");
-    auto& p_eos = col("P_eos");
-    auto& pyy_eos = col("P_yy_eos");
-    auto& p_v2 = col("P_virial2");
-    auto& pyy_v2 = col("P_yy_virial2");
-    std::vector<double>* p_11 = nullptr;
-    std::vector<double>* pyy_11 = nullptr;
-    if (ns == 2) {
-        p_11 = &col("P_eq11");
-        pyy_11 = &col("P_yy_eq11");
-    }
-    auto& pyy_meas = col("P_yy_measured");
-    auto& pyy_kin = col("P_yy_kinetic");
-    auto& pyy_coll = col("P_yy_collisional");
-    auto& pxx_meas = col("P_xx_measured");
-    auto& pxy_meas = col("P_xy_measured");
+// One slice's sums over all species, and each species' state for the equations of state.
+struct Slice {
+    double n = 0, mvx2 = 0, mvy2 = 0, iw2 = 0, vy = 0, mvxvy = 0;
+    double eta = 0.0;
+    std::vector<SpeciesState> st, st_y;  // with T, and with T_y (for P_yy)
+    std::vector<Temps> tt;
+};
 
-    struct PerSpecies {
-        std::vector<double>*rho, *eta, *T, *Tx, *Ty, *Tr, *A;
-    };
-    std::vector<PerSpecies> ps;
+// Sums slice b over the species, writing each species' own columns on the way.
+Slice species_columns(const ProfileConfig& cfg, const ProfileSums& s, std::size_t b, double area,
+                      const ColumnIndex& c, std::vector<Column>& cols) {
+    const std::size_t ns = cfg.species.size();
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    const double samples = static_cast<double>(s.samples);
+    Slice sl;
+    sl.st.resize(ns);
+    sl.st_y.resize(ns);
+    sl.tt.resize(ns);
     for (std::size_t sp = 0; sp < ns; ++sp) {
-        const std::string l = species_label(cfg.species, sp);
-        PerSpecies p{};
-        p.rho = &col(suffixed("rho", l));
-        p.eta = &col(suffixed("eta", l));
-        p.T = &col(suffixed("T", l));
-        p.Tx = &col(suffixed("Tx", l));
-        p.Ty = &col(suffixed("Ty", l));
-        p.Tr = &col(suffixed("Tr", l));
-        p.A = &col(suffixed("A", l));
-        ps.push_back(p);
+        const std::size_t k = sp * nb + b;
+        sl.n += s.n[k];
+        sl.mvx2 += s.mvx2[k];
+        sl.mvy2 += s.mvy2[k];
+        sl.iw2 += s.iw2[k];
+        sl.vy += s.vy[k];
+        sl.mvxvy += s.mvxvy[k];
+        const Temps t = sl.tt[sp] = temps(s.n[k], s.mvx2[k], s.mvy2[k], s.iw2[k]);
+        const double r = ratio(s.n[k], samples * area);
+        const double sigma = cfg.species[sp].diameter;
+        const double e = std::numbers::pi / 4.0 * r * sigma * sigma;
+        sl.eta += e;
+        const ColumnIndex::Species& p = c.species[sp];
+        cols[p.rho].value[b] = r;
+        cols[p.eta].value[b] = e;
+        cols[p.T].value[b] = t.t;
+        cols[p.Tx].value[b] = t.tx;
+        cols[p.Ty].value[b] = t.ty;
+        cols[p.Tr].value[b] = t.tr;
+        cols[p.A].value[b] = t.a;
+        // An empty slice contributes rho = 0 (and no temperature) to the EOS.
+        const double t_use = s.n[k] > 0.0 ? t.t : 0.0;
+        const double ty_use = s.n[k] > 0.0 ? t.ty : 0.0;
+        sl.st[sp] = SpeciesState{r, t_use, cfg.species[sp].mass, sigma};
+        sl.st_y[sp] = SpeciesState{r, ty_use, cfg.species[sp].mass, sigma};
     }
-    std::vector<double>*g = nullptr, *gx = nullptr, *gy = nullptr, *gr = nullptr;
-    if (ns == 2) {
-        g = &col("gamma");
-        gx = &col("gamma_x");
-        gy = &col("gamma_y");
-        gr = &col("gamma_r");
-    }
-    if (cols.size() > cols.capacity()) throw std::logic_error("profile columns: reserve more");
+    return sl;
+}
 
+// The mixture's columns of slice b: density, temperatures, flow, and the pressures of the paper's
+// equations of state (eq. 4 with two contact values, eq. 11 for binary mixtures).
+void mixture_columns(const ProfileConfig& cfg, const Slice& sl, std::size_t b, double rho_area, double eta0,
+                     const ColumnIndex& c, std::vector<Column>& cols) {
+    auto at = [&](std::size_t column) -> double& { return cols[column].value[b]; };
+    const Temps all = temps(sl.n, sl.mvx2, sl.mvy2, sl.iw2);
+    at(c.rho) = ratio(sl.n, rho_area);
+    at(c.eta) = sl.eta;
+    at(c.eta_rel) = sl.eta / eta0;
+    at(c.T) = all.t;
+    at(c.Tx) = all.tx;
+    at(c.Ty) = all.ty;
+    at(c.Tr) = all.tr;
+    at(c.A) = all.a;
+    at(c.uy) = ratio(sl.vy, sl.n);
+    at(c.p_ideal) = pressure_ideal(sl.st);
+    at(c.pyy_ideal) = pressure_ideal(sl.st_y);
+    at(c.p_eos) = pressure_eq4(sl.st, cfg.alpha, ContactValue::JenkinsMancini);
+    at(c.pyy_eos) = pressure_eq4(sl.st_y, cfg.alpha, ContactValue::JenkinsMancini);
+    at(c.p_v2) = pressure_eq4(sl.st, cfg.alpha, ContactValue::One);
+    at(c.pyy_v2) = pressure_eq4(sl.st_y, cfg.alpha, ContactValue::One);
+    if (c.p_11 != kAbsent) {
+        at(c.p_11) = pressure_eq11(sl.st[0], sl.st[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+        at(c.pyy_11) = pressure_eq11(sl.st_y[0], sl.st_y[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+    }
+    if (c.g != kAbsent) {
+        at(c.g) = sl.tt[1].t / sl.tt[0].t;
+        at(c.gx) = sl.tt[1].tx / sl.tt[0].tx;
+        at(c.gy) = sl.tt[1].ty / sl.tt[0].ty;
+        at(c.gr) = sl.tt[1].tr / sl.tt[0].tr;
+    }
+}
+
+// The measured stress of slice b: kinetic (momentum flux) plus collisional (impulse per area and time).
+void measured_stress_columns(const ProfileSums& s, const Slice& sl, std::size_t b, double rho_area,
+                             double area_tau, const ColumnIndex& c, std::vector<Column>& cols) {
+    auto at = [&](std::size_t column) -> double& { return cols[column].value[b]; };
+    const double kin = ratio(sl.mvy2, rho_area);
+    const double coll = ratio(s.coll_yy[b], area_tau);
+    at(c.pyy_kin) = kin;
+    at(c.pyy_coll) = coll;
+    at(c.pyy_meas) = kin + coll;
+    at(c.pxx_meas) = ratio(sl.mvx2, rho_area) + ratio(s.coll_xx[b], area_tau);
+    at(c.pxy_meas) = ratio(sl.mvxvy, rho_area) + ratio(s.coll_xy[b], area_tau);
+}
+
+// All profile columns from one set of sums (values only).
+std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums& s) {
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    const double area = cfg.lx * (cfg.ly / static_cast<double>(cfg.bins));  // of one slice
+    const double rho_area = static_cast<double>(s.samples) * area;
+    const double area_tau = area * s.duration;
+    std::vector<Column> cols;
+    const ColumnIndex c = add_columns(cfg, nb, cols);
+    const double eta0 = mean_packing_fraction(cfg, s);
     for (std::size_t b = 0; b < nb; ++b) {
-        double n = 0, mvx2 = 0, mvy2 = 0, iw2 = 0, vy = 0, mvxvy = 0;
-        std::vector<SpeciesState> st(ns), st_y(ns);
-        std::vector<Temps> tt(ns);
-        double eta_b = 0.0;
-        for (std::size_t sp = 0; sp < ns; ++sp) {
-            const std::size_t k = sp * nb + b;
-            n += s.n[k];
-            mvx2 += s.mvx2[k];
-            mvy2 += s.mvy2[k];
-            iw2 += s.iw2[k];
-            vy += s.vy[k];
-            mvxvy += s.mvxvy[k];
-            tt[sp] = temps(s.n[k], s.mvx2[k], s.mvy2[k], s.iw2[k]);
-            const double r = ratio(s.n[k], samples * area);
-            const double sigma = cfg.species[sp].diameter;
-            const double e = std::numbers::pi / 4.0 * r * sigma * sigma;
-            eta_b += e;
-            (*ps[sp].rho)[b] = r;
-            (*ps[sp].eta)[b] = e;
-            (*ps[sp].T)[b] = tt[sp].t;
-            (*ps[sp].Tx)[b] = tt[sp].tx;
-            (*ps[sp].Ty)[b] = tt[sp].ty;
-            (*ps[sp].Tr)[b] = tt[sp].tr;
-            (*ps[sp].A)[b] = tt[sp].a;
-            // An empty slice contributes rho = 0 (and no temperature) to the EOS.
-            const double t_use = s.n[k] > 0.0 ? tt[sp].t : 0.0;
-            const double ty_use = s.n[k] > 0.0 ? tt[sp].ty : 0.0;
-            st[sp] = SpeciesState{r, t_use, cfg.species[sp].mass, sigma};
-            st_y[sp] = SpeciesState{r, ty_use, cfg.species[sp].mass, sigma};
-        }
-        const Temps all = temps(n, mvx2, mvy2, iw2);
-        rho[b] = ratio(n, samples * area);
-        eta[b] = eta_b;
-        eta_rel[b] = eta_b / eta0;
-        T[b] = all.t;
-        Tx[b] = all.tx;
-        Ty[b] = all.ty;
-        Tr[b] = all.tr;
-        A[b] = all.a;
-        uy[b] = ratio(vy, n);
-        p_ideal[b] = pressure_ideal(st);
-        pyy_ideal[b] = pressure_ideal(st_y);
-        p_eos[b] = pressure_eq4(st, cfg.alpha, ContactValue::JenkinsMancini);
-        pyy_eos[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::JenkinsMancini);
-        p_v2[b] = pressure_eq4(st, cfg.alpha, ContactValue::One);
-        pyy_v2[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::One);
-        if (ns == 2) {
-            (*p_11)[b] = pressure_eq11(st[0], st[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
-            (*pyy_11)[b] = pressure_eq11(st_y[0], st_y[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
-            (*g)[b] = tt[1].t / tt[0].t;
-            (*gx)[b] = tt[1].tx / tt[0].tx;
-            (*gy)[b] = tt[1].ty / tt[0].ty;
-            (*gr)[b] = tt[1].tr / tt[0].tr;
-        }
-        const double kin = ratio(mvy2, samples * area);
-        const double coll = ratio(s.coll_yy[b], area * tau);
-        pyy_kin[b] = kin;
-        pyy_coll[b] = coll;
-        pyy_meas[b] = kin + coll;
-        pxx_meas[b] = ratio(mvx2, samples * area) + ratio(s.coll_xx[b], area * tau);
-        pxy_meas[b] = ratio(mvxvy, samples * area) + ratio(s.coll_xy[b], area * tau);
+        const Slice sl = species_columns(cfg, s, b, area, c, cols);
+        mixture_columns(cfg, sl, b, rho_area, eta0, c, cols);
+        measured_stress_columns(s, sl, b, rho_area, area_tau, c, cols);
     }
     return cols;
 }

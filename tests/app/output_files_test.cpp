@@ -1,10 +1,9 @@
-// Output files: atomic writes and the CSV layout other tools read.
+// Output files: the folders a run writes into, its JSON, and the CSV layout other tools read.
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/cli_errors.hpp"
@@ -13,39 +12,18 @@
 
 namespace fs = std::filesystem;
 
-TEST(OutputFiles, AtomicWriteLeavesOnlyTheFinalFile) {
+// The atomic writer itself is tested in tests/fileio/atomic_file_test.cpp; here the run's use of it.
+TEST(OutputFiles, JsonIsWrittenWholeAndTheProbeLeavesNothing) {
     const fs::path dir = vg::testing::scratch_dir();
     vg::app::prepare_output_dir(dir.string());
-    vg::app::write_file_atomic((dir / "a.txt").string(), "first");
-    vg::app::write_file_atomic((dir / "a.txt").string(), "second");
-    std::ifstream in(dir / "a.txt");
+    vg::app::write_json((dir / "run.json").string(), nlohmann::json{{"a", 1}});
+    std::ifstream in(dir / "run.json");
     std::stringstream s;
     s << in.rdbuf();
-    EXPECT_EQ(s.str(), "second");
-    int files = 0;
-    for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
-    EXPECT_EQ(files, 1) << "no temporary left behind";
-    fs::remove_all(dir);
-}
-
-// A write that fails part-way must leave the earlier file as it was: the text goes to a temporary
-// ".<name>.tmp.<pid>" first, renamed only when complete. A folder in the temporary's place makes
-// the write fail; a plain write to the final name would have replaced "first".
-TEST(OutputFiles, AFailedWriteLeavesTheEarlierFileIntact) {
-    const fs::path dir = vg::testing::scratch_dir();
-    const fs::path file = dir / "a.txt";
-    vg::app::write_file_atomic(file.string(), "first");
-    fs::create_directories(dir / (".a.txt.tmp." + std::to_string(::getpid())) / "blocker");
-    EXPECT_THROW(vg::app::write_file_atomic(file.string(), "second"), std::runtime_error);
-    std::ifstream in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    EXPECT_EQ(s.str(), "first");
-    // A final name that cannot be replaced (a folder) fails too, leaving no temporary behind.
-    fs::remove_all(dir / (".a.txt.tmp." + std::to_string(::getpid())));
-    fs::create_directories(dir / "b.txt" / "inside");
-    EXPECT_THROW(vg::app::write_file_atomic((dir / "b.txt").string(), "x"), std::runtime_error);
-    EXPECT_FALSE(fs::exists(dir / (".b.txt.tmp." + std::to_string(::getpid()))));
+    EXPECT_EQ(s.str(), "{\n  \"a\": 1\n}\n");
+    int entries = 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+    EXPECT_EQ(entries, 2) << "run.json and the distributions folder only";
     fs::remove_all(dir);
 }
 

@@ -12,14 +12,22 @@ vibrogas_add_test(render_image_tests
   LABELS render)
 target_compile_definitions(render_image_tests PRIVATE ${RENDER_TEST_DEFS})
 
+# Label "threads": the renderer's threaded code (queue, snapshot stream, frame worker, sinks), which
+# scripts/test.sh also runs under ThreadSanitizer (VIBROGAS_TSAN=ON).
 vibrogas_add_test(render_sink_tests
   SOURCES movie_sink_test.cpp png_io_test.cpp
   LIBS vibrogas_render PkgConfig::LIBAV
-  LABELS render)
+  LABELS render threads)
 target_compile_definitions(render_sink_tests PRIVATE ${RENDER_TEST_DEFS})
 
+vibrogas_add_test(render_thread_tests
+  SOURCES queue_test.cpp frame_pipeline_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  LIBS vibrogas_render
+  LABELS render unit threads)
+target_compile_definitions(render_thread_tests PRIVATE ${RENDER_TEST_DEFS})
+
 vibrogas_add_test(render_unit_tests
-  SOURCES queue_test.cpp plot_axis_test.cpp color_mode_test.cpp
+  SOURCES plot_axis_test.cpp colour_mode_test.cpp
   LIBS vibrogas_render
   LABELS render unit)
 

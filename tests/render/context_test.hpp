@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "render/colormap.hpp"
+#include "render/draw/colourmap.hpp"
 #include "render_fixture.hpp"
 
 namespace vg::render::testing {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "context_test.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
 
 namespace vg::render {
 namespace {
@@ -38,8 +38,8 @@ FrameInfo busy_info() {
     return info;
 }
 
-SceneOptions sized(int width, int height) {
-    SceneOptions o;
+RendererOptions sized(int width, int height) {
+    RendererOptions o;
     o.width = width;
     o.height = height;
     return o;

@@ -13,7 +13,7 @@
 
 #include "context_test.hpp"
 #include "engine/world.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
 
 namespace vg::render {
 namespace {
@@ -44,8 +44,8 @@ Snapshot box_with(WallKind kind, std::vector<Vec2> positions, double diameter) {
 }
 
 // The box alone (no header, colour bar or plots) in a width x height frame.
-SceneOptions box_only_options(int width = 640, int height = 400, int trail = 0) {
-    SceneOptions o;
+RendererOptions box_only_options(int width = 640, int height = 400, int trail = 0) {
+    RendererOptions o;
     o.width = width;
     o.height = height;
     o.header = false;
@@ -54,7 +54,7 @@ SceneOptions box_only_options(int width = 640, int height = 400, int trail = 0) 
     return o;
 }
 
-const Rgba8 kSpeciesA = colormap(ColormapId::Tab10).category(0);
+const Rgba8 kSpeciesA = colourmap(ColourmapId::Tab10).category(0);
 
 class Geometry : public testing::ContextTest {};
 
@@ -113,8 +113,8 @@ TEST_F(Geometry, TinyPaleDisksStayVisible) {
     s.lx = s.ly = 100;
     s.wall_y[1] = s.ly;
     s.velocity = {{0.0, 0.0}, {1.0, 0.0}};  // slowest dark purple, fastest yellow
-    SceneOptions o = box_only_options(200, 200);
-    o.color = ColorMode::Speed;
+    RendererOptions o = box_only_options(200, 200);
+    o.colour = ColourMode::Speed;
     Renderer renderer(o);
     Image image;
     renderer.render(s, {}, {}, image);
@@ -150,7 +150,7 @@ int darkest_near(const Image& image, int x, int y) {
 TEST_F(Geometry, ArrowsFollowThePeriodicImagesOfDisks) {
     Snapshot s = box_with(WallKind::Periodic, {{6.0, 0.4}, {0.4, 5.0}}, 1.0);
     s.velocity = {{0.0, -1.0}, {-1.0, 0.0}};  // rms speed 1: arrows 1.5 long
-    SceneOptions o = box_only_options();
+    RendererOptions o = box_only_options();
     o.arrows = true;
     Renderer renderer(o);
     Image image;
@@ -200,7 +200,7 @@ Snapshot sinusoidal_box(double bottom_wall, double top_wall) {
 // clear of the header above and the labels below, in every frame.
 TEST(SinusoidalLayout, BothExtremeWallPositionsAreInsideTheFrame) {
     for (const bool plots : {false, true}) {
-        SceneOptions o;
+        RendererOptions o;
         o.width = 800;
         o.height = 450;
         const Snapshot s = sinusoidal_box(-10, 109);
@@ -231,7 +231,7 @@ TEST(SinusoidalLayout, BothExtremeWallPositionsAreInsideTheFrame) {
 }
 
 TEST(SinusoidalLayout, FixedWallsKeepTheHeightsZeroToLy) {
-    SceneOptions o;
+    RendererOptions o;
     Snapshot s = sinusoidal_box(0, 99);
     s.bottom = s.top = WallKind::Sawtooth;
     s.wall_reach[0] = s.wall_reach[1] = 0;
@@ -243,7 +243,7 @@ TEST(SinusoidalLayout, FixedWallsKeepTheHeightsZeroToLy) {
 
 TEST_F(Geometry, SinusoidalWallsAndDisksBeyondZeroToLyAreDrawn) {
     const Rgba8 wall_blue{41, 107, 184, 255};  // wall.frag's sinusoidal band, 0.16, 0.42, 0.72
-    SceneOptions o;
+    RendererOptions o;
     o.width = 800;
     o.height = 450;
     // Both walls at their farthest; a disk touching the bottom wall, 8 below y = 0.
@@ -280,7 +280,7 @@ TEST(TinyFrames, WholeBoxAndWallsFitInFramesTooSmallForTheLabels) {
     for (const auto& [w, h] : sizes) {
         for (const bool plots : {false, true}) {
             for (const double lx : {99.0, 400.0, 10.0}) {
-                SceneOptions o;
+                RendererOptions o;
                 o.width = w;
                 o.height = h;
                 Snapshot s = sinusoidal_box(0, 99);
@@ -300,14 +300,14 @@ TEST(TinyFrames, WholeBoxAndWallsFitInFramesTooSmallForTheLabels) {
         }
     }
     // Frames with room for the labels keep them.
-    SceneOptions o;
+    RendererOptions o;
     EXPECT_FALSE(layout_box(o, sinusoidal_box(0, 99), testing::fixed_panels(99)).box_only);
     o.width = o.height = 200;
     EXPECT_FALSE(layout_box(o, sinusoidal_box(0, 99), {}).box_only);
 }
 
 TEST_F(Geometry, TinyFrameShowsTheDiskAtTheCentreOfTheBox) {
-    SceneOptions o;
+    RendererOptions o;
     o.width = o.height = 64;
     Snapshot s = box_with(WallKind::Sawtooth, {{49.5, 49.5}}, 30.0);
     s.lx = s.ly = 99;

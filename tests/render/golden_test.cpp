@@ -15,8 +15,8 @@
 #include <fstream>
 
 #include "context_test.hpp"
-#include "render/png_io.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
+#include "render/output/png_io.hpp"
 
 namespace vg::render {
 namespace {
@@ -31,7 +31,7 @@ bool regenerating() {
 
 class Golden : public testing::ContextTest {
   protected:
-    void check(const std::string& name, const SceneOptions& options, const PlotPanels& panels = {}) {
+    void check(const std::string& name, const RendererOptions& options, const PlotPanels& panels = {}) {
         Renderer renderer(options);
         Image image;
         FrameInfo info;
@@ -85,17 +85,17 @@ class Golden : public testing::ContextTest {
         }
     }
 
-    static SceneOptions options(ColorMode mode) {
-        SceneOptions o;
+    static RendererOptions options(ColourMode mode) {
+        RendererOptions o;
         o.width = 480;
         o.height = 300;
-        o.color = mode;
+        o.colour = mode;
         return o;
     }
 
     // The plots panel beside the box: a wider frame and the synthetic panels of the fixture.
     void check_plots(const std::string& name) {
-        SceneOptions o = options(ColorMode::Species);
+        RendererOptions o = options(ColourMode::Species);
         o.width = 1200;
         o.height = 400;
         check(name, o, testing::fixed_panels(testing::fixed_state().ly));
@@ -116,26 +116,26 @@ class GoldenEgl : public Golden {
 };
 
 TEST_F(Golden, SpeciesColours) {
-    check("species", options(ColorMode::Species));
+    check("species", options(ColourMode::Species));
 }
 TEST_F(Golden, TemperatureRelativeToLocalMean) {
-    check("temperature", options(ColorMode::Temperature));
+    check("temperature", options(ColourMode::Temperature));
 }
 TEST_F(Golden, Speed) {
-    check("speed", options(ColorMode::Speed));
+    check("speed", options(ColourMode::Speed));
 }
 TEST_F(Golden, HorizontalVelocity) {
-    check("vx", options(ColorMode::Vx));
+    check("vx", options(ColourMode::Vx));
 }
 TEST_F(Golden, SpinWithArrows) {
-    SceneOptions o = options(ColorMode::Spin);
+    RendererOptions o = options(ColourMode::Spin);
     o.arrows = true;
     check("spin_arrows", o);
 }
 TEST_F(Golden, TrailsAndElasticWalls) {
     // Four frames of a uniform drift (one crossing x = lx, whose trail must not streak across the
     // box); the golden is the last frame with the trail of the three before it.
-    SceneOptions o = options(ColorMode::Speed);
+    RendererOptions o = options(ColourMode::Speed);
     o.trail = 3;
     Snapshot s = testing::fixed_state();
     s.bottom = s.top = WallKind::Elastic;
@@ -157,7 +157,7 @@ TEST_F(Golden, SinusoidalWallsDrawnWhereTheyAre) {
     s.bottom = s.top = WallKind::Sinusoidal;
     s.wall_y[0] = -0.4;        // bottom wall below its rest position
     s.wall_y[1] = s.ly + 0.3;  // top wall above it
-    Renderer renderer(options(ColorMode::Species));
+    Renderer renderer(options(ColourMode::Species));
     Image image;
     renderer.render(s, {}, {}, image);
     compare("walls_sinusoidal", image);
@@ -168,7 +168,7 @@ TEST_F(Golden, PlotsPanel) {
 }
 
 TEST_F(GoldenEgl, SpeciesColoursMatchTheOsMesaGolden) {
-    check("species", options(ColorMode::Species));
+    check("species", options(ColourMode::Species));
 }
 TEST_F(GoldenEgl, PlotsPanelMatchesTheOsMesaGolden) {
     check_plots("plots");

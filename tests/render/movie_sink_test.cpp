@@ -6,11 +6,12 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
 #include "movie_probe.hpp"
-#include "render/frame_sinks.hpp"
+#include "render/output/movie_sink.hpp"
 
 namespace vg::render {
 namespace {
@@ -47,8 +48,10 @@ Image frame(int w, int h, int k) {
 // Each file in a folder of its own: ctest runs these tests in parallel processes, and the
 // no-temporaries checks must not see another test's file in progress.
 std::string out_dir(const std::string& name) {
-    const std::string dir =
-        std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + fs::path(name).stem().string();
+    // The whole name: count.mp4, count.webm and count.gif are written by tests running at once.
+    std::string folder = name;
+    std::replace(folder.begin(), folder.end(), '.', '_');
+    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + folder;
     fs::create_directories(dir);
     return dir;
 }

@@ -9,7 +9,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
-#include "render/gl_context.hpp"
+#include "render/gl/gl_context.hpp"
 
 namespace vg::render {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "context_test.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
 
 namespace vg::render {
 namespace {
@@ -30,7 +30,7 @@ Snapshot resting_disks(std::vector<SpeciesInfo> species, std::vector<Vec2> posit
 
 // The box alone (no header, colour bar or plots) in a 640 x 400 frame; returns where it was drawn.
 BoxLayout render_box_only(const Snapshot& s, Image& image) {
-    SceneOptions o;
+    RendererOptions o;
     o.width = 640;
     o.height = 400;
     o.header = false;
@@ -49,8 +49,8 @@ TEST_F(Orientation, DiskAtKnownPositionLandsOnExpectedPixelsWithYUp) {
     Image image;
     const BoxLayout box = render_box_only(s, image);
     ASSERT_GT(box.scale, 10.0);
-    const Rgba8 a = colormap(ColormapId::Tab10).category(0);
-    const Rgba8 b = colormap(ColormapId::Tab10).category(1);
+    const Rgba8 a = colourmap(ColourmapId::Tab10).category(0);
+    const Rgba8 b = colourmap(ColourmapId::Tab10).category(1);
 
     // Centre of disk a: column left + 5 s, row top + (ly - 2.5) s, i.e. in the lower half.
     const auto ax = static_cast<int>(std::floor(box.pixel_x(5.0)));
@@ -83,7 +83,7 @@ TEST_F(Orientation, PeriodicImageAppearsAcrossTheRightEdge) {
     const Snapshot s = resting_disks({SpeciesInfo{"a", 1, 4.0, 0.5}}, {{0.5, 5.0}}, {0});
     Image image;
     const BoxLayout box = render_box_only(s, image);
-    const Rgba8 a = colormap(ColormapId::Tab10).category(0);
+    const Rgba8 a = colourmap(ColourmapId::Tab10).category(0);
     const int row = static_cast<int>(box.pixel_row(5.0));
     EXPECT_TRUE(is_colour(image.at(static_cast<int>(box.pixel_x(19.5)), row), a));
     EXPECT_TRUE(is_colour(image.at(static_cast<int>(box.pixel_x(0.5)), row), a));

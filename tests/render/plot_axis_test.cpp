@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "render/plot.hpp"
+#include "render/draw/plot.hpp"
 
 namespace vg::render {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "render/frame_sinks.hpp"
-#include "render/png_io.hpp"
+#include "render/output/png_io.hpp"
+#include "render/output/png_sink.hpp"
 
 namespace vg::render {
 namespace {

@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "engine/world.hpp"
-#include "render/bounded_queue.hpp"
-#include "render/snapshot_stream.hpp"
+#include "render/stream/bounded_queue.hpp"
+#include "render/stream/frame_stream.hpp"
 
 namespace vg::render {
 namespace {

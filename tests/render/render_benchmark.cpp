@@ -3,9 +3,9 @@
 // (numbers recorded in render/PERFORMANCE.md).
 #include <benchmark/benchmark.h>
 
-#include "render/frame_sinks.hpp"
-#include "render/png_io.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
+#include "render/output/movie_sink.hpp"
+#include "render/output/png_io.hpp"
 #include "render_fixture.hpp"
 
 namespace {
@@ -24,10 +24,10 @@ void BM_DrawAndReadback(benchmark::State& state) {
     const auto context = context_or_skip(state);
     if (!context) return;
     const vg::Snapshot s = testing::dense_state(static_cast<std::size_t>(state.range(0)), 0.3);
-    SceneOptions o;
+    RendererOptions o;
     o.width = 1280;
     o.height = 720;
-    o.color = state.range(1) == 0 ? ColorMode::Species : ColorMode::Temperature;
+    o.colour = state.range(1) == 0 ? ColourMode::Species : ColourMode::Temperature;
     Renderer renderer(o);
     Image image;
     for (auto _ : state) {
@@ -50,7 +50,7 @@ void BM_PlotsPanel(benchmark::State& state) {
     if (!context) return;
     const vg::Snapshot s = testing::fixed_state();
     const PlotPanels panels = testing::fixed_panels(s.ly);
-    SceneOptions o;
+    RendererOptions o;
     Renderer renderer(o);
     Image image;
     for (auto _ : state) renderer.render(s, {}, panels, image);
@@ -62,7 +62,7 @@ BENCHMARK(BM_PlotsPanel)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_PngFast(benchmark::State& state) {
     const auto context = context_or_skip(state);
     if (!context) return;
-    SceneOptions o;
+    RendererOptions o;
     Renderer renderer(o);
     Image image;
     renderer.render(testing::dense_state(500, 0.04), {}, {}, image);
@@ -74,7 +74,7 @@ BENCHMARK(BM_PngFast)->Arg(1)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTim
 void BM_Mp4_720p_100Frames(benchmark::State& state) {
     const auto context = context_or_skip(state);
     if (!context) return;
-    SceneOptions o;
+    RendererOptions o;
     Renderer renderer(o);
     vg::Snapshot s = testing::dense_state(500, 0.04);
     std::vector<Image> frames(100);

@@ -12,7 +12,7 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "movie_probe.hpp"
-#include "render/png_io.hpp"
+#include "render/output/png_io.hpp"
 
 namespace vg::app {
 namespace {

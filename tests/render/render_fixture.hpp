@@ -6,8 +6,8 @@
 #include <string>
 
 #include "engine/snapshot.hpp"
-#include "render/gl_context.hpp"
-#include "render/plot.hpp"
+#include "render/draw/plot.hpp"
+#include "render/gl/gl_context.hpp"
 
 namespace vg::render::testing {
 

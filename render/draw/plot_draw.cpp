@@ -1,0 +1,220 @@
+// The plot widget on a Dear ImGui draw list: frame, grid, ticks, labels, series and legend.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "render/draw/colourmap.hpp"
+#include "render/draw/plot_draw.hpp"
+
+namespace vg::render {
+namespace {
+
+constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
+constexpr ImU32 kGrid = IM_COL32(225, 225, 225, 255);
+
+ImU32 to_imu32(std::uint32_t rgb, std::uint8_t alpha = 255) {
+    return IM_COL32((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff, alpha);
+}
+
+bool usable(double v, AxisScale scale) {
+    return std::isfinite(v) && (scale == AxisScale::Linear || v > 0);
+}
+
+// Data range of one coordinate over all series, padded; decades for log axes.
+std::pair<double, double> data_range(const PlotData& p, bool want_x, const Axis& axis) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Series& s : p.series) {
+        const auto& v = want_x ? s.x : s.y;
+        for (double a : v) {
+            if (!usable(a, axis.scale)) continue;
+            lo = std::min(lo, a);
+            hi = std::max(hi, a);
+        }
+    }
+    if (!(lo <= hi)) {
+        lo = axis.scale == AxisScale::Log ? 0.1 : 0.0;
+        hi = 1.0;
+    }
+    if (axis.scale == AxisScale::Log) {
+        lo = std::pow(10.0, std::floor(std::log10(lo) + 1e-9));
+        hi = std::pow(10.0, std::ceil(std::log10(hi) - 1e-9));
+        if (hi <= lo) hi = lo * 10.0;
+    } else {
+        // Values equal up to rounding (a profile of one or two disks) count as equal: padding by a
+        // fraction of a rounding-size spread leaves no room for ticks.
+        if (hi - lo <= 1e-9 * std::max(std::fabs(lo), std::fabs(hi))) {
+            const double d = lo == 0 ? 1.0 : 0.1 * std::fabs(lo);
+            lo -= d;
+            hi += d;
+        } else {
+            const double pad = 0.05 * (hi - lo);
+            // Keep 0 as the edge when the data starts at 0 (densities, temperatures).
+            lo = lo == 0.0 ? 0.0 : lo - pad;
+            hi += pad;
+        }
+    }
+    if (axis.min) lo = *axis.min;
+    if (axis.max) hi = *axis.max;
+    return {lo, hi};
+}
+
+struct Mapping {
+    double lo, hi;
+    AxisScale scale;
+    float p0, p1;  // pixels of lo and hi
+    float operator()(double v) const {
+        const double t = scale == AxisScale::Log
+                             ? (std::log10(v) - std::log10(lo)) / (std::log10(hi) - std::log10(lo))
+                             : (v - lo) / (hi - lo);
+        return p0 + static_cast<float>(t) * (p1 - p0);
+    }
+};
+
+}  // namespace
+
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
+               float align_y) {
+    const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str());
+    list.AddText(font, size,
+                 ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
+                 s.c_str());
+}
+
+std::uint32_t series_colour(std::size_t k) {
+    const Rgba8 c = colourmap(ColourmapId::Tab10).category(k);
+    return (std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b;
+}
+
+void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, const PlotLayout& layout) {
+    const PixelRect r = layout.data;
+    auto [xlo, xhi] = data_range(plot, true, plot.x);
+    auto [ylo, yhi] = layout.y_range ? *layout.y_range : data_range(plot, false, plot.y);
+    const Mapping mx{xlo, xhi, plot.x.scale, r.x0, r.x1};
+    const Mapping my{ylo, yhi, layout.y_range ? AxisScale::Linear : plot.y.scale, r.y1, r.y0};
+
+    list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
+    struct Tick {
+        double value;
+        std::string label;
+        float width;
+    };
+    std::vector<Tick> xt;
+    for (double t : axis_ticks(xlo, xhi, mx.scale, std::max(2, static_cast<int>((r.x1 - r.x0) / 60)))) {
+        std::string label = tick_label(t);
+        const float w = font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x + 6.0f;
+        xt.push_back({t, std::move(label), w});
+    }
+    {
+        std::vector<float> widths;
+        for (const Tick& t : xt) widths.push_back(t.width);
+        std::vector<Tick> kept;
+        for (std::size_t k : fitting_ticks(widths, r.x1 - r.x0)) kept.push_back(xt[k]);
+        xt = std::move(kept);
+    }
+    const auto yt = layout.y_ticks
+                        ? *layout.y_ticks
+                        : axis_ticks(ylo, yhi, my.scale, std::max(2, static_cast<int>((r.y1 - r.y0) / 40)));
+    auto text_width = [&](const std::string& text) {
+        return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x;
+    };
+    // Centre of a label of width w at px, kept inside the label room (a neighbour's labels beyond).
+    auto label_centre = [&](float px, float w) {
+        if (!layout.x_label_room) return px;
+        const auto [lo, hi] = *layout.x_label_room;
+        return std::max(lo + 0.5f * w, std::min(px, hi - 0.5f * w));
+    };
+    for (const Tick& t : xt) {
+        const float px = std::round(mx(t.value)) + 0.5f;
+        list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid);
+        list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4), kInk);
+        draw_text(list, font, fs, ImVec2(label_centre(px, text_width(t.label)), r.y1 + 5), t.label, 0.5f,
+                  0.0f);
+    }
+    for (double t : yt) {
+        const float py = std::round(my(t)) + 0.5f;
+        list.AddLine(ImVec2(r.x0, py), ImVec2(r.x1, py), kGrid);
+        list.AddLine(ImVec2(r.x0 - 4, py), ImVec2(r.x0, py), kInk);
+        if (layout.y_tick_labels) draw_text(list, font, fs, ImVec2(r.x0 - 6, py), tick_label(t), 1.0f, 0.5f);
+    }
+
+    // Series, clipped to the data area.
+    list.PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), true);
+    std::size_t auto_colour = 0;
+    std::vector<std::pair<std::string, ImU32>> legend;
+    for (const Series& s : plot.series) {
+        const std::uint32_t rgb = s.colour != 0 ? s.colour : series_colour(auto_colour++);
+        const ImU32 col = to_imu32(rgb);
+        std::vector<ImVec2> run;
+        auto flush = [&] {
+            // A point alone between gaps (empty slices) makes no line: a dot, or it would vanish.
+            if (s.line && run.size() == 1 && !s.markers) list.AddCircleFilled(run[0], 2.0f, col, 8);
+            if (s.line && run.size() >= 2) {
+                if (s.dashed) {
+                    for (std::size_t k = 0; k + 1 < run.size(); k += 2)
+                        list.AddLine(run[k], run[k + 1], col, 1.5f);
+                } else {
+                    list.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None, 1.5f);
+                }
+            }
+            run.clear();
+        };
+        const std::size_t n = std::min(s.x.size(), s.y.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!usable(s.x[i], mx.scale) || !usable(s.y[i], my.scale)) {
+                flush();
+                continue;
+            }
+            const ImVec2 p(mx(s.x[i]), my(s.y[i]));
+            run.push_back(p);
+            if (s.markers) list.AddCircleFilled(p, 2.5f, col, 8);
+        }
+        flush();
+        if (!s.label.empty()) legend.emplace_back(s.label, col);
+    }
+    if (legend.size() < 2) legend.clear();  // one series: the axis label names it
+    list.PopClipRect();
+    list.AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), kInk);
+
+    // Axis labels and title.
+    if (!plot.x.label.empty()) {
+        const auto [lo, hi] = layout.x_label_room.value_or(std::make_pair(r.x0, r.x1));
+        std::vector<std::string> lines{plot.x.label};
+        if (layout.x_label_room && text_width(plot.x.label) > hi - lo) {
+            auto wrapped = wrap_words(plot.x.label, hi - lo, text_width);
+            if (wrapped.size() <= static_cast<std::size_t>(std::max(layout.x_label_lines, 1)))
+                lines = std::move(wrapped);
+        }
+        const auto n = static_cast<float>(lines.size());
+        list.PushClipRect(ImVec2(lo, r.y1), ImVec2(hi, r.y1 + 8 + (n + 1) * fs), true);
+        for (std::size_t k = 0; k < lines.size(); ++k) {
+            const float x = label_centre(0.5f * (r.x0 + r.x1), text_width(lines[k]));
+            draw_text(list, font, fs, ImVec2(x, r.y1 + 6 + fs * static_cast<float>(k + 1)), lines[k], 0.5f,
+                      0.0f);
+        }
+        list.PopClipRect();
+    }
+    std::string top = plot.title;
+    if (!plot.y.label.empty() && !layout.y_range)
+        top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
+    if (!top.empty()) draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
+
+    // Legend in the top-right corner, unless the panel is too narrow to hold it.
+    float w = 0;
+    for (const auto& [label, col] : legend)
+        w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+    if (!legend.empty() && w + 32 <= r.x1 - r.x0) {
+        const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
+        const ImVec2 corner(x1, y0 + line_h * static_cast<float>(legend.size()) + 4);
+        list.AddRectFilled(ImVec2(x0, y0), corner, IM_COL32(255, 255, 255, 220));
+        list.AddRect(ImVec2(x0, y0), corner, IM_COL32(160, 160, 160, 255));
+        float y = y0 + 2;
+        for (const auto& [label, col] : legend) {
+            list.AddLine(ImVec2(x0 + 4, y + 0.5f * line_h), ImVec2(x0 + 18, y + 0.5f * line_h), col, 2.0f);
+            list.AddText(font, fs, ImVec2(x0 + 21, y + 1), kInk, label.c_str());
+            y += line_h;
+        }
+    }
+}
+
+}  // namespace vg::render

@@ -1,0 +1,45 @@
+#pragma once
+// Internal: the plot widget on a Dear ImGui draw list (implot is not packaged in Debian).
+// Immediate mode: everything is rebuilt each frame from PlotData; no widget state is kept.
+
+#include <imgui.h>
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/draw/plot.hpp"
+
+namespace vg::render {
+
+struct PixelRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, top-left origin; (x0, y0) is the top-left corner
+};
+
+struct PlotLayout {
+    PixelRect data;                                    // the area inside the axes
+    bool y_tick_labels = true;                         // false when the y axis is shared with a neighbour
+    std::optional<std::pair<double, double>> y_range;  // forces the y range (shared height axis)
+    std::optional<std::vector<double>> y_ticks;        // forces the y grid (the box's height ticks)
+    // Pixel columns the x tick labels and the x label must stay in (panels side by side): tick
+    // labels are shifted inside, and an x label wider than the room is wrapped at spaces onto up
+    // to x_label_lines lines. Unset: centred under the panel, one line, clipped to the panel.
+    std::optional<std::pair<float, float>> x_label_room;
+    int x_label_lines = 1;
+};
+
+// Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
+// `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
+void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot,
+               const PlotLayout& layout);
+
+// `s` in the ink colour, placed so that the point (align_x, align_y) of its extent (0 = left/top,
+// 1 = right/bottom) lands on `at`, rounded to whole pixels.
+void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
+               float align_y);
+
+// The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
+std::uint32_t series_colour(std::size_t k);
+
+}  // namespace vg::render

@@ -1,0 +1,396 @@
+// One frame: lay_out (header lines, where the box goes), then two GL passes into the frame's
+// framebuffer (the box by DiskRenderer::draw, the overlay by ImGuiLayer::end), then the readback.
+//
+// The GL state rule, which every pass follows: a pass sets all the GL state its draws need (blending,
+// scissor, program, vertex array, buffers, textures, the clear colour before a clear) and, before it
+// returns, resets what it changed (blending and scissor test off; program, vertex array, buffers and
+// textures unbound), so no pass depends on another having run before it; only the target
+// (framebuffer and viewport) is bound around the passes, by render().
+#include "render/draw/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "render/draw/disk_renderer.hpp"
+#include "render/draw/imgui_layer.hpp"
+#include "render/draw/plot_draw.hpp"
+#include "render/gl/gl_program.hpp"
+
+namespace vg::render {
+namespace {
+
+constexpr float kHeaderPx = 20.0f;      // a one-line header
+constexpr float kHeaderLinePx = 15.0f;  // each further header line
+constexpr int kMaxHeaderLines = 4;      // fields beyond are dropped (a very narrow frame)
+constexpr float kMargin = 8.0f;
+constexpr float kAxisPx = 44.0f;       // room left of the box for its height tick labels
+constexpr float kBottomPx = 36.0f;     // room below for tick labels and axis labels
+constexpr float kColourBarPx = 86.0f;  // bar, ticks, labels
+constexpr double kMinBoxRoom = 48.0;   // least room (px) for the box beside the labels, else box alone
+constexpr double kBoxOnlyWallPx = 4.0, kBoxOnlyMargin = 2.0;  // wall bands and side margins, box alone
+constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
+
+std::string wall_name(WallKind k) {
+    switch (k) {
+        case WallKind::Sawtooth:
+            return "vibrating";
+        case WallKind::Sinusoidal:
+            return "sinusoidal";
+        case WallKind::Thermal:
+            return "thermal";
+        case WallKind::Elastic:
+            return "elastic";
+        case WallKind::Periodic:
+            return "periodic";
+        default:
+            return "moving";
+    }
+}
+
+// One field of the header. `reserve` (characters) is the width a field that grows during a run
+// (time, collisions, rate) is wrapped at, so the header keeps its lines, and the box below them
+// stays put, from the first frame (no rate yet) to the end of a long run.
+struct HeaderField {
+    std::string text;
+    std::size_t reserve = 0;
+};
+
+const std::string kHeaderGap = "   ";
+
+std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info) {
+    char buf[160];
+    std::vector<HeaderField> fields;
+    std::snprintf(buf, sizeof buf, "t = %.2f", s.time);
+    fields.push_back({buf, 13});  // t = 100000.00
+    std::snprintf(buf, sizeof buf, "collisions = %llu",
+                  static_cast<unsigned long long>(s.counters.collisions));
+    fields.push_back({buf, 23});  // 10^10 collisions
+    buf[0] = '\0';
+    if (info.collisions_per_second >= 0)
+        std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
+    fields.push_back({buf, 15});  // 1.23e+06 coll/s
+    std::snprintf(buf, sizeof buf, "N = %zu", s.size());
+    fields.push_back({buf});
+    std::snprintf(buf, sizeof buf, "box %.4g x %.4g", s.lx, s.ly);
+    fields.push_back({buf});
+    fields.push_back({"walls: " + wall_name(s.bottom) + " / " + wall_name(s.top)});
+    // The parameters are fields of their own where the caller spaced them like the header.
+    for (std::size_t start = 0; start < info.parameters.size();) {
+        std::size_t end = info.parameters.find(kHeaderGap, start);
+        if (end == std::string::npos) end = info.parameters.size();
+        if (end > start) fields.push_back({info.parameters.substr(start, end - start)});
+        start = end + kHeaderGap.size();
+    }
+    return fields;
+}
+
+// The header's lines: fields wrapped to the frame (at their reserved widths), at most max_lines
+// (the fields beyond are dropped). An empty field (no rate yet) keeps its place but is not drawn.
+std::vector<std::string> header_lines(const std::vector<HeaderField>& fields, ImFont* font, float fs,
+                                      float room, int max_lines) {
+    auto width = [&](const std::string& t) { return font->CalcTextSizeA(fs, 1e9f, 0.0f, t.c_str()).x; };
+    std::vector<float> widths;
+    for (const HeaderField& f : fields)
+        widths.push_back(std::max(width(f.text), width(std::string(f.reserve, '0'))));
+    const std::vector<int> line_of = wrap_items(widths, width(kHeaderGap), room);
+    std::vector<std::string> lines;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        if (line_of[k] >= max_lines) break;
+        if (static_cast<std::size_t>(line_of[k]) >= lines.size()) lines.emplace_back();
+        if (fields[k].text.empty()) continue;
+        std::string& line = lines[static_cast<std::size_t>(line_of[k])];
+        line += (line.empty() ? "" : kHeaderGap) + fields[k].text;
+    }
+    return lines;
+}
+
+// Header height for `lines` lines of text: the first line keeps the room a one-line header always
+// had, each further one adds a line of the font.
+double header_px(int lines) {
+    return lines > 0 ? kHeaderPx + kHeaderLinePx * static_cast<double>(lines - 1) : 0.0;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+    Framebuffer target;
+    DiskRenderer disks;
+    ImGuiLayer overlay;
+    std::vector<Rgba8> colours;
+    Impl(int w, int h) : target(w, h) {}
+};
+
+std::vector<int> wrap_items(const std::vector<float>& widths, float gap, float room) {
+    std::vector<int> line_of;
+    int line = 0;
+    float used = 0;
+    for (float w : widths) {
+        if (line_of.empty()) {
+            used = w;
+        } else if (used + gap + w > room) {
+            ++line;
+            used = w;
+        } else {
+            used += gap + w;
+        }
+        line_of.push_back(line);
+    }
+    return line_of;
+}
+
+BoxLayout layout_box(const RendererOptions& o, const Snapshot& s, const PlotPanels& plots, int header_lines) {
+    BoxLayout b;
+    b.lx = s.lx;
+    // The whole reach of moving walls, not where they are now: the box does not jump between frames.
+    b.y_min = s.y_min();
+    b.y_max = s.y_max();
+    b.frame_height = o.height;
+    b.wall_px = 8.0;
+    const double lx = std::max(s.lx, 1e-9), height = std::max(b.y_max - b.y_min, 1e-9);
+    const double top = (o.header ? header_px(header_lines) : 0.0) + kMargin + b.wall_px;
+    const double avail_h = o.height - top - b.wall_px - kBottomPx;
+    const double right = o.colour_bar ? kColourBarPx : kMargin;
+    const double width = o.width;
+    const double share = plots.profiles.size() > 4 ? 0.36 : 0.42;
+    const double avail_w = !plots.empty() ? share * width : width - kAxisPx - right;
+    if (avail_h >= kMinBoxRoom && avail_w >= kMinBoxRoom) {
+        b.scale = std::min(avail_h / height, avail_w / lx);
+        b.left = kAxisPx;
+        b.top = std::floor(top);
+        return b;
+    }
+    // A frame too small for the labels (e.g. a 64x64 thumbnail, or 4000x64) gets the box alone,
+    // fitted and centred, rather than a refusal: every size of kMinFrameSide..kMaxFrameSide is
+    // accepted, and someone asking for a tiny picture wants the gas in it, not a box spilling out.
+    b.box_only = true;
+    b.wall_px = kBoxOnlyWallPx;
+    const double room_w = std::max(1.0, width - 2.0 * kBoxOnlyMargin),
+                 room_h = std::max(1.0, o.height - 2.0 * b.wall_px);
+    b.scale = std::min(room_h / height, room_w / lx);
+    b.left = std::floor(0.5 * (width - b.scale * lx));
+    b.top = std::floor(0.5 * (o.height - b.scale * height));
+    return b;
+}
+
+Renderer::Renderer(const RendererOptions& options) : options_(options) {
+    if (options.width < kMinFrameSide || options.height < kMinFrameSide || options.width > kMaxFrameSide ||
+        options.height > kMaxFrameSide) {
+        throw std::invalid_argument("frame size " + std::to_string(options.width) + "x" +
+                                    std::to_string(options.height) + " is outside " +
+                                    std::to_string(kMinFrameSide) + ".." + std::to_string(kMaxFrameSide) +
+                                    " pixels per side");
+    }
+    impl_ = std::make_unique<Impl>(options.width, options.height);
+}
+
+Renderer::~Renderer() = default;
+
+// --- The overlay's stages: text and plots on the ImGui draw list, around the box drawn by GL.
+namespace {
+
+// The draw list, its font, and the box's edges in pixels (top-left origin).
+struct Overlay {
+    ImDrawList& list;
+    ImFont* font;
+    float fs;
+    float bx0, by0, bx1, by1;
+};
+
+void draw_header(const Overlay& o, const std::vector<std::string>& header) {
+    for (std::size_t k = 0; k < header.size(); ++k) {
+        o.list.AddText(o.font, o.fs, ImVec2(kMargin, 4.0f + kHeaderLinePx * static_cast<float>(k)), kInk,
+                       header[k].c_str());
+    }
+}
+
+// Height axis of the box (shared by the profile plots): ticks on the left in units of sigma, over
+// every height drawn (below 0 and above ly where sinusoidal walls reach). Returns the ticks.
+std::vector<double> draw_height_axis(const Overlay& o, const BoxLayout& box) {
+    const std::vector<double> ticks = axis_ticks(box.y_min, box.y_max, AxisScale::Linear,
+                                                 std::max(2, static_cast<int>((o.by1 - o.by0) / 50)));
+    for (double t : ticks) {
+        const float py = std::round(static_cast<float>(box.pixel_row(t))) + 0.5f;
+        o.list.AddLine(ImVec2(o.bx0 - 12, py), ImVec2(o.bx0 - 8, py), kInk);
+        draw_text(o.list, o.font, o.fs, ImVec2(o.bx0 - 14, py), tick_label(t), 1.0f, 0.5f);
+    }
+    return ticks;
+}
+
+// The box's size under it and its colour bar; the unit goes first when that is too narrow.
+void draw_box_caption(const Overlay& o, const Snapshot& s, bool colour_bar) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "x: 0..%.4g  y: 0..%.4g", s.lx, s.ly);
+    std::string label = std::string(buf) + "  (units of sigma)";
+    const float room = o.bx1 + 12 + (colour_bar ? kColourBarPx : 0.0f) - o.bx0;
+    if (o.font->CalcTextSizeA(o.fs, 1e9f, 0.0f, label.c_str()).x > room) label = buf;
+    o.list.AddText(o.font, o.fs, ImVec2(o.bx0, o.by1 + 12), kInk, label.c_str());
+}
+
+// The colour bar at pixel column x0 beside the box: species swatches, or the colourmap with ticks.
+void draw_colour_bar(const Overlay& o, const ColourScale& scale, float x0) {
+    const float cx0 = x0, cx1 = x0 + 14, cy0 = o.by0, cy1 = o.by1;
+    ImDrawList& list = o.list;
+    if (scale.categorical()) {
+        const Colourmap& pal = colourmap(ColourmapId::Tab10);
+        float y = cy0;
+        for (std::size_t k = 0; k < scale.categories.size(); ++k) {
+            const Rgba8 c = pal.category(k);
+            list.AddRectFilled(ImVec2(cx0, y), ImVec2(cx1, y + 14), IM_COL32(c.r, c.g, c.b, 255));
+            list.AddRect(ImVec2(cx0, y), ImVec2(cx1, y + 14), kInk);
+            list.AddText(o.font, o.fs, ImVec2(cx1 + 4, y), kInk, scale.categories[k].c_str());
+            y += 18;
+        }
+    } else {
+        const Colourmap& map = colourmap(scale.map);
+        const int steps = std::max(1, static_cast<int>(cy1 - cy0));
+        for (int k = 0; k < steps; ++k) {
+            const Rgba8 c = map.at(1.0 - (k + 0.5) / steps);
+            const float y = cy0 + static_cast<float>(k);
+            list.AddRectFilled(ImVec2(cx0, y), ImVec2(cx1, y + 1), IM_COL32(c.r, c.g, c.b, 255));
+        }
+        list.AddRect(ImVec2(cx0, cy0), ImVec2(cx1 + 1, cy1 + 1), kInk);
+        for (double t : axis_ticks(scale.lo, scale.hi, AxisScale::Linear, 5)) {
+            const float py =
+                std::round(cy1 - static_cast<float>((t - scale.lo) / (scale.hi - scale.lo)) * (cy1 - cy0)) +
+                0.5f;
+            list.AddLine(ImVec2(cx1, py), ImVec2(cx1 + 4, py), kInk);
+            const std::string l = tick_label(t);
+            list.AddText(o.font, o.fs, ImVec2(cx1 + 6, std::round(py - 0.5f * o.fs)), kInk, l.c_str());
+        }
+    }
+    list.AddText(o.font, o.fs, ImVec2(cx0, cy0 - o.fs - 2), kInk, scale.label.c_str());
+}
+
+// Which plot columns fit right of the colour bar, and how wide the profile panels are. Narrow frames
+// drop the distribution column first, then the profiles, rather than draw panels too thin to read.
+struct PlotColumns {
+    bool profiles = false, others = false;
+    float profile_width = 0.0f;
+    float others_width = 0.0f;
+    float right_edge = 0.0f;
+    static constexpr float kGap = 14.0f;  // between profile panels
+};
+
+PlotColumns fit_plot_columns(const PlotPanels& plots, float cursor, int frame_width) {
+    PlotColumns c;
+    c.right_edge = static_cast<float>(frame_width) - kMargin;
+    c.others_width = std::max(160.0f, 0.24f * static_cast<float>(frame_width));
+    auto profile_width = [&](bool with_others) {
+        const float others = with_others ? c.others_width + 12.0f : 0.0f;
+        const auto n = static_cast<float>(std::max<std::size_t>(plots.profiles.size(), 1));
+        return (c.right_edge - others - cursor - PlotColumns::kGap * (n - 1)) / n;
+    };
+    c.others = !plots.others.empty();
+    if (c.others && !plots.profiles.empty() && profile_width(true) < 50.0f) c.others = false;
+    c.profiles = !plots.profiles.empty() && profile_width(c.others) >= 30.0f;
+    if (!c.profiles && c.others && c.right_edge - cursor < 160.0f + kAxisPx) c.others = false;
+    c.profile_width = profile_width(c.others);
+    return c;
+}
+
+// Profiles side by side from pixel column `cursor`, sharing the box's heights and height ticks.
+void draw_profiles(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
+                   const BoxLayout& box, const std::vector<double>& height_ticks, int frame_height) {
+    const float w = c.profile_width, gap = PlotColumns::kGap;
+    for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
+        PlotLayout pl;
+        const float x0 = std::round(cursor + static_cast<float>(k) * (w + gap));
+        pl.data = {x0, o.by0, std::round(x0 + w), o.by1};
+        pl.y_tick_labels = false;
+        // The box's heights and its ticks: grid lines continue the box's tick marks.
+        pl.y_range = std::make_pair(box.y_min, box.y_max);
+        pl.y_ticks = height_ticks;
+        // Labels may use half the gap on each side, less a pixel between neighbours; a wide x label
+        // wraps below if there is room.
+        pl.x_label_room = std::make_pair(x0 - 0.5f * gap + 1, std::round(x0 + w) + 0.5f * gap - 1);
+        pl.x_label_lines =
+            std::max(1, static_cast<int>((static_cast<float>(frame_height) - o.by1 - 8) / o.fs) - 1);
+        draw_plot(o.list, o.font, o.fs, plots.profiles[k], pl);
+    }
+}
+
+// The other plots (distributions) stacked in a column at the right edge, or from `cursor` alone.
+void draw_other_plots(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
+                      int frame_height) {
+    const float x0 = c.profiles ? c.right_edge - c.others_width + kAxisPx : cursor + kAxisPx;
+    const float x1 = c.right_edge;
+    const float top = o.by0, bottom = static_cast<float>(frame_height) - kBottomPx;
+    const auto n = static_cast<float>(plots.others.size());
+    const float h = (bottom - top) / n;
+    for (std::size_t k = 0; k < plots.others.size(); ++k) {
+        PlotLayout pl;
+        // Room below each plot for its tick labels and x label, above the next for its title.
+        const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? o.fs + 8 : 0.0f));
+        pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (2 * o.fs + 12))};
+        if (pl.data.y1 - pl.data.y0 > 20) draw_plot(o.list, o.font, o.fs, plots.others[k], pl);
+    }
+}
+
+}  // namespace
+
+std::vector<std::string> Renderer::lay_out(const Snapshot& s, const FrameInfo& info,
+                                           const PlotPanels& plots) {
+    std::vector<std::string> header;
+    if (options_.header) {
+        ImGuiLayer& ui = impl_->overlay;
+        header = header_lines(header_fields(s, info), ui.font(), ui.font_size(),
+                              static_cast<float>(options_.width) - 2 * kMargin, kMaxHeaderLines);
+        // Never fewer lines than an earlier frame had: the box does not jump back and forth.
+        header_lines_ = std::max(header_lines_, static_cast<int>(header.size()));
+    }
+    box_ = layout_box(options_, s, plots, header_lines_);
+    return header;
+}
+
+void Renderer::draw_box(const Snapshot& s) {
+    scale_ = colour_particles(s, options_.colour, options_.range, impl_->colours);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    impl_->disks.draw(s, impl_->colours, box_, options_.width, options_.height,
+                      BoxDrawOptions{options_.arrows, options_.trail});
+}
+
+void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& header,
+                            const PlotPanels& plots) {
+    ImGuiLayer& ui = impl_->overlay;
+    ImDrawList& list = ui.begin(options_.width, options_.height);
+    if (!box_.box_only) {  // else no room for text: the box alone
+        const Overlay o{list,
+                        ui.font(),
+                        ui.font_size(),
+                        static_cast<float>(box_.left),
+                        static_cast<float>(box_.top),
+                        static_cast<float>(box_.left + box_.width_px()),
+                        static_cast<float>(box_.top + box_.height_px())};
+        draw_header(o, header);
+        const std::vector<double> height_ticks = draw_height_axis(o, box_);
+        draw_box_caption(o, s, options_.colour_bar);
+        float cursor = o.bx1 + 12;  // the next free pixel column right of the box
+        if (options_.colour_bar) {
+            draw_colour_bar(o, scale_, cursor);
+            cursor += kColourBarPx;
+        }
+        if (!plots.empty()) {
+            const PlotColumns columns = fit_plot_columns(plots, cursor, options_.width);
+            if (columns.profiles)
+                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height);
+            if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height);
+        }
+    }
+    ui.end();
+}
+
+void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
+    const std::vector<std::string> header = lay_out(s, info, plots);
+    impl_->target.bind();
+    draw_box(s);
+    draw_overlay(s, header, plots);
+    impl_->target.read(out);
+    Framebuffer::unbind();
+}
+
+}  // namespace vg::render

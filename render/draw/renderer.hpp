@@ -1,0 +1,88 @@
+#pragma once
+// The renderer: one frame = header (one line, or more in a narrow frame), the box (walls by kind, disks
+// coloured by a mode, optional arrows and trails), a colour bar, and plots beside the box sharing its y axis.
+// Draws into its own framebuffer and reads the picture back into an Image.
+//
+//   auto context = vg::render::create_osmesa_context();   // throws RenderUnavailable
+//   vg::render::activate(*context);
+//   vg::render::Renderer renderer(options);
+//   renderer.render(snapshot, info, panels, image);
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/snapshot.hpp"
+#include "render/draw/colour_modes.hpp"
+#include "render/draw/layout.hpp"
+#include "render/draw/plot.hpp"
+#include "render/output/image.hpp"
+
+namespace vg::render {
+
+struct RendererOptions {
+    int width = 1280, height = 720;  // frame size in pixels
+    ColourMode colour = ColourMode::Species;
+    ColourRange range;    // fixed colour range (unset = from each frame's data)
+    bool arrows = false;  // velocity arrows
+    int trail = 0;        // number of past frames joined into trails (0 = none)
+    bool header = true;   // header line with time, collisions, rate and parameters
+    bool colour_bar = true;
+};
+
+// The header line's content that a snapshot does not hold.
+struct FrameInfo {
+    double collisions_per_second = -1.0;  // wall-clock rate measured by the caller; < 0 = not shown
+    std::string parameters;               // key parameters, e.g. "N=500 eta0=0.04 alpha=0.9"
+};
+
+// Smallest and largest frame sizes accepted (the renderer's framebuffer limit is larger).
+inline constexpr int kMinFrameSide = 64;
+inline constexpr int kMaxFrameSide = 8192;
+
+class Renderer {
+  public:
+    // Requires a current GL context on which activate() succeeded. Throws std::invalid_argument for
+    // a size outside [kMinFrameSide, kMaxFrameSide].
+    explicit Renderer(const RendererOptions& options);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    void render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out);
+
+    // Where the box was drawn in the last frame.
+    const BoxLayout& box_layout() const { return box_; }
+    const ColourScale& colour_scale() const { return scale_; }
+    const RendererOptions& options() const { return options_; }
+
+  private:
+    // The stages of render(): header lines and box layout; the GL pass of the box (background,
+    // walls, disks, arrows, trails); the ImGui pass of text, colour bar and plots around it.
+    std::vector<std::string> lay_out(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots);
+    void draw_box(const Snapshot& s);
+    void draw_overlay(const Snapshot& s, const std::vector<std::string>& header, const PlotPanels& plots);
+
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    RendererOptions options_;
+    int header_lines_ = 1;  // most lines of any header so far
+    BoxLayout box_;
+    ColourScale scale_;
+};
+
+// Lays the box of `s` out in a frame: header on top, the box on the left at the largest size that
+// leaves room for the colour bar and the plot panels (a smaller share when there are many panels).
+// The heights laid out are s.y_min()..s.y_max(), the walls' whole reach, so a sinusoidal wall stays
+// in the picture and the layout is the same in every frame of a run. A frame too small for the
+// labels gets the box alone (BoxLayout::box_only), fitted inside it.
+// The header takes `header_lines` lines of text (it wraps in frames too narrow for one line).
+BoxLayout layout_box(const RendererOptions& options, const Snapshot& s, const PlotPanels& plots,
+                     int header_lines = 1);
+
+// Greedy line filling, as the header wraps its fields: the line (0, 1, ...) of each item of these
+// widths, `gap` apart on a line, so that no line is wider than `room`; an item wider than the room
+// gets a line of its own.
+std::vector<int> wrap_items(const std::vector<float>& widths, float gap, float room);
+
+}  // namespace vg::render
