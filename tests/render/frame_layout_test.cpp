@@ -15,7 +15,7 @@
 namespace vg::render {
 namespace {
 
-constexpr int kMarginPx = 8;  // scene.cpp's margin at the frame's right edge
+constexpr int kMarginPx = 8;  // draw/renderer.cpp's margin at the frame's right edge
 
 // Text and frame lines are drawn in one ink colour, (40, 40, 40); anti-aliased text is darker
 // than the light backgrounds, whatever its exact shade.
