@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "context_test.hpp"
-#include "render/scene.hpp"
+#include "render/draw/renderer.hpp"
 
 namespace vg::render {
 namespace {
 
-constexpr int kMarginPx = 8;  // scene.cpp's margin at the frame's right edge
+constexpr int kMarginPx = 8;  // draw/renderer.cpp's margin at the frame's right edge
 
 // Text and frame lines are drawn in one ink colour, (40, 40, 40); anti-aliased text is darker
 // than the light backgrounds, whatever its exact shade.
@@ -38,8 +38,8 @@ FrameInfo busy_info() {
     return info;
 }
 
-SceneOptions sized(int width, int height) {
-    SceneOptions o;
+RendererOptions sized(int width, int height) {
+    RendererOptions o;
     o.width = width;
     o.height = height;
     return o;
