@@ -29,6 +29,7 @@ class Rng {
   private:
     State s_{};
 };
+static_assert(sizeof(Rng) == 4 * sizeof(std::uint64_t), "the whole state is the four words");
 
 // Independent stream for a labelled purpose (initial state, each wall, thermostat ...) so adding
 // one consumer never shifts the random numbers another one sees.

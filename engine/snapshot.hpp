@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/records.hpp"
+#include "engine/counters.hpp"
 #include "engine/vec2.hpp"
 #include "engine/world_def.hpp"
 
@@ -23,7 +23,7 @@ struct Snapshot {
     double time = 0.0;
     double lx = 0.0, ly = 0.0;
     WallKind bottom = WallKind::Sawtooth, top = WallKind::Sawtooth;
-    double wall_y[2] = {0.0, 0.0};  // current wall surfaces (moving walls move)
+    double wall_y[2] = {0.0, 0.0};  // current wall surfaces (sinusoidal walls move)
     // How far each wall can move out of [0, ly]: below 0 (bottom) and above ly (top), i.e. the
     // amplitude A of a sinusoidal wall, 0 for a fixed wall. Constant over a run, so a picture laid
     // out over [y_min(), y_max()] holds every wall position without jumping from frame to frame.

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstring>
 
-#include "engine/dynamics.hpp"
-#include "engine/initial_state.hpp"
-#include "engine/kernels/pair_time.hpp"
-#include "engine/slot_order.hpp"
-#include "engine/validation.hpp"
+#include "engine/internal/dynamics.hpp"
+#include "engine/internal/initial_state.hpp"
+#include "engine/internal/slot_order.hpp"
+#include "engine/internal/validation.hpp"
+#include "engine/never.hpp"
 
 namespace vg {
 namespace {
@@ -84,10 +84,10 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     const double density = static_cast<double>(n) / (s.lx * s.ly);
     for (int side = 0; side < 2; ++side) {
         const WallDef& w = side == 0 ? s.def.bottom : s.def.top;
-        s.sine[side] = {side == 0 ? 0.0 : s.ly, w.amplitude, w.frequency, w.phase};
-        s.moving_walls = s.moving_walls || w.kind == WallKind::Sinusoidal;
+        s.sinusoidal[side] = {side == 0 ? 0.0 : s.ly, w.amplitude, w.frequency, w.phase};
+        s.sinusoidal_walls = s.sinusoidal_walls || w.kind == WallKind::Sinusoidal;
     }
-    // A moving wall dips below its rest position: the cells cover its whole reach.
+    // A sinusoidal wall dips below its rest position: the cells cover its whole reach.
     s.grid.build(s.lx, -wall_reach(s.def.bottom), s.ly + wall_reach(s.def.top), s.periodic_y, max_d,
                  std::sqrt(s.def.engine.cell_occupancy / density), n);
 

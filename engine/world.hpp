@@ -14,7 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/records.hpp"
+#include "engine/counters.hpp"
+#include "engine/event_observer.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/world_def.hpp"
 
@@ -27,7 +28,7 @@ class EngineError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-struct WorldState;  // internal: engine/world_state.hpp
+struct WorldState;  // engine/internal/world_state.hpp
 
 class World {
   public:

@@ -136,11 +136,9 @@ struct DefinitionError {
 };
 
 // The smallest inertia factor q (I = q m sigma^2 / 4; q -> 0 puts all the mass at the centre, q = 1
-// on the rim). The spin update scales as sigma / (2 I) ~ 1/q and spins as 1/sqrt(q). Before the rough
-// law took its torque from the tangential impulse alone, rounding of n x (normal impulse) became
-// spin from nothing: an elastic, perfectly rough gas drifted 4e-7 in energy at q = 1e-20 and tripled
-// it at 1e-30. It now keeps 2-3e-13 down to 1e-200, but spins that large overflow the w^4 moments
-// below about 1e-150; 1e-12 is far below any physical disk and keeps every output finite.
+// on the rim). The spin update scales as sigma / (2 I) ~ 1/q and spins as 1/sqrt(q); below about
+// 1e-150 spins overflow the w^4 moments. 1e-12 is far below any physical disk and keeps every output
+// finite.
 inline constexpr double kSmallestInertiaFactor = 1e-12;
 
 // Returns the first problem found, or nothing when the definition can build a World.
@@ -149,7 +147,7 @@ std::optional<DefinitionError> check(const WorldDef& def);
 // The number fractions of the species given by fraction (count 0) must add up: to 1, or, beside
 // species given by count, to the share of n_total the counts leave ((n_total - counts) / n_total,
 // each fraction being of n_total); 1 there reads as shares of what the counts leave. Both readings
-// resolve to the same counts; any other sum was renormalised without a word. Relative tolerance 1e-9.
+// resolve to the same counts; any other sum is refused. Relative tolerance 1e-9.
 // Part of check(); apart for callers that rescale the composition before checking it.
 std::optional<DefinitionError> check_fractions(const WorldDef& def);
 

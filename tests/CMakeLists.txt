@@ -40,3 +40,19 @@ if(CLANG_FORMAT_EXECUTABLE)
   add_test(NAME format_check COMMAND ${CLANG_FORMAT_EXECUTABLE} --dry-run --Werror ${VIBROGAS_FORMATTED})
   set_tests_properties(format_check PROPERTIES LABELS unit)
 endif()
+
+# Nothing outside engine/ includes engine/internal/ (cmake/CheckEnginePublicLine.cmake has the rule);
+# the second feeds the check a tree that breaks the rule and expects the breaches named.
+add_test(NAME engine_public_line COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                                         ${PROJECT_SOURCE_DIR}/cmake/CheckEnginePublicLine.cmake)
+set(public_line_breach ${CMAKE_CURRENT_BINARY_DIR}/public_line_breach)
+file(WRITE ${public_line_breach}/app/breach.cpp "#include \"engine/internal/world_state.hpp\"\n")
+file(WRITE ${public_line_breach}/render/breach.cpp "#include \"internal/event_queue.hpp\"\n")
+file(WRITE ${public_line_breach}/engine/world.cpp "#include \"engine/internal/world_state.hpp\"\n")
+add_test(NAME engine_public_line_catches_a_breach COMMAND ${CMAKE_COMMAND} -DROOT=${public_line_breach} -P
+                                                          ${PROJECT_SOURCE_DIR}/cmake/CheckEnginePublicLine.cmake)
+# Both outside files are named, the engine's own include is not.
+set_tests_properties(engine_public_line_catches_a_breach PROPERTIES
+  PASS_REGULAR_EXPRESSION "app/breach.cpp: #include.*render/breach.cpp: #include"
+  FAIL_REGULAR_EXPRESSION "engine/world.cpp")
+set_tests_properties(engine_public_line engine_public_line_catches_a_breach PROPERTIES LABELS unit)

@@ -3,8 +3,8 @@
 // from the mean free time of the start, and the energy flows between two counter readings.
 
 #include "app/run_file/run_file.hpp"
+#include "engine/counters.hpp"
 #include "engine/observables/steady_state.hpp"
-#include "engine/records.hpp"
 #include "engine/world_def.hpp"
 
 namespace vg::app {

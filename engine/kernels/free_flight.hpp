@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "engine/kernels/pair_time.hpp"
+#include "engine/never.hpp"
 #include "engine/vec2.hpp"
 
 namespace vg {

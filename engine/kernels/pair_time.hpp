@@ -1,15 +1,13 @@
 #pragma once
 // Time to contact of two disks in free flight (relative motion is linear, with or without a common
-// gravity field). A pure function: +infinity when they never touch.
+// gravity field). A pure function: kNever when they never touch.
 
 #include <cmath>
-#include <limits>
 
+#include "engine/never.hpp"
 #include "engine/vec2.hpp"
 
 namespace vg {
-
-inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // dr = r_i - r_j and dv = v_i - v_j at the same instant; sigma = (sigma_i + sigma_j) / 2.
 // Contact when |dr + dv t| = sigma with the pair approaching (dr . dv < 0). Uses the

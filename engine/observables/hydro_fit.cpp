@@ -84,11 +84,9 @@ struct Residuals {
     }
 };
 
-}  // namespace
-
-Eq8Fit fit_eq8(const std::vector<double>& y_over_l, const std::vector<double>& temperature,
-               const std::vector<double>& error, double lo, double hi, std::optional<double> fixed_t0) {
-    Eq8Fit fit;
+// The points inside [lo, hi] with a finite temperature (and, when weighted, a positive finite error).
+Data select_points(const std::vector<double>& y_over_l, const std::vector<double>& temperature,
+                   const std::vector<double>& error, double lo, double hi) {
     Data d;
     const bool weighted = !error.empty();
     for (std::size_t k = 0; k < y_over_l.size(); ++k) {
@@ -102,15 +100,12 @@ Eq8Fit fit_eq8(const std::vector<double>& y_over_l, const std::vector<double>& t
         d.t.push_back(temperature[k]);
         d.w.push_back(w);
     }
-    fit.points = static_cast<int>(d.u.size());
-    const int nparam = fixed_t0 ? 1 : 2;
-    if (fit.points < nparam + 1) {  // nothing fitted: every number of the fit is unknown, none is 0
-        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-        fit.xi_m = fit.t0 = fit.xi_m_error = fit.t0_error = fit.rms_residual = fit.max_abs_residual = kNaN;
-        return fit;
-    }
+    return d;
+}
 
-    // 1) Scan xi_m on a log grid, then golden-section search around the best grid point.
+// Stage 1 of the fit: xi_m from a scan on a log grid, then a golden-section search around the best
+// grid point (T0 profiled out at each xi_m).
+double search_xi_m(const Data& d, std::optional<double> fixed_t0) {
     auto ss_of = [&](double xi_m) {
         double t0 = 0.0;
         return profile_t0(d, xi_m, fixed_t0, t0);
@@ -144,7 +139,26 @@ Eq8Fit fit_eq8(const std::vector<double>& y_over_l, const std::vector<double>& t
             fe = ss_of(e);
         }
     }
-    double xi_m = 0.5 * (a + b);
+    return 0.5 * (a + b);
+}
+
+}  // namespace
+
+Eq8Fit fit_eq8(const std::vector<double>& y_over_l, const std::vector<double>& temperature,
+               const std::vector<double>& error, double lo, double hi, std::optional<double> fixed_t0) {
+    Eq8Fit fit;
+    const Data d = select_points(y_over_l, temperature, error, lo, hi);
+    const bool weighted = !error.empty();
+    fit.points = static_cast<int>(d.u.size());
+    const int nparam = fixed_t0 ? 1 : 2;
+    if (fit.points < nparam + 1) {  // nothing fitted: every number of the fit is unknown, none is 0
+        constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+        fit.xi_m = fit.t0 = fit.xi_m_error = fit.t0_error = fit.rms_residual = fit.max_abs_residual = kNaN;
+        return fit;
+    }
+
+    // 1) xi_m by a grid scan and a golden-section search.
+    double xi_m = search_xi_m(d, fixed_t0);
     double t0 = 0.0;
     profile_t0(d, xi_m, fixed_t0, t0);
 

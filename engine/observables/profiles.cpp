@@ -95,23 +95,11 @@ Temps temps(double n, double mvx2, double mvy2, double iw2) {
     return r;
 }
 
-// All profile columns from one set of sums (values only).
-std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums& s) {
+// Global packing fraction from the mean number of particles.
+double global_packing_fraction(const ProfileConfig& cfg, const ProfileSums& s) {
     const std::size_t ns = cfg.species.size();
     const std::size_t nb = static_cast<std::size_t>(cfg.bins);
-    const double dy = cfg.ly / static_cast<double>(cfg.bins);
-    const double area = cfg.lx * dy;
     const double samples = static_cast<double>(s.samples);
-    const double tau = s.duration;
-
-    std::vector<Column> cols;
-    cols.reserve(40 + 8 * ns);  // col() hands out references: no reallocation may happen
-    auto col = [&](const std::string& name) -> std::vector<double>& {
-        cols.push_back(Column{name, std::vector<double>(nb, kNaN), {}});
-        return cols.back().value;
-    };
-
-    // Global packing fraction from the mean number of particles.
     double eta0 = 0.0;
     for (std::size_t sp = 0; sp < ns; ++sp) {
         double nsum = 0.0;
@@ -119,122 +107,162 @@ std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums&
         const double sigma = cfg.species[sp].diameter;
         eta0 += ratio(nsum, samples) * std::numbers::pi / 4.0 * sigma * sigma / (cfg.lx * cfg.ly);
     }
+    return eta0;
+}
 
-    auto& rho = col("rho");
-    auto& eta = col("eta");
-    auto& eta_rel = col("eta_over_eta0");
-    auto& T = col("T");
-    auto& Tx = col("Tx");
-    auto& Ty = col("Ty");
-    auto& Tr = col("Tr");
-    auto& A = col("A");
-    auto& uy = col("u_y");
-    auto& p_ideal = col("P_ideal");
-    auto& pyy_ideal = col("P_yy_ideal");
-    auto& p_eos = col("P_eos");
-    auto& pyy_eos = col("P_yy_eos");
-    auto& p_v2 = col("P_virial2");
-    auto& pyy_v2 = col("P_yy_virial2");
-    std::vector<double>* p_11 = nullptr;
-    std::vector<double>* pyy_11 = nullptr;
-    if (ns == 2) {
-        p_11 = &col("P_eq11");
-        pyy_11 = &col("P_yy_eq11");
-    }
-    auto& pyy_meas = col("P_yy_measured");
-    auto& pyy_kin = col("P_yy_kinetic");
-    auto& pyy_coll = col("P_yy_collisional");
-    auto& pxx_meas = col("P_xx_measured");
-    auto& pxy_meas = col("P_xy_measured");
-
+// Where compute_columns writes each quantity: pointers into its column vector, valid while that
+// vector does not reallocate. The two-species columns (P_eq11, gamma) are null otherwise.
+struct ColumnRefs {
+    std::vector<double>*rho, *eta, *eta_rel, *T, *Tx, *Ty, *Tr, *A, *uy;
+    std::vector<double>*p_ideal, *pyy_ideal, *p_eos, *pyy_eos, *p_v2, *pyy_v2;
+    std::vector<double>*p_11 = nullptr, *pyy_11 = nullptr;  // two species only
+    std::vector<double>*pyy_meas, *pyy_kin, *pyy_coll, *pxx_meas, *pxy_meas;
     struct PerSpecies {
         std::vector<double>*rho, *eta, *T, *Tx, *Ty, *Tr, *A;
     };
     std::vector<PerSpecies> ps;
+    std::vector<double>*g = nullptr, *gx = nullptr, *gy = nullptr, *gr = nullptr;  // two species only
+};
+
+// Adds every column (NaN-filled, in output order) and returns where each is. cols must have room
+// for them all: the references stay valid only while it does not reallocate.
+ColumnRefs add_columns(const ProfileConfig& cfg, std::vector<Column>& cols) {
+    const std::size_t ns = cfg.species.size();
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    auto col = [&](const std::string& name) -> std::vector<double>* {
+        cols.push_back(Column{name, std::vector<double>(nb, kNaN), {}});
+        return &cols.back().value;
+    };
+    ColumnRefs c;
+    c.rho = col("rho");
+    c.eta = col("eta");
+    c.eta_rel = col("eta_over_eta0");
+    c.T = col("T");
+    c.Tx = col("Tx");
+    c.Ty = col("Ty");
+    c.Tr = col("Tr");
+    c.A = col("A");
+    c.uy = col("u_y");
+    c.p_ideal = col("P_ideal");
+    c.pyy_ideal = col("P_yy_ideal");
+    c.p_eos = col("P_eos");
+    c.pyy_eos = col("P_yy_eos");
+    c.p_v2 = col("P_virial2");
+    c.pyy_v2 = col("P_yy_virial2");
+    if (ns == 2) {
+        c.p_11 = col("P_eq11");
+        c.pyy_11 = col("P_yy_eq11");
+    }
+    c.pyy_meas = col("P_yy_measured");
+    c.pyy_kin = col("P_yy_kinetic");
+    c.pyy_coll = col("P_yy_collisional");
+    c.pxx_meas = col("P_xx_measured");
+    c.pxy_meas = col("P_xy_measured");
     for (std::size_t sp = 0; sp < ns; ++sp) {
         const std::string l = species_label(cfg.species, sp);
-        PerSpecies p{};
-        p.rho = &col(suffixed("rho", l));
-        p.eta = &col(suffixed("eta", l));
-        p.T = &col(suffixed("T", l));
-        p.Tx = &col(suffixed("Tx", l));
-        p.Ty = &col(suffixed("Ty", l));
-        p.Tr = &col(suffixed("Tr", l));
-        p.A = &col(suffixed("A", l));
-        ps.push_back(p);
+        ColumnRefs::PerSpecies p{};
+        p.rho = col(suffixed("rho", l));
+        p.eta = col(suffixed("eta", l));
+        p.T = col(suffixed("T", l));
+        p.Tx = col(suffixed("Tx", l));
+        p.Ty = col(suffixed("Ty", l));
+        p.Tr = col(suffixed("Tr", l));
+        p.A = col(suffixed("A", l));
+        c.ps.push_back(p);
     }
-    std::vector<double>*g = nullptr, *gx = nullptr, *gy = nullptr, *gr = nullptr;
     if (ns == 2) {
-        g = &col("gamma");
-        gx = &col("gamma_x");
-        gy = &col("gamma_y");
-        gr = &col("gamma_r");
+        c.g = col("gamma");
+        c.gx = col("gamma_x");
+        c.gy = col("gamma_y");
+        c.gr = col("gamma_r");
     }
-    if (cols.size() > cols.capacity()) throw std::logic_error("profile columns: reserve more");
+    return c;
+}
 
-    for (std::size_t b = 0; b < nb; ++b) {
-        double n = 0, mvx2 = 0, mvy2 = 0, iw2 = 0, vy = 0, mvxvy = 0;
-        std::vector<SpeciesState> st(ns), st_y(ns);
-        std::vector<Temps> tt(ns);
-        double eta_b = 0.0;
-        for (std::size_t sp = 0; sp < ns; ++sp) {
-            const std::size_t k = sp * nb + b;
-            n += s.n[k];
-            mvx2 += s.mvx2[k];
-            mvy2 += s.mvy2[k];
-            iw2 += s.iw2[k];
-            vy += s.vy[k];
-            mvxvy += s.mvxvy[k];
-            tt[sp] = temps(s.n[k], s.mvx2[k], s.mvy2[k], s.iw2[k]);
-            const double r = ratio(s.n[k], samples * area);
-            const double sigma = cfg.species[sp].diameter;
-            const double e = std::numbers::pi / 4.0 * r * sigma * sigma;
-            eta_b += e;
-            (*ps[sp].rho)[b] = r;
-            (*ps[sp].eta)[b] = e;
-            (*ps[sp].T)[b] = tt[sp].t;
-            (*ps[sp].Tx)[b] = tt[sp].tx;
-            (*ps[sp].Ty)[b] = tt[sp].ty;
-            (*ps[sp].Tr)[b] = tt[sp].tr;
-            (*ps[sp].A)[b] = tt[sp].a;
-            // An empty slice contributes rho = 0 (and no temperature) to the EOS.
-            const double t_use = s.n[k] > 0.0 ? tt[sp].t : 0.0;
-            const double ty_use = s.n[k] > 0.0 ? tt[sp].ty : 0.0;
-            st[sp] = SpeciesState{r, t_use, cfg.species[sp].mass, sigma};
-            st_y[sp] = SpeciesState{r, ty_use, cfg.species[sp].mass, sigma};
-        }
-        const Temps all = temps(n, mvx2, mvy2, iw2);
-        rho[b] = ratio(n, samples * area);
-        eta[b] = eta_b;
-        eta_rel[b] = eta_b / eta0;
-        T[b] = all.t;
-        Tx[b] = all.tx;
-        Ty[b] = all.ty;
-        Tr[b] = all.tr;
-        A[b] = all.a;
-        uy[b] = ratio(vy, n);
-        p_ideal[b] = pressure_ideal(st);
-        pyy_ideal[b] = pressure_ideal(st_y);
-        p_eos[b] = pressure_eq4(st, cfg.alpha, ContactValue::JenkinsMancini);
-        pyy_eos[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::JenkinsMancini);
-        p_v2[b] = pressure_eq4(st, cfg.alpha, ContactValue::One);
-        pyy_v2[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::One);
-        if (ns == 2) {
-            (*p_11)[b] = pressure_eq11(st[0], st[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
-            (*pyy_11)[b] = pressure_eq11(st_y[0], st_y[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
-            (*g)[b] = tt[1].t / tt[0].t;
-            (*gx)[b] = tt[1].tx / tt[0].tx;
-            (*gy)[b] = tt[1].ty / tt[0].ty;
-            (*gr)[b] = tt[1].tr / tt[0].tr;
-        }
-        const double kin = ratio(mvy2, samples * area);
-        const double coll = ratio(s.coll_yy[b], area * tau);
-        pyy_kin[b] = kin;
-        pyy_coll[b] = coll;
-        pyy_meas[b] = kin + coll;
-        pxx_meas[b] = ratio(mvx2, samples * area) + ratio(s.coll_xx[b], area * tau);
-        pxy_meas[b] = ratio(mvxvy, samples * area) + ratio(s.coll_xy[b], area * tau);
+// Every column's value in slice b.
+void fill_slice(const ProfileConfig& cfg, const ProfileSums& s, std::size_t b, double eta0,
+                const ColumnRefs& c) {
+    const std::size_t ns = cfg.species.size();
+    const std::size_t nb = static_cast<std::size_t>(cfg.bins);
+    const double dy = cfg.ly / static_cast<double>(cfg.bins);
+    const double area = cfg.lx * dy;
+    const double samples = static_cast<double>(s.samples);
+    const double tau = s.duration;
+
+    double n = 0, mvx2 = 0, mvy2 = 0, iw2 = 0, vy = 0, mvxvy = 0;
+    std::vector<SpeciesState> st(ns), st_y(ns);
+    std::vector<Temps> tt(ns);
+    double eta_b = 0.0;
+    for (std::size_t sp = 0; sp < ns; ++sp) {
+        const std::size_t k = sp * nb + b;
+        n += s.n[k];
+        mvx2 += s.mvx2[k];
+        mvy2 += s.mvy2[k];
+        iw2 += s.iw2[k];
+        vy += s.vy[k];
+        mvxvy += s.mvxvy[k];
+        tt[sp] = temps(s.n[k], s.mvx2[k], s.mvy2[k], s.iw2[k]);
+        const double r = ratio(s.n[k], samples * area);
+        const double sigma = cfg.species[sp].diameter;
+        const double e = std::numbers::pi / 4.0 * r * sigma * sigma;
+        eta_b += e;
+        const ColumnRefs::PerSpecies& p = c.ps[sp];
+        (*p.rho)[b] = r;
+        (*p.eta)[b] = e;
+        (*p.T)[b] = tt[sp].t;
+        (*p.Tx)[b] = tt[sp].tx;
+        (*p.Ty)[b] = tt[sp].ty;
+        (*p.Tr)[b] = tt[sp].tr;
+        (*p.A)[b] = tt[sp].a;
+        // An empty slice contributes rho = 0 (and no temperature) to the EOS.
+        const double t_use = s.n[k] > 0.0 ? tt[sp].t : 0.0;
+        const double ty_use = s.n[k] > 0.0 ? tt[sp].ty : 0.0;
+        st[sp] = SpeciesState{r, t_use, cfg.species[sp].mass, sigma};
+        st_y[sp] = SpeciesState{r, ty_use, cfg.species[sp].mass, sigma};
     }
+    const Temps all = temps(n, mvx2, mvy2, iw2);
+    (*c.rho)[b] = ratio(n, samples * area);
+    (*c.eta)[b] = eta_b;
+    (*c.eta_rel)[b] = eta_b / eta0;
+    (*c.T)[b] = all.t;
+    (*c.Tx)[b] = all.tx;
+    (*c.Ty)[b] = all.ty;
+    (*c.Tr)[b] = all.tr;
+    (*c.A)[b] = all.a;
+    (*c.uy)[b] = ratio(vy, n);
+    (*c.p_ideal)[b] = pressure_ideal(st);
+    (*c.pyy_ideal)[b] = pressure_ideal(st_y);
+    (*c.p_eos)[b] = pressure_eq4(st, cfg.alpha, ContactValue::JenkinsMancini);
+    (*c.pyy_eos)[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::JenkinsMancini);
+    (*c.p_v2)[b] = pressure_eq4(st, cfg.alpha, ContactValue::One);
+    (*c.pyy_v2)[b] = pressure_eq4(st_y, cfg.alpha, ContactValue::One);
+    if (ns == 2) {
+        (*c.p_11)[b] = pressure_eq11(st[0], st[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+        (*c.pyy_11)[b] = pressure_eq11(st_y[0], st_y[1], cfg.alpha[0], cfg.alpha[1], cfg.alpha[3]);
+        (*c.g)[b] = tt[1].t / tt[0].t;
+        (*c.gx)[b] = tt[1].tx / tt[0].tx;
+        (*c.gy)[b] = tt[1].ty / tt[0].ty;
+        (*c.gr)[b] = tt[1].tr / tt[0].tr;
+    }
+    const double kin = ratio(mvy2, samples * area);
+    const double coll = ratio(s.coll_yy[b], area * tau);
+    (*c.pyy_kin)[b] = kin;
+    (*c.pyy_coll)[b] = coll;
+    (*c.pyy_meas)[b] = kin + coll;
+    (*c.pxx_meas)[b] = ratio(mvx2, samples * area) + ratio(s.coll_xx[b], area * tau);
+    (*c.pxy_meas)[b] = ratio(mvxvy, samples * area) + ratio(s.coll_xy[b], area * tau);
+}
+
+// All profile columns from one set of sums (values only).
+std::vector<Column> compute_columns(const ProfileConfig& cfg, const ProfileSums& s) {
+    std::vector<Column> cols;
+    cols.reserve(40 + 8 * cfg.species.size());  // add_columns hands out references into it
+    const Column* const storage = cols.data();
+    const ColumnRefs refs = add_columns(cfg, cols);
+    // A reallocation would have moved the columns under those references.
+    if (cols.data() != storage) throw std::logic_error("profile columns: reserve more");
+    const double eta0 = global_packing_fraction(cfg, s);
+    for (std::size_t b = 0; b < static_cast<std::size_t>(cfg.bins); ++b) fill_slice(cfg, s, b, eta0, refs);
     return cols;
 }
 

@@ -27,7 +27,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/records.hpp"
+#include "engine/event_observer.hpp"
 #include "engine/snapshot.hpp"
 
 namespace vg::obs {

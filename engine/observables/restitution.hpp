@@ -19,10 +19,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/event_observer.hpp"
 #include "engine/observables/histogram.hpp"
 #include "engine/observables/pdf_table.hpp"
 #include "engine/observables/velocity_pdfs.hpp"
-#include "engine/records.hpp"
 
 namespace vg::obs {
 

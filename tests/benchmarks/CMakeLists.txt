@@ -2,7 +2,7 @@
 # (each benchmark briefly, label "smoke"): timings are read by people, never asserted.
 find_package(benchmark REQUIRED)
 add_executable(vibrogas_benchmarks engine_benchmarks.cpp)
-target_link_libraries(vibrogas_benchmarks PRIVATE vibrogas_engine benchmark::benchmark vibrogas_warnings)
+target_link_libraries(vibrogas_benchmarks PRIVATE vibrogas_engine_internals benchmark::benchmark vibrogas_warnings)
 add_test(NAME benchmarks_smoke
          COMMAND vibrogas_benchmarks --benchmark_min_time=0.001
                  "--benchmark_filter=BM_(Pair|Collide|EventQueue|WorldVibrated|WorldPeriodicElastic/10000/)")

@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/event_queue.hpp"
 #include "engine/kernels/collision_law.hpp"
 #include "engine/kernels/pair_time.hpp"
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
+#include "internal/event_queue.hpp"
 #include "tests/engine/test_worlds.hpp"
 
 namespace {

@@ -14,8 +14,9 @@
 #include <vector>
 
 #include "engine/kernels/free_flight.hpp"
-#include "engine/kernels/moving_wall.hpp"
 #include "engine/kernels/pair_time.hpp"
+#include "engine/kernels/sinusoidal_wall.hpp"
+#include "engine/never.hpp"
 #include "engine/world.hpp"
 #include "random_worlds.hpp"
 #include "test_worlds.hpp"
@@ -82,7 +83,7 @@ Forecast brute_force_next_contact(const vg::Snapshot& s, const vg::WorldDef& d, 
     for (int side = 0; side < 2 && !periodic_y; ++side) {
         const vg::WallDef& wd = side == 0 ? d.bottom : d.top;
         if (wd.kind != vg::WallKind::Sinusoidal) continue;
-        const vg::SineWall wall{side == 0 ? 0.0 : s.ly, wd.amplitude, wd.frequency, wd.phase};
+        const vg::SinusoidalWall wall{side == 0 ? 0.0 : s.ly, wd.amplitude, wd.frequency, wd.phase};
         for (std::size_t i = 0; i < n; ++i) {
             // Up to the earliest other contact; with none, far enough that a slow disk drifting
             // towards the wall (no gravity) has entered its sweep and met it: one more period.
@@ -94,8 +95,8 @@ Forecast brute_force_next_contact(const vg::Snapshot& s, const vg::WorldDef& d, 
                 ahead = std::max(ahead, std::max(gap, 0.0) / vy + 2.0 / wd.frequency);
             }
             const double limit = s.time + (f.sure < vg::kNever ? f.sure : ahead);
-            const double t = vg::sine_wall_time(s.time, s.position[i].y, s.velocity[i].y, g, radius(i), wall,
-                                                side == 0 ? 1.0 : -1.0, limit);
+            const double t = vg::sinusoidal_wall_time(s.time, s.position[i].y, s.velocity[i].y, g, radius(i),
+                                                      wall, side == 0 ? 1.0 : -1.0, limit);
             if (t < vg::kNever) f.sure = std::min(f.sure, t - s.time);
         }
     }

@@ -6,18 +6,21 @@
 #include <limits>
 #include <vector>
 
-#include "engine/event_queue.hpp"
+#include "engine/never.hpp"
 #include "engine/rng.hpp"
+#include "internal/event_queue.hpp"
 
 TEST(EventQueue, TopIsAlwaysTheSmallestKeyUnderRandomUpdates) {
     vg::EventQueue q;
     const std::uint32_t n = 1000;
     q.reset(n);
-    std::vector<double> key(n, std::numeric_limits<double>::infinity());
+    std::vector<double> key(n, vg::kNever);
     vg::Rng rng(3);
     for (int step = 0; step < 20000; ++step) {
         const auto id = static_cast<std::uint32_t>(rng.next_u64() % n);
-        key[id] = rng.uniform() * 100.0;
+        // At or after the present minimum, as the calendar's contract asks (event_queue.hpp).
+        const double now = step == 0 ? 0.0 : q.top_time();
+        key[id] = (std::isinf(now) ? 0.0 : now) + rng.uniform() * 100.0;
         q.update(id, key[id]);
         const auto it = std::min_element(key.begin(), key.end());
         ASSERT_EQ(q.top_time(), *it);
@@ -58,12 +61,12 @@ TEST(EventQueue, PopsInTimeOrderWhileTheEventRateChangesByOrdersOfMagnitude) {
         last = key[top];
         if (step % 20000 == 19999) scale *= 10.0;
         double next = last - scale * std::log(rng.uniform_pos());
-        if (step % 997 == 0) next = std::numeric_limits<double>::infinity();
+        if (step % 997 == 0) next = vg::kNever;
         if (step % 1013 == 0) next = last;  // simultaneous event
         key[top] = next;
         q.update(top, next);
         if (step % 5003 == 0) {  // a slot that had no event gets one again
-            const auto inf = std::find(key.begin(), key.end(), std::numeric_limits<double>::infinity());
+            const auto inf = std::find(key.begin(), key.end(), vg::kNever);
             if (inf != key.end()) {
                 *inf = last + scale;
                 q.update(static_cast<std::uint32_t>(inf - key.begin()), *inf);

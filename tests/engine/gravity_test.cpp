@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/kernels/free_flight.hpp"
+#include "engine/never.hpp"
 #include "engine/world.hpp"
 
 TEST(FreeFlight, RiseAndFallTimesSolveTheParabola) {

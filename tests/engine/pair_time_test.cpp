@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/kernels/pair_time.hpp"
+#include "engine/never.hpp"
 
 using vg::Vec2;
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "engine/kernels/wall_law.hpp"
+#include "engine/never.hpp"
 
 using vg::Vec2;
 

@@ -26,10 +26,10 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
-#include "engine/huge_page_allocator.hpp"
+#include "engine/internal/huge_page_allocator.hpp"
+#include "engine/never.hpp"
 
 namespace vg {
 
@@ -63,10 +63,11 @@ class EventQueue {
   private:
     static constexpr std::uint32_t kHeadTag = 0x80000000u;  // prev of a list's first node: tag | bucket
     struct alignas(32) Node {
-        double time = std::numeric_limits<double>::infinity();
+        double time = kNever;
         std::uint32_t next = kNil, prev = kNil;  // next: a node, or end_; prev: a node, or kHeadTag | bucket
         std::uint32_t bucket = kNil;             // ring index, or nb_ for overflow
     };
+    static_assert(sizeof(Node) == 32, "a slot's key and links share one 32-byte node");
     bool before(std::uint32_t a, std::uint32_t b) const {
         const double ta = node_[a].time, tb = node_[b].time;
         return ta < tb || (ta == tb && a < b);

@@ -14,9 +14,11 @@
 // recomputed from positions, so rounding cannot make a particle disappear from its neighbourhood.
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
-#include "engine/intrusive_lists.hpp"
+#include "engine/assert.hpp"
+#include "engine/internal/intrusive_lists.hpp"
 #include "engine/vec2.hpp"
 
 namespace vg {
@@ -26,11 +28,12 @@ namespace vg {
 struct CellOffset {
     double x, y;
 };
+static_assert(std::is_trivially_default_constructible_v<CellOffset>, "arrays of offsets cost no stores");
 
 class CellGrid {
   public:
     // Cells cover [0, lx) x [y_min, y_max); side_min: smallest allowed cell side (largest
-    // diameter); side_target: wanted side. A moving wall can dip below y = 0, hence y_min.
+    // diameter); side_target: wanted side. A sinusoidal wall can dip below y = 0, hence y_min.
     void build(double lx, double y_min, double y_max, bool periodic_y, double side_min, double side_target,
                std::size_t n);
 
@@ -48,8 +51,21 @@ class CellGrid {
     double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? y0_ + ly_ : y0_ + (y + 1) * ch_; }
 
     void clear() { lists_.clear(); }  // empties every cell (before a re-insertion of all particles)
-    void insert(std::uint32_t id, std::uint32_t cell) { lists_.push_front(id, cell); }
-    void remove(std::uint32_t id) { lists_.remove(id); }
+    void insert(std::uint32_t id, std::uint32_t cell) {
+        VG_ASSERT(cell < nx_ * ny_, "insert: the cell exists");
+        lists_.push_front(id, cell);
+    }
+    // Takes id out of `cell`, the cell whose list holds it.
+    void remove(std::uint32_t id, [[maybe_unused]] std::uint32_t cell) {
+        VG_ASSERT(contains(cell, id), "remove: a disk is in the list of the cell it is recorded in");
+        lists_.remove(id);
+    }
+    // Whether id is in cell's list (walks the list: for checks and tests, not the event loop).
+    bool contains(std::uint32_t cell, std::uint32_t id) const {
+        for (std::uint32_t j = head(cell); j != end(); j = next(j))
+            if (j == id) return true;
+        return false;
+    }
     std::uint32_t end() const { return lists_.end(); }  // head() and next() past a cell's last disk
     std::uint32_t head(std::uint32_t cell) const { return lists_.head(cell); }
     std::uint32_t next(std::uint32_t id) const { return lists_.next(id); }

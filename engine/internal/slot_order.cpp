@@ -1,4 +1,4 @@
-#include "engine/slot_order.hpp"
+#include "engine/internal/slot_order.hpp"
 
 #include <algorithm>
 

@@ -1,5 +1,25 @@
 #pragma once
-// The event loop on a WorldState: prediction, and resolution of the next event. Internal.
+// The event loop on a WorldState: prediction, and resolution of the next event.
+//
+// Where each event happens: event kind -> predictor -> resolver -> kernel -> test. Functions are in
+// dynamics.cpp, kernels in engine/kernels/, tests in tests/engine/.
+//   Collision:  scan_pairs (from predict, or resolve_crossing's partial rescan) -> resolve_collision
+//               -> pair_time.hpp pair_collision_time, collision_law.hpp collide_smooth / collide_rough
+//               -> pair_time_test, collision_law_test, event_completeness_test
+//   WallBottom, WallTop:  own_event_straight, or own_event_curved -> wall_events (under gravity or
+//               with a sinusoidal wall) -> resolve_wall
+//               -> wall_law.hpp bottom_wall_time / top_wall_time, elastic_wall / sawtooth_wall /
+//               thermal_wall; sinusoidal_wall.hpp sinusoidal_wall_time
+//               -> wall_law_test, gravity_test, sinusoidal_wall_test
+//   CellCross:  x_exit, own_event_straight / own_event_curved -> resolve_crossing
+//               -> free_flight.hpp time_to_rise / time_to_fall; internal/cell_grid.hpp entering
+//               -> cell_grid_test, event_completeness_test
+//   Recheck:    wall_events (sinusoidal wall beyond its search horizon) -> predict -> (none)
+//               -> sinusoidal_wall_test
+//   driving kick (calendar slot drive_slot): resolve_kick schedules the next -> resolve_kick
+//               -> rng.hpp normal -> driven_test
+// process_next_event pops the calendar (internal/event_queue.hpp) and dispatches on the kind;
+// a popped Collision whose partner changed since prediction is stale and only re-predicts.
 //
 // Design note (one future event per particle, lazy invalidation, partial rescans). Each particle i
 // holds one event ev[i] (the earliest thing it will do given everyone's current trajectories) and
@@ -26,7 +46,7 @@
 //
 #include <cstdint>
 
-#include "engine/world_state.hpp"
+#include "engine/internal/world_state.hpp"
 
 namespace vg {
 

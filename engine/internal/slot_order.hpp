@@ -9,7 +9,7 @@
 // runs. Each particle keeps its public index in Particle::id, so records and snapshots never see
 // the renumbering. Sorting happens at event boundaries only and is itself deterministic.
 
-#include "engine/world_state.hpp"
+#include "engine/internal/world_state.hpp"
 
 namespace vg {
 

@@ -5,14 +5,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/cell_grid.hpp"
-#include "engine/event_queue.hpp"
-#include "engine/huge_page_allocator.hpp"
+#include "engine/counters.hpp"
+#include "engine/event_observer.hpp"
+#include "engine/internal/cell_grid.hpp"
+#include "engine/internal/event_queue.hpp"
+#include "engine/internal/huge_page_allocator.hpp"
 #include "engine/kernels/collision_law.hpp"
 #include "engine/kernels/free_flight.hpp"
-#include "engine/kernels/moving_wall.hpp"
-#include "engine/kernels/pair_time.hpp"
-#include "engine/records.hpp"
+#include "engine/kernels/sinusoidal_wall.hpp"
+#include "engine/never.hpp"
 #include "engine/rng.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/world_def.hpp"
@@ -35,6 +36,7 @@ struct Particle {
     std::uint32_t count = 0;  // bumped whenever v or w changes: invalidates partners' events
     std::uint32_t id = 0;     // the particle's public index (slots are re-sorted by cell)
 };
+static_assert(sizeof(Particle) == 64, "a particle record is one cache line");
 
 enum class EventKind : std::uint8_t {
     None,
@@ -42,7 +44,7 @@ enum class EventKind : std::uint8_t {
     WallBottom,
     WallTop,
     CellCross,
-    Recheck,  // look again later (a moving wall beyond the search horizon)
+    Recheck,  // look again later (a sinusoidal wall beyond the search horizon)
 };
 
 // Directions of a cell crossing.
@@ -74,6 +76,7 @@ struct Event {
     Exit exit = Exit::MinusX;
     PairCandidate cand;
 };
+static_assert(sizeof(Event) == 32, "an event and its candidate share half a cache line");
 
 struct PairTable {
     double sigma = 1.0;  // (sigma_i + sigma_j) / 2
@@ -99,7 +102,6 @@ struct WorldState {
     Rng drive_rng;
     std::uint32_t drive_slot = 0;  // calendar slot of the driving kicks (= N), if driven
     double next_kick = 0.0;
-    std::uint64_t kicks = 0;
     BigVector<double> last_collision;  // per slot: time of the disk's previous collision
     BigVector<std::uint32_t> streak;   // per slot: consecutive collisions within collapse_dt
     double now = 0.0;
@@ -109,8 +111,8 @@ struct WorldState {
     std::vector<EventObserver*> observers;
 
     double gravity = 0.0;
-    SineWall sine[2];  // bottom, top (used when that wall is Sinusoidal)
-    bool moving_walls = false;
+    SinusoidalWall sinusoidal[2];  // bottom, top (used when that wall is Sinusoidal)
+    bool sinusoidal_walls = false;
 
     const PairTable& pair(std::uint32_t si, std::uint32_t sj) const { return pairs[si * ns + sj]; }
     // A particle's position and velocity at time t >= its own time (free flight, delayed state).
@@ -121,7 +123,7 @@ struct WorldState {
     const WallDef& wall(int side) const { return side == 0 ? def.bottom : def.top; }
     // Height of a wall's surface at time t (fixed walls at 0 and ly).
     double wall_y(int side, double t) const {
-        if (wall(side).kind == WallKind::Sinusoidal) return sine[side].y(t);
+        if (wall(side).kind == WallKind::Sinusoidal) return sinusoidal[side].y(t);
         return side == 0 ? 0.0 : ly;
     }
 };

@@ -1,13 +1,15 @@
-#include "engine/event_queue.hpp"
+#include "engine/internal/event_queue.hpp"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstddef>
 
+#include "engine/assert.hpp"
+#include "engine/never.hpp"
+
 namespace vg {
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Wanted mean number of entries in a bucket.
 constexpr double kPerBucket = 3.0;
 }  // namespace
@@ -47,6 +49,9 @@ void EventQueue::link(std::uint32_t id, std::uint32_t bucket) {
 
 void EventQueue::unlink(std::uint32_t id) {
     const Node& e = node_[id];
+    VG_ASSERT((e.prev & kHeadTag ? head_[e.prev & ~kHeadTag] : node_[e.prev].next) == id &&
+                  (e.next == end_ || node_[e.next].prev == id),
+              "unlink: the links around a slot point to it");
     const std::uint32_t before = e.prev;
     // The link that points to id: a bucket head or the previous node's next, chosen by a mask
     // (a conditional here compiles to a branch that mispredicts).
@@ -61,6 +66,8 @@ void EventQueue::unlink(std::uint32_t id) {
 }
 
 void EventQueue::update(std::uint32_t id, double time) {
+    VG_ASSERT(id < end_, "update: the slot exists");
+    VG_ASSERT(time >= last_min_time_, "update: a key is never set before the last popped minimum");
     unlink(id);
     node_[id].time = time;
     link(id, bucket_for(time));
@@ -76,7 +83,7 @@ void EventQueue::tune(double now) {
     double sum = 0.0;
     std::size_t finite = 0;
     for (std::uint32_t id = 0; id < end_; ++id)
-        if (const double t = node_[id].time; t < kInf) {
+        if (const double t = node_[id].time; t < kNever) {
             sum += t - now;
             ++finite;
         }
@@ -134,7 +141,7 @@ void EventQueue::find_min() {
             std::uint32_t best = kNil;
             for (std::uint32_t id = head_[nb_]; id != end_; id = node_[id].next)
                 if (best == kNil || before(id, best)) best = id;
-            if (best == kNil || node_[best].time == kInf) {
+            if (best == kNil || node_[best].time == kNever) {
                 min_id_ = best == kNil ? 0 : best;
                 min_valid_ = true;
                 return;
@@ -147,7 +154,7 @@ void EventQueue::find_min() {
         }
         std::uint32_t best = kNil;
         std::size_t count = 0;
-        double latest = -kInf;
+        double latest = -kNever;
         std::uint32_t second = kNil;  // kept only when asked (track_second_: a predictable branch)
         for (std::uint32_t id = head_[cur_ & (nb_ - 1)]; id != end_; id = node_[id].next, ++count) {
             if (best == kNil || before(id, best)) {

@@ -1,10 +1,11 @@
-#include "engine/validation.hpp"
+#include "engine/internal/validation.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "engine/periodic_images.hpp"
+#include "engine/internal/periodic_images.hpp"
+#include "engine/never.hpp"
 #include "engine/world.hpp"
 
 namespace vg {

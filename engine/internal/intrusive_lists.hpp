@@ -16,7 +16,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/huge_page_allocator.hpp"
+#include "engine/assert.hpp"
+#include "engine/internal/huge_page_allocator.hpp"
 
 namespace vg {
 
@@ -30,6 +31,7 @@ class IntrusiveLists {
     void clear() { std::fill(link_.begin() + end_ + 1, link_.end(), end_); }  // empties every list
 
     void push_front(std::uint32_t id, std::uint32_t list) {
+        VG_ASSERT(id < end_ && end_ + 1 + list < link_.size(), "push_front: element and list exist");
         const std::uint32_t head = end_ + 1 + list;
         const std::uint32_t h = link_[head];
         link_[id] = h;
@@ -39,6 +41,7 @@ class IntrusiveLists {
     }
     // Takes id out of the list that holds it (its links know which).
     void remove(std::uint32_t id) {
+        VG_ASSERT(id < end_ && linked(id), "remove: the element is in a list");
         const std::uint32_t q = link_[id];
         link_[prev_[id]] = q;
         prev_[q] = prev_[id];
@@ -49,6 +52,12 @@ class IntrusiveLists {
     std::uint32_t next(std::uint32_t id) const { return link_[id]; }
     const std::uint32_t* next_data() const { return link_.data(); }
     const std::uint32_t* head_data() const { return link_.data() + end_ + 1; }
+    // The links around id agree that it is in a list: the link before it points to it, and the
+    // element after it (if any) names it as its prev. A contract check, O(1).
+    bool linked(std::uint32_t id) const {
+        const std::uint32_t q = link_[id];
+        return link_[prev_[id]] == id && (q == end_ || prev_[q] == id);
+    }
 
   private:
     std::uint32_t end_ = 0;

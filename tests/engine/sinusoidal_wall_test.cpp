@@ -5,7 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/kernels/moving_wall.hpp"
+#include "engine/kernels/sinusoidal_wall.hpp"
+#include "engine/never.hpp"
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
 #include "test_worlds.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 // First time the gap side (y_p - y_w) - r changes sign from + to -, by dense sampling and
 // bisection: slow and simple, independent of the conservative advancement under test.
-double brute_force_contact(double t0, double y0, double vy, double g, double r, const vg::SineWall& w,
+double brute_force_contact(double t0, double y0, double vy, double g, double r, const vg::SinusoidalWall& w,
                            double side, double t_end) {
     auto gap = [&](double t) {
         const double dt = t - t0;
@@ -39,12 +40,12 @@ double brute_force_contact(double t0, double y0, double vy, double g, double r, 
 
 }  // namespace
 
-TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
+TEST(SinusoidalWall, ContactTimesMatchABruteForceRootSearch) {
     vg::Rng rng(91);
     int hits = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        const vg::SineWall w{0.0, 0.05 + 0.5 * rng.uniform(), 0.2 + 2.0 * rng.uniform(),
-                             6.28 * rng.uniform()};
+        const vg::SinusoidalWall w{0.0, 0.05 + 0.5 * rng.uniform(), 0.2 + 2.0 * rng.uniform(),
+                                   6.28 * rng.uniform()};
         const double g = trial % 2 ? 0.0 : 2.0 * rng.uniform();
         const double r = 0.5;
         const double t0 = 10.0 * rng.uniform();
@@ -52,7 +53,7 @@ TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
         const double y0 = w.y(t0) + r + 1e-3 + 3.0 * rng.uniform();
         const double vy = 4.0 * (rng.uniform() - 0.7);
         const double t_end = t0 + 5.0;
-        const double exact = vg::sine_wall_time(t0, y0, vy, g, r, w, 1.0, t_end);
+        const double exact = vg::sinusoidal_wall_time(t0, y0, vy, g, r, w, 1.0, t_end);
         const double brute = brute_force_contact(t0, y0, vy, g, r, w, 1.0, t_end);
         if (brute == vg::kNever) {
             // A root the sampling missed would be a grazing touch shorter than the sample step.
@@ -66,32 +67,32 @@ TEST(SineWall, ContactTimesMatchABruteForceRootSearch) {
     EXPECT_GT(hits, 100);
 }
 
-TEST(SineWall, SlowlyClosingTinyGapIsNotSkippedByTheNewtonStep) {
+TEST(SinusoidalWall, SlowlyClosingTinyGapIsNotSkippedByTheNewtonStep) {
     // Found in review: a disk 5e-10 above a plate at its lowest point, closing at 5e-10 / T, has its
     // first contact at ~5e-6 (the plate accelerates up into it); an unguarded Newton step aimed at
     // t ~ T skipped that contact (and for large T missed the wall altogether).
-    const vg::SineWall w{0.0, 1.0, 1.0, -std::numbers::pi / 2};
+    const vg::SinusoidalWall w{0.0, 1.0, 1.0, -std::numbers::pi / 2};
     const double r = 0.5, y0 = w.y(0.0) + r + 5e-10;
     for (double target : {4.0, 16.0, 512.0}) {
         const double vy0 = -5e-10 / target + w.v(0.0);
-        const double t = vg::sine_wall_time(0.0, y0, vy0, 0.0, r, w, 1.0, 20.0);
+        const double t = vg::sinusoidal_wall_time(0.0, y0, vy0, 0.0, r, w, 1.0, 20.0);
         const double brute = brute_force_contact(0.0, y0, vy0, 0.0, r, w, 1.0, 1e-3);
         ASSERT_NE(brute, vg::kNever);
         EXPECT_NEAR(t, brute, 1e-9) << "Newton target " << target;
     }
 }
 
-TEST(SineWall, CeilingIsTheMirrorOfTheFloor) {
-    const vg::SineWall floor{0.0, 0.3, 1.0, 0.4}, ceiling{20.0, 0.3, 1.0, 0.4};
-    const double t_floor = vg::sine_wall_time(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0);
+TEST(SinusoidalWall, CeilingIsTheMirrorOfTheFloor) {
+    const vg::SinusoidalWall floor{0.0, 0.3, 1.0, 0.4}, ceiling{20.0, 0.3, 1.0, 0.4};
+    const double t_floor = vg::sinusoidal_wall_time(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0);
     // Mirror image about y = 10 of the same motion (the ceiling moves as +A sin, the mirror of the
     // floor would move as -A sin, so compare with the brute force instead of with t_floor).
-    const double t_ceiling = vg::sine_wall_time(0.0, 15.0, 2.0, 0.0, 0.5, ceiling, -1.0, 100.0);
+    const double t_ceiling = vg::sinusoidal_wall_time(0.0, 15.0, 2.0, 0.0, 0.5, ceiling, -1.0, 100.0);
     EXPECT_NEAR(t_ceiling, brute_force_contact(0.0, 15.0, 2.0, 0.0, 0.5, ceiling, -1.0, 100.0), 1e-9);
     EXPECT_NEAR(t_floor, brute_force_contact(0.0, 5.0, -2.0, 0.0, 0.5, floor, 1.0, 100.0), 1e-9);
 }
 
-TEST(SineWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
+TEST(SinusoidalWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
     vg::WorldDef d;
     d.species[0].count = 300;
     d.eta0 = 0.04;

@@ -1,4 +1,4 @@
-#include "engine/initial_state.hpp"
+#include "engine/internal/initial_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/cell_grid.hpp"
+#include "engine/internal/cell_grid.hpp"
 
 namespace vg {
 namespace {
@@ -50,7 +50,7 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
     Placer pl{def, py, {}, {}, {}};
     const std::size_t n = def.n_total;
     pl.grid.build(def.lx, 0.0, def.ly, py, max_d, max_d, n);
-    const double lo = wall_reach(def.bottom), hi = def.ly - wall_reach(def.top);  // clear of moving walls
+    const double lo = wall_reach(def.bottom), hi = def.ly - wall_reach(def.top);  // clear of sinusoidal walls
     pl.pos.reserve(n);
     pl.radius.reserve(n);
     // Largest disks first: they are the hard ones to fit.

@@ -1,7 +1,7 @@
 #pragma once
 // The validation mode (engine.validate_every): a check of the whole system, O(N), run every K events.
 
-#include "engine/world_state.hpp"
+#include "engine/internal/world_state.hpp"
 
 namespace vg {
 

@@ -13,11 +13,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/kernels/pair_time.hpp"
+#include "engine/never.hpp"
 
 namespace vg {
 
-struct SineWall {
+struct SinusoidalWall {
     double rest = 0.0;
     double amplitude = 0.0;
     double frequency = 0.0;
@@ -31,8 +31,8 @@ struct SineWall {
 
 // Disk centre at (t0, y0) moving with vy0, gravity g along -y. Returns the first contact time in
 // (t0, t_limit], or kNever. A disk leaving the wall at t0 (gap 0, opening) is not re-hit at t0.
-inline double sine_wall_time(double t0, double y0, double vy0, double g, double radius, const SineWall& w,
-                             double side, double t_limit) {
+inline double sinusoidal_wall_time(double t0, double y0, double vy0, double g, double radius,
+                                   const SinusoidalWall& w, double side, double t_limit) {
     auto gap = [&](double t) {
         const double dt = t - t0;
         return side * (y0 + vy0 * dt - 0.5 * g * dt * dt - w.y(t)) - radius;

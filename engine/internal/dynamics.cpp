@@ -1,12 +1,14 @@
-#include "engine/dynamics.hpp"
+#include "engine/internal/dynamics.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
+#include "engine/assert.hpp"
+#include "engine/internal/periodic_images.hpp"
 #include "engine/kernels/pair_time.hpp"
 #include "engine/kernels/wall_law.hpp"
-#include "engine/periodic_images.hpp"
+#include "engine/never.hpp"
 #include "engine/world.hpp"
 
 namespace vg {
@@ -18,8 +20,8 @@ inline void drift(const WorldState& s, Particle& a, double now) {
     a.t = now;
 }
 
-// Wall events on curved paths or with moving walls: fixed walls by the free-flight kernels,
-// sinusoidal ones by the root search of moving_wall.hpp up to the particle's other events, or 16
+// Wall events on curved paths or with sinusoidal walls: fixed walls by the free-flight kernels,
+// sinusoidal ones by the root search of sinusoidal_wall.hpp up to the particle's other events, or 16
 // wall periods ahead (then a Recheck).
 void wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e) {
     const EventKind kinds[2] = {EventKind::WallBottom, EventKind::WallTop};
@@ -27,10 +29,10 @@ void wall_events(const WorldState& s, const Particle& a, double rad, OwnEvent& e
     for (int side = 0; side < 2; ++side) {
         double t;
         if (s.wall(side).kind == WallKind::Sinusoidal) {
-            const double horizon = s.now + 16.0 / s.sine[side].frequency;  // searched ahead at most
+            const double horizon = s.now + 16.0 / s.sinusoidal[side].frequency;  // searched ahead at most
             const double limit = std::min(e.time, horizon);
-            t = sine_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sine[side], side == 0 ? 1.0 : -1.0,
-                               limit);
+            t = sinusoidal_wall_time(s.now, a.r.y, a.v.y, s.gravity, rad, s.sinusoidal[side],
+                                     side == 0 ? 1.0 : -1.0, limit);
             if (t == kNever && e.time > horizon) e = {horizon, EventKind::Recheck, Exit::MinusX};
             if (t != kNever) t -= s.now;
         } else {
@@ -84,7 +86,7 @@ inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::
     return e;
 }
 
-// own_event under gravity or with a moving wall.
+// own_event under gravity or with a sinusoidal wall.
 [[gnu::noinline]] OwnEvent own_event_curved(const WorldState& s, const Particle& a, std::uint32_t cx,
                                             std::uint32_t cy) {
     OwnEvent e = x_exit(s, a, cx);
@@ -104,7 +106,7 @@ inline OwnEvent own_event_straight(const WorldState& s, const Particle& a, std::
 // Earliest cell exit (or wall hit for rows bounded by a wall) of a particle at the current time;
 // (cx, cy) is its cell.
 inline OwnEvent own_event(const WorldState& s, const Particle& a, std::uint32_t cx, std::uint32_t cy) {
-    if (s.gravity == 0.0 && !s.moving_walls) return own_event_straight(s, a, cx, cy);
+    if (s.gravity == 0.0 && !s.sinusoidal_walls) return own_event_straight(s, a, cx, cy);
     return own_event_curved(s, a, cx, cy);
 }
 
@@ -193,6 +195,7 @@ void schedule(WorldState& s, std::uint32_t i, const OwnEvent& own, const PairCan
         e.kind = own.kind;
         e.exit = own.exit;
     }
+    VG_ASSERT(e.time >= s.now, "an event is never predicted before the present");
     s.p[i].horizon = e.kind == EventKind::CellCross ? kNever : e.time;
     s.queue.update(i, e.time);
 }
@@ -247,6 +250,7 @@ void check_collapse(WorldState& s, std::uint32_t i, std::uint32_t j) {
 }
 
 void resolve_collision(WorldState& s, std::uint32_t i, std::uint32_t j) {
+    VG_ASSERT(i != j && j < s.p.size(), "a collision has two distinct disks");
     Particle& a = s.p[i];
     Particle& b = s.p[j];
     drift(s, a, s.now);
@@ -320,7 +324,7 @@ void resolve_wall(WorldState& s, std::uint32_t i, WallSide side) {
     const Vec2 pre = a.v;
     switch (wall.kind) {
         case WallKind::Sinusoidal:
-            a.v = sawtooth_wall(a.v, s.sine[k].v(s.now));
+            a.v = sawtooth_wall(a.v, s.sinusoidal[k].v(s.now));
             break;  // elastic, wall frame
         case WallKind::Elastic:
             a.v = elastic_wall(a.v);
@@ -369,7 +373,7 @@ void resolve_crossing(WorldState& s, std::uint32_t i, Exit exit) {
         y = up ? 0 : g.ny() - 1;
         a.r.y += up ? -s.ly : s.ly;
     }
-    s.grid.remove(i);
+    s.grid.remove(i, a.cell);
     a.cell = g.index(x, y);
     s.grid.insert(i, a.cell);
     ++s.counters.cell_crossings;
@@ -495,6 +499,8 @@ void process_next_event(WorldState& s) {
         __builtin_prefetch(&s.ev[k]);
     }
     const Event e = s.ev[i];
+    VG_ASSERT(e.time == s.queue.time_of(i) && e.time >= s.now,
+              "the calendar's key is the slot's event, and the clock never runs backwards");
     check_clock_advances(s, e.time, i);
     s.now = e.time;
     ++s.counters.events;

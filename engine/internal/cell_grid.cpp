@@ -1,4 +1,4 @@
-#include "engine/cell_grid.hpp"
+#include "engine/internal/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
