@@ -7,6 +7,7 @@
 #include <list>
 #include <vector>
 
+#include "engine/assert.hpp"
 #include "engine/rng.hpp"
 #include "internal/intrusive_lists.hpp"
 
@@ -83,4 +84,12 @@ TEST(IntrusiveLists, ClearEmptiesEveryListAndElementsCanBeInsertedAgain) {
     for (std::uint32_t id = 0; id < 8; ++id) l.push_front(id, 3 - id % 4);
     EXPECT_EQ(contents(l, 3), (std::vector<std::uint32_t>{4, 0}));
     EXPECT_EQ(contents(l, 0), (std::vector<std::uint32_t>{7, 3}));
+}
+
+TEST(IntrusiveListsDeathTest, RemovingAnElementThatIsInNoListBreaksAContractWhereContractsAreOn) {
+    if (!VG_ASSERTS_ON) GTEST_SKIP() << "VG_ASSERT is compiled out of this build (NDEBUG)";
+    vg::IntrusiveLists l;
+    l.reset(2, 3);
+    l.push_front(0, 0);
+    EXPECT_DEATH(l.remove(1), "engine contract broken");
 }
