@@ -58,3 +58,18 @@ set_tests_properties(engine_public_line_catches_a_breach PROPERTIES
   PASS_REGULAR_EXPRESSION "app/breach.cpp: #include.*render/breach.cpp: #include"
   FAIL_REGULAR_EXPRESSION "engine/world.cpp")
 set_tests_properties(engine_public_line engine_public_line_catches_a_breach PROPERTIES LABELS unit)
+
+# The README's Layout section names every folder of the tree (top level and one level down).
+add_test(NAME readme_layout COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                                    ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeLayout.cmake)
+# ...and the check can fail: the same tree against a README whose Layout lacks engine/internal/.
+file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
+string(REPLACE "engine/internal/" "engine/(left out)/" readme_text "${readme_text}")
+set(readme_breach ${CMAKE_CURRENT_BINARY_DIR}/readme_layout_breach.md)
+file(WRITE ${readme_breach} "${readme_text}")
+add_test(NAME readme_layout_catches_a_missing_folder
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DREADME=${readme_breach} -P
+                 ${PROJECT_SOURCE_DIR}/cmake/CheckReadmeLayout.cmake)
+set_tests_properties(readme_layout_catches_a_missing_folder PROPERTIES
+                     PASS_REGULAR_EXPRESSION "does not mention: engine/internal/")
+set_tests_properties(readme_layout readme_layout_catches_a_missing_folder PROPERTIES LABELS unit)
