@@ -20,6 +20,8 @@ add_library(vibrogas_app STATIC
   number_format.cpp
   observable_configs.cpp
   output_files.cpp
+  preset_search.cpp
+  presets_command.cpp
   stop_signal.cpp
   run_file/checks.cpp
   run_file/control.cpp
@@ -37,7 +39,36 @@ add_library(vibrogas_app STATIC
   render/command.cpp
   render/staged_folder.cpp
   bench/command.cpp
+  sweep/replica_merge.cpp
+  sweep/result_table.cpp
+  sweep/summary_scalars.cpp
+  sweep/sweep_command.cpp
+  sweep/sweep_plan.cpp
+  sweep/sweep_progress.cpp
+  sweep/sweep_table.cpp
+  sweep/sweep_workers.cpp
 )
+# Presets by name fall back to the source tree's assets/presets (app/preset_search.hpp).
+target_compile_definitions(vibrogas_app PRIVATE VIBROGAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# MPI sweeps (app/sweep/sweep_ranks.hpp): on when MPI is found (Debian: libopenmpi-dev).
+find_package(Threads REQUIRED)
+target_link_libraries(vibrogas_app PUBLIC Threads::Threads)
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  option(VIBROGAS_MPI "Sweeps over MPI ranks (mpirun -n K vibrogas sweep ...)" ON)
+else()
+  set(VIBROGAS_MPI OFF)
+endif()
+if(VIBROGAS_MPI)
+  target_sources(vibrogas_app PRIVATE sweep/sweep_ranks_mpi.cpp)
+  target_link_libraries(vibrogas_app PUBLIC MPI::MPI_C)
+  message(STATUS "vibrogas: MPI sweeps on (${MPI_C_LIBRARIES})")
+else()
+  target_sources(vibrogas_app PRIVATE sweep/sweep_ranks_single.cpp)
+  message(STATUS "vibrogas: MPI not found, sweeps run on threads only")
+endif()
+set(VIBROGAS_MPI ${VIBROGAS_MPI} PARENT_SCOPE)
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -49,3 +80,10 @@ endif()
 
 add_executable(vibrogas main.cpp)
 target_link_libraries(vibrogas PRIVATE vibrogas_app vibrogas_warnings)
+
+# `cmake --install build --prefix P`: P/bin/vibrogas and the presets it finds by name in
+# P/share/vibrogas/presets (shaders and colormaps are embedded in the binary; nothing else is read).
+include(GNUInstallDirs)
+install(TARGETS vibrogas RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/presets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibrogas/presets
+        FILES_MATCHING PATTERN "*.toml")

@@ -7,7 +7,9 @@
 namespace vg::app {
 
 void add_bench_command(CLI::App& cli, int& exit_code);
+void add_presets_command(CLI::App& cli, int& exit_code);
 void add_render_command(CLI::App& cli, int& exit_code);
 void add_run_command(CLI::App& cli, int& exit_code);
+void add_sweep_command(CLI::App& cli, int& exit_code);
 
 }  // namespace vg::app

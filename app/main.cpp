@@ -13,8 +13,10 @@ int main(int argc, char** argv) {
 
     int exit_code = vg::app::kExitOk;
     vg::app::add_bench_command(cli, exit_code);
+    vg::app::add_presets_command(cli, exit_code);
     vg::app::add_render_command(cli, exit_code);
     vg::app::add_run_command(cli, exit_code);
+    vg::app::add_sweep_command(cli, exit_code);
 
     try {
         cli.parse(argc, argv);

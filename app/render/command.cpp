@@ -25,6 +25,7 @@
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"
 #include "app/output_files.hpp"
+#include "app/preset_search.hpp"
 #include "app/render/staged_folder.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
@@ -171,7 +172,7 @@ std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int wi
 
 RenderPlan plan_render(const RenderOptions& o) {
     RenderPlan plan;
-    plan.run = load_run_file(o.run_file, o.set);
+    plan.run = load_run_file(find_run_file(o.run_file), o.set);
     const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
         throw UsageError("unknown colour mode '" + o.colour + "' for --color (choose from " +
@@ -414,7 +415,8 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     CLI::App* sub = cli.add_subcommand(
         "render",
         "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
-    sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
+    sub->add_option("runfile", opts->run_file, "run file (TOML), or a preset's name (vibrogas presets)")
+        ->required();
     sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
     sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
     sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");

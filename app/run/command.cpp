@@ -97,8 +97,9 @@ class CollisionWatch {
 class RunSteps {
   public:
     RunSteps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-             bool progress_is_terminal, const std::string& started)
-        : run_(run),
+             bool progress_is_terminal, const std::string& started, const StopSignal& signals)
+        : signals_(signals),
+          run_(run),
           out_dir_(out_dir),
           progress_(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval),
           world_(make_world(run.world)),
@@ -279,7 +280,7 @@ class RunSteps {
         return cx;
     }
 
-    const StopSignal signals_;
+    const StopSignal& signals_;  // this run's, or shared by the runs of a sweep
     const RunFile& run_;
     const std::string out_dir_;
     Progress progress_;
@@ -301,10 +302,13 @@ class RunSteps {
 }  // namespace
 
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-                       bool progress_is_terminal) {
+                       bool progress_is_terminal, const StopSignal* stop) {
     const std::string started = utc_now();
     try {
-        return RunSteps(run, out_dir, progress_out, progress_is_terminal, started).execute();
+        if (stop != nullptr)
+            return RunSteps(run, out_dir, progress_out, progress_is_terminal, started, *stop).execute();
+        const StopSignal own;
+        return RunSteps(run, out_dir, progress_out, progress_is_terminal, started, own).execute();
     } catch (const std::exception& e) {
         mark_failed(out_dir, started, e.what());
         throw;
@@ -366,35 +370,11 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<RunOptions>();
     CLI::App* sub =
         cli.add_subcommand("run", "Run to a steady state, average, write profiles and distributions");
-    sub->add_option("runfile", opts->run_file, "run file (TOML), e.g. assets/presets/default.toml")
+    sub->add_option("runfile", opts->run_file,
+                    "run file (TOML), or a preset's name (`vibrogas presets` lists them), e.g. default")
         ->required();
     sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
-    sub->add_option("--set", opts->sets,
-                    "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
-    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
-    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
-    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
-        return CLI::Validator(
-            [lo, hi, what](std::string& text) -> std::string {
-                std::uint64_t v = 0;
-                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
-                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                           " (" + what + "), got " + text;
-                }
-                return "";
-            },
-            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    };
-    sub->add_option("--seed", opts->seed, "random seed")
-        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
-                      "2^63 - 1, the largest integer a run file holds"));
-    sub->add_option("--n", opts->n, "total number of particles (the run file's composition, scaled)")
-        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
-    sub->add_option("--eta0", opts->eta0, "mean packing fraction (box from eta0 and aspect)");
-    sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
-    sub->add_option("--average-time", opts->average_time, "simulated averaging time");
-    sub->add_option("--bins", opts->bins, "number of y slices of the profiles");
+    add_run_file_flags(sub, *opts);
     sub->callback([opts, &exit_code] { exit_code = run_main(*opts); });
 }
 

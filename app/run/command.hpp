@@ -19,6 +19,7 @@
 #include "app/run/flags.hpp"
 #include "app/run/manifest.hpp"
 #include "app/run_file/run_file.hpp"
+#include "app/stop_signal.hpp"
 
 namespace vg::app {
 
@@ -31,8 +32,10 @@ struct RunOutcome {
 };
 
 // Runs and writes the files into out_dir (which must exist). Progress goes to `progress` (may be
-// null); `progress_is_terminal` selects the bar in Auto mode.
+// null); `progress_is_terminal` selects the bar in Auto mode. `stop` is the caller's StopSignal
+// when several runs share one process (a sweep's worker threads: one handler, one request stops
+// them all); null = the run installs its own for its duration.
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress,
-                       bool progress_is_terminal);
+                       bool progress_is_terminal, const StopSignal* stop = nullptr);
 
 }  // namespace vg::app

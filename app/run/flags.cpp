@@ -1,17 +1,21 @@
 // `vibrogas run`'s flags (see app/run/flags.hpp).
 #include "app/run/flags.hpp"
 
+#include <charconv>
+#include <limits>
+
 #include "app/cli_errors.hpp"
 #include "app/number_format.hpp"
+#include "app/preset_search.hpp"
 #include "app/run/times.hpp"
 
 namespace vg::app {
 
-RunFile load_with_flags(const RunOptions& o) {
+std::vector<FlagOverride> flag_overrides(const RunOptions& o) {
     const auto num = toml_float;
-    LoadOptions lo;
+    std::vector<FlagOverride> flags;
     auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
-        lo.flags.push_back({name + " " + value, std::move(sets)});
+        flags.push_back({name + " " + value, std::move(sets)});
     };
     if (o.seed) flag("--seed", std::to_string(*o.seed), {"seed=" + std::to_string(*o.seed)});
     if (o.eta0) flag("--eta0", num(*o.eta0), {"box.eta0=" + num(*o.eta0), "box.lx=0.0", "box.ly=0.0"});
@@ -21,9 +25,16 @@ RunFile load_with_flags(const RunOptions& o) {
              {"average.time=" + num(*o.average_time), "average.collisions=0"});
     }
     if (o.bins) flag("--bins", std::to_string(*o.bins), {"observables.bins=" + std::to_string(*o.bins)});
+    return flags;
+}
+
+RunFile load_with_flags(const RunOptions& o) {
+    LoadOptions lo;
+    lo.flags = flag_overrides(o);
+    lo.flags.insert(lo.flags.end(), o.more_flags.begin(), o.more_flags.end());
     lo.n_total = o.n;  // scales the run file's composition (see LoadOptions)
     lo.require_steady_state = true;
-    RunFile run = load_run_file(o.run_file, o.sets, lo);
+    RunFile run = load_run_file(find_run_file(o.run_file), o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;
 
     // Where a run-control key was set, for the messages below (the run file has the rest).
@@ -61,6 +72,34 @@ RunFile load_with_flags(const RunOptions& o) {
                  "a quarter of the mean free time");
     require_step("steady.window_time", run.steady.window_time, 50.0 * tau, "50 mean free times");
     return run;
+}
+
+void add_run_file_flags(CLI::App* sub, RunOptions& o) {
+    sub->add_option("--set", o.sets, "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
+    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
+    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
+    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
+        return CLI::Validator(
+            [lo, hi, what](std::string& text) -> std::string {
+                std::uint64_t v = 0;
+                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           " (" + what + "), got " + text;
+                }
+                return "";
+            },
+            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    sub->add_option("--seed", o.seed, "random seed")
+        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                      "2^63 - 1, the largest integer a run file holds"));
+    sub->add_option("--n", o.n, "total number of particles (the run file's composition, scaled)")
+        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
+    sub->add_option("--eta0", o.eta0, "mean packing fraction (box from eta0 and aspect)");
+    sub->add_option("--alpha", o.alpha, "normal restitution for every pair");
+    sub->add_option("--average-time", o.average_time, "simulated averaging time");
+    sub->add_option("--bins", o.bins, "number of y slices of the profiles");
 }
 
 }  // namespace vg::app

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "app/run_file/run_file.hpp"
 
 namespace vg::app {
@@ -21,9 +23,21 @@ struct RunOptions {
     std::optional<std::size_t> n;
     std::optional<double> eta0, alpha, average_time;
     std::optional<int> bins;
+    // Assignments of other commands, applied after the flags above and before --set (sweep's
+    // --vary: messages name them as typed, e.g. "--vary restitution.alpha=0.8").
+    std::vector<FlagOverride> more_flags;
 };
 
+// The flags above as the run-file assignments they stand for (--alpha 0.8 is restitution.alpha=0.8;
+// --n is not one: it scales the composition, LoadOptions::n_total).
+std::vector<FlagOverride> flag_overrides(const RunOptions& options);
+
 // The run file with the flags applied (flags first, then --set, so --set has the last word).
+// options.run_file is a path, or a preset's name (app/preset_search.hpp).
 RunFile load_with_flags(const RunOptions& options);
+
+// The flags of `vibrogas run` that stand for run-file keys (--set, --seed, --n, --eta0, --alpha,
+// --average-time, --bins), added to `sub` (run and sweep share them).
+void add_run_file_flags(CLI::App* sub, RunOptions& options);
 
 }  // namespace vg::app
