@@ -62,9 +62,10 @@ std::vector<PointRow> finish_points(const SweepPlan& plan, const std::vector<Run
             if (worst != RunState::Failed) worst = r.state;  // failed > interrupted/not run
             std::ostringstream why;  // (a stream: GCC 12 -O3 warns falsely on operator+ chains)
             if (!reasons.empty()) why << "; ";
-            if (plan.replicas > 1) why << "rep" << run.replica << ' ';
-            why << to_string(r.state);
-            if (!r.reason.empty()) why << ": " << r.reason;
+            // One run: the status column says how it ended; replicas: which one, and how.
+            if (plan.replicas > 1)
+                why << "rep" << run.replica << ' ' << to_string(r.state) << (r.reason.empty() ? "" : ": ");
+            why << r.reason;
             reasons += why.str();
         }
         row.replicas_ok = static_cast<int>(ok_dirs.size());

@@ -8,3 +8,26 @@ vibrogas_add_test(app_run_command_tests
   SOURCES run_command_test.cpp
   LIBS vibrogas_app
   LABELS physics)
+
+vibrogas_add_test(app_sweep_tests
+  SOURCES sweep_test.cpp
+  LIBS vibrogas_app
+  LABELS physics)
+
+# The sweep as a process (signals, restart, exit status): runs the built binary.
+vibrogas_add_test(app_sweep_process_tests
+  SOURCES sweep_process_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS physics)
+target_compile_definitions(app_sweep_process_tests PRIVATE VIBROGAS_BINARY="$<TARGET_FILE:vibrogas>")
+target_include_directories(app_sweep_process_tests PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(app_sweep_process_tests vibrogas)
+
+# `mpirun -np 2 vibrogas sweep` writes the sweep.csv of the threaded sweep (skipped, exit 77, with
+# the reason when mpirun or the MPI build is missing), and the installed program runs from anywhere.
+add_test(NAME mpi_sweep_equals_threaded_sweep
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_test.sh $<TARGET_FILE:vibrogas> ${VIBROGAS_MPI})
+set_tests_properties(mpi_sweep_equals_threaded_sweep PROPERTIES SKIP_RETURN_CODE 77 LABELS physics)
+add_test(NAME installed_binary_runs_a_preset_from_an_empty_folder
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(installed_binary_runs_a_preset_from_an_empty_folder PROPERTIES LABELS physics)
