@@ -1,6 +1,7 @@
 // The runs of a sweep (app/sweep/sweep_plan.hpp).
 #include "app/sweep/sweep_plan.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <limits>
 #include <set>
@@ -167,9 +168,15 @@ SweepPlan plan_sweep(const RunOptions& base, const std::vector<VaryAxis>& axes, 
     plan.out = out;
     // A --set of a varied key would give every point the same value.
     for (const auto& a : axes) {
+        RunOptions one;  // the keys this axis sets (a short name stands for one or more)
+        apply_value(one, a.key, a.values.front());
+        std::vector<std::string> keys;
+        if (one.n) keys.emplace_back("particles.n");
+        for (const auto& f : one.more_flags)
+            for (const auto& set : f.sets) keys.push_back(assignment_key(set));
         for (const auto& s : base.sets) {
-            if (assignment_key(s) == a.key)
-                throw UsageError("--set " + s + " sets the key that --vary " + a.key + " varies; drop one");
+            if (std::find(keys.begin(), keys.end(), assignment_key(s)) != keys.end())
+                throw UsageError("--set " + s + " sets a key that --vary " + a.key + " varies; drop one");
         }
     }
     for (std::size_t p = 0; p < plan.points.size(); ++p) {

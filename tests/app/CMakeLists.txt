@@ -15,6 +15,7 @@ vibrogas_add_test(app_sweep_tests
   LABELS physics)
 
 # The sweep as a process (signals, restart, exit status): runs the built binary.
+find_package(nlohmann_json 3.11 REQUIRED)
 vibrogas_add_test(app_sweep_process_tests
   SOURCES sweep_process_test.cpp
   LIBS nlohmann_json::nlohmann_json

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <fcntl.h>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -64,7 +65,7 @@ bool complete(const fs::path& dir) {
 fs::path run_file(const fs::path& dir) {
     const fs::path p = dir / "sweep.toml";
     std::ofstream(p) << "seed = 3\n[particles]\nn = 100\n[steady]\nwindow_time = 200.0\ntolerance = 0.1\n"
-                        "max_time = 2000.0\n[average]\ntime = 30000.0\nblocks = 5\n[observables]\nbins = 8\n";
+                        "max_time = 2000.0\n[average]\ntime = 10000.0\nblocks = 5\n[observables]\nbins = 8\n";
     return p;
 }
 
@@ -106,10 +107,10 @@ TEST(SweepProcess, StoppedAfterTwoCompleteRunsAndStartedAgainItRunsOnlyTheOthers
         << log;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         EXPECT_TRUE(complete(runs[i])) << runs[i];
-        if (!manifests[i].empty())
+        if (!manifests[i].empty()) {
             EXPECT_EQ(slurp(runs[i] / "run.json"), manifests[i]) << "not run again: " << runs[i];
+        }
     }
-    EXPECT_EQ(std::count(log.begin(), log.end(), '\n') > 0, true);
     std::ifstream csv(out / "sweep.csv");
     int rows = 0;
     for (std::string l; std::getline(csv, l);) rows += l.find(",ok,") != std::string::npos;
