@@ -21,7 +21,7 @@ add_library(vibrogas_app STATIC
   observable_configs.cpp
   output_files.cpp
   preset_search.cpp
-  presets_command.cpp
+  presets/command.cpp
   stop_signal.cpp
   run_file/checks.cpp
   run_file/control.cpp
@@ -42,16 +42,16 @@ add_library(vibrogas_app STATIC
   sweep/replica_merge.cpp
   sweep/result_table.cpp
   sweep/summary_scalars.cpp
-  sweep/sweep_command.cpp
-  sweep/sweep_plan.cpp
-  sweep/sweep_progress.cpp
-  sweep/sweep_table.cpp
-  sweep/sweep_workers.cpp
+  sweep/command.cpp
+  sweep/plan.cpp
+  sweep/progress.cpp
+  sweep/table.cpp
+  sweep/workers.cpp
 )
 # Presets by name fall back to the source tree's assets/presets (app/preset_search.hpp).
 target_compile_definitions(vibrogas_app PRIVATE VIBROGAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# MPI sweeps (app/sweep/sweep_ranks.hpp): on when MPI is found (Debian: libopenmpi-dev).
+# MPI sweeps (app/sweep/ranks.hpp): on when MPI is found (Debian: libopenmpi-dev).
 find_package(Threads REQUIRED)
 target_link_libraries(vibrogas_app PUBLIC Threads::Threads)
 find_package(MPI COMPONENTS C)
@@ -61,11 +61,11 @@ else()
   set(VIBROGAS_MPI OFF)
 endif()
 if(VIBROGAS_MPI)
-  target_sources(vibrogas_app PRIVATE sweep/sweep_ranks_mpi.cpp)
+  target_sources(vibrogas_app PRIVATE sweep/ranks_mpi.cpp)
   target_link_libraries(vibrogas_app PUBLIC MPI::MPI_C)
   message(STATUS "vibrogas: MPI sweeps on (${MPI_C_LIBRARIES})")
 else()
-  target_sources(vibrogas_app PRIVATE sweep/sweep_ranks_single.cpp)
+  target_sources(vibrogas_app PRIVATE sweep/ranks_single.cpp)
   message(STATUS "vibrogas: MPI not found, sweeps run on threads only")
 endif()
 set(VIBROGAS_MPI ${VIBROGAS_MPI} PARENT_SCOPE)

@@ -11,11 +11,11 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/preset_search.hpp"
-#include "app/run_command.hpp"
+#include "app/run/command.hpp"
+#include "app/sweep/plan.hpp"
 #include "app/sweep/replica_merge.hpp"
 #include "app/sweep/result_table.hpp"
 #include "app/sweep/summary_scalars.hpp"
-#include "app/sweep/sweep_plan.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace fs = std::filesystem;

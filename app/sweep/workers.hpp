@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "app/stop_signal.hpp"
-#include "app/sweep/sweep_plan.hpp"
-#include "app/sweep/sweep_progress.hpp"
+#include "app/sweep/plan.hpp"
+#include "app/sweep/progress.hpp"
 
 namespace vg::app {
 

@@ -17,8 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/sweep/sweep_plan.hpp"
-#include "app/sweep/sweep_workers.hpp"
+#include "app/sweep/plan.hpp"
+#include "app/sweep/workers.hpp"
 
 namespace vg::app {
 

@@ -1,5 +1,5 @@
-// The runs of a sweep (app/sweep/sweep_plan.hpp).
-#include "app/sweep/sweep_plan.hpp"
+// The runs of a sweep (app/sweep/plan.hpp).
+#include "app/sweep/plan.hpp"
 
 #include <algorithm>
 #include <charconv>

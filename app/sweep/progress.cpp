@@ -1,4 +1,4 @@
-#include "app/sweep/sweep_progress.hpp"
+#include "app/sweep/progress.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -1,5 +1,5 @@
 // SweepRanks without MPI (the build found no MPI): always one rank.
-#include "app/sweep/sweep_ranks.hpp"
+#include "app/sweep/ranks.hpp"
 
 namespace vg::app {
 

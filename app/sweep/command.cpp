@@ -1,7 +1,7 @@
 // `vibrogas sweep RUNFILE --vary KEY=v1,v2 [--vary ...] [--zip] [--replicas R] [--jobs K] --out DIR`:
-// many independent runs of one run file (app/sweep/sweep_plan.hpp says which, where and with what
-// seeds), on worker threads (app/sweep/sweep_workers.hpp) and, under mpirun, on MPI ranks
-// (app/sweep/sweep_ranks.hpp); then the merged replicas and DIR/sweep.csv (app/sweep/sweep_table.hpp).
+// many independent runs of one run file (app/sweep/plan.hpp says which, where and with what
+// seeds), on worker threads (app/sweep/workers.hpp) and, under mpirun, on MPI ranks
+// (app/sweep/ranks.hpp); then the merged replicas and DIR/sweep.csv (app/sweep/table.hpp).
 // A sweep started again with the same arguments skips the runs already complete; interrupted and
 // failed runs run again from their start.
 #include <unistd.h>
@@ -17,11 +17,11 @@
 #include "app/commands.hpp"
 #include "app/output_files.hpp"
 #include "app/stop_signal.hpp"
-#include "app/sweep/sweep_plan.hpp"
-#include "app/sweep/sweep_progress.hpp"
-#include "app/sweep/sweep_ranks.hpp"
-#include "app/sweep/sweep_table.hpp"
-#include "app/sweep/sweep_workers.hpp"
+#include "app/sweep/plan.hpp"
+#include "app/sweep/progress.hpp"
+#include "app/sweep/ranks.hpp"
+#include "app/sweep/table.hpp"
+#include "app/sweep/workers.hpp"
 
 namespace vg::app {
 namespace {

@@ -1,5 +1,5 @@
-// Worker threads of a sweep (app/sweep/sweep_workers.hpp).
-#include "app/sweep/sweep_workers.hpp"
+// Worker threads of a sweep (app/sweep/workers.hpp).
+#include "app/sweep/workers.hpp"
 
 #include <atomic>
 #include <chrono>

@@ -1,4 +1,4 @@
-// SweepRanks over MPI (app/sweep/sweep_ranks.hpp): a gather of the ranks' outcomes, nothing else.
+// SweepRanks over MPI (app/sweep/ranks.hpp): a gather of the ranks' outcomes, nothing else.
 // The C API only: mpi.h would otherwise pull in OpenMPI's deprecated C++ bindings (libmpi_cxx).
 #define OMPI_SKIP_MPICXX 1
 #define MPICH_SKIP_MPICXX 1
@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "app/sweep/sweep_ranks.hpp"
+#include "app/sweep/ranks.hpp"
 
 namespace vg::app {
 namespace {

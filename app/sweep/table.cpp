@@ -1,5 +1,5 @@
-// sweep.csv (app/sweep/sweep_table.hpp).
-#include "app/sweep/sweep_table.hpp"
+// sweep.csv (app/sweep/table.hpp).
+#include "app/sweep/table.hpp"
 
 #include <cmath>
 #include <cstdio>
