@@ -82,7 +82,7 @@ add_executable(vibrogas main.cpp)
 target_link_libraries(vibrogas PRIVATE vibrogas_app vibrogas_warnings)
 
 # `cmake --install build --prefix P`: P/bin/vibrogas and the presets it finds by name in
-# P/share/vibrogas/presets (shaders and colormaps are embedded in the binary; nothing else is read).
+# P/share/vibrogas/presets (shaders and colourmaps are embedded in the binary; nothing else is read).
 include(GNUInstallDirs)
 install(TARGETS vibrogas RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/presets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibrogas/presets
