@@ -14,10 +14,10 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
-#include "app/enum_names.hpp"
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"
 #include "app/version.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/world.hpp"
 
 namespace vg::app {

@@ -150,7 +150,9 @@ fs::path checked_out_dir(const RenderOptions& o, const RunFile& run) {
 std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int width, int height) {
     if (o.movie.empty()) return std::nullopt;
     const auto format = render::movie_format_for(o.movie);
-    if (!format) throw UsageError("--movie " + o.movie + ": the name must end in .mp4, .webm or .gif");
+    if (!format)
+        throw UsageError("--movie " + o.movie + ": the name must end in " +
+                         list_names(render::kMovieExtensions));
     render::MovieOptions movie;
     movie.format = *format;
     movie.width = width;
@@ -175,7 +177,7 @@ RenderPlan plan_render(const RenderOptions& o) {
     const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
         throw UsageError("unknown colour mode '" + o.colour + "' for --color (choose from " +
-                         std::string(render::kColourModeNames) + ")");
+                         list_names(render::kColourModes, ", ") + ")");
     }
     plan.colour = *mode;
     std::tie(plan.width, plan.height) = parse_size(o.size);
@@ -194,7 +196,9 @@ struct Gl {
 // (Filled in place: a Renderer is not moved.)
 void start_renderer(const RenderOptions& o, const RenderPlan& plan, Gl& gl) {
     const auto backend = render::parse_gl_backend(o.backend);
-    if (!backend) throw UsageError("unknown --backend '" + o.backend + "' (choose osmesa or egl)");
+    if (!backend)
+        throw UsageError("unknown --backend '" + o.backend + "' (choose " + list_names(render::kGlBackends) +
+                         ")");
     try {
         gl.context = render::create_context(*backend);
         render::activate(*gl.context);

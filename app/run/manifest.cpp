@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/enum_names.hpp"
 #include "app/output_files.hpp"
 #include "app/version.hpp"
+#include "engine/enum_names.hpp"
 
 namespace vg::app {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 // The pieces a run file is put together from (internal to app/run_file/): the names of its
-// string values (one table per enum, app/enum_names.hpp), its built-in defaults, the readers of its tables,
-// the --set overrides and the checks that need more than one table. app/run_file/run_file.cpp (build) calls
-// them in that order.
+// string values (one table per enum, engine/enum_names.hpp), its built-in defaults, the readers of its
+// tables, the --set overrides and the checks that need more than one table. app/run_file/run_file.cpp (build)
+// calls them in that order.
 
 #include <cstddef>
 #include <string>
@@ -11,12 +11,10 @@
 
 #include "app/run_file/run_file.hpp"
 #include "app/run_file/toml_reader.hpp"
+#include "engine/wall_kind_names.hpp"
 
 namespace vg::app::reading {
 
-inline constexpr Choice<WallKind> kWallKinds[] = {
-    {"periodic", WallKind::Periodic},  {"elastic", WallKind::Elastic}, {"sawtooth", WallKind::Sawtooth},
-    {"vibrating", WallKind::Sawtooth}, {"thermal", WallKind::Thermal}, {"sinusoidal", WallKind::Sinusoidal}};
 inline constexpr Choice<Placement> kPlacements[] = {
     {"random", Placement::Random}, {"lattice", Placement::Lattice}, {"given", Placement::Given}};
 inline constexpr Choice<VelocityStart> kVelocityStarts[] = {{"gaussian", VelocityStart::Gaussian},
@@ -43,7 +41,7 @@ inline std::string unnamed_species_name(std::size_t i) {
 }
 
 inline const char* to_string(WallKind kind) {
-    return name_of(kWallKinds, kind);
+    return name_of(kWallKindNames, kind);
 }
 
 // Built-in values that differ from the definition structs' zero-means-derive defaults; they are those

@@ -12,8 +12,8 @@
 
 #include <toml++/toml.h>
 
-#include "app/enum_names.hpp"
 #include "app/number_format.hpp"
+#include "engine/enum_names.hpp"
 
 namespace vg::app::reading {
 
@@ -95,13 +95,8 @@ void read_choice(const TableReader& r, std::string_view k, std::string_view what
         out = *v;
         return;
     }
-    std::string list;
-    for (const auto& c : choices) {
-        if (!is_primary(choices, c)) continue;  // an alias
-        if (!list.empty()) list += ", ";
-        list += c.name;
-    }
-    fail(r.ctx(), r.get(k), r.key(k), "unknown " + std::string(what) + " '" + s + "' (" + list + ")");
+    fail(r.ctx(), r.get(k), r.key(k),
+         "unknown " + std::string(what) + " '" + s + "' (" + list_names(choices, ", ") + ")");
 }
 
 }  // namespace vg::app::reading

@@ -10,7 +10,7 @@ namespace vg::app::reading {
 namespace {
 
 void read_wall(const TableReader& r, WallDef& wall) {
-    read_choice(r, "kind", "wall kind", kWallKinds, wall.kind);
+    read_choice(r, "kind", "wall kind", kWallKindNames, wall.kind);
     r.read("velocity", wall.velocity);
     r.read("temperature", wall.temperature);
     r.read("redraw_tangential", wall.redraw_tangential);

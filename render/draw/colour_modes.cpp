@@ -25,28 +25,11 @@ void map_values(const std::vector<double>& v, const ColourScale& scale, std::vec
 }  // namespace
 
 std::optional<ColourMode> parse_colour_mode(std::string_view name) {
-    if (name == "species") return ColourMode::Species;
-    if (name == "temperature" || name == "ke") return ColourMode::Temperature;
-    if (name == "speed") return ColourMode::Speed;
-    if (name == "vx") return ColourMode::Vx;
-    if (name == "spin") return ColourMode::Spin;
-    return std::nullopt;
+    return value_of(kColourModes, name);
 }
 
 std::string_view colour_mode_name(ColourMode mode) {
-    switch (mode) {
-        case ColourMode::Species:
-            return "species";
-        case ColourMode::Temperature:
-            return "temperature";
-        case ColourMode::Speed:
-            return "speed";
-        case ColourMode::Vx:
-            return "vx";
-        case ColourMode::Spin:
-            return "spin";
-    }
-    return "?";
+    return name_of(kColourModes, mode);
 }
 
 int temperature_slabs(std::size_t particles) {

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/enum_names.hpp"
 #include "engine/snapshot.hpp"
 #include "render/draw/colourmap.hpp"
 
@@ -20,10 +21,13 @@ enum class ColourMode {
     Spin,         // angular velocity omega (diverging, symmetric about 0)
 };
 
-// Accepted names: species, temperature (alias ke), speed, vx, spin.
+// The names --color takes; "ke" is an alias of temperature.
+inline constexpr Choice<ColourMode> kColourModes[] = {
+    {"species", ColourMode::Species}, {"temperature", ColourMode::Temperature},
+    {"ke", ColourMode::Temperature},  {"speed", ColourMode::Speed},
+    {"vx", ColourMode::Vx},           {"spin", ColourMode::Spin}};
 std::optional<ColourMode> parse_colour_mode(std::string_view name);
 std::string_view colour_mode_name(ColourMode mode);
-inline constexpr std::string_view kColourModeNames = "species, temperature, speed, vx, spin";
 
 struct ColourScale {
     ColourmapId map = ColourmapId::Viridis;

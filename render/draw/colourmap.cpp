@@ -67,17 +67,7 @@ Rgba8 Colourmap::category(std::size_t k) const {
 }
 
 std::string_view colourmap_name(ColourmapId id) {
-    switch (id) {
-        case ColourmapId::Viridis:
-            return "viridis";
-        case ColourmapId::Magma:
-            return "magma";
-        case ColourmapId::Coolwarm:
-            return "coolwarm";
-        case ColourmapId::Tab10:
-            return "tab10";
-    }
-    return "?";
+    return name_of(kColourmaps, id);
 }
 
 const Colourmap& colourmap(ColourmapId id) {

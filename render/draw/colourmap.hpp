@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/enum_names.hpp"
+
 namespace vg::render {
 
 struct Rgba8 {
@@ -14,6 +16,11 @@ struct Rgba8 {
 };
 
 enum class ColourmapId { Viridis, Magma, Coolwarm, Tab10 };
+// Each map's name, which is also its file's (assets/colourmaps/<name>.csv).
+inline constexpr Choice<ColourmapId> kColourmaps[] = {{"viridis", ColourmapId::Viridis},
+                                                      {"magma", ColourmapId::Magma},
+                                                      {"coolwarm", ColourmapId::Coolwarm},
+                                                      {"tab10", ColourmapId::Tab10}};
 
 class Colourmap {
   public:

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/wall_kind_names.hpp"
 #include "render/draw/disk_renderer.hpp"
 #include "render/draw/imgui_layer.hpp"
 #include "render/draw/plot_draw.hpp"
@@ -33,21 +34,10 @@ constexpr double kMinBoxRoom = 48.0;   // least room (px) for the box beside the
 constexpr double kBoxOnlyWallPx = 4.0, kBoxOnlyMargin = 2.0;  // wall bands and side margins, box alone
 constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 
+// The header's name of a wall kind: the run file's (engine/wall_kind_names.hpp), except that the
+// sawtooth wall reads "vibrating", as the goldens record.
 std::string wall_name(WallKind k) {
-    switch (k) {
-        case WallKind::Sawtooth:
-            return "vibrating";
-        case WallKind::Sinusoidal:
-            return "sinusoidal";
-        case WallKind::Thermal:
-            return "thermal";
-        case WallKind::Elastic:
-            return "elastic";
-        case WallKind::Periodic:
-            return "periodic";
-        default:
-            return "moving";
-    }
+    return k == WallKind::Sawtooth ? "vibrating" : name_of(kWallKindNames, k);
 }
 
 // One field of the header. `reserve` (characters) is the width a field that grows during a run

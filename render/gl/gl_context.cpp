@@ -3,9 +3,7 @@
 namespace vg::render {
 
 std::optional<GlBackend> parse_gl_backend(std::string_view name) {
-    if (name == "osmesa") return GlBackend::OsMesa;
-    if (name == "egl") return GlBackend::EglSurfaceless;
-    return std::nullopt;
+    return value_of(kGlBackends, name);
 }
 
 std::unique_ptr<GlContext> create_context(GlBackend backend) {

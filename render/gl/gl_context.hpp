@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "engine/enum_names.hpp"
+
 namespace vg::render {
 
 // No usable renderer on this machine (no OSMesa, context creation refused, GL too old).
@@ -38,7 +40,9 @@ std::unique_ptr<GlContext> create_osmesa_context();
 std::unique_ptr<GlContext> create_egl_context();
 
 enum class GlBackend { OsMesa, EglSurfaceless };
-// "osmesa" or "egl".
+// The names --backend takes.
+inline constexpr Choice<GlBackend> kGlBackends[] = {{"osmesa", GlBackend::OsMesa},
+                                                    {"egl", GlBackend::EglSurfaceless}};
 std::optional<GlBackend> parse_gl_backend(std::string_view name);
 std::unique_ptr<GlContext> create_context(GlBackend backend);
 

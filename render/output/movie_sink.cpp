@@ -61,10 +61,7 @@ std::string level_problem(const MovieOptions& o) {
 
 std::optional<MovieFormat> movie_format_for(const std::string& path) {
     const std::string ext = std::filesystem::path(path).extension().string();
-    if (ext == ".mp4") return MovieFormat::Mp4H264;
-    if (ext == ".webm") return MovieFormat::WebmVp9;
-    if (ext == ".gif") return MovieFormat::Gif;
-    return std::nullopt;
+    return value_of(kMovieExtensions, std::string_view(ext));
 }
 
 std::string check_movie_options(const MovieOptions& o) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/enum_names.hpp"
 #include "render/output/frame_worker.hpp"
 #include "render/output/image.hpp"
 
@@ -30,7 +31,9 @@ struct MovieOptions {
     std::string preset = "veryfast";  // x264 speed preset
 };
 
-// The format implied by a file name: .mp4 / .webm / .gif; nothing for anything else.
+// The format implied by a file name's extension; nothing for any other.
+inline constexpr Choice<MovieFormat> kMovieExtensions[] = {
+    {".mp4", MovieFormat::Mp4H264}, {".webm", MovieFormat::WebmVp9}, {".gif", MovieFormat::Gif}};
 std::optional<MovieFormat> movie_format_for(const std::string& path);
 
 // Checks options before any work: returns a one-line problem or an empty string.

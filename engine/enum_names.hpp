@@ -5,9 +5,11 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
-namespace vg::app {
+// engine/, render/ and app/ all name their enums through it (header only, no dependencies).
+namespace vg {
 
 // One named value. The first name of a value is the one written out and listed in messages; later
 // names of the same value are accepted aliases.
@@ -37,4 +39,20 @@ bool is_primary(const Choice<E> (&choices)[N], const Choice<E>& c) {
     return c.name == name_of(choices, c.value);
 }
 
-}  // namespace vg::app
+// The first names, in table order, for messages: "a, b or c" (last = " or ") or "a, b, c"
+// (last = ", ").
+template <class E, std::size_t N>
+std::string list_names(const Choice<E> (&choices)[N], std::string_view last = " or ") {
+    std::string names[N];
+    std::size_t count = 0;
+    for (const auto& c : choices)
+        if (is_primary(choices, c)) names[count++] = std::string(c.name);
+    std::string out;
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i > 0) out += i + 1 == count ? std::string(last) : std::string(", ");
+        out += names[i];
+    }
+    return out;
+}
+
+}  // namespace vg
