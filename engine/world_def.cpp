@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "engine/species_label.hpp"
+
 namespace vg {
 namespace {
 
@@ -253,6 +255,10 @@ std::optional<DefinitionError> check(const WorldDef& def) {
     return std::nullopt;
 }
 
+std::string species_label(const std::string& name, std::size_t i) {
+    return name.empty() ? std::to_string(i + 1) : name;
+}
+
 WorldDef resolve(const WorldDef& def) {
     WorldDef r = def;
     const std::size_t ns = def.species.size();
@@ -261,7 +267,7 @@ WorldDef resolve(const WorldDef& def) {
     for (std::size_t i = 0; i < ns; ++i) {
         r.species[i].count = counts[i];
         r.species[i].fraction = 0.0;
-        if (r.species[i].name.empty()) r.species[i].name = std::to_string(i + 1);
+        r.species[i].name = species_label(r.species[i].name, i);
         r.n_total += counts[i];
     }
     if (r.alpha.empty()) r.alpha.assign(ns * ns, def.alpha_all);

@@ -34,12 +34,6 @@ inline std::string species_key(std::size_t i) {
     return "species[" + std::to_string(i) + "]";
 }
 
-// What an unnamed species i is called, in messages and output columns: its number from 1, as the
-// engine calls it (vg::resolve(), obs::species_label()).
-inline std::string unnamed_species_name(std::size_t i) {
-    return std::to_string(i + 1);
-}
-
 inline const char* to_string(WallKind kind) {
     return name_of(kWallKindNames, kind);
 }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "app/run_file/parts.hpp"
+#include "engine/species_label.hpp"
 
 namespace vg::app::reading {
 namespace {
@@ -82,7 +83,7 @@ void check_species_names(const TableReader& root, const std::vector<SpeciesDef>&
             fail(root.ctx(), name_node(i), key(i), "species name '" + s + "' " + why);
         };
         if (s.find_first_not_of(" \t") == std::string::npos)
-            refuse("is blank; give a name, or leave name out to call the species " + unnamed_species_name(i));
+            refuse("is blank; give a name, or leave name out to call the species " + species_label({}, i));
         if (s.find(',') != std::string::npos)
             refuse("contains a comma, which would split its CSV columns; rename it");
         if (s.find('"') != std::string::npos)
@@ -173,7 +174,7 @@ void read_species(const TableReader& root, WorldDef& w) {
         w.species[0].fraction = 1.0;
     }
     for (std::size_t i = 0; i < w.species.size(); ++i)
-        if (w.species[i].name.empty()) w.species[i].name = unnamed_species_name(i);
+        w.species[i].name = species_label(w.species[i].name, i);
     check_species_names(root, w.species);
 }
 

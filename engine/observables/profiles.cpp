@@ -8,6 +8,7 @@
 
 #include "engine/observables/block_average.hpp"
 #include "engine/observables/eos.hpp"
+#include "engine/species_label.hpp"
 
 namespace vg::obs {
 
@@ -29,7 +30,7 @@ const Scalar& RegionValues::at(std::string_view key) const {
 }
 
 std::string species_label(const std::vector<SpeciesInfo>& species, std::size_t s) {
-    return species[s].name.empty() ? std::to_string(s + 1) : species[s].name;
+    return vg::species_label(species[s].name, s);
 }
 
 namespace {

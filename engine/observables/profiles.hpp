@@ -101,7 +101,7 @@ struct ProfileSums {
     std::vector<double> rn, rmvx2, rmvy2, riw2;
 };
 
-// "<name>" of species s, or its 1-based index when it has no name: the suffix of per-species columns.
+// What species s is called (vg::species_label): the suffix of per-species columns.
 std::string species_label(const std::vector<SpeciesInfo>& species, std::size_t s);
 
 // Accumulates profiles. Feed it snapshots with sample() at fixed sim-time intervals and register it

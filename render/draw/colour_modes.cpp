@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/species_label.hpp"
+
 namespace vg::render {
 namespace {
 
@@ -53,7 +55,7 @@ ColourScale colour_particles(const Snapshot& s, ColourMode mode, const ColourRan
         scale.map = ColourmapId::Tab10;
         scale.label = "species";
         for (std::size_t k = 0; k < s.species.size(); ++k) {
-            scale.categories.push_back(s.species[k].name.empty() ? std::to_string(k + 1) : s.species[k].name);
+            scale.categories.push_back(species_label(s.species[k].name, k));
         }
         scale.lo = 0;
         scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/species_label.hpp"
 #include "engine/world.hpp"
 #include "engine/world_def.hpp"
 
@@ -63,6 +64,19 @@ TEST(WorldDef, RejectsImpossibleParametersByName) {
     d = mono(10, 0.04);
     d.top.velocity = 0.0;
     EXPECT_EQ(parameter_of(d), "top.velocity");
+}
+
+// One naming rule for species: a given name, else the number from 1; resolve() applies it.
+TEST(WorldDef, AnUnnamedSpeciesIsCalledByItsNumberFromOne) {
+    EXPECT_EQ(vg::species_label("", 0), "1");
+    EXPECT_EQ(vg::species_label("", 11), "12");
+    EXPECT_EQ(vg::species_label("big", 1), "big");
+    vg::WorldDef d;
+    d.species = {vg::SpeciesDef{.name = "", .count = 3}, vg::SpeciesDef{.name = "big", .count = 2}};
+    d.n_total = 5;
+    const vg::WorldDef r = vg::resolve(d);
+    EXPECT_EQ(r.species[0].name, "1");
+    EXPECT_EQ(r.species[1].name, "big");
 }
 
 TEST(WorldDef, MatricesMustBeSymmetricAndSized) {
