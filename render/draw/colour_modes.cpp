@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/species_label.hpp"
+
 namespace vg::render {
 namespace {
 
@@ -25,28 +27,11 @@ void map_values(const std::vector<double>& v, const ColourScale& scale, std::vec
 }  // namespace
 
 std::optional<ColourMode> parse_colour_mode(std::string_view name) {
-    if (name == "species") return ColourMode::Species;
-    if (name == "temperature" || name == "ke") return ColourMode::Temperature;
-    if (name == "speed") return ColourMode::Speed;
-    if (name == "vx") return ColourMode::Vx;
-    if (name == "spin") return ColourMode::Spin;
-    return std::nullopt;
+    return value_of(kColourModes, name);
 }
 
 std::string_view colour_mode_name(ColourMode mode) {
-    switch (mode) {
-        case ColourMode::Species:
-            return "species";
-        case ColourMode::Temperature:
-            return "temperature";
-        case ColourMode::Speed:
-            return "speed";
-        case ColourMode::Vx:
-            return "vx";
-        case ColourMode::Spin:
-            return "spin";
-    }
-    return "?";
+    return name_of(kColourModes, mode);
 }
 
 int temperature_slabs(std::size_t particles) {
@@ -70,7 +55,7 @@ ColourScale colour_particles(const Snapshot& s, ColourMode mode, const ColourRan
         scale.map = ColourmapId::Tab10;
         scale.label = "species";
         for (std::size_t k = 0; k < s.species.size(); ++k) {
-            scale.categories.push_back(s.species[k].name.empty() ? std::to_string(k + 1) : s.species[k].name);
+            scale.categories.push_back(species_label(s.species[k].name, k));
         }
         scale.lo = 0;
         scale.hi = static_cast<double>(std::max<std::size_t>(s.species.size(), 1));
