@@ -15,6 +15,7 @@ add_custom_target(vibrogas_version
 # Everything but main() is a library so tests can drive the commands.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
+  explore/explore_command.cpp
   interruptible_advance.cpp
   make_world.cpp
   number_format.cpp
@@ -43,8 +44,14 @@ add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
-  target_sources(vibrogas_app PRIVATE render/live_observables.cpp)
+  target_sources(vibrogas_app PRIVATE render/live_observables.cpp
+    explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explorer.cpp
+    explore/parameter_keys.cpp explore/plot_selection.cpp explore/runfile_writer.cpp explore/script.cpp
+    explore/simulation.cpp explore/state_values.cpp explore/ui_panel.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
+  # The explorer's panel is Dear ImGui code (app/explore/ui_panel.cpp, explorer.cpp).
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  target_link_libraries(vibrogas_app PRIVATE PkgConfig::IMGUI)
 endif()
 
 add_executable(vibrogas main.cpp)

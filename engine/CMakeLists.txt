@@ -11,6 +11,7 @@ add_library(vibrogas_engine STATIC
   validation.cpp
   slot_order.cpp
   world.cpp
+  world_live.cpp
 )
 target_include_directories(vibrogas_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_engine PUBLIC Eigen3::Eigen PRIVATE vibrogas_warnings)

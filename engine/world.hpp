@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/live_parameters.hpp"
 #include "engine/records.hpp"
 #include "engine/snapshot.hpp"
 #include "engine/world_def.hpp"
@@ -67,6 +68,14 @@ class World {
 
     // FNV-1a hash of the complete dynamical state (positions, velocities, spins, times, clock).
     std::uint64_t state_hash() const;
+
+    // The parameters that can change while the World runs (engine/live_parameters.hpp).
+    LiveParameters live_parameters() const;
+    // Applies them at the current time (an event boundary), re-predicts every event and validates
+    // the whole system (engine/world_live.cpp). Throws std::invalid_argument naming the parameter
+    // when check() refuses the result or a part that needs a new World (a periodic or sinusoidal
+    // wall) would change; the World is then unchanged.
+    void set_live_parameters(const LiveParameters& p);
 
     void add_observer(EventObserver* observer);
     void remove_observer(EventObserver* observer);

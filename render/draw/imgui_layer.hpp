@@ -22,6 +22,12 @@ class ImGuiLayer {
     // rule at the top of draw/renderer.cpp.
     void end();
 
+    // This layer's io (input for the next begin(): mouse, keys, characters).
+    ImGuiIO& io() {
+        ImGui::SetCurrentContext(context_);
+        return ImGui::GetIO();
+    }
+
     ImFont* font() const { return font_; }
     float font_size() const { return font_size_; }
 

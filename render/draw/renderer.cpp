@@ -153,7 +153,7 @@ BoxLayout layout_box(const RendererOptions& o, const Snapshot& s, const PlotPane
     const double top = (o.header ? header_px(header_lines) : 0.0) + kMargin + b.wall_px;
     const double avail_h = o.height - top - b.wall_px - kBottomPx;
     const double right = o.colour_bar ? kColourBarPx : kMargin;
-    const double width = o.width;
+    const double width = o.width - o.panel_width;  // the panel's strip on the right is not ours
     const double share = plots.profiles.size() > 4 ? 0.36 : 0.42;
     const double avail_w = !plots.empty() ? share * width : width - kAxisPx - right;
     if (avail_h >= kMinBoxRoom && avail_w >= kMinBoxRoom) {
@@ -337,7 +337,8 @@ std::vector<std::string> Renderer::lay_out(const Snapshot& s, const FrameInfo& i
     if (options_.header) {
         ImGuiLayer& ui = impl_->overlay;
         header = header_lines(header_fields(s, info), ui.font(), ui.font_size(),
-                              static_cast<float>(options_.width) - 2 * kMargin, kMaxHeaderLines);
+                              static_cast<float>(options_.width - options_.panel_width) - 2 * kMargin,
+                              kMaxHeaderLines);
         // Never fewer lines than an earlier frame had: the box does not jump back and forth.
         header_lines_ = std::max(header_lines_, static_cast<int>(header.size()));
     }
@@ -355,8 +356,9 @@ void Renderer::draw_box(const Snapshot& s) {
 }
 
 void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& header,
-                            const PlotPanels& plots) {
+                            const PlotPanels& plots, const UiPass& pass) {
     ImGuiLayer& ui = impl_->overlay;
+    if (pass.input) pass.input(ui.io());
     ImDrawList& list = ui.begin(options_.width, options_.height);
     if (!box_.box_only) {  // else no room for text: the box alone
         const Overlay o{list,
@@ -375,20 +377,33 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
             cursor += kColourBarPx;
         }
         if (!plots.empty()) {
-            const PlotColumns columns = fit_plot_columns(plots, cursor, options_.width);
+            const PlotColumns columns =
+                fit_plot_columns(plots, cursor, options_.width - options_.panel_width);
             if (columns.profiles)
                 draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height);
             if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height);
         }
     }
+    if (pass.widgets) pass.widgets();
     ui.end();
 }
 
+void Renderer::set_options(const RendererOptions& options) {
+    if (options.width != options_.width || options.height != options_.height)
+        throw std::invalid_argument("Renderer::set_options: the frame size is fixed at construction");
+    options_ = options;
+}
+
 void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out) {
+    render(s, info, plots, out, UiPass{});
+}
+
+void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out,
+                      const UiPass& pass) {
     const std::vector<std::string> header = lay_out(s, info, plots);
     impl_->target.bind();
     draw_box(s);
-    draw_overlay(s, header, plots);
+    draw_overlay(s, header, plots, pass);
     impl_->target.read(out);
     Framebuffer::unbind();
 }

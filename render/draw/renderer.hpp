@@ -8,6 +8,7 @@
 //   vg::render::Renderer renderer(options);
 //   renderer.render(snapshot, info, panels, image);
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@
 #include "render/draw/layout.hpp"
 #include "render/draw/plot.hpp"
 #include "render/output/image.hpp"
+
+struct ImGuiIO;  // Dear ImGui's input and settings (imgui.h)
 
 namespace vg::render {
 
@@ -28,6 +31,17 @@ struct RendererOptions {
     int trail = 0;        // number of past frames joined into trails (0 = none)
     bool header = true;   // header line with time, collisions, rate and parameters
     bool colour_bar = true;
+    // Pixels on the right of the frame left free for an interactive panel (the explorer's): the
+    // header, box, colour bar and plots are laid out in the width that remains.
+    int panel_width = 0;
+};
+
+// An interactive pass in the frame's Dear ImGui frame (the explorer's controls): `input` is called
+// before the frame starts (mouse, keys, characters go into the io), `widgets` inside it, after the
+// scene's own drawing, so widgets are drawn on top of the picture. Either may be empty.
+struct UiPass {
+    std::function<void(ImGuiIO&)> input;
+    std::function<void()> widgets;
 };
 
 // The header line's content that a snapshot does not hold.
@@ -50,6 +64,13 @@ class Renderer {
     Renderer& operator=(const Renderer&) = delete;
 
     void render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out);
+    // The same with an interactive pass (see UiPass).
+    void render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out,
+                const UiPass& ui);
+
+    // Changes what is drawn from the next frame on (colour mode, arrows, panel width...). The frame
+    // size is fixed at construction: throws std::invalid_argument when `options` has another one.
+    void set_options(const RendererOptions& options);
 
     // Where the box was drawn in the last frame.
     const BoxLayout& box_layout() const { return box_; }
@@ -61,7 +82,8 @@ class Renderer {
     // walls, disks, arrows, trails); the ImGui pass of text, colour bar and plots around it.
     std::vector<std::string> lay_out(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots);
     void draw_box(const Snapshot& s);
-    void draw_overlay(const Snapshot& s, const std::vector<std::string>& header, const PlotPanels& plots);
+    void draw_overlay(const Snapshot& s, const std::vector<std::string>& header, const PlotPanels& plots,
+                      const UiPass& pass);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;

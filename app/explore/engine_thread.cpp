@@ -1,0 +1,119 @@
+#include "app/explore/engine_thread.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+namespace vg::app::explore {
+
+Engine::Engine(const RunFile& run, EngineMode mode) : mode_(mode), sim_(run) {
+    publish();
+    if (mode_ == EngineMode::Threaded) thread_ = std::thread([this] { loop(); });
+}
+
+Engine::~Engine() {
+    stop_ = true;
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+}
+
+void Engine::post(EngineCommand c) {
+    {
+        std::lock_guard lock(queue_mutex_);
+        queue_.push_back(std::move(c));
+    }
+    wake_.notify_all();
+}
+
+std::optional<EngineFrame> Engine::take() {
+    std::lock_guard lock(frame_mutex_);
+    std::optional<EngineFrame> out = std::move(latest_);
+    latest_.reset();
+    return out;
+}
+
+std::vector<std::string> Engine::take_errors() {
+    std::lock_guard lock(queue_mutex_);
+    return std::exchange(errors_, {});
+}
+
+void Engine::rethrow_failure() {
+    if (failed_) std::rethrow_exception(failure_);
+}
+
+void Engine::drain(bool rethrow) {
+    std::vector<EngineCommand> commands;
+    {
+        std::lock_guard lock(queue_mutex_);
+        commands.swap(queue_);
+    }
+    for (const EngineCommand& c : commands) {
+        try {
+            sim_.apply(c);
+        } catch (const std::invalid_argument& e) {
+            if (rethrow) throw;
+            std::lock_guard lock(queue_mutex_);
+            errors_.push_back(e.what());
+        }
+    }
+}
+
+void Engine::publish() {
+    sim_.fill(back_);
+    std::lock_guard lock(frame_mutex_);
+    if (!latest_) latest_.emplace();
+    std::swap(*latest_, back_);
+}
+
+void Engine::flush() {
+    if (mode_ != EngineMode::Lockstep) throw std::logic_error("Engine::flush is for lockstep mode");
+    drain(true);
+    publish();
+}
+
+void Engine::advance(double dt, int samples) {
+    if (mode_ != EngineMode::Lockstep) throw std::logic_error("Engine::advance is for lockstep mode");
+    drain(true);
+    sim_.advance(dt, samples);
+    publish();
+}
+
+void Engine::loop() {
+    using clock = std::chrono::steady_clock;
+    // As fast as it goes: chunks of simulated time tuned to take about 1/60 s of compute, so a
+    // command waits at most that long and the UI gets frames at display rate.
+    constexpr double kChunkSeconds = 1.0 / 60.0;
+    double chunk = 0.01;
+    auto last = clock::now();
+    try {
+        while (!stop_) {
+            drain(false);
+            const auto now = clock::now();
+            const double wall = std::chrono::duration<double>(now - last).count();
+            last = now;
+            if (playing_) {
+                const double speed = speed_;
+                const double dt = speed > 0 ? speed * std::min(wall, 0.1) : chunk;
+                if (dt > 0) {
+                    const auto t0 = clock::now();
+                    sim_.advance(dt, 1);
+                    const double took = std::chrono::duration<double>(clock::now() - t0).count();
+                    if (speed <= 0) chunk *= std::clamp(kChunkSeconds / std::max(took, 1e-6), 0.5, 2.0);
+                }
+                publish();
+                // At a set speed, frames at about 60 per second of wall time.
+                if (speed > 0) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+            } else {
+                publish();
+                std::unique_lock lock(queue_mutex_);
+                wake_.wait_for(lock, std::chrono::milliseconds(30),
+                               [this] { return stop_ || !queue_.empty(); });
+            }
+        }
+    } catch (...) {
+        failure_ = std::current_exception();
+        failed_ = true;
+    }
+}
+
+}  // namespace vg::app::explore

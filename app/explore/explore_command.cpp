@@ -1,0 +1,151 @@
+// `vibrogas explore`: the interactive explorer. Today's front-ends: script mode (--script) and the
+// UI benchmark (--benchmark); window and browser front-ends only have to queue input and show
+// Explorer::image().
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "app/cli_errors.hpp"
+#include "app/commands.hpp"
+#include "app/output_files.hpp"
+
+#ifdef VIBROGAS_HAS_RENDER
+#include "app/explore/explorer.hpp"
+#include "app/explore/script.hpp"
+#include "app/explore/ui_panel.hpp"
+#endif
+
+namespace vg::app {
+namespace {
+
+struct ExploreOptions {
+    std::string run_file;
+    std::string script;
+    std::string out = ".";
+    std::string size = "1280x720";
+    double frame_dt = 0.5;
+    double benchmark = 0.0;
+    std::string backend = "osmesa";
+};
+
+const char* const kFooter = R"(
+Controls (the panel on the right; collapse it with its arrow or p):
+  play/pause, step (one collision), restart (applies changes that need a new world), speed
+  (simulated time per second, or as fast as it goes); live physics applied at an event boundary:
+  alpha (alpha_ij of a mixture), alpha_t, gravity, each wall's kind (elastic, sawtooth, thermal)
+  with its v0 or T0, white-noise driving and its strength; colour mode, arrows, the plots shown;
+  reset averages (a parameter change restarts the averaging window, and the panel says so); a
+  click on a disk opens the inspector (species, position, velocity, spin, E_kin / T_local, its
+  last collisions) and highlights it; save PNG, record a movie, save the run file.
+Keys: space play/pause, s step, r reset averages, p panel, c next colour mode, a arrows,
+  escape deselect.
+
+Script verbs (one a line, # comments):
+  size WxH | set KEY VALUE (run-file keys, e.g. set restitution.alpha 0.7) | restart
+  run T (let T of simulated time pass while playing, drawing a UI frame every --frame-dt)
+  pause | play | step [collision|event|T] | speed X|max | color MODE | arrows on|off
+  plot eta|T|A|gamma|Pyy|cx|mu on|off | reset-averages | panel open|closed
+  click X Y (box coordinates, sigma) | click-pixel X Y | key NAME | select I|none
+  screenshot NAME (OUT/NAME.png) | record start FILE | record stop (FILE.json: the changes)
+  save-runfile FILE | compare KEY VALUE (not built yet: exit 2)
+  expect KEY OP VALUE (OP: < <= > >= == !=; keys: time, collisions, T, T.window, window.start,
+    energy.residual, selected, selected.species|x|y|vx|vy|omega|energy_over_T, plot.NAME,
+    panel, color, playing, log.size, restitution.alpha, gravity, walls.bottom.kind, ...)
+A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1.
+)";
+
+#ifdef VIBROGAS_HAS_RENDER
+
+std::pair<int, int> parse_frame_size(const std::string& text) {
+    const auto a = explore::parse_action("size " + text);
+    return {std::get<explore::act::Size>(*a).width, std::get<explore::act::Size>(*a).height};
+}
+
+// The UI frame time while the engine runs flat out in its own thread, and how many new engine
+// frames (frames of motion) reach the screen per second.
+int run_benchmark(const ExploreOptions& o) {
+    explore::ExplorerOptions eo;
+    eo.run_path = o.run_file;
+    eo.mode = explore::EngineMode::Threaded;
+    std::tie(eo.width, eo.height) = parse_frame_size(o.size);
+    eo.backend = o.backend;
+    explore::Explorer explorer(eo);
+    explorer.apply(explore::act::Speed{0.0});
+    explorer.apply(explore::act::Play{});
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    int frames = 0, motion = 0;
+    double worst = 0.0, sum = 0.0;
+    double last_time = -1.0;
+    while (std::chrono::duration<double>(clock::now() - start).count() < o.benchmark) {
+        const auto t0 = clock::now();
+        explorer.draw_frame();
+        const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+        sum += ms;
+        worst = std::max(worst, ms);
+        ++frames;
+        const double t = explorer.state().frame.live.snapshot.time;
+        if (t != last_time) ++motion;
+        last_time = t;
+    }
+    const double wall = std::chrono::duration<double>(clock::now() - start).count();
+    std::cout << "vibrogas explore --benchmark: " << explorer.state().frame.live.snapshot.size() << " disks, "
+              << o.size << ": " << frames << " UI frames in " << wall << " s, mean " << sum / frames
+              << " ms, worst " << worst << " ms; " << motion / wall
+              << " frames of motion per second; t = " << explorer.state().frame.live.snapshot.time << "\n";
+    return kExitOk;
+}
+
+int run_explore(const ExploreOptions& o) {
+    if (o.benchmark > 0) return run_benchmark(o);
+    if (o.script.empty()) {
+        throw UsageError(
+            "explore needs a front-end: give --script FILE --out DIR (the window and browser front-ends are "
+            "not "
+            "built yet)");
+    }
+    if (!(o.frame_dt > 0)) throw UsageError("--frame-dt must be a positive simulated time");
+    const auto lines = explore::read_script(o.script);  // every line checked before any work
+    require_writable_dir(o.out, "output");
+    explore::ExplorerOptions eo;
+    eo.run_path = o.run_file;
+    eo.mode = explore::EngineMode::Lockstep;
+    eo.out_dir = o.out;
+    std::tie(eo.width, eo.height) = parse_frame_size(o.size);
+    eo.frame_dt = o.frame_dt;
+    eo.backend = o.backend;
+    explore::Explorer explorer(eo);
+    return explore::run_script(explorer, o.script, lines, std::cerr);
+}
+
+#else
+
+int run_explore(const ExploreOptions&) {
+    throw UsageError("this vibrogas was built without the renderer (VIBROGAS_BUILD_RENDER=OFF)");
+}
+
+#endif
+
+}  // namespace
+
+void add_explore_command(CLI::App& cli, int& exit_code) {
+    auto opts = std::make_shared<ExploreOptions>();
+    CLI::App* sub = cli.add_subcommand(
+        "explore", "The interactive explorer: change the physics while you watch it (script mode: --script)");
+    sub->add_option("runfile", opts->run_file, "run file (TOML)")->required()->check(CLI::ExistingFile);
+    sub->add_option("--script", opts->script, "replay this script of actions offscreen (see below)");
+    sub->add_option("--out", opts->out, "folder for screenshots, movies and saved run files (default .)");
+    sub->add_option("--size", opts->size,
+                    "frame size WIDTHxHEIGHT (default 1280x720; the script's size changes it)");
+    sub->add_option("--frame-dt", opts->frame_dt,
+                    "script mode: simulated time between UI frames during `run` (default 0.5)");
+    sub->add_option(
+        "--benchmark", opts->benchmark,
+        "draw UI frames for this many seconds with the engine running flat out; print frame times");
+    sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl");
+    sub->footer(kFooter);
+    sub->callback([opts, &exit_code] { exit_code = run_explore(*opts); });
+}
+
+}  // namespace vg::app

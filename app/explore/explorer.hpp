@@ -1,0 +1,86 @@
+#pragma once
+// The explorer: the ExplorerState, the Engine and the renderer wired together. apply() carries
+// out an Action (from a widget, a script line or, later, the HTTP API); draw_frame() draws one
+// UI frame (the scene, then the panel's widgets, in one Dear ImGui frame) into an image, feeding
+// ImGui the input queued by the front-end, and applies the Actions the widgets returned.
+// A front-end only queues input (click_pixel, key, ...) and shows image().
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/explore/action.hpp"
+#include "app/explore/engine_thread.hpp"
+#include "app/explore/explorer_state.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/output/image.hpp"
+#include "render/draw/renderer.hpp"
+
+namespace vg::render {
+class MovieSink;
+}
+
+namespace vg::app::explore {
+
+struct ExplorerOptions {
+    std::string run_path;
+    EngineMode mode = EngineMode::Lockstep;
+    std::string out_dir = ".";  // screenshots, movies, saved run files (relative names)
+    int width = 1280, height = 720;
+    double frame_dt = 0.5;      // lockstep: simulated time between UI frames during `run`
+    int samples_per_frame = 4;  // observable samples per UI frame (lockstep)
+    std::string backend = "osmesa";
+};
+
+// A failed `expect`: exit 1, naming the line.
+struct ExpectFailed {
+    std::string message;
+};
+
+class Explorer {
+  public:
+    explicit Explorer(const ExplorerOptions& options);  // throws UsageError
+    ~Explorer();
+
+    // Throws ActionError for an action it cannot run, ExpectFailed for a failed expect.
+    void apply(const Action& a);
+    void draw_frame();
+    // Draws frames until every queued input event has reached ImGui.
+    void settle();
+
+    const render::Image& image() const { return image_; }
+    const ExplorerState& state() const { return state_; }
+    Engine& engine() { return *engine_; }
+    // A value of the state by name, as `expect` reads it (nothing for an unknown key).
+    std::optional<std::string> value(const std::string& key) const;
+
+  private:
+    struct InputFrame {
+        float x = -1, y = -1;
+        bool down = false;
+        int key = -1;
+    };
+    void new_renderer(int width, int height);
+    void take_engine_frame();
+    void set(const act::Set& s);
+    void run_for(double t);
+    void queue_click(float x, float y);
+    std::string output_path(const std::string& name) const;
+    void stop_recording();
+
+    ExplorerOptions options_;
+    ExplorerState state_;
+    std::unique_ptr<Engine> engine_;
+    std::unique_ptr<render::GlContext> context_;
+    std::unique_ptr<render::Renderer> renderer_;
+    render::Image image_;
+    bool styled_ = false;
+    std::deque<InputFrame> input_;
+    float mouse_x_ = -1, mouse_y_ = -1;
+    std::unique_ptr<render::MovieSink> movie_;
+    std::string movie_path_;
+};
+
+}  // namespace vg::app::explore

@@ -1,0 +1,48 @@
+#pragma once
+// What the explorer's UI shows and a person has chosen, owned by the app (the UI thread): the run
+// file with the changes made so far, play/pause and speed, the view (colour mode, arrows, plots,
+// panel), the selected disk, and the engine's newest frame (parameters in force, averaging window,
+// log of parameter changes with their simulated times).
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/explore/simulation.hpp"
+#include "app/run_file/run_file.hpp"
+#include "render/draw/colour_modes.hpp"
+
+namespace vg::app::explore {
+
+// The plots the panel can switch on and off, by the names the script's `plot NAME on|off` takes.
+inline constexpr const char* kPlotNames[] = {"eta", "T", "A", "gamma", "Pyy", "cx", "mu"};
+
+struct ExplorerState {
+    std::string run_path;                      // the run file the explorer was opened with
+    std::vector<std::string> overrides;        // "key=value" changes since, in order
+    RunFile run;                               // run_path with the overrides (what a restart builds)
+    std::vector<std::string> pending_restart;  // changes that wait for "restart" ("N = 800", ...)
+
+    bool playing = false;
+    double speed = 0.0;  // simulated time per wall second; 0 = as fast as it goes
+    render::ColourMode color = render::ColourMode::Species;
+    bool arrows = false;
+    std::set<std::string> plots_off;  // names from kPlotNames
+    bool panel_open = true;
+    std::optional<std::uint32_t> selected;
+    int width = 1280, height = 720;
+
+    std::string recording;  // movie file being recorded, empty = none
+    std::string message;    // the last notice shown in the panel (a refused change, a file written)
+
+    EngineFrame frame;  // the newest frame taken from the engine
+};
+
+// Whether plot `name` (kPlotNames) is this panel (matched by its axis label or title).
+bool is_plot(const render::PlotData& panel, const std::string& name);
+
+// The panels with the plots switched off removed.
+render::PlotPanels shown_plots(const render::PlotPanels& all, const std::set<std::string>& off);
+
+}  // namespace vg::app::explore
