@@ -1,6 +1,7 @@
 vibrogas_add_test(engine_unit_tests
   SOURCES pair_time_test.cpp collision_law_test.cpp wall_law_test.cpp event_queue_test.cpp
           world_def_test.cpp world_test.cpp event_completeness_test.cpp random_definitions_test.cpp
+          live_parameters_test.cpp
   LIBS vibrogas_engine
   LABELS unit)
 
