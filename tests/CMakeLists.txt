@@ -28,6 +28,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
+if(VIBROGAS_BUILD_RENDER)
+  add_subdirectory(explore)
+endif()
 
 # The committed .clang-format is the code's layout: a test fails when a file strays from it
 # (fix with `clang-format -i FILE`). Debian 12's clang-format 14 is the reference version.

@@ -130,7 +130,7 @@ void averages_section(const ExplorerState& s, std::vector<Action>& out) {
     if (ImGui::Button("reset averages")) out.push_back(act::ResetAverages{});
 }
 
-void inspector_section(const ExplorerState& s, std::vector<Action>& out) {
+void inspector_section(const ExplorerState& s) {
     const auto& d = s.frame.selected;
     if (!d) {
         ImGui::TextUnformatted("click a disk to inspect it");
@@ -147,7 +147,6 @@ void inspector_section(const ExplorerState& s, std::vector<Action>& out) {
     if (d->collisions.empty()) ImGui::TextUnformatted("no collision seen yet");
     for (const DiskCollision& c : d->collisions)
         ImGui::Text("t = %.3f  with %u  alpha_1d = %.3f", c.time, c.partner, c.alpha_1d);
-    if (ImGui::Button("deselect")) out.push_back(act::Select{});
 }
 
 void log_section(const ExplorerState& s) {
@@ -292,10 +291,8 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<A
         }
         if (ImGui::CollapsingHeader("physics (live)", ImGuiTreeNodeFlags_DefaultOpen))
             physics_section(s, out);
-        if (ImGui::CollapsingHeader("view", ImGuiTreeNodeFlags_DefaultOpen)) view_section(s, out);
         if (ImGui::CollapsingHeader("averages", ImGuiTreeNodeFlags_DefaultOpen)) averages_section(s, out);
-        if (ImGui::CollapsingHeader("selected disk", ImGuiTreeNodeFlags_DefaultOpen))
-            inspector_section(s, out);
+        if (ImGui::CollapsingHeader("view", ImGuiTreeNodeFlags_DefaultOpen)) view_section(s, out);
         if (ImGui::CollapsingHeader("output")) {
             if (ImGui::Button("save PNG")) out.push_back(act::Screenshot{"frame-" + number_text(snap.time)});
             ImGui::SameLine();
@@ -312,6 +309,16 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<A
         ImGui::PopItemWidth();
     }
     ImGui::End();
+    if (s.frame.selected) {
+        // The inspector: a window in the bottom-left corner, under the box in a wide frame.
+        const float iw = std::min(360.0f, W - (s.panel_open ? pw : 0.0f) - 8), ih = 190.0f;
+        ImGui::SetNextWindowPos(ImVec2(4, H - ih - 4), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2(iw, ih), ImGuiCond_Always);
+        if (ImGui::Begin("selected disk (escape: deselect)", nullptr,
+                         flags | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar))
+            inspector_section(s);
+        ImGui::End();
+    }
     picking_and_highlight(s, box, out);
     shortcuts(s, out);
 }
