@@ -21,6 +21,7 @@ namespace {
 
 struct ExploreOptions {
     std::string run_file;
+    std::vector<std::string> set;
     std::string script;
     std::string out = ".";
     std::string size = "1280x720";
@@ -58,8 +59,17 @@ A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect
 #ifdef VIBROGAS_HAS_RENDER
 
 std::pair<int, int> parse_frame_size(const std::string& text) {
-    const auto a = explore::parse_action("size " + text);
-    return {std::get<explore::act::Size>(*a).width, std::get<explore::act::Size>(*a).height};
+    try {
+        const auto a = explore::parse_action("size " + text);
+        const auto size = std::get<explore::act::Size>(*a);
+        if (size.width < render::kMinFrameSide || size.height < render::kMinFrameSide ||
+            size.width > render::kMaxFrameSide || size.height > render::kMaxFrameSide)
+            throw explore::ActionError{"each side must be " + std::to_string(render::kMinFrameSide) + ".." +
+                                       std::to_string(render::kMaxFrameSide) + " pixels"};
+        return {size.width, size.height};
+    } catch (const explore::ActionError& e) {
+        throw UsageError("--size " + text + ": " + e.message);
+    }
 }
 
 // The UI frame time while the engine runs flat out in its own thread, and how many new engine
@@ -67,6 +77,7 @@ std::pair<int, int> parse_frame_size(const std::string& text) {
 int run_benchmark(const ExploreOptions& o) {
     explore::ExplorerOptions eo;
     eo.run_path = o.run_file;
+    eo.set = o.set;
     eo.mode = explore::EngineMode::Threaded;
     std::tie(eo.width, eo.height) = parse_frame_size(o.size);
     eo.backend = o.backend;
@@ -110,6 +121,7 @@ int run_explore(const ExploreOptions& o) {
     require_writable_dir(o.out, "output");
     explore::ExplorerOptions eo;
     eo.run_path = o.run_file;
+    eo.set = o.set;
     eo.mode = explore::EngineMode::Lockstep;
     eo.out_dir = o.out;
     std::tie(eo.width, eo.height) = parse_frame_size(o.size);
@@ -134,6 +146,7 @@ void add_explore_command(CLI::App& cli, int& exit_code) {
     CLI::App* sub = cli.add_subcommand(
         "explore", "The interactive explorer: change the physics while you watch it (script mode: --script)");
     sub->add_option("runfile", opts->run_file, "run file (TOML)")->required()->check(CLI::ExistingFile);
+    sub->add_option("--set", opts->set, "override a run-file key, e.g. --set particles.n=2000");
     sub->add_option("--script", opts->script, "replay this script of actions offscreen (see below)");
     sub->add_option("--out", opts->out, "folder for screenshots, movies and saved run files (default .)");
     sub->add_option("--size", opts->size,

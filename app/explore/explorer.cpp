@@ -32,7 +32,8 @@ bool kind_fixes_grid(WallKind k) {
 
 Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     state_.run_path = options.run_path;
-    state_.run = load_run_file(options.run_path, {});
+    state_.overrides = options.set;
+    state_.run = load_run_file(options.run_path, options.set);
     state_.width = options.width;
     state_.height = options.height;
     state_.playing = true;

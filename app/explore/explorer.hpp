@@ -26,6 +26,7 @@ namespace vg::app::explore {
 
 struct ExplorerOptions {
     std::string run_path;
+    std::vector<std::string> set;  // --set key=value overrides of the run file, before any change
     EngineMode mode = EngineMode::Lockstep;
     std::string out_dir = ".";  // screenshots, movies, saved run files (relative names)
     int width = 1280, height = 720;

@@ -14,3 +14,9 @@ vibrogas_add_test(explore_unit_tests
   SOURCES action_test.cpp
   LIBS vibrogas_app
   LABELS unit)
+
+# The README's example script, end to end through the binary (about 10 s).
+add_test(NAME explore_tour_script
+  COMMAND vibrogas explore ${PROJECT_SOURCE_DIR}/assets/presets/default.toml
+          --script ${PROJECT_SOURCE_DIR}/assets/scripts/tour.explore --out ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(explore_tour_script PROPERTIES LABELS render)
