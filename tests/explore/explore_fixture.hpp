@@ -14,7 +14,7 @@
 #include "../scratch_dir.hpp"
 #include "app/cli_errors.hpp"
 #include "app/explore/explorer.hpp"
-#include "render/gl_context.hpp"
+#include "render/gl/gl_context.hpp"
 
 namespace vg::app::explore::testing {
 

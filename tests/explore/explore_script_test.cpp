@@ -8,7 +8,7 @@
 
 #include "app/explore/script.hpp"
 #include "app/make_world.hpp"
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 #include "explore_fixture.hpp"
 
 namespace vg::app::explore::testing {

@@ -3,10 +3,13 @@
 // (potential energy a gravity change gives) consistent across every change.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
+#include "app/explore/engine_thread.hpp"
 #include "app/explore/simulation.hpp"
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 
 namespace vg::app::explore {
 namespace {
@@ -50,6 +53,46 @@ TEST(ExploreSimulation, ChangesMidRunKeepTheWorldValidAndTheEnergyAccountConsist
     EXPECT_EQ(f.definition.gravity, 0.0);
     EXPECT_EQ(f.definition.alpha_t[0], 0.2);
     EXPECT_EQ(sim.world().counters().validations, 8u);  // one full validation per change
+}
+
+}  // namespace
+}  // namespace vg::app::explore
+
+namespace vg::app::explore {
+namespace {
+
+// Waits (up to 20 s) for a published frame that satisfies `ok`.
+template <class Ok>
+std::optional<EngineFrame> wait_for(Engine& engine, Ok ok) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < until) {
+        engine.rethrow_failure();
+        if (auto f = engine.take(); f && ok(*f)) return f;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return std::nullopt;
+}
+
+TEST(ExploreEngineThread, RunsOnItsOwnAppliesQueuedChangesAtABoundaryAndStopsWhenPaused) {
+    const RunFile run = parse_run_file(kGas, "gas.toml", {});
+    Engine engine(run, EngineMode::Threaded);
+    engine.set_playing(true);
+    const auto moving = wait_for(engine, [](const EngineFrame& f) { return f.live.snapshot.time > 5.0; });
+    ASSERT_TRUE(moving.has_value()) << "the engine thread did not advance";
+    const RunFile next = parse_run_file(kGas, "gas.toml", {"restitution.alpha=0.7"});
+    engine.post(cmd::ApplyLive{live_parameters(resolve(next.world)), next, "restitution.alpha = 0.7"});
+    const auto changed = wait_for(engine, [](const EngineFrame& f) { return !f.log.empty(); });
+    ASSERT_TRUE(changed.has_value());
+    EXPECT_GE(changed->log[0].time, moving->live.snapshot.time);  // applied after it was asked for
+    EXPECT_EQ(changed->definition.alpha[0], 0.7);
+    EXPECT_LT(std::abs(changed->energy_residual), 1e-9);
+    engine.set_playing(false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the chunk under way ends
+    const auto a = wait_for(engine, [](const EngineFrame&) { return true; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const auto b = wait_for(engine, [](const EngineFrame&) { return true; });
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->live.snapshot.time, b->live.snapshot.time);  // paused: frames still come, time waits
 }
 
 }  // namespace

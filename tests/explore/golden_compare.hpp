@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <string>
 
-#include "render/image.hpp"
-#include "render/png_io.hpp"
+#include "render/output/image.hpp"
+#include "render/output/png_io.hpp"
 
 namespace vg::app::explore::testing {
 
