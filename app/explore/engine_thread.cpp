@@ -59,6 +59,12 @@ void Engine::drain(bool rethrow) {
 }
 
 void Engine::publish() {
+    if (mode_ == EngineMode::Threaded) {
+        // The UI has not taken the last frame yet: filling another (snapshot, profiles, tables)
+        // would only take time from the engine and the UI. The UI gets the newer state next time.
+        std::lock_guard lock(frame_mutex_);
+        if (latest_) return;
+    }
     sim_.fill(back_);
     std::lock_guard lock(frame_mutex_);
     if (!latest_) latest_.emplace();

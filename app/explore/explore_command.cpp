@@ -1,6 +1,8 @@
 // `vibrogas explore`: the interactive explorer. Today's front-ends: script mode (--script) and the
 // UI benchmark (--benchmark); window and browser front-ends only have to queue input and show
 // Explorer::image().
+#include <time.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -72,8 +74,16 @@ std::pair<int, int> parse_frame_size(const std::string& text) {
     }
 }
 
-// The UI frame time while the engine runs flat out in its own thread, and how many new engine
-// frames (frames of motion) reach the screen per second.
+// CPU time of the calling thread, in ms (on a loaded machine the wall time says more about the
+// neighbours than about the explorer).
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+// The UI frame time with the engine paused (drawing alone), then while it runs flat out in its
+// own thread, and how many new engine frames (frames of motion) reach the screen per second.
 int run_benchmark(const ExploreOptions& o) {
     explore::ExplorerOptions eo;
     eo.run_path = o.run_file;
@@ -83,28 +93,37 @@ int run_benchmark(const ExploreOptions& o) {
     eo.backend = o.backend;
     explore::Explorer explorer(eo);
     explorer.apply(explore::act::Speed{0.0});
-    explorer.apply(explore::act::Play{});
     using clock = std::chrono::steady_clock;
-    const auto start = clock::now();
-    int frames = 0, motion = 0;
-    double worst = 0.0, sum = 0.0;
-    double last_time = -1.0;
-    while (std::chrono::duration<double>(clock::now() - start).count() < o.benchmark) {
-        const auto t0 = clock::now();
-        explorer.draw_frame();
-        const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
-        sum += ms;
-        worst = std::max(worst, ms);
-        ++frames;
-        const double t = explorer.state().frame.live.snapshot.time;
-        if (t != last_time) ++motion;
-        last_time = t;
-    }
-    const double wall = std::chrono::duration<double>(clock::now() - start).count();
+    auto measure = [&](const char* what, double seconds) {
+        const auto start = clock::now();
+        int frames = 0, motion = 0;
+        double worst = 0.0, sum = 0.0;
+        const double cpu0 = thread_cpu_ms();
+        double last_time = explorer.state().frame.live.snapshot.time;
+        const double t0 = last_time;
+        while (std::chrono::duration<double>(clock::now() - start).count() < seconds) {
+            const auto f0 = clock::now();
+            explorer.draw_frame();
+            const double ms = std::chrono::duration<double, std::milli>(clock::now() - f0).count();
+            sum += ms;
+            worst = std::max(worst, ms);
+            ++frames;
+            const double t = explorer.state().frame.live.snapshot.time;
+            if (t != last_time) ++motion;
+            last_time = t;
+        }
+        const double wall = std::chrono::duration<double>(clock::now() - start).count();
+        std::cout << "  " << what << ": " << frames << " UI frames in " << wall << " s, mean " << sum / frames
+                  << " ms (UI thread CPU " << (thread_cpu_ms() - cpu0) / frames << " ms), worst " << worst
+                  << " ms; " << motion / wall << " frames of motion per second; simulated " << last_time - t0
+                  << "\n";
+    };
     std::cout << "vibrogas explore --benchmark: " << explorer.state().frame.live.snapshot.size() << " disks, "
-              << o.size << ": " << frames << " UI frames in " << wall << " s, mean " << sum / frames
-              << " ms, worst " << worst << " ms; " << motion / wall
-              << " frames of motion per second; t = " << explorer.state().frame.live.snapshot.time << "\n";
+              << o.size << "\n";
+    explorer.apply(explore::act::Pause{});
+    measure("engine paused", 0.5 * o.benchmark);
+    explorer.apply(explore::act::Play{});
+    measure("engine flat out", 0.5 * o.benchmark);
     return kExitOk;
 }
 
