@@ -15,7 +15,7 @@ add_custom_target(vibrogas_version
 # Everything but main() is a library so tests can drive the commands.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
-  explore/explore_command.cpp
+  explore/command.cpp
   interruptible_advance.cpp
   make_world.cpp
   number_format.cpp

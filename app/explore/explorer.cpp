@@ -12,6 +12,7 @@
 #include "app/explore/parameter_keys.hpp"
 #include "app/explore/runfile_writer.hpp"
 #include "app/explore/ui_panel.hpp"
+#include "app/number_format.hpp"
 #include "app/output_files.hpp"
 #include "render/gl/embedded_files.hpp"
 #include "render/output/movie_sink.hpp"
@@ -285,9 +286,9 @@ void Explorer::apply(const Action& action) {
             } else if constexpr (std::is_same_v<T, act::Click>) {
                 const render::BoxLayout& b = renderer_->box_layout();
                 if (!(a.x >= 0 && a.x <= b.lx && a.y >= b.y_min && a.y <= b.y_max))
-                    fail("click " + std::to_string(a.x) + " " + std::to_string(a.y) +
-                         " is outside the box (x 0.." + std::to_string(b.lx) + ", y " +
-                         std::to_string(b.y_min) + ".." + std::to_string(b.y_max) + ")");
+                    fail("click " + shortest(a.x) + " " + shortest(a.y) + " is outside the box (x 0.." +
+                         significant(b.lx, 6) + ", y " + significant(b.y_min, 6) + ".." +
+                         significant(b.y_max, 6) + ")");
                 queue_click(static_cast<float>(b.pixel_x(a.x)), static_cast<float>(b.pixel_row(a.y)));
                 settle();
             } else if constexpr (std::is_same_v<T, act::ClickPixel>) {

@@ -6,19 +6,19 @@
 #include <map>
 
 #include "app/explore/explorer.hpp"
+#include "app/number_format.hpp"
+#include "app/run_file/parts.hpp"
 #include "app/run_file/run_file.hpp"
 
 namespace vg::app::explore {
 namespace {
 
 std::string num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    return shortest(v);
 }
 
 std::optional<std::string> wall_value(const WallDef& w, const std::string& field) {
-    if (field == "kind") return std::string(to_string(w.kind));
+    if (field == "kind") return std::string(reading::to_string(w.kind));
     if (field == "velocity") return num(w.velocity);
     if (field == "temperature") return num(w.temperature);
     if (field == "amplitude") return num(w.amplitude);

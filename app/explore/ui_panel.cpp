@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "app/number_format.hpp"
+#include "app/run_file/parts.hpp"
 #include "app/run_file/run_file.hpp"
 
 namespace vg::app::explore {
@@ -17,9 +19,7 @@ constexpr int kKeyEscape = 256, kKeyEnter = 257, kKeyTab = 258, kKeyBackspace = 
               kKeyRight = 261, kKeyUp = 262, kKeyDown = 263;
 
 std::string number_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return buf;
+    return significant(v, 4);
 }
 
 const char* const kWallChoices[] = {"elastic", "sawtooth", "thermal"};
@@ -50,7 +50,7 @@ void wall_controls(const char* side, const WallDef& w, std::vector<Action>& out)
     const int choice = wall_choice(w.kind);
     ImGui::PushID(side);
     if (choice < 0) {
-        ImGui::Text("%s wall: %s (restart to change)", side, to_string(w.kind));
+        ImGui::Text("%s wall: %s (restart to change)", side, reading::to_string(w.kind));
     } else {
         int c = choice;
         if (ImGui::Combo((std::string(side) + " wall").c_str(), &c, kWallChoices, 3) && c != choice)
