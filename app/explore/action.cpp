@@ -121,6 +121,12 @@ std::optional<Action> parse_action(const std::string& raw) {
         need(w, 2, "on or off");
         return act::Arrows{on_off(w[1], "arrows")};
     }
+    if (verb == "trail") {
+        need(w, 2, "a number of past frames 0..64 (0 = no trails)");
+        const int k = integer(w[1], "the trail length");
+        if (k < 0 || k > 64) fail("the trail length must be 0..64 frames, got " + w[1]);
+        return act::Trail{k};
+    }
     if (verb == "plot") {
         need(w, 3, "a plot name and on|off, e.g. plot T off");
         return act::Plot{w[1], on_off(w[2], "plot " + w[1])};
@@ -211,6 +217,7 @@ std::string to_line(const Action& a) {
             }
             if constexpr (std::is_same_v<T, act::Color>) o << "color " << x.mode;
             if constexpr (std::is_same_v<T, act::Arrows>) o << "arrows " << (x.on ? "on" : "off");
+            if constexpr (std::is_same_v<T, act::Trail>) o << "trail " << x.frames;
             if constexpr (std::is_same_v<T, act::Plot>)
                 o << "plot " << x.name << ' ' << (x.on ? "on" : "off");
             if constexpr (std::is_same_v<T, act::ResetAverages>) o << "reset-averages";

@@ -5,8 +5,8 @@
 //
 // Script syntax, one action per line (`#` starts a comment):
 //   size WxH | set KEY VALUE | restart | run T | pause | play | step [collision|event|T]
-//   speed X|max | color MODE | arrows on|off | plot NAME on|off | reset-averages | panel open|closed
-//   click X Y | click-pixel X Y | key NAME | select I | screenshot NAME | record start FILE
+//   speed X|max | color MODE | arrows on|off | trail K | plot NAME on|off | reset-averages | panel
+//   open|closed click X Y | click-pixel X Y | key NAME | select I | screenshot NAME | record start FILE
 //   record stop | save-runfile FILE | compare KEY VALUE | expect KEY OP VALUE
 
 #include <cstdint>
@@ -42,6 +42,9 @@ struct Color {
 };
 struct Arrows {
     bool on = false;
+};
+struct Trail {  // trails over this many past frames, 0..64 (0 = none)
+    int frames = 0;
 };
 struct Plot {
     std::string name;
@@ -85,8 +88,8 @@ struct Expect {
 }  // namespace act
 
 using Action = std::variant<act::Size, act::Set, act::Restart, act::Run, act::Pause, act::Play, act::Step,
-                            act::Speed, act::Color, act::Arrows, act::Plot, act::ResetAverages, act::Panel,
-                            act::Click, act::ClickPixel, act::Key, act::Select, act::Screenshot,
+                            act::Speed, act::Color, act::Arrows, act::Trail, act::Plot, act::ResetAverages,
+                            act::Panel, act::Click, act::ClickPixel, act::Key, act::Select, act::Screenshot,
                             act::RecordStart, act::RecordStop, act::SaveRunfile, act::Compare, act::Expect>;
 
 // A line that is not an action: what is wrong, in one line.
@@ -102,7 +105,8 @@ std::string to_line(const Action& a);
 
 // The verbs, for --help and error messages.
 inline constexpr const char* kVerbs =
-    "size, set, restart, run, pause, play, step, speed, color, arrows, plot, reset-averages, panel, click, "
+    "size, set, restart, run, pause, play, step, speed, color, arrows, trail, plot, reset-averages, panel, "
+    "click, "
     "click-pixel, key, select, screenshot, record, save-runfile, compare, expect";
 
 }  // namespace vg::app::explore

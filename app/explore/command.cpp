@@ -48,6 +48,7 @@ Script verbs (one a line, # comments):
   size WxH | set KEY VALUE (run-file keys, e.g. set restitution.alpha 0.7) | restart
   run T (let T of simulated time pass while playing, drawing a UI frame every --frame-dt)
   pause | play | step [collision|event|T] | speed X|max | color MODE | arrows on|off
+  trail K (0..64 past frames)
   plot eta|T|A|gamma|Pyy|cx|mu on|off | reset-averages | panel open|closed
   click X Y (box coordinates, sigma) | click-pixel X Y | key NAME | select I|none
   screenshot NAME (OUT/NAME.png) | record start FILE | record stop (FILE.json: the changes)

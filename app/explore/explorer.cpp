@@ -79,6 +79,7 @@ void Explorer::draw_frame() {
     render::RendererOptions o = renderer_->options();
     o.colour = state_.color;
     o.arrows = state_.arrows;
+    o.trail = state_.trail;
     o.panel_width = state_.panel_open ? panel_width(state_.width) : 0;
     renderer_->set_options(o);
 
@@ -267,6 +268,8 @@ void Explorer::apply(const Action& action) {
                 state_.color = *mode;
             } else if constexpr (std::is_same_v<T, act::Arrows>) {
                 state_.arrows = a.on;
+            } else if constexpr (std::is_same_v<T, act::Trail>) {
+                state_.trail = a.frames;
             } else if constexpr (std::is_same_v<T, act::Plot>) {
                 bool known = false;
                 for (const char* n : kPlotNames) known = known || a.name == n;

@@ -28,6 +28,7 @@ struct ExplorerState {
     double speed = 0.0;  // simulated time per wall second; 0 = as fast as it goes
     render::ColourMode color = render::ColourMode::Species;
     bool arrows = false;
+    int trail = 0;                    // past frames joined into trails
     std::set<std::string> plots_off;  // names from kPlotNames
     bool panel_open = true;
     std::optional<std::uint32_t> selected;

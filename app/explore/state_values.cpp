@@ -42,6 +42,7 @@ std::optional<std::string> Explorer::value(const std::string& key) const {
         {"speed", [&] { return s.speed > 0 ? num(s.speed) : std::string("max"); }},
         {"color", [&] { return std::string(render::colour_mode_name(s.color)); }},
         {"arrows", [&] { return std::string(s.arrows ? "on" : "off"); }},
+        {"trail", [&] { return num(s.trail); }},
         {"panel", [&] { return std::string(s.panel_open ? "open" : "closed"); }},
         {"size", [&] { return std::to_string(s.width) + "x" + std::to_string(s.height); }},
         {"T", [&] { return num(f.temperature); }},

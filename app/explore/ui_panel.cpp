@@ -111,6 +111,10 @@ void view_section(const ExplorerState& s, std::vector<Action>& out) {
         out.push_back(act::Color{modes[mode]});
     bool arrows = s.arrows;
     if (ImGui::Checkbox("arrows", &arrows)) out.push_back(act::Arrows{arrows});
+    ImGui::SameLine();
+    int trail = s.trail;
+    ImGui::SetNextItemWidth(80);
+    if (ImGui::SliderInt("trail", &trail, 0, 64) && trail != s.trail) out.push_back(act::Trail{trail});
     ImGui::TextUnformatted("plots:");
     int k = 0;
     for (const char* name : kPlotNames) {

@@ -21,6 +21,7 @@ TEST(ExploreAction, EachVerbReadsBackIntoTheLineItCameFrom) {
                              "speed max",
                              "color temperature",
                              "arrows on",
+                             "trail 8",
                              "plot T off",
                              "reset-averages",
                              "panel closed",
