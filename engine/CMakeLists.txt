@@ -17,6 +17,7 @@ add_library(vibrogas_engine STATIC
   internal/dynamics.cpp
   internal/validation.cpp
   internal/slot_order.cpp
+  world_live.cpp
 )
 target_include_directories(vibrogas_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_engine PUBLIC Eigen3::Eigen PRIVATE vibrogas_warnings)
