@@ -15,6 +15,11 @@ add_custom_target(vibrogas_version
 # Everything but main() is a library so tests can drive the commands.
 add_library(vibrogas_app STATIC
   cli_errors.cpp
+  compare/compare_command.cpp
+  compare/compare_report.cpp
+  compare/run_comparison.cpp
+  compare/run_folder.cpp
+  compare/statistics.cpp
   interruptible_advance.cpp
   make_world.cpp
   number_format.cpp
@@ -43,7 +48,7 @@ add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
                       PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
-  target_sources(vibrogas_app PRIVATE render/live_observables.cpp)
+  target_sources(vibrogas_app PRIVATE render/live_observables.cpp compare/compare_plots.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
 endif()
 

@@ -53,8 +53,10 @@ add_library(vibrogas_render STATIC
   draw/plot_draw.cpp
   draw/obs_plots.cpp
   draw/renderer.cpp
+  draw/figure.cpp
   # output/: frames in memory and their sinks
   output/image.cpp
+  output/image_diff.cpp
   output/png_io.cpp
   output/frame_worker.cpp
   output/png_sink.cpp

@@ -65,9 +65,10 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
     if (cx != nullptr && !cx->x.empty()) {
         PlotData d{"P(c_x), bulk", linear(cx->x_name.empty() ? "c_x" : cx->x_name), log_from(1e-4), {}};
         for (const obs::Column& c : cx->columns) {
-            if (c.name == "P_all") d.series.push_back({"measured", cx->x, c.value, 0, false, true, false});
+            if (c.name == "P_all")
+                d.series.push_back({"measured", cx->x, c.value, 0, false, true, false, {}});
             if (c.name == "gaussian")
-                d.series.push_back({"Gaussian", cx->x, c.value, 0x555555, true, false, true});
+                d.series.push_back({"Gaussian", cx->x, c.value, 0x555555, true, false, true, {}});
         }
         if (!d.series.empty()) panels.others.push_back(std::move(d));
     }
@@ -77,7 +78,7 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
                    log_from(1e-3),
                    {}};
         for (const obs::Column& c : alpha1d->columns) {
-            if (c.name == "mu") d.series.push_back({"", alpha1d->x, c.value, 0, true, false, false});
+            if (c.name == "mu") d.series.push_back({"", alpha1d->x, c.value, 0, true, false, false, {}});
         }
         if (!d.series.empty()) panels.others.push_back(std::move(d));
     }

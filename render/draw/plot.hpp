@@ -25,7 +25,8 @@ struct Series {
     std::uint32_t colour = 0;  // 0xRRGGBB; 0 = next colour of the categorical palette
     bool line = true;
     bool markers = false;
-    bool dashed = false;  // e.g. a reference curve (the Gaussian)
+    bool dashed = false;        // e.g. a reference curve (the Gaussian)
+    std::vector<double> y_err;  // empty, or the same length as y: vertical error bars y +- y_err
 };
 
 struct PlotData {
@@ -55,6 +56,9 @@ std::vector<std::size_t> fitting_ticks(const std::vector<float>& widths, float r
 // `width` (the drawn width of a string); a word wider than the room gets a line of its own.
 std::vector<std::string> wrap_words(const std::string& text, float room,
                                     const std::function<float(const std::string&)>& width);
+
+// The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
+std::uint32_t series_colour(std::size_t k);
 
 // Short tick label: "0", "0.5", "1e-3", "2.5", "1e4".
 std::string tick_label(double value);

@@ -26,10 +26,17 @@ std::pair<double, double> data_range(const PlotData& p, bool want_x, const Axis&
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Series& s : p.series) {
         const auto& v = want_x ? s.x : s.y;
-        for (double a : v) {
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const double a = v[i];
             if (!usable(a, axis.scale)) continue;
             lo = std::min(lo, a);
             hi = std::max(hi, a);
+            // Error bars are inside the range (their upper ends; lower ends that a log axis allows).
+            const double e = !want_x && i < s.y_err.size() && std::isfinite(s.y_err[i]) ? s.y_err[i] : 0.0;
+            if (e > 0) {
+                hi = std::max(hi, a + e);
+                if (usable(a - e, axis.scale)) lo = std::min(lo, a - e);
+            }
         }
     }
     if (!(lo <= hi)) {
@@ -167,6 +174,14 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
             }
             const ImVec2 p(mx(s.x[i]), my(s.y[i]));
             run.push_back(p);
+            if (i < s.y_err.size() && std::isfinite(s.y_err[i]) && s.y_err[i] > 0) {
+                // The bar is clipped to the data area; on a log axis its lower end may leave it.
+                const double lo = s.y[i] - s.y_err[i], hi = s.y[i] + s.y_err[i];
+                const float top = my(hi), bottom = usable(lo, my.scale) ? my(lo) : r.y1 + 1;
+                list.AddLine(ImVec2(p.x, top), ImVec2(p.x, bottom), col, 1.0f);
+                list.AddLine(ImVec2(p.x - 2, top), ImVec2(p.x + 3, top), col, 1.0f);
+                list.AddLine(ImVec2(p.x - 2, bottom), ImVec2(p.x + 3, bottom), col, 1.0f);
+            }
             if (s.markers) list.AddCircleFilled(p, 2.5f, col, 8);
         }
         flush();

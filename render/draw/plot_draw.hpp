@@ -39,7 +39,4 @@ void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& 
 void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
                float align_y);
 
-// The colour of series k when Series::colour is 0 (categorical palette), as 0xRRGGBB.
-std::uint32_t series_colour(std::size_t k);
-
 }  // namespace vg::render

@@ -8,3 +8,9 @@ vibrogas_add_test(app_run_command_tests
   SOURCES run_command_test.cpp
   LIBS vibrogas_app
   LABELS physics)
+
+# `vibrogas compare` on run folders: 42 tiny runs (N = 100) and their comparisons.
+vibrogas_add_test(app_compare_tests
+  SOURCES compare_test.cpp
+  LIBS vibrogas_app
+  LABELS physics)

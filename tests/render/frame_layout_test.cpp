@@ -49,7 +49,7 @@ RendererOptions sized(int width, int height) {
 PlotPanels one_profile(std::vector<double> x, std::vector<double> y, bool line = true,
                        std::uint32_t colour = 0) {
     PlotPanels p;
-    Series s{"", std::move(x), std::move(y), colour, line, false, false};
+    Series s{"", std::move(x), std::move(y), colour, line, false, false, {}};
     p.profiles.push_back({"", {"x", AxisScale::Linear, 0.0, 1.0}, {"y", AxisScale::Linear, {}, {}}, {s}});
     return p;
 }

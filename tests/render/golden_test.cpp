@@ -16,13 +16,14 @@
 
 #include "context_test.hpp"
 #include "render/draw/renderer.hpp"
+#include "render/output/image_diff.hpp"
 #include "render/output/png_io.hpp"
 
 namespace vg::render {
 namespace {
 
-constexpr int kChannelTolerance = 2;
-constexpr double kBadPixelFraction = 0.001;
+// The definition `vibrogas compare A.png B.png` uses too (render/output/image_diff.hpp), at its defaults.
+constexpr ImageTolerance kTolerance{2, 0.001};
 
 bool regenerating() {
     const char* v = std::getenv("VIBROGAS_UPDATE_GOLDENS");
@@ -54,34 +55,15 @@ class Golden : public testing::ContextTest {
         ASSERT_EQ(expected.width, image.width);
         ASSERT_EQ(expected.height, image.height);
 
-        Image diff;
-        diff.resize(image.width, image.height);
-        std::size_t bad = 0;
-        int worst = 0;
-        for (int y = 0; y < image.height; ++y) {
-            for (int x = 0; x < image.width; ++x) {
-                int d = 0;
-                for (int c = 0; c < 4; ++c)
-                    d = std::max(d, std::abs(int{image.at(x, y)[c]} - int{expected.at(x, y)[c]}));
-                worst = std::max(worst, d);
-                std::uint8_t* out = diff.at(x, y);
-                const bool over = d > kChannelTolerance;
-                bad += over ? 1 : 0;
-                const auto grey = static_cast<std::uint8_t>(255 - std::min(255, d * 8));
-                out[0] = over ? 255 : grey;
-                out[1] = over ? 0 : grey;
-                out[2] = over ? 0 : grey;
-                out[3] = 255;
-            }
-        }
-        const double fraction = static_cast<double>(bad) / (static_cast<double>(image.width) * image.height);
-        if (fraction > kBadPixelFraction) {
+        const ImageDiff d = compare_images(image, expected, kTolerance);
+        if (!d.matches) {
             const std::string out = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/" + name;
             write_png(out + ".actual.png", image);
-            write_png(out + ".diff.png", diff);
-            ADD_FAILURE() << name << ": " << bad << " pixels (" << 100 * fraction << "%) differ by more than "
-                          << kChannelTolerance << " (worst " << worst << "); see " << out
-                          << ".actual.png and " << out << ".diff.png. Renderer: " << gl_version_string();
+            write_png(out + ".diff.png", d.heatmap);
+            ADD_FAILURE() << name << ": " << d.differing << " pixels (" << 100 * d.fraction
+                          << "%) differ by more than " << kTolerance.channel_tolerance << " (worst "
+                          << d.worst << "); see " << out << ".actual.png and " << out
+                          << ".diff.png. Renderer: " << gl_version_string();
         }
     }
 

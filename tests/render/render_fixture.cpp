@@ -91,10 +91,10 @@ Snapshot dense_state(std::size_t n, double eta) {
 
 PlotPanels fixed_panels(double ly) {
     PlotPanels p;
-    Series eta{"eta/eta0", {}, {}, 0, true, true, false};
-    Series t{"T", {}, {}, 0, true, false, false}, tx{"Tx", {}, {}, 0, true, false, false},
-        ty{"Ty", {}, {}, 0, true, false, false};
-    Series a{"A", {}, {}, 0, true, true, false};
+    Series eta{"eta/eta0", {}, {}, 0, true, true, false, {}};
+    Series t{"T", {}, {}, 0, true, false, false, {}}, tx{"Tx", {}, {}, 0, true, false, false, {}},
+        ty{"Ty", {}, {}, 0, true, false, false, {}};
+    Series a{"A", {}, {}, 0, true, true, false, {}};
     for (int k = 0; k < 24; ++k) {
         const double y = (k + 0.5) * ly / 24.0;
         eta.x.push_back(0.4 + 1.8 * std::exp(-std::pow((y - 0.35 * ly) / (0.25 * ly), 2)));
@@ -112,8 +112,8 @@ PlotPanels fixed_panels(double ly) {
         {"", {"T, Tx, Ty", AxisScale::Linear, 0.0, {}}, {"y", AxisScale::Linear, {}, {}}, {t, tx, ty}});
     p.profiles.push_back({"", {"A", AxisScale::Linear, {}, {}}, {"y", AxisScale::Linear, {}, {}}, {a}});
 
-    Series pdf{"P(c_x)", {}, {}, 0, false, true, false};
-    Series gauss{"Gaussian", {}, {}, 0x555555, true, false, true};
+    Series pdf{"P(c_x)", {}, {}, 0, false, true, false, {}};
+    Series gauss{"Gaussian", {}, {}, 0x555555, true, false, true, {}};
     for (int k = -20; k <= 20; ++k) {
         const double c = 0.2 * k;
         gauss.x.push_back(c);
@@ -123,7 +123,7 @@ PlotPanels fixed_panels(double ly) {
     }
     p.others.push_back(
         {"velocity pdf", {"c_x", AxisScale::Linear, {}, {}}, {"P", AxisScale::Log, 1e-4, 1.0}, {pdf, gauss}});
-    Series mu{"mu(alpha_1d)", {}, {}, 0, true, true, false};
+    Series mu{"mu(alpha_1d)", {}, {}, 0, true, true, false, {}};
     for (int k = 0; k <= 10; ++k) {
         mu.x.push_back(0.1 * k);
         mu.y.push_back(0.3 + 0.5 * 0.1 * k * 0.1 * k);
