@@ -16,6 +16,11 @@ add_custom_target(vibrogas_version
 add_library(vibrogas_app STATIC
   cli_errors.cpp
   explore/command.cpp
+  compare/compare_command.cpp
+  compare/compare_report.cpp
+  compare/run_comparison.cpp
+  compare/run_folder.cpp
+  compare/statistics.cpp
   interruptible_advance.cpp
   make_world.cpp
   number_format.cpp
@@ -78,7 +83,8 @@ if(VIBROGAS_BUILD_RENDER)
   target_sources(vibrogas_app PRIVATE render/live_observables.cpp
     explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explorer.cpp
     explore/parameter_keys.cpp explore/plot_selection.cpp explore/runfile_writer.cpp explore/script.cpp
-    explore/simulation.cpp explore/state_values.cpp explore/ui_panel.cpp)
+    explore/simulation.cpp explore/state_values.cpp explore/ui_panel.cpp
+    compare/compare_plots.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
   # The explorer's panel is Dear ImGui code (app/explore/ui_panel.cpp, explorer.cpp).
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

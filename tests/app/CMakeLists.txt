@@ -32,3 +32,8 @@ set_tests_properties(mpi_sweep_equals_threaded_sweep PROPERTIES SKIP_RETURN_CODE
 add_test(NAME installed_binary_runs_a_preset_from_an_empty_folder
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
 set_tests_properties(installed_binary_runs_a_preset_from_an_empty_folder PROPERTIES LABELS physics)
+# `vibrogas compare` on run folders: 42 tiny runs (N = 100) and their comparisons.
+vibrogas_add_test(app_compare_tests
+  SOURCES compare_test.cpp
+  LIBS vibrogas_app
+  LABELS physics)
