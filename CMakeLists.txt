@@ -14,6 +14,7 @@ option(VIBROGAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(VIBROGAS_TSAN "Build with ThreadSanitizer (the threaded tests, label threads; not with VIBROGAS_SANITIZE)" OFF)
 option(VIBROGAS_BUILD_RENDER "Build the offscreen renderer (OSMesa, libpng, FFmpeg, Dear ImGui)" ON)
 option(VIBROGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VIBROGAS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
 
@@ -29,4 +30,7 @@ endif()
 add_subdirectory(app)
 if(VIBROGAS_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(VIBROGAS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 # The revision is read at every build, not at configure time (cmake/GitRevision.cmake).
@@ -37,13 +38,19 @@ add_library(vibrogas_app STATIC
   render/command.cpp
   render/staged_folder.cpp
   bench/command.cpp
+  trajectory/export_command.cpp
+  trajectory/h5.cpp
+  trajectory/trajectory_reader.cpp
+  trajectory/trajectory_recorder.cpp
+  trajectory/trajectory_writer.cpp
+  trajectory/xyz_export.cpp
 )
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
+                      PkgConfig::TOMLPP HDF5::HDF5 PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
-  target_sources(vibrogas_app PRIVATE render/live_observables.cpp)
+  target_sources(vibrogas_app PRIVATE render/live_observables.cpp trajectory/trajectory_plots.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
 endif()
 

@@ -7,6 +7,7 @@
 namespace vg::app {
 
 void add_bench_command(CLI::App& cli, int& exit_code);
+void add_export_command(CLI::App& cli, int& exit_code);
 void add_render_command(CLI::App& cli, int& exit_code);
 void add_run_command(CLI::App& cli, int& exit_code);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
 
     int exit_code = vg::app::kExitOk;
     vg::app::add_bench_command(cli, exit_code);
+    vg::app::add_export_command(cli, exit_code);
     vg::app::add_render_command(cli, exit_code);
     vg::app::add_run_command(cli, exit_code);
 

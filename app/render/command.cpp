@@ -28,9 +28,12 @@
 #include "app/render/staged_folder.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
+#include "app/trajectory/trajectory_reader.hpp"
+#include "app/trajectory/trajectory_recorder.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/render/live_observables.hpp"
+#include "app/trajectory/trajectory_plots.hpp"
 #include "engine/world.hpp"
 #include "render/draw/colour_modes.hpp"
 #include "render/draw/obs_plots.hpp"
@@ -65,6 +68,8 @@ struct RenderOptions {
     bool drop_frames = false;
     int queue = 4;
     std::string backend = "osmesa";
+    std::optional<double> trajectory_every;  // also write DIR/trajectory.h5
+    bool frame_dt_given = false, duration_given = false;
 };
 
 #ifdef VIBROGAS_HAS_RENDER
@@ -102,6 +107,9 @@ std::string key_parameters(const WorldDef& d) {
 // timing, the output folder and the movie.
 struct RenderPlan {
     RunFile run;
+    // `vibrogas render TRAJ.h5`: the stored frames from first_frame on, instead of a simulation.
+    std::shared_ptr<TrajectoryReader> trajectory;
+    std::uint64_t first_frame = 0;
     render::ColourMode colour = render::ColourMode::Species;
     int width = 0, height = 0;
     std::uint64_t frame_count = 0;
@@ -133,8 +141,11 @@ std::uint64_t checked_frame_count(const RenderOptions& o) {
     return frame_count;
 }
 
-fs::path checked_out_dir(const RenderOptions& o, const RunFile& run) {
-    const fs::path out_dir = o.out.empty() ? fs::path(run.output.dir) : fs::path(o.out);
+fs::path checked_out_dir(const RenderOptions& o, const RunFile& run, bool from_trajectory) {
+    // A trajectory's pictures go beside it, in DIR/render/, never over the ones its own render made.
+    const fs::path out_dir = !o.out.empty()    ? fs::path(o.out)
+                             : from_trajectory ? fs::absolute(o.run_file).parent_path() / "render"
+                                               : fs::path(run.output.dir);
     require_writable_dir(out_dir, "output");
     if (fs::is_directory(out_dir / "final.png")) {
         throw UsageError((out_dir / "final.png").string() +
@@ -171,7 +182,27 @@ std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int wi
 
 RenderPlan plan_render(const RenderOptions& o) {
     RenderPlan plan;
-    plan.run = load_run_file(o.run_file, o.set);
+    if (is_trajectory_path(o.run_file)) {
+        if (!o.set.empty())
+            throw UsageError("--set changes a run file; a trajectory is rendered as recorded");
+        if (o.frame_dt_given)
+            throw UsageError("--frame-dt: a trajectory is rendered frame by frame, as recorded");
+        if (o.trajectory_every) throw UsageError("--trajectory-every records a simulation; give a run file");
+        try {
+            plan.trajectory = std::make_shared<TrajectoryReader>(o.run_file);
+        } catch (const h5::TrajectoryError& e) {
+            throw UsageError(e.what());
+        }
+        for (const std::string& w : plan.trajectory->warnings())
+            std::cerr << "vibrogas render: warning: " << w << '\n';
+        plan.first_frame = plan.trajectory->first_at_or_after(o.start);
+        if (plan.first_frame >= plan.trajectory->frames()) {
+            throw UsageError("--start " + fixed(o.start, 6) + " is after the last frame of " + o.run_file +
+                             " (t = " + fixed(plan.trajectory->times().back(), 6) + ")");
+        }
+    } else {
+        plan.run = load_run_file(o.run_file, o.set);
+    }
     const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
         throw UsageError("unknown colour mode '" + o.colour + "' for --color (choose from " +
@@ -180,7 +211,17 @@ RenderPlan plan_render(const RenderOptions& o) {
     plan.colour = *mode;
     std::tie(plan.width, plan.height) = parse_size(o.size);
     plan.frame_count = checked_frame_count(o);
-    plan.out_dir = checked_out_dir(o, plan.run);
+    if (plan.trajectory) {
+        // Every stored frame from --start on, or fps x duration of them when --duration is given.
+        const std::uint64_t available = plan.trajectory->frames() - plan.first_frame;
+        plan.frame_count = o.duration_given ? std::min(plan.frame_count, available) : available;
+    }
+    plan.out_dir = checked_out_dir(o, plan.run, plan.trajectory != nullptr);
+    if (o.trajectory_every) {
+        check_trajectory_request(*o.trajectory_every,
+                                 o.start + static_cast<double>(plan.frame_count - 1) * o.frame_dt,
+                                 plan.out_dir);
+    }
     plan.movie = checked_movie(o, plan.width, plan.height);
     return plan;
 }
@@ -245,14 +286,22 @@ struct Outputs {
 class EngineSide {
   public:
     EngineSide(const RenderOptions& o, const RunFile& run, World& world, const StopSignal& signals,
-               std::uint64_t frame_count)
+               std::uint64_t frame_count, const fs::path& out_dir)
         : o_(o),
           run_(run),
           world_(world),
           signals_(signals),
           frame_count_(frame_count),
           // In pieces of bounded work, so a stop is seen within a second even in a long frame interval.
-          advance_([this] { return signals_.requested(); }, first_piece(world)) {}
+          advance_([this] { return signals_.requested(); }, first_piece(world)) {
+        if (o.trajectory_every) recorder_.emplace(out_dir, *o.trajectory_every, run, world);
+    }
+
+    // Once the stream has ended (no engine thread): the trajectory's frames are complete.
+    TrajectoryRecorder* finish_trajectory() {
+        if (recorder_) recorder_->finish();
+        return recorder_ ? &*recorder_ : nullptr;
+    }
 
     bool produce(std::uint64_t k, LiveFrame& out) {
         if (k >= frame_count_ || signals_.requested()) return false;
@@ -271,7 +320,7 @@ class EngineSide {
   private:
     // To --start; the live observables start there.
     bool first_frame(double t_frame, LiveFrame& out) {
-        if (!advance_.to(world_, t_frame)) return false;
+        if (!advance_recording(recorder_, advance_, world_, t_frame)) return false;
         world_.fill_snapshot(out.snapshot);
         if (!o_.no_plots) {
             live_ = std::make_unique<LiveObservables>(run_, world_, out.snapshot);
@@ -285,8 +334,8 @@ class EngineSide {
     // From the frame before, sampling kSamplesPerFrame times on the way.
     bool next_frame(double t_frame, LiveFrame& out) {
         for (int j = 1; j <= kSamplesPerFrame; ++j) {
-            if (!advance_.to(world_, t_frame - o_.frame_dt + o_.frame_dt * j / kSamplesPerFrame))
-                return false;
+            const double t = t_frame - o_.frame_dt + o_.frame_dt * j / kSamplesPerFrame;
+            if (!advance_recording(recorder_, advance_, world_, t)) return false;
             world_.fill_snapshot(out.snapshot);
             if (live_) live_->sample(out.snapshot);
         }
@@ -299,7 +348,32 @@ class EngineSide {
     const StopSignal& signals_;
     std::uint64_t frame_count_;
     InterruptibleAdvance advance_;
+    std::optional<TrajectoryRecorder> recorder_;  // --trajectory-every
     std::unique_ptr<LiveObservables> live_;
+};
+
+// `vibrogas render TRAJ.h5`: hands over the stored frames, with the plots snapshots allow.
+class StoredSide {
+  public:
+    StoredSide(const RenderOptions& o, const RenderPlan& plan, const StopSignal& signals)
+        : plots_(!o.no_plots), plan_(plan), signals_(signals) {}
+
+    bool produce(std::uint64_t k, LiveFrame& out) {
+        if (k >= plan_.frame_count || signals_.requested()) return false;
+        plan_.trajectory->read_frame(plan_.first_frame + k, out.snapshot);
+        if (plots_) {
+            if (!plots) plots = std::make_unique<TrajectoryPlots>(*plan_.trajectory, out.snapshot);
+            plots->sample(out.snapshot);
+            out.plots = plots->panels(out.snapshot.time);
+        }
+        return true;
+    }
+
+  private:
+    bool plots_;
+    const RenderPlan& plan_;
+    const StopSignal& signals_;
+    std::unique_ptr<TrajectoryPlots> plots;
 };
 
 struct RenderedFrames {
@@ -353,9 +427,10 @@ RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Ren
     return done;
 }
 
-void print_report(const RenderOptions& o, const Outputs& outputs, const RenderedFrames& done,
-                  std::uint64_t dropped, const fs::path& out_dir, const std::string& final_png, double wall) {
-    std::cout << "vibrogas render: " << done.rendered << " frames (t = " << o.start << " .. "
+void print_report(const RenderOptions& o, double first_time, const Outputs& outputs,
+                  const RenderedFrames& done, std::uint64_t dropped, const fs::path& out_dir,
+                  const std::string& final_png, double wall) {
+    std::cout << "vibrogas render: " << done.rendered << " frames (t = " << first_time << " .. "
               << done.last_time << ")";
     if (dropped > 0) std::cout << ", " << dropped << " dropped (full queue) and filled with the frame before";
     std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
@@ -373,18 +448,31 @@ int run_render(const RenderOptions& o) {
     start_renderer(o, plan, gl);
     Outputs outputs(o, plan);
 
-    World world = make_world(plan.run.world);
-    const std::string parameters = key_parameters(world.definition());
     const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
-    EngineSide engine(o, plan.run, world, signals, plan.frame_count);
-    render::FrameStream<LiveFrame> stream(
-        [&engine](std::uint64_t k, LiveFrame& out) { return engine.produce(k, out); },
-        static_cast<std::size_t>(o.queue),
-        o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
+    std::optional<World> world;
+    std::optional<EngineSide> engine;
+    std::optional<StoredSide> stored;
+    std::string parameters;
+    render::FrameStream<LiveFrame>::Producer producer;
+    if (plan.trajectory) {
+        parameters = "from " + fs::path(o.run_file).filename().string() +
+                     (o.no_plots ? "" : ": snapshot plots only (no collisions stored)");
+        stored.emplace(o, plan, signals);
+        producer = [&stored](std::uint64_t k, LiveFrame& out) { return stored->produce(k, out); };
+    } else {
+        world.emplace(make_world(plan.run.world));
+        parameters = key_parameters(world->definition());
+        engine.emplace(o, plan.run, *world, signals, plan.frame_count, plan.out_dir);
+        producer = [&engine](std::uint64_t k, LiveFrame& out) { return engine->produce(k, out); };
+    }
+    render::FrameStream<LiveFrame> stream(std::move(producer), static_cast<std::size_t>(o.queue),
+                                          o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
 
     render::Image image;
     const RenderedFrames done =
         render_frames(stream, *gl.renderer, outputs, plan.frame_count, parameters, image);
+    // The frames recorded are complete, interrupted or not (the stream has ended: no engine thread).
+    const TrajectoryRecorder* recorded = engine ? engine->finish_trajectory() : nullptr;
     if (signals.requested()) {
         std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after "
                   << done.rendered << " of " << plan.frame_count
@@ -395,7 +483,10 @@ int run_render(const RenderOptions& o) {
     const std::string final_png = (plan.out_dir / "final.png").string();
     if (done.rendered > 0) render::write_png(final_png, image, 6);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    print_report(o, outputs, done, stream.dropped(), plan.out_dir, final_png, wall);
+    const double first_time = plan.trajectory ? plan.trajectory->times()[plan.first_frame] : o.start;
+    print_report(o, first_time, outputs, done, stream.dropped(), plan.out_dir, final_png, wall);
+    if (recorded)
+        std::cout << "  " << recorded->path().string() << " (" << recorded->frames() << " frames)\n";
     return kExitOk;
 }
 
@@ -414,7 +505,9 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     CLI::App* sub = cli.add_subcommand(
         "render",
         "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
-    sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
+    sub->add_option("runfile", opts->run_file,
+                    "run file (TOML), or a trajectory (*.h5) to render its stored frames without simulating")
+        ->required();
     sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
     sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
     sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");
@@ -435,8 +528,12 @@ void add_render_command(CLI::App& cli, int& exit_code) {
     sub->add_flag("--drop-frames", opts->drop_frames,
                   "never make the engine wait for the renderer: drop frames when the queue is full");
     sub->add_option("--queue", opts->queue, "snapshots buffered between engine and renderer (default 4)");
+    sub->add_option("--trajectory-every", opts->trajectory_every,
+                    "also write DIR/trajectory.h5 (H5MD): the disks every DT of simulated time from t = 0");
     sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl (Mesa surfaceless)");
     sub->callback([opts, sub, &exit_code] {
+        opts->frame_dt_given = sub->count("--frame-dt") > 0;
+        opts->duration_given = sub->count("--duration") > 0;
         // Given but meaningless: say so rather than fall back silently.
         if (sub->count("--out") > 0 && opts->out.empty())
             throw UsageError("--out is empty: give an output folder");

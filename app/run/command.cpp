@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -22,6 +23,7 @@
 #include "app/run/summary.hpp"
 #include "app/run/times.hpp"
 #include "app/stop_signal.hpp"
+#include "app/trajectory/trajectory_recorder.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"
 #include "engine/observables/steady_state.hpp"
@@ -107,7 +109,10 @@ class RunSteps {
           manifest_(written_start_manifest(started)),
           advance_([this] { return stopped(); }, first_piece(world_)),
           profile_config_(profile_config(run, world_, snap_)),
-          detector_(run.steady.windows, run.steady.tolerance) {}
+          detector_(run.steady.windows, run.steady.tolerance) {
+        if (run.output.trajectory_every > 0)
+            recorder_.emplace(out_dir, run.output.trajectory_every, run, world_);
+    }
 
     RunOutcome execute() {
         equilibrate();
@@ -156,7 +161,7 @@ class RunSteps {
         // The last window ends at the cap: a steady.max_time shorter than a window is the time asked for.
         const double t_end = std::min(t0 + times_.window, std::max(times_.max_time, t0 + dt));
         while (world_.time() < t_end && !stopped()) {
-            if (!advance_.to(world_, std::min(world_.time() + dt, t_end))) break;
+            if (!advance_recording(recorder_, advance_, world_, std::min(world_.time() + dt, t_end))) break;
             world_.fill_snapshot(snap_);
             reference.sample(snap_);
             e_sum += world_.kinetic_energy();
@@ -184,7 +189,8 @@ class RunSteps {
         if (!by_time()) watch.emplace(world_, times_.tau, t_avg0_, c_avg0_.collisions);
         int blocks_done = 0;
         while (!stopped() && more_to_average()) {
-            if (!advance_.to(world_, next_sample_time())) break;  // stopped between two sampling times
+            if (!advance_recording(recorder_, advance_, world_, next_sample_time()))
+                break;  // stopped between samples
             if (watch) watch->check(world_, run_.average.collisions, [this] { progress_.finish(); });
             world_.fill_snapshot(snap_);
             a.profiles.sample(snap_);
@@ -237,6 +243,7 @@ class RunSteps {
         outcome.averaging_start = start_;
         outcome.complete = !signals_.requested();
         const double t_end = world_.time();
+        if (recorder_) recorder_->finish();  // its frames are complete, whether the run is or not
         Averages& a = *averages_;
         const obs::Profiles prof = a.profiles.profiles(t_end);
         // The velocity moments are rescaled by the field in effect when the tables are made: the final
@@ -289,6 +296,7 @@ class RunSteps {
     nlohmann::json manifest_;
     // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second at any N.
     InterruptibleAdvance advance_;
+    std::optional<TrajectoryRecorder> recorder_;  // --trajectory-every: stops at each frame on the way
     const obs::ProfileConfig profile_config_;
     obs::SteadyStateDetector detector_;
     AveragingStart start_ = AveragingStart::MaxTime;
@@ -355,6 +363,8 @@ void print_summary(const RunFile& run, const RunOutcome& r) {
 int run_main(const RunOptions& o) {
     const RunFile run = load_with_flags(o);
     prepare_output_dir(run.output.dir);
+    if (run.output.trajectory_every > 0)
+        check_trajectory_request(run.output.trajectory_every, HUGE_VAL, run.output.dir);
     const RunOutcome r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0);
     print_summary(run, r);
     return r.complete ? kExitOk : 128 + r.signal;
@@ -395,6 +405,8 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
     sub->add_option("--average-time", opts->average_time, "simulated averaging time");
     sub->add_option("--bins", opts->bins, "number of y slices of the profiles");
+    sub->add_option("--trajectory-every", opts->trajectory_every,
+                    "write DIR/trajectory.h5 (H5MD): the disks every DT of simulated time from t = 0");
     sub->callback([opts, &exit_code] { exit_code = run_main(*opts); });
 }
 

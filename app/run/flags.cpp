@@ -25,6 +25,7 @@ RunFile load_with_flags(const RunOptions& o) {
     lo.require_steady_state = true;
     RunFile run = load_run_file(o.run_file, o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;
+    if (o.trajectory_every) run.output.trajectory_every = *o.trajectory_every;
 
     // Where a run-control key was set, for the messages below (the run file has the rest).
     auto origin = [&](const std::string& key) {

@@ -21,6 +21,7 @@ struct RunOptions {
     std::optional<std::size_t> n;
     std::optional<double> eta0, alpha, average_time;
     std::optional<int> bins;
+    std::optional<double> trajectory_every;  // DIR/trajectory.h5, a frame every this simulated time
 };
 
 // The run file with the flags applied (flags first, then --set, so --set has the last word).

@@ -93,6 +93,8 @@ struct OutputDef {
     std::string dir = "out";  // set by the parser to out/<run file stem> when not given
     ProgressMode progress = ProgressMode::Auto;
     double progress_interval = 2.0;  // wall-clock seconds between progress lines
+    // --trajectory-every: simulated time between frames of DIR/trajectory.h5; 0 = no trajectory.
+    double trajectory_every = 0.0;
 };
 
 struct RunFile {

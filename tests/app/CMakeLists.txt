@@ -8,3 +8,8 @@ vibrogas_add_test(app_run_command_tests
   SOURCES run_command_test.cpp
   LIBS vibrogas_app
   LABELS physics)
+
+vibrogas_add_test(app_trajectory_tests
+  SOURCES trajectory_test.cpp
+  LIBS vibrogas_app
+  LABELS unit)

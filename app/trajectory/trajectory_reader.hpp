@@ -1,0 +1,71 @@
+#pragma once
+// Reads an H5MD trajectory written by TrajectoryWriter (layout: h5md_layout.hpp) back into
+// Snapshots: the one reader of `vibrogas render TRAJ`, `vibrogas export` and the tests.
+//
+// Opening checks the layout before reading any frame (groups, datasets, ranks, shapes, types,
+// species indices, a box with positive edges), so a damaged or foreign file is refused in one line
+// (h5::TrajectoryError) instead of being read as garbage. The frames counted are the complete ones:
+// the fewest rows of any dataset, then only rows HDF5 can read with their chunks present, their
+// frame checksums right (frame_checksum.hpp), and strictly increasing times. A file killed
+// mid-run, or cut short after a crash, is read up to its last complete frame, and warnings() says what was
+// left out. Memory: the per-frame scalars (time, step, walls, collisions) are read at open; particle data one
+// frame at a time.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/trajectory/h5.hpp"
+#include "engine/snapshot.hpp"
+
+namespace vg::app {
+
+// True for names `vibrogas render` takes as a trajectory: *.h5 and *.h5.partial.
+bool is_trajectory_path(const std::string& path);
+
+class TrajectoryReader {
+  public:
+    explicit TrajectoryReader(const std::filesystem::path& path);
+
+    std::size_t size() const { return n_; }                     // disks per frame
+    std::uint64_t frames() const { return frames_; }            // complete frames
+    std::uint64_t recorded() const { return recorded_; }        // rows the datasets claim (>= frames)
+    const std::vector<double>& times() const { return time_; }  // of the complete frames
+    double every() const { return every_; }
+    const std::string& run_file_json() const { return run_file_json_; }
+    const std::vector<double>& alpha() const { return alpha_; }
+    const std::string& creator() const { return creator_; }
+    const std::vector<std::string>& warnings() const { return warnings_; }
+
+    // Frame k < frames() into `out` (buffers reused). Throws h5::TrajectoryError if HDF5 cannot read
+    // it after all (a chunk damaged in the middle of the file).
+    void read_frame(std::uint64_t k, Snapshot& out) const;
+    Snapshot frame(std::uint64_t k) const;
+
+    // The first complete frame at time >= t (frames() if none).
+    std::uint64_t first_at_or_after(double t) const;
+
+  private:
+    bool particles_readable(std::uint64_t k) const;
+    // Reads frame k's particle rows into out (sized) and says whether they match its checksum.
+    bool read_particles(std::uint64_t k, Snapshot& out) const;
+
+    std::filesystem::path path_;
+    h5::Handle file_, position_, velocity_, spin_;
+    std::size_t n_ = 0;
+    std::uint64_t frames_ = 0, recorded_ = 0;
+    Snapshot layout_;  // box, walls, species; no particles
+    std::vector<std::uint32_t> species_of_;
+    std::vector<double> time_, walls_;
+    std::vector<std::int64_t> collisions_, steps_;
+    std::vector<std::uint64_t> checksums_;
+    double every_ = 0.0;
+    std::string run_file_json_, creator_;
+    std::vector<double> alpha_;
+    std::vector<std::string> warnings_;
+    mutable std::vector<double> row_;
+    mutable Snapshot probe_;  // frames read to check them
+};
+
+}  // namespace vg::app

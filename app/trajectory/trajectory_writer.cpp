@@ -1,0 +1,229 @@
+#include "app/trajectory/trajectory_writer.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <system_error>
+
+#include "app/run_file/parts.hpp"
+#include "app/run_file/run_file.hpp"
+#include "app/trajectory/frame_checksum.hpp"
+#include "app/trajectory/h5md_layout.hpp"
+#include "app/version.hpp"
+
+namespace vg::app {
+
+namespace fs = std::filesystem;
+using h5::check;
+using h5::check_status;
+using h5::Handle;
+
+namespace {
+
+// Rows of the 1-D series (time, step, walls, collisions) per chunk: one chunk rewritten per frame,
+// a new one every 256 frames.
+constexpr hsize_t kSeriesChunk = 256;
+
+void link_time(hid_t file, const std::string& from_element, const std::string& to_element) {
+    for (const char* name : {"step", "time"}) {
+        const std::string src = from_element + "/" + name, dst = to_element + "/" + name;
+        check_status(H5Lcreate_hard(file, src.c_str(), file, dst.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                     "linking " + dst);
+    }
+}
+
+std::string author() {
+    for (const char* var : {"VIBROGAS_AUTHOR", "USER", "LOGNAME"}) {
+        if (const char* v = std::getenv(var); v && *v) return v;
+    }
+    return "unknown";
+}
+
+}  // namespace
+
+TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, const TrajectoryMetadata& meta,
+                                   std::size_t frames_per_write)
+    : final_(std::move(final_path)), partial_(final_.string() + h5md::kPartialSuffix), n_(first.size()) {
+    constexpr std::size_t kBatchBytes = std::size_t{1} << 20, kMaxBatch = 256;
+    batch_frames_ =
+        frames_per_write > 0
+            ? frames_per_write
+            : std::clamp<std::size_t>(kBatchBytes / (40 * std::max<std::size_t>(n_, 1)), 1, kMaxBatch);
+    h5::quiet_hdf5_errors();
+    Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
+    // SWMR needs the latest format (HDF5 >= 1.10 reads it).
+    check_status(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "file format");
+    // EXCL: never write over a file, a killed run's .partial included (the commands refuse first).
+    file_ = Handle(H5Fcreate(partial_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, fapl.get()), H5Fclose);
+    if (!file_.valid()) throw h5::TrajectoryError("cannot create " + partial_.string());
+    const hid_t f = file_.get();
+
+    {
+        Handle h5md = h5::create_group(f, "h5md");
+        h5::write_attribute(h5md.get(), "version", std::vector<std::int32_t>{1, 1});
+        Handle a = h5::create_group(h5md.get(), "author");
+        h5::write_attribute(a.get(), "name", author());
+        Handle c = h5::create_group(h5md.get(), "creator");
+        h5::write_attribute(c.get(), "name", std::string("vibrogas"));
+        h5::write_attribute(c.get(), "version", std::string(kVersion) + " (" + kGitRevision + ")");
+    }
+    Handle particles_group = h5::create_group(f, "particles");
+    Handle all = h5::create_group(particles_group.get(), "all");
+    {
+        Handle box = h5::create_group(all.get(), "box");
+        h5::write_attribute(box.get(), "dimension", std::vector<std::int32_t>{2}, true);
+        const bool periodic_y = first.bottom == WallKind::Periodic;
+        h5::write_attribute(box.get(), "boundary",
+                            std::vector<std::string>{"periodic", periodic_y ? "periodic" : "none"});
+        h5::write_dataset(box.get(), "edges", std::vector<double>{first.lx, first.ly});
+    }
+    const hsize_t n = n_;
+    const hsize_t rows = batch_frames_;  // a batch is whole chunks
+    auto element = [&](const char* path) { return h5::create_group(f, path); };
+    {
+        Handle g = element(h5md::kPosition);
+        position_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n, 2}, rows);
+        step_ = h5::create_series(g.get(), "step", H5T_STD_I64LE, {}, kSeriesChunk);
+        time_ = h5::create_series(g.get(), "time", H5T_IEEE_F64LE, {}, kSeriesChunk);
+    }
+    {
+        Handle g = element(h5md::kVelocity);
+        velocity_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n, 2}, rows);
+    }
+    {
+        Handle g = element(h5md::kSpin);
+        spin_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n}, rows);
+        h5::write_attribute(g.get(), "description", std::string("angular velocity omega of each disk"));
+    }
+    {
+        std::vector<std::int32_t> species(first.species_of.begin(), first.species_of.end());
+        h5::write_dataset(all.get(), "species", species);
+    }
+    Handle observables = h5::create_group(f, "observables");
+    {
+        Handle g = element(h5md::kWalls);
+        walls_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {2}, kSeriesChunk);
+        h5::write_attribute(g.get(), "description",
+                            std::string("heights of the bottom and top wall surfaces"));
+    }
+    {
+        Handle g = element(h5md::kCollisions);
+        collisions_ = h5::create_series(g.get(), "value", H5T_STD_I64LE, {}, kSeriesChunk);
+        h5::write_attribute(g.get(), "description", std::string("pair collisions since t = 0"));
+    }
+    for (const char* e : {h5md::kVelocity, h5md::kSpin, h5md::kWalls, h5md::kCollisions}) {
+        link_time(f, h5md::kPosition, e);
+    }
+    {
+        Handle parameters = h5::create_group(f, "parameters");
+        Handle p = h5::create_group(parameters.get(), "vibrogas");
+        h5::write_attribute(p.get(), "format", std::vector<std::int32_t>{h5md::kFormat}, true);
+        h5::write_attribute(p.get(), "trajectory_every", std::vector<double>{meta.every});
+        h5::write_attribute(
+            p.get(), "wall_kinds",
+            std::vector<std::string>{reading::to_string(first.bottom), reading::to_string(first.top)});
+        h5::write_attribute(p.get(), "wall_reach",
+                            std::vector<double>{first.wall_reach[0], first.wall_reach[1]});
+        std::vector<std::string> names;
+        std::vector<double> mass, diameter, inertia;
+        for (const SpeciesInfo& s : first.species) {
+            names.push_back(s.name);
+            mass.push_back(s.mass);
+            diameter.push_back(s.diameter);
+            inertia.push_back(s.inertia);
+        }
+        h5::write_attribute(p.get(), "species_name", names);
+        h5::write_attribute(p.get(), "species_mass", mass);
+        h5::write_attribute(p.get(), "species_diameter", diameter);
+        h5::write_attribute(p.get(), "species_inertia", inertia);
+        h5::write_attribute(p.get(), "alpha", meta.alpha);
+        h5::write_text_dataset(p.get(), "run_file", meta.run_file_json);
+        checksum_ = h5::create_series(p.get(), "frame_checksum", H5T_STD_U64LE, {}, kSeriesChunk);
+    }
+    // From here on no object is created: frames only grow datasets, which SWMR allows.
+    check_status(H5Fstart_swmr_write(f), "starting SWMR writing");
+    last_write_ = std::chrono::steady_clock::now();
+}
+
+TrajectoryWriter::~TrajectoryWriter() {
+    // Not finished (the run failed): the gathered frames are complete, keep them in the .partial file.
+    if (!finished_) {
+        try {
+            write_batch();
+        } catch (const std::exception&) {
+        }
+    }
+}  // then the handles close the datasets, then the file
+
+void TrajectoryWriter::append(const Snapshot& s) {
+    if (finished_) throw h5::TrajectoryError("trajectory already finished");
+    if (s.size() != n_) throw h5::TrajectoryError("a snapshot with another number of disks");
+    Batch& b = batch_;
+    const std::size_t p0 = b.position.size();
+    b.position.resize(p0 + 2 * n_);
+    b.velocity.resize(p0 + 2 * n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+        b.position[p0 + 2 * i] = s.position[i].x;
+        b.position[p0 + 2 * i + 1] = s.position[i].y;
+        b.velocity[p0 + 2 * i] = s.velocity[i].x;
+        b.velocity[p0 + 2 * i + 1] = s.velocity[i].y;
+    }
+    b.spin.insert(b.spin.end(), s.omega.begin(), s.omega.end());
+    b.walls.insert(b.walls.end(), {s.wall_y[0], s.wall_y[1]});
+    b.collisions.push_back(static_cast<std::int64_t>(s.counters.collisions));
+    b.time.push_back(s.time);
+    b.step.push_back(static_cast<std::int64_t>(frames_));
+    FrameChecksum sum;
+    sum.add(&b.position[p0], 2 * n_ * sizeof(double));
+    sum.add(&b.velocity[p0], 2 * n_ * sizeof(double));
+    sum.add(s.omega.data(), n_ * sizeof(double));
+    sum.add(s.wall_y, sizeof s.wall_y);
+    sum.add(&b.collisions.back(), sizeof(std::int64_t));
+    sum.add(&s.time, sizeof s.time);
+    sum.add(&b.step.back(), sizeof(std::int64_t));
+    b.checksum.push_back(sum.value());
+    ++b.frames;
+    ++frames_;
+    if (b.frames >= batch_frames_ ||
+        std::chrono::steady_clock::now() - last_write_ >= std::chrono::seconds(1))
+        write_batch();
+}
+
+void TrajectoryWriter::write_batch() {
+    Batch& b = batch_;
+    if (b.frames == 0) return;
+    const hsize_t k = written_, c = b.frames;
+    h5::append_rows(position_.get(), k, c, H5T_NATIVE_DOUBLE, b.position.data());
+    h5::append_rows(velocity_.get(), k, c, H5T_NATIVE_DOUBLE, b.velocity.data());
+    h5::append_rows(spin_.get(), k, c, H5T_NATIVE_DOUBLE, b.spin.data());
+    h5::append_rows(walls_.get(), k, c, H5T_NATIVE_DOUBLE, b.walls.data());
+    h5::append_rows(collisions_.get(), k, c, H5T_NATIVE_INT64, b.collisions.data());
+    h5::append_rows(checksum_.get(), k, c, H5T_NATIVE_UINT64, b.checksum.data());
+    // time, then step last: a frame is complete when its step is there.
+    h5::append_rows(time_.get(), k, c, H5T_NATIVE_DOUBLE, b.time.data());
+    h5::append_rows(step_.get(), k, c, H5T_NATIVE_INT64, b.step.data());
+    check_status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "flushing " + partial_.string());
+    written_ += c;
+    for (auto* v : {&b.position, &b.velocity, &b.spin, &b.walls, &b.time}) v->clear();
+    b.collisions.clear();
+    b.step.clear();
+    b.checksum.clear();
+    b.frames = 0;
+    last_write_ = std::chrono::steady_clock::now();
+}
+
+void TrajectoryWriter::finish() {
+    if (finished_) return;
+    write_batch();
+    finished_ = true;
+    for (Handle* h : {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_})
+        h->close();
+    if (!file_.close()) throw h5::TrajectoryError("closing " + partial_.string() + " failed");
+    std::error_code ec;
+    fs::rename(partial_, final_, ec);
+    if (ec) {
+        throw h5::TrajectoryError("cannot rename " + partial_.string() + " to " + final_.string() + ": " +
+                                  ec.message());
+    }
+}
+
+}  // namespace vg::app
