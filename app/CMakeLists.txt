@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 # The revision is read at every build, not at configure time (cmake/GitRevision.cmake).
@@ -53,6 +54,12 @@ add_library(vibrogas_app STATIC
   sweep/progress.cpp
   sweep/table.cpp
   sweep/workers.cpp
+  trajectory/export_command.cpp
+  trajectory/h5.cpp
+  trajectory/trajectory_reader.cpp
+  trajectory/trajectory_recorder.cpp
+  trajectory/trajectory_writer.cpp
+  trajectory/xyz_export.cpp
 )
 # Presets by name fall back to the source tree's assets/presets (app/preset_search.hpp).
 target_compile_definitions(vibrogas_app PRIVATE VIBROGAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -78,13 +85,14 @@ set(VIBROGAS_MPI ${VIBROGAS_MPI} PARENT_SCOPE)
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::TOMLPP PRIVATE vibrogas_warnings)
+                      PkgConfig::TOMLPP HDF5::HDF5 PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
   target_sources(vibrogas_app PRIVATE render/live_observables.cpp
     explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explorer.cpp
     explore/parameter_keys.cpp explore/plot_selection.cpp explore/runfile_writer.cpp explore/script.cpp
     explore/simulation.cpp explore/state_values.cpp explore/ui_panel.cpp
-    compare/compare_plots.cpp)
+    compare/compare_plots.cpp
+    trajectory/trajectory_plots.cpp)
   target_link_libraries(vibrogas_app PUBLIC vibrogas_render)
   # The explorer's panel is Dear ImGui code (app/explore/ui_panel.cpp, explorer.cpp).
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)

@@ -26,6 +26,7 @@ struct RunOptions {
     // Assignments of other commands, applied after the flags above and before --set (sweep's
     // --vary: messages name them as typed, e.g. "--vary restitution.alpha=0.8").
     std::vector<FlagOverride> more_flags;
+    std::optional<double> trajectory_every;  // DIR/trajectory.h5, a frame every this simulated time
 };
 
 // The flags above as the run-file assignments they stand for (--alpha 0.8 is restitution.alpha=0.8;

@@ -37,3 +37,7 @@ vibrogas_add_test(app_compare_tests
   SOURCES compare_test.cpp
   LIBS vibrogas_app
   LABELS physics)
+vibrogas_add_test(app_trajectory_tests
+  SOURCES trajectory_test.cpp
+  LIBS vibrogas_app
+  LABELS unit)
