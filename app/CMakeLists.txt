@@ -52,6 +52,31 @@ if(VIBROGAS_BUILD_RENDER)
   # The explorer's panel is Dear ImGui code (app/explore/ui_panel.cpp, explorer.cpp).
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   target_link_libraries(vibrogas_app PRIVATE PkgConfig::IMGUI)
+
+  # The browser front-end (explore --serve): websocketpp on standalone Asio serves the page, the API
+  # and the WebSocket on one port; libjpeg-turbo encodes the streamed frames, libpng /frame.png.
+  # The page is compiled in (app/explore/web/embed_page.cmake).
+  find_package(PNG REQUIRED)
+  pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+  find_path(WEBSOCKETPP_INCLUDE websocketpp/server.hpp REQUIRED)
+  find_path(ASIO_INCLUDE asio.hpp REQUIRED)
+  set(EXPLORE_PAGE_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/explore_page.cpp)
+  add_custom_command(
+    OUTPUT ${EXPLORE_PAGE_CPP}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/explore/web/explore.html -DOUT=${EXPLORE_PAGE_CPP}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/embed_page.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/explore.html ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/embed_page.cmake
+    COMMENT "Embedding the explorer's browser page"
+    VERBATIM)
+  target_sources(vibrogas_app PRIVATE ${EXPLORE_PAGE_CPP} explore/serve/access_token.cpp
+    explore/serve/frame_encoding.cpp explore/serve/serve_mode.cpp explore/serve/web_server.cpp)
+  target_include_directories(vibrogas_app SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE} ${ASIO_INCLUDE})
+  target_compile_definitions(vibrogas_app PRIVATE ASIO_STANDALONE)
+  # websocketpp 0.8.2 (Debian 12) does not compile as C++20 (template-ids on its constructors), so
+  # the one file that includes it is C++17; its header (web_server.hpp) keeps websocketpp out of
+  # every other file.
+  set_source_files_properties(explore/serve/web_server.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+  target_link_libraries(vibrogas_app PRIVATE PNG::PNG PkgConfig::TURBOJPEG)
 endif()
 
 add_executable(vibrogas main.cpp)

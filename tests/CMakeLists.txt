@@ -30,6 +30,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
 endif()
 if(VIBROGAS_BUILD_RENDER)
   add_subdirectory(explore)
+  add_subdirectory(browser)
 endif()
 
 # The committed .clang-format is the code's layout: a test fails when a file strays from it

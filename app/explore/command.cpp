@@ -15,6 +15,8 @@
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/explore/explorer.hpp"
 #include "app/explore/script.hpp"
+#include "app/explore/serve/access_token.hpp"
+#include "app/explore/serve/serve_mode.hpp"
 #include "app/explore/ui_panel.hpp"
 #endif
 
@@ -30,6 +32,8 @@ struct ExploreOptions {
     double frame_dt = 0.5;
     double benchmark = 0.0;
     std::string backend = "osmesa";
+    std::string serve;  // [ADDR:]PORT of the browser front-end
+    std::string token_file;
 };
 
 const char* const kFooter = R"(
@@ -57,6 +61,12 @@ Script verbs (one a line, # comments):
     energy.residual, selected, selected.species|x|y|vx|vy|omega|energy_over_T, plot.NAME,
     panel, color, playing, log.size, restitution.alpha, gravity, walls.bottom.kind, ...)
 A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1.
+
+Browser (--serve [ADDR:]PORT): prints "explore: open http://ADDR:PORT/?token=TOKEN"; open it (over
+  ssh -L 8080:localhost:8080 HOST from elsewhere). The page shows the frames and sends the mouse,
+  wheel and keys to this UI; every tab shares it. API (token as ?token= or Authorization: Bearer):
+  GET /state.json, GET /frame.png, POST /action with one script line (200 ok, 400 and the error).
+  Ctrl-C or SIGTERM stops the server and finishes a running recording.
 )";
 
 #ifdef VIBROGAS_HAS_RENDER
@@ -128,13 +138,36 @@ int run_benchmark(const ExploreOptions& o) {
     return kExitOk;
 }
 
+// The browser front-end: the explorer with its engine in its own thread, served over HTTP.
+int run_serve(const ExploreOptions& o) {
+    explore::ServeOptions so;
+    so.listen = explore::parse_listen_address(o.serve);
+    // The token before the world: a bad token file costs no waiting.
+    so.token = o.token_file.empty() ? explore::new_token() : explore::token_from_file(o.token_file);
+    require_writable_dir(o.out, "output");
+    explore::ExplorerOptions eo;
+    eo.run_path = o.run_file;
+    eo.set = o.set;
+    eo.mode = explore::EngineMode::Threaded;
+    eo.out_dir = o.out;
+    std::tie(eo.width, eo.height) = parse_frame_size(o.size);
+    eo.backend = o.backend;
+    explore::Explorer explorer(eo);
+    return explore::serve(explorer, so, std::cout, std::cerr);
+}
+
 int run_explore(const ExploreOptions& o) {
     if (o.benchmark > 0) return run_benchmark(o);
+    if (!o.token_file.empty() && o.serve.empty()) throw UsageError("--token-file goes with --serve");
+    if (!o.serve.empty()) {
+        if (!o.script.empty()) throw UsageError("give either --script or --serve, not both");
+        return run_serve(o);
+    }
     if (o.script.empty()) {
         throw UsageError(
-            "explore needs a front-end: give --script FILE --out DIR (the window and browser front-ends are "
-            "not "
-            "built yet)");
+            "explore needs a front-end: give --script FILE --out DIR, or --serve [ADDR:]PORT for a browser "
+            "(the "
+            "window front-end is not built yet)");
     }
     if (!(o.frame_dt > 0)) throw UsageError("--frame-dt must be a positive simulated time");
     const auto lines = explore::read_script(o.script);  // every line checked before any work
@@ -177,6 +210,12 @@ void add_explore_command(CLI::App& cli, int& exit_code) {
         "--benchmark", opts->benchmark,
         "draw UI frames for this many seconds with the engine running flat out; print frame times");
     sub->add_option("--backend", opts->backend, "offscreen GL: osmesa (default) or egl");
+    sub->add_option(
+        "--serve", opts->serve,
+        "serve the explorer to a browser on [ADDR:]PORT (default address 127.0.0.1; port 0: a free "
+        "one); prints the URL with its token");
+    sub->add_option("--token-file", opts->token_file,
+                    "with --serve: keep the access token in FILE across starts (created 0600)");
     sub->footer(kFooter);
     sub->callback([opts, &exit_code] { exit_code = run_explore(*opts); });
 }

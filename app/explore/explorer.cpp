@@ -104,6 +104,7 @@ void Explorer::draw_frame() {
         }
         io.MousePos = in.x >= 0 ? ImVec2(in.x, in.y) : ImVec2(-FLT_MAX, -FLT_MAX);
         io.MouseDown[0] = in.down;
+        io.MouseWheel = in.wheel;
         for (bool& k : io.KeysDown) k = false;
         if (in.key >= 0) io.KeysDown[in.key] = true;
     };

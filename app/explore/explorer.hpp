@@ -51,6 +51,18 @@ class Explorer {
     // Draws frames until every queued input event has reached ImGui.
     void settle();
 
+    // One input state for ImGui, as a front-end (the browser's) delivers it: the pointer at frame
+    // pixel (x, y) (negative: outside), the left button, a key held (key_index(), -1: none) and
+    // the wheel's turn. Each queued event is one UI frame's input.
+    struct InputEvent {
+        float x = -1, y = -1;
+        bool down = false;
+        int key = -1;
+        float wheel = 0;
+    };
+    void queue_input(const InputEvent& e) { input_.push_back({e.x, e.y, e.down, e.key, e.wheel}); }
+    bool input_pending() const { return !input_.empty(); }
+
     const render::Image& image() const { return image_; }
     const ExplorerState& state() const { return state_; }
     Engine& engine() { return *engine_; }
@@ -62,6 +74,7 @@ class Explorer {
         float x = -1, y = -1;
         bool down = false;
         int key = -1;
+        float wheel = 0;
     };
     void new_renderer(int width, int height);
     void take_engine_frame();
