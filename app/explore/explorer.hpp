@@ -14,9 +14,9 @@
 #include "app/explore/action.hpp"
 #include "app/explore/engine_thread.hpp"
 #include "app/explore/explorer_state.hpp"
+#include "render/draw/renderer.hpp"
 #include "render/gl/gl_context.hpp"
 #include "render/output/image.hpp"
-#include "render/draw/renderer.hpp"
 
 namespace vg::render {
 class MovieSink;
