@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/event_observer.hpp"
 #include "engine/event_records.hpp"
 
 namespace vg::app::explore {

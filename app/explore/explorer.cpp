@@ -265,7 +265,7 @@ void Explorer::apply(const Action& action) {
                 const auto mode = render::parse_colour_mode(a.mode);
                 if (!mode)
                     fail("unknown colour mode '" + a.mode + "' (choose from " +
-                         std::string(render::kColourModeNames) + ")");
+                         list_names(render::kColourModes, ", ") + ")");
                 state_.color = *mode;
             } else if constexpr (std::is_same_v<T, act::Arrows>) {
                 state_.arrows = a.on;
