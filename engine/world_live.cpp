@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "engine/internal/dynamics.hpp"
-#include "engine/live_parameters.hpp"
 #include "engine/internal/validation.hpp"
+#include "engine/live_parameters.hpp"
 #include "engine/world.hpp"
 
 namespace vg {
