@@ -73,7 +73,12 @@ void World::set_live_parameters(const LiveParameters& p) {
     }
     s.rough = false;
     for (const PairTable& t : s.pairs) s.rough = s.rough || t.law.alpha_t != -1.0;
+    // The calendar's last popped minimum may lie ahead of now (advance_to stops between events), and
+    // the new predictions may fall before it: restart its year at now, then size it for the new keys.
+    // The event order is (time, slot) whatever the bucket width, so this changes no trajectory.
+    s.queue.tune(s.now);
     predict_all(s);
+    s.queue.tune(s.now);
     // Kicks come at Poisson times, which have no memory: a new rate (or driving switched on) draws
     // the next kick afresh from now; an unchanged rate keeps the one already drawn.
     const bool driven = next.driving.kind != Driving::None;
