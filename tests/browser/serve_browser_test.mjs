@@ -29,7 +29,7 @@ if (!fs.existsSync(chromiumPath)) {
 fs.mkdirSync(outDir, { recursive: true });
 let server = null, browser = null;
 function cleanup() {
-  if (browser && browser.exitCode === null) browser.kill("SIGKILL");
+  if (browser && browser.exitCode === null) { try { process.kill(-browser.pid, "SIGKILL"); } catch { browser.kill("SIGKILL"); } }
   if (server && server.exitCode === null) server.kill("SIGKILL");
 }
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -110,7 +110,7 @@ for (const line of ["pause", "restart"]) {
 const profile = fs.mkdtempSync(path.join(os.tmpdir(), "vibrogas-chromium-"));
 browser = spawn(chromiumPath, ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
   "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic", `--user-data-dir=${profile}`,
-  "--remote-debugging-port=0", `--window-size=${W},${H}`, "about:blank"], { stdio: ["ignore", "ignore", "pipe"] });
+  "--remote-debugging-port=0", `--window-size=${W},${H}`, "about:blank"], { stdio: ["ignore", "ignore", "pipe"], detached: true });
 const devtools = await new Promise((resolve) => {
   let err = "";
   const timer = setTimeout(() => fail("Chromium did not start: " + err), 30000);
@@ -191,10 +191,19 @@ if (benchSeconds > 0) {
 
 // --- A clean stop: SIGTERM, exit 128 + 15.
 cdp.close();
-browser.kill("SIGKILL");
+// Chromium's helper processes (renderer, GPU, utility) outlive a SIGKILL of the browser process
+// for a moment and keep writing to the profile: kill the whole process group, wait for the
+// browser to exit, and retry the removal (a leftover temporary profile is not a test failure).
+const browserExit = browser.exitCode !== null ? Promise.resolve() : new Promise((r) => browser.on("exit", r));
+try { process.kill(-browser.pid, "SIGKILL"); } catch { browser.kill("SIGKILL"); }
+await browserExit;
 server.kill("SIGTERM");
-const code = await new Promise((r) => server.on("exit", (c) => r(c)));
+const code = await new Promise((r) => (server.exitCode !== null ? r(server.exitCode) : server.on("exit", (c) => r(c))));
 if (code !== 143) fail(`the server exited with ${code} after SIGTERM (expected 143): ${serverErr}`);
-fs.rmSync(profile, { recursive: true, force: true });
+try {
+  fs.rmSync(profile, { recursive: true, force: true, maxRetries: 20, retryDelay: 100 });
+} catch (e) {
+  console.log(`note: could not remove the temporary Chromium profile ${profile}: ${e.code}`);
+}
 console.log("ok");
 process.exit(0);
