@@ -12,6 +12,7 @@ extern "C" {
 
 #include "movie_probe.hpp"
 #include "render/output/movie_sink.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {
@@ -54,9 +55,10 @@ std::string out_dir(const std::string& name) {
     const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + folder;
     fs::create_directories(dir);
     return dir;
+// Every test writes into a folder it owns alone (tests/scratch_dir.hpp): ctest runs these tests in
 }
 std::string out_path(const std::string& name) {
-    return out_dir(name) + "/" + name;
+    return out_dir() + "/" + name;
 }
 
 bool no_temporaries(const std::string& dir) {
@@ -83,7 +85,7 @@ TEST(MovieSink, Mp4HasExactlyTheRequestedFrameCount) {
     EXPECT_EQ(p.width, 320);
     EXPECT_EQ(p.height, 240);
     EXPECT_NEAR(p.seconds, 47.0 / 30.0, 1e-6);  // every frame lasts 1/fps, the last one included
-    EXPECT_TRUE(no_temporaries(out_dir("count.mp4")));
+    EXPECT_TRUE(no_temporaries(out_dir()));
 }
 
 TEST(MovieSink, WebmVp9AndGifAlsoKeepEveryFrame) {
@@ -210,7 +212,7 @@ TEST(MovieSink, UnfinishedMovieLeavesNoFile) {
         // destroyed without finish(): e.g. the run failed
     }
     EXPECT_FALSE(fs::exists(path));
-    EXPECT_TRUE(no_temporaries(out_dir("abandoned.mp4")));
+    EXPECT_TRUE(no_temporaries(out_dir()));
 }
 
 TEST(MovieSink, BadOptionsAndUnwritablePathsAreRefusedUpFront) {

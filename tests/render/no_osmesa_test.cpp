@@ -10,6 +10,7 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "render/gl/gl_context.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {
@@ -28,8 +29,7 @@ TEST(NoOsMesa, ContextCreationAndTheCommandFailWithOneClearLine) {
         EXPECT_NE(std::string(e.what()).find("unset it"), std::string::npos) << e.what();
     }
 
-    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/no_osmesa";
-    std::filesystem::create_directories(dir);
+    const std::string dir = vg::testing::scratch_dir().string();
     std::ofstream(dir + "/r.toml") << "[particles]\nn = 20\n";
     CLI::App cli{"test"};
     int code = 0;

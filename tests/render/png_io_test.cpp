@@ -6,6 +6,7 @@
 
 #include "render/output/png_io.hpp"
 #include "render/output/png_sink.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {
@@ -21,7 +22,7 @@ Image pattern(int w, int h, int seed) {
 }
 
 TEST(PngIo, RoundTripIsLosslessAndTopRowFirst) {
-    const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/roundtrip.png";
+    const std::string path = vg::testing::test_dir().string() + "/roundtrip.png";
     const Image img = pattern(37, 23, 5);
     write_png(path, img);
     const Image back = read_png(path);
@@ -34,7 +35,7 @@ TEST(PngIo, RoundTripIsLosslessAndTopRowFirst) {
 // with mkstemp kept its 0600 through the rename, so others could not read the frames.
 TEST(PngIo, WrittenFilesHonourTheUmask) {
     const mode_t old = ::umask(022);
-    const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/mode.png";
+    const std::string path = vg::testing::test_dir().string() + "/mode.png";
     write_png(path, pattern(2, 2, 1));
     ::umask(old);
     struct stat st {};
@@ -52,9 +53,7 @@ TEST(PngIo, UnwritableFolderIsAClearErrorAndLeavesNothing) {
 }
 
 TEST(PngSequenceSink, WritesNumberedFramesInOrder) {
-    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/sequence";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const std::string dir = vg::testing::scratch_dir().string();
     {
         PngSequenceSink sink(dir, 2);
         for (int k = 0; k < 7; ++k) sink.push(pattern(16, 8, k));
