@@ -29,6 +29,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
 
+# scripts/install-deps.sh waits for (and names) a process holding the package manager's lock.
+find_program(BASH_EXECUTABLE bash)
+if(BASH_EXECUTABLE)
+  add_test(NAME install_deps_waits_for_the_dpkg_lock
+           COMMAND ${BASH_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_deps_lock_test.sh)
+  set_tests_properties(install_deps_waits_for_the_dpkg_lock PROPERTIES LABELS unit)
+endif()
+
 # The committed .clang-format is the code's layout: a test fails when a file strays from it
 # (fix with `clang-format -i FILE`). Debian 12's clang-format 14 is the reference version.
 find_program(CLANG_FORMAT_EXECUTABLE NAMES clang-format-14 clang-format)
