@@ -20,6 +20,8 @@ add_library(vibrogas_app STATIC
   number_format.cpp
   observable_configs.cpp
   output_files.cpp
+  resource_limits.cpp
+  folder_lock.cpp
   stop_signal.cpp
   run_file/checks.cpp
   run_file/control.cpp
@@ -34,6 +36,7 @@ add_library(vibrogas_app STATIC
   run/progress.cpp
   run/summary.cpp
   run/times.cpp
+  run/warnings.cpp
   render/command.cpp
   render/staged_folder.cpp
   bench/command.cpp

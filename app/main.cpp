@@ -1,6 +1,7 @@
 // vibrogas: event-driven simulations of driven granular gases (Barrat & Trizac, PRE 66, 051303).
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
@@ -23,6 +24,11 @@ int main(int argc, char** argv) {
     } catch (const vg::app::UsageError& e) {
         vg::app::print_error(e.what());
         return vg::app::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        vg::app::print_error(
+            "out of memory: an allocation failed (see ulimit -v and the machine's free memory); lower "
+            "particles.n or the frame size");
+        return vg::app::kExitRunFailed;
     } catch (const std::exception& e) {
         vg::app::print_error(e.what());
         return vg::app::kExitRunFailed;

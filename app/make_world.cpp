@@ -31,6 +31,11 @@ std::size_t physical_memory() {
 }
 
 World make_world(const WorldDef& def, std::size_t available_bytes) {
+    return make_world(
+        def, [] { return false; }, available_bytes);
+}
+
+World make_world(const WorldDef& def, const std::function<bool()>& stop, std::size_t available_bytes) {
     if (const auto err = check(def)) throw UsageError(err->parameter + ": " + err->message);
     const std::size_t n = disks_of(def);
     const double need = kBytesPerDisk * static_cast<double>(n);
@@ -42,7 +47,7 @@ World make_world(const WorldDef& def, std::size_t available_bytes) {
                          gigabytes(static_cast<double>(available_bytes)) +
                          " allows; lower the number of particles");
     try {
-        return World(def);
+        return World(def, stop);
     } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
     } catch (const std::bad_alloc&) {

@@ -9,6 +9,7 @@
 //   allocates first may be killed by the kernel with no message at all), or caught as bad_alloc.
 
 #include <cstddef>
+#include <functional>
 
 #include "engine/world.hpp"
 #include "engine/world_def.hpp"
@@ -24,5 +25,9 @@ std::size_t physical_memory();
 
 // available_bytes: the memory the World may use (physical_memory() by default; 0 = no check).
 World make_world(const WorldDef& def, std::size_t available_bytes = physical_memory());
+// The same, asking `stop` during start-up (placement, cells, calendar): throws vg::Stopped when
+// it answers true, so a signal during a long start-up is seen at once.
+World make_world(const WorldDef& def, const std::function<bool()>& stop,
+                 std::size_t available_bytes = physical_memory());
 
 }  // namespace vg::app

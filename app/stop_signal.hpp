@@ -1,8 +1,9 @@
 #pragma once
-// SIGINT and SIGTERM as a request to stop: while a StopSignal is alive, the first such signal is
-// recorded instead of killing the process, so a command can finish its current step, leave only
-// complete files behind, and exit with 128 + signal. The handler can only set a flag, so the flag
-// is the one process-wide variable of the program (a signal handler has nowhere else to write).
+// SIGINT, SIGTERM and SIGHUP (a closed terminal, a dropped SSH session) as a request to stop: while a
+// StopSignal is alive, the first such signal is recorded instead of killing the process, so a command can
+// finish its current step, leave only complete files behind, and exit with 128 + signal. The handler can only
+// set a flag, so the flag is the one process-wide variable of the program (a signal handler has nowhere else
+// to write).
 
 #include <csignal>
 
@@ -20,7 +21,7 @@ class StopSignal {
 
   private:
     struct sigaction old_int_ {
-    }, old_term_{};
+    }, old_term_{}, old_hup_{};
 };
 
 }  // namespace vg::app

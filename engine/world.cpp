@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "engine/internal/dynamics.hpp"
 #include "engine/internal/initial_state.hpp"
@@ -63,7 +64,12 @@ void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
 
 }  // namespace
 
-World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
+World::World(const WorldDef& def) : World(def, [] { return false; }) {}
+
+World::World(const WorldDef& def, const std::function<bool()>& stop) : s_(std::make_unique<WorldState>()) {
+    auto check_stop = [&stop] {
+        if (stop()) throw Stopped("stopped while the world was being set up");
+    };
     if (auto err = check(def)) throw std::invalid_argument(err->parameter + ": " + err->message);
     WorldState& s = *s_;
     s.def = resolve(def);
@@ -76,7 +82,8 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     Rng init_rng(stream_seed(s.def.seed, Stream::Initial));
     s.wall_rng = Rng(stream_seed(s.def.seed, Stream::Walls));
     s.drive_rng = Rng(stream_seed(s.def.seed, Stream::Driving));
-    InitialState init = make_initial_state(s.def, init_rng);
+    InitialState init = make_initial_state(s.def, init_rng, stop);
+    check_stop();
 
     const std::size_t n = init.position.size();
     double max_d = 0.0;
@@ -90,6 +97,7 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     // A sinusoidal wall dips below its rest position: the cells cover its whole reach.
     s.grid.build(s.lx, -wall_reach(s.def.bottom), s.ly + wall_reach(s.def.top), s.periodic_y, max_d,
                  std::sqrt(s.def.engine.cell_occupancy / density), n);
+    check_stop();
 
     s.p.resize(n);
     s.ev.assign(n, Event{});
@@ -113,7 +121,9 @@ World::World(const WorldDef& def) : s_(std::make_unique<WorldState>()) {
     // far larger than L2; measured: +6-13% at 10^5 and 10^6 disks, -3% at 10^4 (bench, eta 0.05-0.3).
     constexpr std::size_t kPrefetchFrom = 50000;
     s.queue.track_runner_up(n >= kPrefetchFrom);
+    check_stop();
     predict_all(s);
+    check_stop();
     if (s.def.driving.kind != Driving::None) {
         s.next_kick =
             -std::log(s.drive_rng.uniform_pos()) / (s.def.driving.kick_rate * static_cast<double>(n));
@@ -157,11 +167,19 @@ const Counters& World::counters() const {
 }
 
 void World::advance_to(double t) {
+    advance_to(t, std::numeric_limits<std::uint64_t>::max());
+}
+
+bool World::advance_to(double t, std::uint64_t max_events) {
     WorldState& s = *s_;
     if (!(t >= s.now)) throw std::invalid_argument("advance_to: target time is before the current time");
     const std::uint64_t every = s.def.engine.validate_every;
-    while (s.queue.top_time() <= t) run_event(s, every);
+    for (std::uint64_t done = 0; s.queue.top_time() <= t; ++done) {
+        if (done == max_events) return false;
+        run_event(s, every);
+    }
     s.now = t;
+    return true;
 }
 
 std::uint64_t World::advance_events(std::uint64_t n) {

@@ -9,6 +9,7 @@
 //   vg::Snapshot s = world.snapshot();
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -28,11 +29,21 @@ class EngineError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Thrown by the constructor when its `stop` callback answered true between two start-up stages
+// (placement, cell grid, calendar): the caller asked to stop before the world was ready.
+class Stopped : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
 struct WorldState;  // engine/internal/world_state.hpp
 
 class World {
   public:
     explicit World(const WorldDef& def);
+    // As above, asking `stop` now and then during start-up (every few thousand placement attempts
+    // and between stages); throws Stopped when it answers true. The engine never waits on it.
+    World(const WorldDef& def, const std::function<bool()>& stop);
     ~World();
     World(World&&) noexcept;
     World& operator=(World&&) noexcept;
@@ -48,6 +59,11 @@ class World {
 
     // Processes every event with time <= t, then sets the clock to t (t >= time()).
     void advance_to(double t);
+    // The same, but processing at most `max_events` events: returns true when the clock reached t,
+    // false when the budget ran out first (the clock is then at the last event's time, short of t).
+    // Repeated calls process exactly the events of one advance_to(t), so a caller can cut any
+    // advance into pieces of bounded work, whatever the simulated time they span.
+    bool advance_to(double t, std::uint64_t max_events);
     // Processes exactly n events (stale ones included); returns the number processed
     // (fewer only when no event is left, e.g. a single free particle in a periodic box).
     std::uint64_t advance_events(std::uint64_t n);

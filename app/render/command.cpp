@@ -21,11 +21,13 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/folder_lock.hpp"
 #include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"
 #include "app/output_files.hpp"
 #include "app/render/staged_folder.hpp"
+#include "app/resource_limits.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
 
@@ -166,6 +168,7 @@ std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int wi
     if (!fs::is_directory(parent))
         throw UsageError("--movie " + o.movie + ": folder " + parent.string() + " does not exist");
     require_writable_dir(parent, "movie");
+    remove_stale_temporaries(parent, "." + path.filename().string() + ".tmp-");
     return movie;
 }
 
@@ -252,7 +255,7 @@ class EngineSide {
           signals_(signals),
           frame_count_(frame_count),
           // In pieces of bounded work, so a stop is seen within a second even in a long frame interval.
-          advance_([this] { return signals_.requested(); }, first_piece(world)) {}
+          advance_([this] { return signals_.requested(); }) {}
 
     bool produce(std::uint64_t k, LiveFrame& out) {
         if (k >= frame_count_ || signals_.requested()) return false;
@@ -369,13 +372,34 @@ void print_report(const RenderOptions& o, const Outputs& outputs, const Rendered
 int run_render(const RenderOptions& o) {
     const auto wall_start = std::chrono::steady_clock::now();
     const RenderPlan plan = plan_render(o);
+    const FolderLock lock(plan.out_dir, "render");  // a second command into this folder is refused
+    remove_stale_temporaries(plan.out_dir);
+    // Memory (the renderer's included) and time scales, before the GL context: llvmpipe aborts the
+    // process ("LLVM ERROR") when it runs out of address space, so that case must never be reached.
+    const RenderCost cost{plan.width, plan.height, o.queue,
+                          o.start + static_cast<double>(plan.frame_count) * o.frame_dt};
+    require_simulable(plan.run, memory_available_to_process(), &cost);
+
+    // SIGINT / SIGTERM / SIGHUP from here on: stop at once (start-up included), write nothing.
+    const StopSignal signals;
+    auto interrupted = [&signals](const std::string& when) {
+        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") " << when
+                  << "; no movie, frames or final.png written, earlier ones are unchanged\n";
+        return 128 + signals.signal();
+    };
     Gl gl;
     start_renderer(o, plan, gl);
     Outputs outputs(o, plan);
 
-    World world = make_world(plan.run.world);
+    if (signals.requested()) return interrupted("while the renderer started");
+    std::optional<World> world_slot;
+    try {
+        world_slot.emplace(make_world(plan.run.world, [&signals] { return signals.requested(); }));
+    } catch (const Stopped&) {
+        return interrupted("while the disks were being placed");
+    }
+    World& world = *world_slot;
     const std::string parameters = key_parameters(world.definition());
-    const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
     EngineSide engine(o, plan.run, world, signals, plan.frame_count);
     render::FrameStream<LiveFrame> stream(
         [&engine](std::uint64_t k, LiveFrame& out) { return engine.produce(k, out); },
@@ -385,12 +409,9 @@ int run_render(const RenderOptions& o) {
     render::Image image;
     const RenderedFrames done =
         render_frames(stream, *gl.renderer, outputs, plan.frame_count, parameters, image);
-    if (signals.requested()) {
-        std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after "
-                  << done.rendered << " of " << plan.frame_count
-                  << " frames; no movie, frames or final.png written, earlier ones are unchanged\n";
-        return 128 + signals.signal();
-    }
+    if (signals.requested())
+        return interrupted("after " + std::to_string(done.rendered) + " of " +
+                           std::to_string(plan.frame_count) + " frames");
     outputs.finish();
     const std::string final_png = (plan.out_dir / "final.png").string();
     if (done.rendered > 0) render::write_png(final_png, image, 6);

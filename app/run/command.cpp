@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -12,16 +13,20 @@
 
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+#include "app/folder_lock.hpp"
 #include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"
 #include "app/observable_configs.hpp"
 #include "app/output_files.hpp"
+#include "app/resource_limits.hpp"
 #include "app/run/manifest.hpp"
 #include "app/run/progress.hpp"
 #include "app/run/summary.hpp"
 #include "app/run/times.hpp"
+#include "app/run/warnings.hpp"
 #include "app/stop_signal.hpp"
+#include "engine/observables/block_average.hpp"
 #include "engine/observables/profiles.hpp"
 #include "engine/observables/restitution.hpp"
 #include "engine/observables/steady_state.hpp"
@@ -101,13 +106,13 @@ class RunSteps {
         : run_(run),
           out_dir_(out_dir),
           progress_(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval),
-          world_(make_world(run.world)),
+          world_(start_world(run.world)),
           snap_(world_.snapshot()),
           times_(run_times(run, world_.definition())),
           manifest_(written_start_manifest(started)),
-          advance_([this] { return stopped(); }, first_piece(world_)),
+          advance_([this] { return stopped(); }),
           profile_config_(profile_config(run, world_, snap_)),
-          detector_(run.steady.windows, run.steady.tolerance) {}
+          detector_(run.steady.windows, run.steady.tolerance, run.steady.min_collisions) {}
 
     RunOutcome execute() {
         equilibrate();
@@ -117,6 +122,15 @@ class RunSteps {
 
   private:
     bool stopped() const { return signals_.requested(); }
+
+    // The world, asking for a stop during start-up: nothing is written when one comes then.
+    World start_world(const WorldDef& def) const {
+        try {
+            return make_world(def, [this] { return stopped(); });
+        } catch (const Stopped&) {
+            throw StoppedAtStart(signals_.signal());
+        }
+    }
     std::string path(const std::string& name) const { return (fs::path(out_dir_) / name).string(); }
 
     // run.json says "running" from here on (a failure after this point marks it "failed").
@@ -143,6 +157,7 @@ class RunSteps {
         if (stopped() && start_ != AveragingStart::Steady) start_ = AveragingStart::Interrupted;
         manifest_["steady_state"] = steady_state_json(detector_, start_, t_avg0_, c_avg0_.collisions);
         reference_ = reference.profiles(t_avg0_);
+        e_avg0_ = world_.kinetic_energy();
     }
 
     // One window: samples the profile and the mean kinetic energy, then hands the window to the
@@ -151,20 +166,31 @@ class RunSteps {
         const double t0 = world_.time(), dt = times_.sample_interval;
         const Counters c0 = world_.counters();
         reference.start(t0);
-        double e_sum = 0.0;
-        int e_n = 0;
-        // The last window ends at the cap: a steady.max_time shorter than a window is the time asked for.
-        const double t_end = std::min(t0 + times_.window, std::max(times_.max_time, t0 + dt));
-        while (world_.time() < t_end && !stopped()) {
+        std::vector<double> energies;
+        // Windows hold window_collisions collisions per disk (the gas's own time scale), unless the
+        // run file gives a window_time; either way the last one ends at the cap (a steady.max_time
+        // shorter than a window is the time asked for).
+        const bool by_collisions = !(run_.steady.window_time > 0.0);
+        const double n = static_cast<double>(world_.size());
+        const auto target = static_cast<std::uint64_t>(std::ceil(run_.steady.window_collisions * n / 2.0));
+        const double t_cap = std::max(times_.max_time, t0 + dt);
+        const double t_end = by_collisions ? t_cap : std::min(t0 + times_.window, t_cap);
+        auto open = [&] {
+            return world_.time() < t_end &&
+                   (!by_collisions || world_.counters().collisions - c0.collisions < target);
+        };
+        while (open() && !stopped()) {
             if (!advance_.to(world_, std::min(world_.time() + dt, t_end))) break;
             world_.fill_snapshot(snap_);
             reference.sample(snap_);
-            e_sum += world_.kinetic_energy();
-            ++e_n;
+            energies.push_back(world_.kinetic_energy());
             progress_.update("equilibrating", world_.time(), world_.counters().collisions, -1.0);
         }
         if (stopped()) return false;
-        detector_.add(energy_flows(world_.time(), e_sum / std::max(e_n, 1), c0, world_.counters()));
+        obs::EnergyWindow w = energy_flows(world_.time(), obs::mean_of(energies), c0, world_.counters());
+        w.energy_error = obs::block_error(energies);
+        w.collisions_per_disk = 2.0 * static_cast<double>(world_.counters().collisions - c0.collisions) / n;
+        detector_.add(w);
         return true;
     }
 
@@ -237,6 +263,7 @@ class RunSteps {
         outcome.averaging_start = start_;
         outcome.complete = !signals_.requested();
         const double t_end = world_.time();
+        outcome.warnings = run_warnings(detector_, start_, t_avg0_, e_avg0_, world_.kinetic_energy());
         Averages& a = *averages_;
         const obs::Profiles prof = a.profiles.profiles(t_end);
         // The velocity moments are rescaled by the field in effect when the tables are made: the final
@@ -256,6 +283,7 @@ class RunSteps {
                                    energy_flows(t_end, kNaN, c_avg0_, world_.counters()),
                                    !is_periodic_y(world_.definition())};
         outcome.summary = summary_json(run_, averages, outcome.complete);
+        outcome.summary["warnings"] = outcome.warnings;
         write_json(path("summary.json"), outcome.summary);
 
         finish_manifest(manifest_, world_.counters(), c_avg0_, t_avg0_, t_end, prof, progress_.elapsed(),
@@ -293,6 +321,7 @@ class RunSteps {
     obs::SteadyStateDetector detector_;
     AveragingStart start_ = AveragingStart::MaxTime;
     double t_avg0_ = 0.0;  // where averaging began
+    double e_avg0_ = 0.0;  // the kinetic energy then
     Counters c_avg0_{};
     obs::Profiles reference_;  // the equilibration's last window: the first temperature field
     std::optional<Averages> averages_;
@@ -305,6 +334,8 @@ RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostr
     const std::string started = utc_now();
     try {
         return RunSteps(run, out_dir, progress_out, progress_is_terminal, started).execute();
+    } catch (const StoppedAtStart&) {
+        throw;  // nothing of this run was written
     } catch (const std::exception& e) {
         mark_failed(out_dir, started, e.what());
         throw;
@@ -343,19 +374,23 @@ void print_summary(const RunFile& run, const RunOutcome& r) {
                   << ", gamma_y = " << show(s["gamma_y"]["value"])
                   << ", gamma_r = " << show(s["gamma_r"]["value"]) << '\n';
     }
-    // The manifest records it, but a summary that looks like every other one hid it.
-    if (r.averaging_start == AveragingStart::MaxTime) {
-        std::cout << "  WARNING: no steady state was found before the equilibration cap (t = "
-                  << show(averaging["began_at_time"])
-                  << "): the averages may still drift; raise steady.max_time or steady.tolerance, or "
-                     "check the energy balance in run.json\n";
-    }
+    // The manifest records them, but a summary that looks like every other one hid them.
+    for (const std::string& w : r.warnings) std::cout << "  WARNING: " << w << '\n';
 }
 
 int run_main(const RunOptions& o) {
     const RunFile run = load_with_flags(o);
+    require_simulable(run, memory_available_to_process());
+    const FolderLock lock(run.output.dir, "run");  // a second command into this folder is refused
+    remove_stale_temporaries(run.output.dir);
     prepare_output_dir(run.output.dir);
-    const RunOutcome r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0);
+    RunOutcome r;
+    try {
+        r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0);
+    } catch (const StoppedAtStart& e) {
+        print_error(e.what());
+        return 128 + e.signal;
+    }
     print_summary(run, r);
     return r.complete ? kExitOk : 128 + r.signal;
 }
@@ -395,7 +430,10 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
     sub->add_option("--average-time", opts->average_time, "simulated averaging time");
     sub->add_option("--bins", opts->bins, "number of y slices of the profiles");
-    sub->callback([opts, &exit_code] { exit_code = run_main(*opts); });
+    sub->callback([opts, sub, &exit_code] {
+        opts->out_given = sub->count("--out") > 0;
+        exit_code = run_main(*opts);
+    });
 }
 
 }  // namespace vg::app

@@ -7,11 +7,14 @@
 //   3. average for `average.time` (or `average.collisions`), sampling every `sample_interval`,
 //      in `average.blocks` blocks (error bars);
 //   4. write run.json, profiles.csv, distributions/*.csv and summary.json into the output folder.
-// SIGINT / SIGTERM stop the run within a fraction of a second at any N (the clock is advanced in
-// pieces of about 200,000 events, app/interruptible_advance.hpp, even inside one sample interval);
-// the averages so far are written with "complete": false and the exit status is 128 + signal.
+// SIGINT / SIGTERM / SIGHUP stop the run within a fraction of a second whatever its parameters (the
+// clock is advanced in pieces of 50,000 events, app/interruptible_advance.hpp, even inside one
+// sample interval); the averages so far are written with "complete": false and the exit status is
+// 128 + signal. A signal during start-up (placement, cells) ends the run with nothing written
+// (StoppedAtStart).
 
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -26,8 +29,19 @@ struct RunOutcome {
     bool complete = false;
     int signal = 0;  // the signal that stopped the run, 0 if none
     AveragingStart averaging_start = AveragingStart::MaxTime;
-    nlohmann::json manifest;  // run.json
-    nlohmann::json summary;   // summary.json
+    nlohmann::json manifest;            // run.json
+    nlohmann::json summary;             // summary.json
+    std::vector<std::string> warnings;  // printed and in summary.json's "warnings"
+};
+
+// A stop signal arrived while the World was being built: nothing was written.
+class StoppedAtStart : public std::runtime_error {
+  public:
+    explicit StoppedAtStart(int sig)
+        : std::runtime_error("stopped by signal " + std::to_string(sig) +
+                             " during start-up; nothing written"),
+          signal(sig) {}
+    int signal;
 };
 
 // Runs and writes the files into out_dir (which must exist). Progress goes to `progress` (may be

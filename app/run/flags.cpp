@@ -13,6 +13,19 @@ RunFile load_with_flags(const RunOptions& o) {
     auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
         lo.flags.push_back({name + " " + value, std::move(sets)});
     };
+    // A flag beside a --set that overrides what it stands for cannot both be honoured: --eta0 with
+    // --set box.lx gave the box of lx/ly and dropped eta0 without a word.
+    auto refuse_beside = [&](const char* name, bool given, std::vector<std::string> keys) {
+        if (!given) return;
+        for (const auto& a : o.sets)
+            for (const auto& k : keys)
+                if (assignment_key(a) == k)
+                    throw UsageError(std::string(name) + " and --set " + k +
+                                     " both set the box size: give one of them (--eta0 derives lx and ly "
+                                     "from the packing fraction)");
+    };
+    refuse_beside("--eta0", o.eta0.has_value(), {"box.lx", "box.ly"});
+    if (o.out_given && o.out.empty()) throw UsageError("--out is empty: give an output folder");
     if (o.seed) flag("--seed", std::to_string(*o.seed), {"seed=" + std::to_string(*o.seed)});
     if (o.eta0) flag("--eta0", num(*o.eta0), {"box.eta0=" + num(*o.eta0), "box.lx=0.0", "box.ly=0.0"});
     if (o.alpha) flag("--alpha", num(*o.alpha), {"restitution.alpha=" + num(*o.alpha)});

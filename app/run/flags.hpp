@@ -16,6 +16,7 @@ namespace vg::app {
 struct RunOptions {
     std::string run_file;
     std::string out;                // empty = [output] dir of the run file
+    bool out_given = false;         // --out appeared (an empty --out "" is refused)
     std::vector<std::string> sets;  // --set key=value, in order
     std::optional<std::uint64_t> seed;
     std::optional<std::size_t> n;

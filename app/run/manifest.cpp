@@ -74,12 +74,17 @@ nlohmann::json steady_state_json(const obs::SteadyStateDetector& detector, Avera
                            {"mean_energy", w.mean_energy},
                            {"injected", w.injected},
                            {"dissipated", w.dissipated},
-                           {"exchanged", w.exchanged}});
+                           {"exchanged", w.exchanged},
+                           {"collisions_per_disk", w.collisions_per_disk}});
     return {{"criterion",
-             "last `windows` windows each with |E_k - E_{k-1}| <= tol E_{k-1} and "
-             "|injected - dissipated| <= tol max(exchanged, |injected|) (E = time-averaged kinetic "
-             "energy; injected = net energy from walls and driving; exchanged = sum of |energy "
-             "change| over wall hits and kicks)"},
+             "over the last `windows` + 1 windows (at least 3): each holds >= steady.min_collisions "
+             "collisions per disk; the least-squares slope of the window mean energies E_k is within 3 "
+             "standard errors (from the residuals) of zero, or the change along it is within tol of the "
+             "mean; and |sum injected - sum dissipated| <= tol max(sum exchanged, |sum injected|) "
+             "(injected = net energy from walls and driving; exchanged = sum of |energy change| over wall "
+             "hits and kicks)"},
+            {"last_window", detector.reason().empty() ? std::string("steady") : detector.reason()},
+            {"runaway", detector.runaway()},
             {"reached", reason == AveragingStart::Steady},
             {"averaging_began_at_time", t_avg0},
             {"averaging_began_at_collisions", collisions_avg0},

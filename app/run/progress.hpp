@@ -11,6 +11,9 @@
 
 namespace vg::app {
 
+// A remaining wall time as "42s", "3.5 h", "2.1 days" or "more than a year".
+std::string eta_text(double seconds);
+
 class Progress {
   public:
     // out may be null (no progress); Auto picks the bar on a terminal, lines otherwise.

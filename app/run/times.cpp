@@ -14,6 +14,10 @@ double mean_free_time(const WorldDef& r) {
     }
     const double rho = n / (r.lx * r.ly);
     const double lambda = 1.0 / (2.0 * std::numbers::sqrt2 * rho * (sig / n));
+    return lambda / driving_speed(r);
+}
+
+double driving_speed(const WorldDef& r) {
     double v = std::sqrt(r.initial.temperature);
     for (const WallDef* w : {&r.bottom, &r.top}) {
         if (w->kind == WallKind::Sawtooth) v = std::max(v, w->velocity);
@@ -21,7 +25,7 @@ double mean_free_time(const WorldDef& r) {
         if (w->kind == WallKind::Sinusoidal)
             v = std::max(v, 2.0 * std::numbers::pi * w->frequency * w->amplitude);
     }
-    return lambda / v;
+    return v;
 }
 
 RunTimes run_times(const RunFile& run, const WorldDef& resolved) {

@@ -13,6 +13,8 @@ namespace vg::app {
 // the speed scale of the driving (v0 of a sawtooth wall, sqrt(T0) of a thermal one, the peak speed
 // 2 pi f A of a sinusoidal one).
 double mean_free_time(const WorldDef& resolved);
+// That speed scale: the largest of sqrt(T_initial) and the walls' speeds.
+double driving_speed(const WorldDef& resolved);
 
 // The run-control times a run file leaves at 0: a sample every quarter of a mean free time, windows
 // of 50 of them, equilibration capped at 50 windows.

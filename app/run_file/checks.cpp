@@ -80,7 +80,25 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
         if (injects(w.top.kind)) add(std::string("a ") + to_string(w.top.kind) + " top wall");
     }
     if (w.driving.kind == Driving::WhiteNoise) add("white-noise driving");
-    if (sources.empty()) return;
+    auto every = [](const std::vector<double>& m, double scalar, auto pred) {
+        return m.empty() ? pred(scalar) : std::all_of(m.begin(), m.end(), pred);
+    };
+    if (sources.empty()) {
+        // No source: an elastic gas keeps its energy (equilibrium, steady from the start); one that
+        // dissipates cools for ever (Haff's law) and `run` would call some moment of it "steady".
+        const bool elastic = every(w.alpha, w.alpha_all, [](double a) { return a == 1.0; }) &&
+                             every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0 || a == 1.0; });
+        if (elastic || resolve(w).n_total < 2) return;  // one disk has no partner to lose energy to
+        const std::string key = "walls.kind";
+        const toml::node* at = table.at_path("walls.kind").node();
+        if (!at) at = table.at_path("walls.bottom.kind").node();
+        fail(ctx, at, key,
+             "no energy input (" + std::string(to_string(w.bottom.kind)) + " / " + to_string(w.top.kind) +
+                 " walls, no driving) with inelastic disks: the gas cools for ever and has no steady state "
+                 "for `run` to measure; make a wall sawtooth or thermal (walls.kind = \"sawtooth\"), add "
+                 "white-noise driving (driving.kind = \"white_noise\"), or watch the cooling with `vibrogas "
+                 "render`");
+    }
     // One disk has no partner to lose energy to, whatever alpha (w has passed check(): resolvable).
     if (resolve(w).n_total == 1) {  // resolve() sets n_total to the sum of the counts
         const std::string key =
@@ -96,9 +114,6 @@ void require_steady_state(const Context& ctx, const toml::table& table, const Wo
                  "a "
                  "wall thermal (walls.kind = \"thermal\")");
     }
-    auto every = [](const std::vector<double>& m, double scalar, auto pred) {
-        return m.empty() ? pred(scalar) : std::all_of(m.begin(), m.end(), pred);
-    };
     if (!every(w.alpha, w.alpha_all, [](double a) { return a == 1.0; })) return;
     if (!every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0 || a == 1.0; })) return;
     const bool smooth = every(w.alpha_t, w.alpha_t_all, [](double a) { return a == -1.0; });

@@ -15,14 +15,21 @@ std::string default_output_dir(const std::string& run_file) {
 
 void read_steady(const TableReader& root, RunFile& run) {
     const TableReader r = root.sub("steady");
-    r.only({"window_time", "windows", "tolerance", "min_time", "max_time"});
+    r.only({"window_time", "window_collisions", "min_collisions", "windows", "tolerance", "min_time",
+            "max_time"});
     auto& s = run.steady;
     r.read("window_time", s.window_time);
+    r.read("window_collisions", s.window_collisions);
+    r.read("min_collisions", s.min_collisions);
     r.read("windows", s.windows);
     r.read("tolerance", s.tolerance);
     r.read("min_time", s.min_time);
     r.read("max_time", s.max_time);
     r.require(s.window_time >= 0.0, "window_time", "must be >= 0 (0 = derived)");
+    r.require(s.window_collisions > 0.0 && s.window_collisions <= 1e9, "window_collisions",
+              "must be in (0, 1e9] collisions per disk");
+    r.require(s.min_collisions >= 0.0 && s.min_collisions <= s.window_collisions, "min_collisions",
+              "must be in [0, steady.window_collisions]");
     r.require(s.windows >= 1 && s.windows <= 1000, "windows", "must be in [1, 1000]");
     r.require(s.tolerance > 0.0 && s.tolerance < 1.0, "tolerance", "must be in (0, 1)");
     r.require(s.min_time >= 0.0, "min_time", "must be >= 0");

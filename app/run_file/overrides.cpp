@@ -50,6 +50,10 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
         throw UsageError("--set " + assignment + ": expected key=value, e.g. --set restitution.alpha=0.8");
     }
     const std::string text = trim(assignment.substr(eq + 1));
+    // "--set walls.kind=" was once a string "" that the reader took for the default.
+    if (text.empty())
+        throw UsageError(label + "=: no value after '='; give one (e.g. --set " + key +
+                         "=...), or leave the --set out");
     toml::table parsed;
     bool is_toml = true;
     try {

@@ -46,21 +46,25 @@
 namespace vg::app {
 
 // Steady-state criterion (engine/observables/steady_state.hpp, applied by app/run/command.cpp):
-// the run equilibrates in consecutive windows of `window_time`. Window k is stationary when its
-// time-averaged kinetic energy E_k is within `tolerance` of the previous window's,
-// |E_k - E_{k-1}| <= tolerance E_{k-1}, AND its energy balance holds, |injected - dissipated| <=
-// tolerance max(exchanged, |injected|) (injected: net energy from walls and driving; exchanged: the
-// gross |energy change| of wall hits and kicks; with nothing exchanged this test is skipped). The
-// state is steady once the last `windows` windows are all stationary (the first window has no
-// predecessor, so it takes at least windows + 1). Averaging starts at the end of the first window
-// that is steady at a time >= `min_time`, or at `max_time` at the latest (the last window is cut
-// there), or when a stop is requested; run.json says which ("steady", "max_time", "interrupted").
+// consecutive windows, each of `window_collisions` pair collisions per disk (or of `window_time`
+// when that is given; the last window is cut at `max_time`). The state is steady once the last
+// `windows` windows each hold at least `min_collisions` collisions per disk, each window's mean
+// kinetic energy differs from the one before (and the last from the one before the first) by no
+// more than max(tolerance E, 3 standard errors of the two windows' own fluctuations), and the
+// energy balance over them holds, |sum injected - sum dissipated| <= tolerance max(sum exchanged,
+// |sum injected|) (injected: net energy from walls and driving; exchanged: the gross |energy
+// change| of wall hits and kicks; energy lost with none given never balances). Averaging starts at
+// the end of the first steady window at a time >= `min_time`, or at `max_time` at the latest, or
+// when a stop is requested; run.json says which ("steady", "max_time", "interrupted") and
+// summary.json's warnings say why a run hit the cap.
 struct SteadyStateDef {
-    double window_time = 0.0;  // simulated time per window; 0 = derived (50 mean free times)
-    int windows = 3;           // consecutive stationary windows required (>= 1)
-    double tolerance = 0.05;   // relative tolerance on window-to-window KE change and on the balance
-    double min_time = 0.0;     // never start averaging before this time
-    double max_time = 0.0;     // cap: start averaging at this time regardless; 0 = 50 windows
+    double window_time = 0.0;         // simulated time per window; 0 = sized by window_collisions
+    double window_collisions = 50.0;  // collisions per disk per window (when window_time = 0)
+    double min_collisions = 10.0;     // fewest collisions per disk a window needs to count as steady
+    int windows = 3;                  // consecutive stationary windows required (>= 1)
+    double tolerance = 0.05;          // relative tolerance on the energy trend and on the balance
+    double min_time = 0.0;            // never start averaging before this time
+    double max_time = 0.0;            // cap: start averaging at this time regardless; 0 = 50 windows
 };
 
 struct AverageDef {

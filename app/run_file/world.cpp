@@ -168,6 +168,23 @@ void read_species(const TableReader& root, WorldDef& w) {
             w.species.push_back(
                 read_one_species(TableReader(root.ctx(), arr->get(i)->as_table(), species_key(i))));
     }
+    // [particles] n given beside species counts that decide every disk: both cannot hold
+    // (species[0].count = 5 once overrode n = 100 without a word).
+    if (const toml::node* pn = root.get("particles"); pn && pn->as_table() && pn->as_table()->contains("n")) {
+        std::size_t counted = 0;
+        bool by_fraction = false;
+        for (const auto& s : w.species) {
+            counted += s.count;
+            by_fraction = by_fraction || (s.count == 0 && s.fraction > 0.0);
+        }
+        if (counted > 0 && (by_fraction ? counted > w.n_total : counted != w.n_total)) {
+            fail(root.ctx(), pn->as_table()->get("n"), "particles.n",
+                 "is " + std::to_string(w.n_total) + " but the species counts add up to " +
+                     std::to_string(counted) + (by_fraction ? ", more than it" : "") +
+                     "; give the total once: set particles.n to " + std::to_string(counted) +
+                     " or give the species fractions instead of counts");
+        }
+    }
     // A single species given neither count nor fraction is the whole gas.
     if (w.species.size() == 1 && w.species[0].count == 0 && w.species[0].fraction == 0.0) {
         w.species[0].fraction = 1.0;

@@ -6,9 +6,14 @@
 namespace vg {
 namespace {
 
+// Counts are capped (cells only grow past the cap) so a huge box cannot overflow the conversion;
+// run files that large are refused first by their memory estimate (app/resource_limits.hpp).
+constexpr double kMostCellsAlong = 1 << 30;
+
 std::uint32_t cells_along(double length, double side_min, double side_target, std::uint32_t at_least) {
-    const auto most = static_cast<std::uint32_t>(std::floor(length / side_min));
-    const auto wanted = static_cast<std::uint32_t>(std::floor(length / std::max(side_min, side_target)));
+    const auto most = static_cast<std::uint32_t>(std::min(std::floor(length / side_min), kMostCellsAlong));
+    const auto wanted = static_cast<std::uint32_t>(
+        std::min(std::floor(length / std::max(side_min, side_target)), kMostCellsAlong));
     return std::max(std::min(at_least, most), std::max<std::uint32_t>(wanted, 1));
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/internal/cell_grid.hpp"
+#include "engine/world.hpp"
 
 namespace vg {
 namespace {
@@ -45,11 +46,22 @@ std::vector<std::uint32_t> species_list(const WorldDef& def) {
     return list;
 }
 
-void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d) {
+constexpr std::uint64_t kTriesPerStopCheck = 4096;
+
+void throw_if(const std::function<bool()>& stop) {
+    if (stop()) throw Stopped("stopped while the disks were being placed");
+}
+
+void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d,
+                  const std::function<bool()>& stop) {
     const bool py = is_periodic_y(def);
     Placer pl{def, py, {}, {}, {}};
     const std::size_t n = def.n_total;
-    pl.grid.build(def.lx, 0.0, def.ly, py, max_d, max_d, n);
+    // About one disk per cell (cells no smaller than a diameter): one-diameter cells in a dilute box
+    // made the grid's memory grow with the box area, 3 GB for 100 disks at eta0 = 1e-7. The cell
+    // size changes only the search, never which positions fit, so the start is the same.
+    const double per_disk = std::sqrt(def.lx * def.ly / static_cast<double>(std::max<std::size_t>(n, 1)));
+    pl.grid.build(def.lx, 0.0, def.ly, py, max_d, std::max(max_d, per_disk), n);
     const double lo = wall_reach(def.bottom), hi = def.ly - wall_reach(def.top);  // clear of sinusoidal walls
     pl.pos.reserve(n);
     pl.radius.reserve(n);
@@ -64,6 +76,7 @@ void place_random(const WorldDef& def, Rng& rng, InitialState& out, double max_d
         const double rad = 0.5 * def.species[s].diameter;
         for (std::size_t k = 0; k < def.species[s].count; ++k) {
             for (;;) {
+                if (tries % kTriesPerStopCheck == 0) throw_if(stop);
                 if (++tries > budget)
                     throw std::invalid_argument(
                         "eta0: random insertion placed only " + std::to_string(pl.pos.size()) + " of " +
@@ -116,7 +129,7 @@ void place_lattice(const WorldDef& def, Rng& rng, InitialState& out, double max_
     out.species = species_list(def);
 }
 
-void place_given(const WorldDef& def, InitialState& out) {
+void place_given(const WorldDef& def, InitialState& out, const std::function<bool()>& stop) {
     const GivenState& g = def.initial.given;
     const std::size_t n = def.n_total;
     auto bad = [](const std::string& m) { throw std::invalid_argument("initial.given: " + m); };
@@ -136,6 +149,7 @@ void place_given(const WorldDef& def, InitialState& out) {
             bad("particle " + std::to_string(i) + " at (" + std::to_string(r.x) + ", " + std::to_string(r.y) +
                 ") is outside the box");
         // O(N^2): explicit starts are small (tests, hand-made set-ups).
+        if (i % 256 == 0) throw_if(stop);
         for (std::size_t j = 0; j < i; ++j) {
             const double dx = min_image(r.x - g.position[j].x, def.lx);
             const double dy = py ? min_image(r.y - g.position[j].y, def.ly) : r.y - g.position[j].y;
@@ -149,16 +163,16 @@ void place_given(const WorldDef& def, InitialState& out) {
 
 }  // namespace
 
-InitialState make_initial_state(const WorldDef& def, Rng& rng) {
+InitialState make_initial_state(const WorldDef& def, Rng& rng, const std::function<bool()>& stop) {
     InitialState out;
     double max_d = 0.0;
     for (const auto& s : def.species) max_d = std::max(max_d, s.diameter);
     if (def.initial.placement == Placement::Lattice)
         place_lattice(def, rng, out, max_d);
     else if (def.initial.placement == Placement::Given)
-        place_given(def, out);
+        place_given(def, out, stop);
     else
-        place_random(def, rng, out, max_d);
+        place_random(def, rng, out, max_d, stop);
 
     const std::size_t n = out.position.size();
     bool rough = false;

@@ -3,6 +3,7 @@
 // velocities with zero total momentum. Internal to the engine.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "engine/rng.hpp"
@@ -18,7 +19,9 @@ struct InitialState {
     std::vector<std::uint32_t> species;
 };
 
-// Throws std::invalid_argument (naming the parameter to change) when the disks cannot be placed.
-InitialState make_initial_state(const WorldDef& resolved, Rng& rng);
+// Throws std::invalid_argument (naming the parameter to change) when the disks cannot be placed,
+// and Stopped (world.hpp) when `stop` answers true (asked every few thousand placement attempts).
+InitialState make_initial_state(
+    const WorldDef& resolved, Rng& rng, const std::function<bool()>& stop = [] { return false; });
 
 }  // namespace vg

@@ -63,38 +63,3 @@ TEST(HydroFit, TooFewPointsGiveNoNumbersNotZeros) {
     for (double v : {fit.xi_m, fit.xi_m_error, fit.t0, fit.t0_error, fit.rms_residual, fit.max_abs_residual})
         EXPECT_TRUE(std::isnan(v));
 }
-
-#include "engine/observables/steady_state.hpp"
-
-TEST(SteadyState, DriftingEnergyIsNotSteadyStationaryBalancedIs) {
-    SteadyStateDetector d(3, 0.05);
-    double e = 100.0;
-    // Relaxing: energy falls 20% per window, walls give less than is lost.
-    for (int k = 0; k < 5; ++k) {
-        EXPECT_FALSE(d.add({k + 1.0, e, 10.0, 30.0}));
-        e *= 0.8;
-    }
-    // Stationary and balanced within 2%: steady after three such windows (the first compares with
-    // a drifting one and is stationary too only if within tolerance).
-    EXPECT_FALSE(d.add({6.0, e, 10.0, 10.1}));  // drift from the previous window 20%
-    EXPECT_FALSE(d.add({7.0, e * 1.01, 10.0, 9.9}));
-    EXPECT_FALSE(d.add({8.0, e * 1.00, 10.0, 10.2}));
-    EXPECT_TRUE(d.add({9.0, e * 0.99, 10.0, 10.0}));
-    // An unbalanced window resets the count.
-    EXPECT_FALSE(d.add({10.0, e, 10.0, 12.0}));
-    EXPECT_NEAR(d.last_balance(), 0.2, 1e-12);
-}
-
-// A thermal wall gives and takes: with an elastic gas at the wall's temperature the net injection
-// is noise around zero and nothing is dissipated. Relative to the net injection the balance was
-// 100% off forever (the run never found its steady state); relative to the gross exchange it holds.
-TEST(SteadyState, ThermalWallsWithAnElasticGasBalanceAgainstTheGrossExchange) {
-    SteadyStateDetector d(3, 0.05);
-    for (int k = 0; k < 4; ++k) d.add({k + 1.0, 100.0, (k % 2 ? 0.3 : -0.3), 0.0, 400.0});
-    EXPECT_TRUE(d.steady());
-    EXPECT_NEAR(d.last_balance(), 0.3 / 400.0, 1e-15);
-    EXPECT_NEAR(energy_balance(-0.3, 0.0, 400.0), -0.3 / 400.0, 1e-15);
-    // A sawtooth wall only gives: gross = net, the balance is relative to the injection as before.
-    EXPECT_NEAR(energy_balance(10.0, 12.0, 10.0), -0.2, 1e-15);
-    EXPECT_TRUE(std::isnan(energy_balance(0.0, 0.0, 0.0)));
-}

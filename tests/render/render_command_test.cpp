@@ -13,17 +13,21 @@
 #include "app/commands.hpp"
 #include "movie_probe.hpp"
 #include "render/output/png_io.hpp"
+#include "tests/scratch_dir.hpp"
 
 namespace vg::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kOut = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/cli";
+// Each test's files under a folder it owns alone (tests/scratch_dir.hpp).
+std::string out_root() {
+    return vg::testing::test_dir().string();
+}
 
 std::string small_run_file() {
-    fs::create_directories(kOut);
-    const std::string path = kOut + "/small.toml";
+    fs::create_directories(out_root());
+    const std::string path = out_root() + "/small.toml";
     std::ofstream(path) << "seed = 5\n[box]\neta0 = 0.05\n[particles]\nn = 60\n[restitution]\nalpha = 0.9\n"
                            "[walls]\nkind = \"sawtooth\"\n[walls.top]\nkind = \"thermal\"\n";
     return path;
@@ -54,7 +58,7 @@ void expect_usage_error(std::vector<std::string> args, const std::string& fragme
 
 TEST(RenderCommand, BadInputIsOneLineUsageError) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/bad";
+    const std::string out = out_root() + "/bad";
     expect_usage_error({rf, "--out", out, "--color", "rainbow"}, "unknown colour mode 'rainbow'");
     expect_usage_error({rf, "--out", out, "--size", "12x12"}, "impossible");
     expect_usage_error({rf, "--out", out, "--size", "big"}, "WIDTHxHEIGHT");
@@ -63,7 +67,7 @@ TEST(RenderCommand, BadInputIsOneLineUsageError) {
     expect_usage_error({rf, "--out", out, "--fps", "0"}, "--fps");
     expect_usage_error({rf, "--out", out, "--duration", "-1"}, "--duration");
     expect_usage_error({rf, "--out", "/proc/vibrogas-cannot-write"}, "output folder");
-    expect_usage_error({kOut + "/missing.toml", "--out", out}, "missing.toml");
+    expect_usage_error({out_root() + "/missing.toml", "--out", out}, "missing.toml");
     // GIF delays are whole hundredths of a second, and under 2/100 s players slow them down.
     expect_usage_error({rf, "--out", out, "--movie", out + "/m.gif", "--fps", "60"}, "at most 50 frames");
     // A movie or final.png that is a folder was found only after all the rendering.
@@ -81,7 +85,7 @@ TEST(RenderCommand, BadInputIsOneLineUsageError) {
 }
 
 int run_quietly(std::vector<std::string> args) {
-    testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStdout();
     int code = -1;
     std::string error;
     try {
@@ -89,26 +93,27 @@ int run_quietly(std::vector<std::string> args) {
     } catch (const std::exception& e) {
         error = e.what();
     }
-    testing::internal::GetCapturedStdout();
+    ::testing::internal::GetCapturedStdout();
     EXPECT_TRUE(error.empty()) << error;
     return code;
 }
 
+// Entries of `dir`, temporaries included, but not the folder's lock file (app/folder_lock.hpp).
 std::size_t files_in(const std::string& dir) {
     std::size_t n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename() != ".vibrogas.lock";
     return n;
 }
 
 // VIBROGAS_SHADER_DIR is the user's setting: a wrong one was an internal error (exit 1).
 TEST(RenderCommand, BadShaderDirIsBadInputNamingTheVariable) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/shader_dir";
+    const std::string out = out_root() + "/shader_dir";
     const std::vector<std::string> args{rf,        "--out",      out,   "--size",
                                         "160x120", "--duration", "0.1", "--no-plots"};
-    ::setenv("VIBROGAS_SHADER_DIR", (kOut + "/no-such-folder").c_str(), 1);
-    expect_usage_error(args, "VIBROGAS_SHADER_DIR=" + kOut + "/no-such-folder is not a folder");
-    const std::string dir = kOut + "/shaders-copy";
+    ::setenv("VIBROGAS_SHADER_DIR", (out_root() + "/no-such-folder").c_str(), 1);
+    expect_usage_error(args, "VIBROGAS_SHADER_DIR=" + out_root() + "/no-such-folder is not a folder");
+    const std::string dir = out_root() + "/shaders-copy";
     fs::remove_all(dir);
     fs::create_directories(dir);
     ::setenv("VIBROGAS_SHADER_DIR", dir.c_str(), 1);
@@ -125,7 +130,7 @@ TEST(RenderCommand, BadShaderDirIsBadInputNamingTheVariable) {
 // An 8192x8192 MP4 is beyond every H.264 level: refused before any rendering, with the limit.
 TEST(RenderCommand, MovieSizeBeyondTheCodecsLevelsIsRefusedBeforeRendering) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/too_big";
+    const std::string out = out_root() + "/too_big";
     fs::remove_all(out);
     expect_usage_error({rf, "--out", out, "--size", "8192x8192", "--movie", out + "/m.mp4"},
                        "139264 macroblocks");
@@ -137,7 +142,7 @@ TEST(RenderCommand, MovieSizeBeyondTheCodecsLevelsIsRefusedBeforeRendering) {
 // --quality 0 is lossless, not "the default"; a GIF has no quality to set.
 TEST(RenderCommand, QualityZeroIsALosslessMovie) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/lossless";
+    const std::string out = out_root() + "/lossless";
     fs::remove_all(out);
     const std::vector<std::string> common{rf,        "--out",      out,   "--size",
                                           "160x120", "--duration", "0.2", "--no-plots"};
@@ -162,7 +167,7 @@ TEST(RenderCommand, QualityZeroIsALosslessMovie) {
 TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
     const std::string rf = small_run_file();
     for (const char* n : {"1", "2"}) {
-        const std::string out = kOut + "/tiny" + n;
+        const std::string out = out_root() + "/tiny" + n;
         fs::remove_all(out);
         EXPECT_EQ(run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "5", "--duration", "1",
                                "--set", std::string("particles.n=") + n}),
@@ -175,7 +180,7 @@ TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
 // folder behind.
 TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/frames_replaced";
+    const std::string out = out_root() + "/frames_replaced";
     fs::remove_all(out);
     ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "1",
                            "--frames", "--no-plots"}),
@@ -192,13 +197,13 @@ TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
 // ones repeat the frame before) and the render ends on its last frame.
 TEST(RenderCommand, DroppedFramesKeepTheMovieLengthAndTheLastFrame) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/drop";
+    const std::string out = out_root() + "/drop";
     fs::remove_all(out);
     fs::create_directories(out);
-    testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStdout();
     const int code = run({rf, "--out", out, "--size", "640x480", "--fps", "20", "--duration", "1.5",
                           "--frame-dt", "0.1", "--drop-frames", "--queue", "1", "--movie", out + "/m.mp4"});
-    const std::string said = testing::internal::GetCapturedStdout();
+    const std::string said = ::testing::internal::GetCapturedStdout();
     ASSERT_EQ(code, kExitOk);
     EXPECT_NE(said.find(".. 2.9)"), std::string::npos) << "the last frame is at t = 29 x 0.1: " << said;
     EXPECT_EQ(render::testing::probe_movie(out + "/m.mp4").packets, 30);
@@ -207,7 +212,7 @@ TEST(RenderCommand, DroppedFramesKeepTheMovieLengthAndTheLastFrame) {
 // SIGTERM mid-render: exit 128 + 15, no temporary file left, the earlier render's files untouched.
 TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/interrupted";
+    const std::string out = out_root() + "/interrupted";
     fs::remove_all(out);
     ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "160x120", "--fps", "10", "--duration", "0.5",
                            "--frames", "--no-plots", "--movie", out + "/m.mp4"}),
@@ -242,7 +247,7 @@ TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
 // late --start, tens of seconds of simulation before the first frame) takes effect within a second.
 TEST(RenderCommand, SigtermDuringALongAdvanceStopsWithinASecond) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/long_advance";
+    const std::string out = out_root() + "/long_advance";
     fs::remove_all(out);
     int code = -1;
     std::thread worker([&] {
@@ -260,11 +265,11 @@ TEST(RenderCommand, SigtermDuringALongAdvanceStopsWithinASecond) {
 
 TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     const std::string rf = small_run_file();
-    const std::string out = kOut + "/good";
+    const std::string out = out_root() + "/good";
     fs::remove_all(out);
     const std::string movie = out + "/movie.mp4";
     fs::create_directories(out);
-    testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStdout();
     int code = -1;
     std::string error;
     try {
@@ -273,7 +278,7 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     } catch (const std::exception& e) {
         error = e.what();
     }
-    const std::string said = testing::internal::GetCapturedStdout();  // always release stdout
+    const std::string said = ::testing::internal::GetCapturedStdout();  // always release stdout
     ASSERT_TRUE(error.empty()) << error;
     ASSERT_EQ(code, kExitOk);
     EXPECT_NE(said.find("15 frames"), std::string::npos) << said;

@@ -1,0 +1,92 @@
+#pragma once
+// Runs the real `vibrogas` executable in a child process, for tests of behaviour that only a whole
+// process has: signals, SIGKILL at a random moment, two commands at once, exit codes.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace vg::testing {
+
+class Child {
+  public:
+    // Starts VIBROGAS_EXE with `args`; stdout and stderr go to files `log` + ".out" / ".err".
+    Child(const std::vector<std::string>& args, const std::string& log) : log_(log) {
+        std::vector<std::string> all{VIBROGAS_EXE};
+        all.insert(all.end(), args.begin(), args.end());
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            const int out = ::open((log + ".out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            const int err = ::open((log + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            ::dup2(out, 1);
+            ::dup2(err, 2);
+            std::vector<char*> argv;
+            for (auto& a : all) argv.push_back(a.data());
+            argv.push_back(nullptr);
+            ::execv(argv[0], argv.data());
+            ::_exit(127);
+        }
+        start_ = std::chrono::steady_clock::now();
+    }
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+    ~Child() {
+        if (!done_) {
+            ::kill(pid_, SIGKILL);
+            wait_for(60.0);
+        }
+    }
+
+    pid_t pid() const { return pid_; }
+    bool done() {
+        poll();
+        return done_;
+    }
+    // Waits up to `seconds`; true if the child exited by then.
+    bool wait_for(double seconds) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (!done()) {
+            if (std::chrono::steady_clock::now() > until) return false;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        return true;
+    }
+    void signal(int sig) const { ::kill(pid_, sig); }
+    // The exit code, or 128 + signal when killed by one (as a shell reports it).
+    int code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_); }
+    bool killed_by_signal() const { return WIFSIGNALED(status_); }
+    double seconds_alive() const { return std::chrono::duration<double>(end_ - start_).count(); }
+    std::chrono::steady_clock::time_point ended() const { return end_; }
+    std::string out() const { return slurp(log_ + ".out"); }
+    std::string err() const { return slurp(log_ + ".err"); }
+
+  private:
+    static std::string slurp(const std::string& path) {
+        std::ifstream in(path);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+    void poll() {
+        if (done_) return;
+        if (::waitpid(pid_, &status_, WNOHANG) == pid_) {
+            done_ = true;
+            end_ = std::chrono::steady_clock::now();
+        }
+    }
+    std::string log_;
+    pid_t pid_ = -1;
+    int status_ = 0;
+    bool done_ = false;
+    std::chrono::steady_clock::time_point start_, end_;
+};
+
+}  // namespace vg::testing
