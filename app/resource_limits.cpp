@@ -11,7 +11,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/make_world.hpp"
-#include "app/run_times.hpp"
+#include "app/run/times.hpp"
 
 namespace vg::app {
 namespace {

@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <string>
 
-#include "app/run_file.hpp"
+#include "app/run_file/run_file.hpp"
 
 namespace vg::app {
 

@@ -359,7 +359,9 @@ void print_summary(const RunFile& run, const RunOutcome& r) {
               << show(averaging["time"]) << " (" << averaging["collisions"] << " collisions, "
               << show(r.manifest["collisions_per_second"]) << " collisions/s)\n"
               << "  mid-cell T = " << show(s["mid_cell"]["T"]["value"])
-              << ", A = " << show(s["anisotropy_plateau"]["value"]) << ", xi_m = " << show(s["xi_m"]) << '\n'
+              << ", A = " << show(s["anisotropy_plateau"]["value"]) << ", xi_m = "
+              << (s["xi_m"].is_null() ? std::string("none (periodic box: no eq. (8) fit)") : show(s["xi_m"]))
+              << '\n'
               << "  P_yy measured = " << show(s["P_yy"]["measured_mean"]) << " (flatness "
               << show(s["P_yy_flatness"]) << "), walls "
               << (s["P_yy"]["wall_bottom"].is_null() ? std::string("none (periodic)")

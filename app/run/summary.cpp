@@ -136,8 +136,10 @@ nlohmann::json summary_json(const RunFile& run, const RunAverages& a, bool compl
     if (a.profiles.species_names.size() == 2) {
         for (const char* k : {"gamma", "gamma_x", "gamma_y", "gamma_r"}) summary[k] = scalar_json(mid.at(k));
     }
-    summary["eq8_fit"] = eq8_fit_json(run, a.profiles);
-    summary["xi_m"] = summary["eq8_fit"]["xi_m"];
+    // Eq. (8) describes the temperature profile between two walls; in a y-periodic box the fit
+    // means nothing (the homogeneous preset printed xi_m = 8e-5), so it is not reported.
+    summary["eq8_fit"] = a.walls ? eq8_fit_json(run, a.profiles) : nlohmann::json(nullptr);
+    summary["xi_m"] = a.walls ? summary["eq8_fit"]["xi_m"] : nlohmann::json(nullptr);
     summary["alpha1d"] = alpha1d_json(run, a.restitution);
     summary["alpha1d_tail_exponent"] = summary["alpha1d"]["tail_exponent"];
     summary["P_yy"] = p_yy_json(run, a);

@@ -14,8 +14,8 @@
 #include "app/cli_errors.hpp"
 #include "app/make_world.hpp"
 #include "app/resource_limits.hpp"
-#include "app/run_file.hpp"
-#include "app/run_progress.hpp"
+#include "app/run/progress.hpp"
+#include "app/run_file/run_file.hpp"
 
 namespace {
 

@@ -304,6 +304,9 @@ progress = "none"
     EXPECT_GT(r.manifest["counters"]["energy_driven"].get<double>(), 0.0);
     EXPECT_GT(r.manifest["counters"]["kicks"].get<std::uint64_t>(), 0u);
     EXPECT_TRUE(r.summary["P_yy"]["wall_bottom"].is_null()) << "a periodic box has no wall force";
+    EXPECT_TRUE(r.summary["xi_m"].is_null())
+        << "eq. (8) is a profile between walls: no fit in a periodic box";
+    EXPECT_TRUE(r.summary["eq8_fit"].is_null());
 }
 
 TEST(RunCommand, SigtermStopsTheRunAndWritesIncompleteAverages) {

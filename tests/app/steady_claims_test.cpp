@@ -8,8 +8,9 @@
 #include <vector>
 
 #include "app/cli_errors.hpp"
-#include "app/run_command.hpp"
-#include "app/run_file.hpp"
+#include "app/run/command.hpp"
+#include "app/run/flags.hpp"
+#include "app/run_file/run_file.hpp"
 #include "tests/scratch_dir.hpp"
 
 namespace {
