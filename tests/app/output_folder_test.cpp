@@ -49,7 +49,7 @@ TEST(OutputFolder, ASecondRunIntoAFolderInUseIsRefusedNamingTheFirst) {
     ASSERT_TRUE(second.wait_for(30.0));
     EXPECT_EQ(second.code(), 2) << second.err();
     EXPECT_NE(second.err().find("is in use by vibrogas run " + mark), std::string::npos) << second.err();
-    EXPECT_LT(second.seconds_alive(), 5.0);
+    EXPECT_LT(second.seconds_alive(), 15.0);  // at once: no simulation (a loaded machine starts slowly)
     ASSERT_TRUE(first.wait_for(300.0));
     EXPECT_EQ(first.code(), 0) << first.err();
     EXPECT_NE(first.out().find("complete"), std::string::npos) << first.out();

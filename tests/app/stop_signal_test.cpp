@@ -56,7 +56,11 @@ TEST(StopSignal, ExtremeParametersAreRefusedOrStopWithinASecondOfEachSignal) {
                 args.push_back(s);
             }
             vg::testing::Child child(args, (dir / tag).string());
-            if (child.wait_for(c.refused ? kRefusedAtOnce : 1.5) || c.refused) {
+            // Until the handlers are up (the program is still loading), a signal kills it outright:
+            // wait for them (seconds on a loaded machine), then give the run 1 s to get going.
+            for (int k = 0; k < 3000 && !child.done() && !child.catches(sig); ++k)
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            if (child.wait_for(c.refused ? kRefusedAtOnce : 1.0) || c.refused) {
                 EXPECT_TRUE(c.refused) << tag << " ended before the signal: " << child.err();
                 EXPECT_TRUE(child.done()) << tag << " was not refused at once";
                 EXPECT_EQ(child.code(), 2) << tag << ": " << child.err();

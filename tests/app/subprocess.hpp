@@ -60,6 +60,17 @@ class Child {
         return true;
     }
     void signal(int sig) const { ::kill(pid_, sig); }
+    // True once the child catches `sig` (its handler is installed: SigCgt in /proc/PID/status).
+    bool catches(int sig) const {
+        std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
+        std::string line;
+        while (std::getline(status, line)) {
+            if (line.rfind("SigCgt:", 0) != 0) continue;
+            const unsigned long long mask = std::stoull(line.substr(7), nullptr, 16);
+            return (mask >> (sig - 1)) & 1ULL;
+        }
+        return false;
+    }
     // The exit code, or 128 + signal when killed by one (as a shell reports it).
     int code() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_); }
     bool killed_by_signal() const { return WIFSIGNALED(status_); }
