@@ -5,9 +5,11 @@
 // so that a loaded machine (8 builds on 2 cores) does not make it flaky, and prints what it measured.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/app/subprocess.hpp"
@@ -83,6 +85,29 @@ TEST(StopSignal, ExtremeParametersAreRefusedOrStopWithinASecondOfEachSignal) {
         }
     }
     std::cout << report << "worst time from signal to exit: " << worst << " s\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Out of memory is one clear line and a non-zero exit, never an abort: under `ulimit -v 1500000`
+// the renderer's llvmpipe died in "LLVM ERROR" with SIGABRT for 2 million disks; the estimate
+// (renderer included) now refuses it before the GL context exists.
+TEST(OutOfMemory, ARenderBeyondTheAddressSpaceLimitIsRefusedInOneLine) {
+    const fs::path dir = vg::testing::scratch_dir();
+    for (const auto& [command, n] : {std::pair{"render", "2000000"}, std::pair{"run", "6000000"}}) {
+        vg::testing::Child child({command, "assets/presets/default.toml", "--out", (dir / command).string(),
+                                  "--set", std::string("particles.n=") + n, "--set", "average.time=1"},
+                                 (dir / command).string(), std::size_t{1500000} * 1024);
+        ASSERT_TRUE(child.wait_for(60.0)) << command;
+        EXPECT_FALSE(child.killed_by_signal()) << command << ": " << child.err();
+        EXPECT_NE(child.code(), 0) << command;
+        const std::string err = child.err();
+        EXPECT_NE(err.find("memory"), std::string::npos) << command << ": " << err;
+        EXPECT_EQ(err.find("LLVM ERROR"), std::string::npos) << err;
+        EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    }
 }
 
 }  // namespace

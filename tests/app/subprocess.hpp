@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,11 +20,17 @@ namespace vg::testing {
 class Child {
   public:
     // Starts VIBROGAS_EXE with `args`; stdout and stderr go to files `log` + ".out" / ".err".
-    Child(const std::vector<std::string>& args, const std::string& log) : log_(log) {
+    // address_space > 0: the child's RLIMIT_AS in bytes (as `ulimit -v` sets it).
+    Child(const std::vector<std::string>& args, const std::string& log, std::size_t address_space = 0)
+        : log_(log) {
         std::vector<std::string> all{VIBROGAS_EXE};
         all.insert(all.end(), args.begin(), args.end());
         pid_ = ::fork();
         if (pid_ == 0) {
+            if (address_space > 0) {
+                const rlimit lim{address_space, address_space};
+                ::setrlimit(RLIMIT_AS, &lim);
+            }
             const int out = ::open((log + ".out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
             const int err = ::open((log + ".err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
             ::dup2(out, 1);
