@@ -46,16 +46,10 @@ Image frame(int w, int h, int k) {
     return img;
 }
 
-// Each file in a folder of its own: ctest runs these tests in parallel processes, and the
-// no-temporaries checks must not see another test's file in progress.
-std::string out_dir(const std::string& name) {
-    // The whole name: count.mp4, count.webm and count.gif are written by tests running at once.
-    std::string folder = name;
-    std::replace(folder.begin(), folder.end(), '.', '_');
-    const std::string dir = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/movie_" + folder;
-    fs::create_directories(dir);
-    return dir;
 // Every test writes into a folder it owns alone (tests/scratch_dir.hpp): ctest runs these tests in
+// parallel processes, and the no-temporaries checks must not see another test's file in progress.
+std::string out_dir() {
+    return vg::testing::test_dir().string();
 }
 std::string out_path(const std::string& name) {
     return out_dir() + "/" + name;
