@@ -29,6 +29,8 @@ add_library(vibrogas_app STATIC
   output_files.cpp
   preset_search.cpp
   presets/command.cpp
+  resource_limits.cpp
+  folder_lock.cpp
   stop_signal.cpp
   run_file/checks.cpp
   run_file/control.cpp
@@ -43,6 +45,7 @@ add_library(vibrogas_app STATIC
   run/progress.cpp
   run/summary.cpp
   run/times.cpp
+  run/warnings.cpp
   render/command.cpp
   render/staged_folder.cpp
   bench/command.cpp

@@ -71,7 +71,7 @@ std::string slurp(const fs::path& p) {
 fs::path record(const fs::path& dir, double every, double t_end, double step, World* end_state = nullptr) {
     const RunFile run = small_run();
     World world = make_world(run.world);
-    InterruptibleAdvance advance([] { return false; }, first_piece(world));
+    InterruptibleAdvance advance([] { return false; });
     TrajectoryRecorder recorder(dir, every, run, world);
     for (double t = step; t < t_end + step; t += step) {
         EXPECT_TRUE(recorder.advance(advance, world, std::min(t, t_end)));
