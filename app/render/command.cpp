@@ -9,11 +9,13 @@
 // stderr and exit code 2; outputs are written under temporary names and renamed when complete.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -26,8 +28,11 @@
 #include "app/number_format.hpp"
 #include "app/output_files.hpp"
 #include "app/render/staged_folder.hpp"
+#include "app/run/flags.hpp"
+#include "app/run/progress.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
+#include "app/version.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/render/live_observables.hpp"
@@ -49,7 +54,8 @@ namespace {
 struct RenderOptions {
     std::string run_file;
     std::vector<std::string> set;
-    std::string out;  // empty = the run file's [output] dir
+    RunOptions world;  // --seed, --n, --eta0, --alpha: as `run` takes them (applied before --set)
+    std::string out;   // empty = the run file's [output] dir
     bool frames = false;
     std::string movie;
     int fps = 30;
@@ -90,12 +96,84 @@ std::pair<int, int> parse_size(const std::string& text) {
     return {w, h};
 }
 
-// The header's parameter list (N, box and walls are drawn from the snapshot itself).
-std::string key_parameters(const WorldDef& d) {
-    const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
-    return "eta0 = " + significant(packing_fraction(d), 3) + "   " +
-           (d.species.size() > 1 ? "alpha_11" : "alpha") + " = " + significant(alpha, 3) +
-           "   seed = " + std::to_string(d.seed);
+std::string joined(const std::vector<double>& values, std::size_t begin, std::size_t count) {
+    std::string out;
+    for (std::size_t k = begin; k < begin + count; ++k)
+        out += (k > begin ? " " : "") + significant(values[k], 3);
+    return out;
+}
+
+// One restitution matrix as the header shows it: "0.9" when every pair has the same value, else
+// its rows, "[0.9 0.8; 0.8 0.7]".
+std::string matrix_text(const std::vector<double>& m, std::size_t ns) {
+    if (m.empty()) return "";
+    if (std::all_of(m.begin(), m.end(), [&](double a) { return a == m.front(); }))
+        return significant(m.front(), 3);
+    std::string out = "[";
+    for (std::size_t i = 0; i < ns; ++i) out += (i > 0 ? "; " : "") + joined(m, i * ns, ns);
+    return out + "]";
+}
+
+// A wall's parameters (its kind is the renderer's "walls:" field, under the run file's names).
+std::string wall_text(const WallDef& w) {
+    switch (w.kind) {
+        case WallKind::Sawtooth:
+            return "v0 = " + significant(w.velocity, 3);
+        case WallKind::Thermal:
+            return "T0 = " + significant(w.temperature, 3);
+        case WallKind::Sinusoidal:
+            return "A = " + significant(w.amplitude, 3) + " f = " + significant(w.frequency, 3);
+        default:
+            return "";  // elastic, periodic: nothing to add
+    }
+}
+
+// The header's parameter fields, three spaces apart (N, the box and the wall kinds are drawn from
+// the snapshot itself): title, eta0, the alpha and alpha_t matrices, masses and fractions, the
+// walls' v0 or T0, driving and seed. `d` is resolved (full matrices, counts).
+std::string key_parameters(const RunFile& run, const WorldDef& d) {
+    const std::size_t ns = d.species.size();
+    std::vector<std::string> fields;
+    if (!run.title.empty()) fields.push_back(run.title);
+    fields.push_back("eta0 = " + significant(packing_fraction(d), 3));
+    fields.push_back("alpha = " + matrix_text(d.alpha, ns));
+    const bool smooth = std::all_of(d.alpha_t.begin(), d.alpha_t.end(), [](double a) { return a == -1.0; });
+    fields.push_back(smooth ? "smooth (alpha_t = -1)" : "rough, alpha_t = " + matrix_text(d.alpha_t, ns));
+    if (ns > 1) {
+        std::vector<double> masses, fractions;
+        for (const SpeciesDef& sp : d.species) {
+            masses.push_back(sp.mass);
+            fractions.push_back(static_cast<double>(sp.count) /
+                                static_cast<double>(std::max<std::size_t>(d.n_total, 1)));
+        }
+        fields.push_back("m = " + joined(masses, 0, ns));
+        fields.push_back("x = " + joined(fractions, 0, ns));
+    } else if (d.species.front().mass != 1.0) {
+        fields.push_back("m = " + significant(d.species.front().mass, 3));
+    }
+    const std::string bottom = wall_text(d.bottom), top = wall_text(d.top);
+    if (!bottom.empty() || !top.empty()) {
+        fields.push_back(bottom.empty()  ? "top: " + top
+                         : top.empty()   ? "bottom: " + bottom
+                         : bottom == top ? "walls: " + bottom
+                                         : "bottom: " + bottom + ", top: " + top);
+    }
+    if (d.driving.kind == Driving::WhiteNoise)
+        fields.push_back("white-noise driving xi0^2 = " + significant(d.driving.strength, 3));
+    if (d.gravity > 0) fields.push_back("g = " + significant(d.gravity, 3));
+    fields.push_back("seed = " + std::to_string(d.seed));
+    std::string out;
+    for (const std::string& f : fields) out += (out.empty() ? "" : "   ") + f;
+    return out;
+}
+
+// The unit of time (DESIGN.md: mass 1, diameter 1, v0 = 1 or T0 = 1): sigma/v0 with a sawtooth or
+// sinusoidal wall, sigma (m/T0)^1/2 with thermal walls alone, nothing stated otherwise.
+std::string time_unit(const WorldDef& d) {
+    auto vibrating = [](WallKind k) { return k == WallKind::Sawtooth || k == WallKind::Sinusoidal; };
+    if (vibrating(d.bottom.kind) || vibrating(d.top.kind)) return "sigma/v0";
+    if (d.bottom.kind == WallKind::Thermal || d.top.kind == WallKind::Thermal) return "sigma (m/T0)^1/2";
+    return "";
 }
 
 // Everything the user can get wrong, checked before any work: the run file, the picture, the
@@ -171,7 +249,7 @@ std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int wi
 
 RenderPlan plan_render(const RenderOptions& o) {
     RenderPlan plan;
-    plan.run = load_run_file(o.run_file, o.set);
+    plan.run = load_run_file(o.run_file, o.set, flag_load_options(o.world));  // flags, then --set
     const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
         throw UsageError("unknown colour mode '" + o.colour + "' for --color (choose from " +
@@ -222,11 +300,11 @@ struct Outputs {
     std::optional<StagedFolder> frames_dir;
     std::unique_ptr<render::PngSequenceSink> frames;
 
-    Outputs(const RenderOptions& o, const RenderPlan& plan) {
+    Outputs(const RenderOptions& o, const RenderPlan& plan, const render::PngText& text) {
         if (plan.movie) movie = std::make_unique<render::MovieSink>(o.movie, *plan.movie);
         if (o.frames) {
             frames_dir.emplace(plan.out_dir / "frames");
-            frames = std::make_unique<render::PngSequenceSink>(frames_dir->path().string());
+            frames = std::make_unique<render::PngSequenceSink>(frames_dir->path().string(), 4, text);
         }
     }
     void push(const render::Image& image) {
@@ -256,15 +334,19 @@ class EngineSide {
 
     bool produce(std::uint64_t k, LiveFrame& out) {
         if (k >= frame_count_ || signals_.requested()) return false;
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::uint64_t c0 = world_.counters().collisions;
         const double t_frame = o_.start + static_cast<double>(k) * o_.frame_dt;
         if (!(k == 0 ? first_frame(t_frame, out) : next_frame(t_frame, out))) return false;
         if (live_) out.plots = live_->panels(world_.time());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (k > 0 && seconds > 0) {
-            out.collisions_per_second = static_cast<double>(world_.counters().collisions - c0) / seconds;
+        if (k == 0) {
+            c_first_ = world_.counters().collisions;
+            t_first_ = world_.time();
         }
+        const double span = world_.time() - t_first_;
+        const auto n = static_cast<double>(out.snapshot.size());
+        out.collision_frequency =
+            k > 0 && span > 0 && n > 0
+                ? 2.0 * static_cast<double>(world_.counters().collisions - c_first_) / (n * span)
+                : -1.0;
         return true;
     }
 
@@ -300,26 +382,24 @@ class EngineSide {
     std::uint64_t frame_count_;
     InterruptibleAdvance advance_;
     std::unique_ptr<LiveObservables> live_;
+    std::uint64_t c_first_ = 0;  // collisions and time at the first frame
+    double t_first_ = 0.0;
 };
 
 struct RenderedFrames {
-    std::uint64_t rendered = 0;  // frames drawn
-    double last_time = 0.0;      // simulated time of the last one
+    std::uint64_t rendered = 0;    // frames drawn
+    double first_time = 0.0;       // simulated time of the first one
+    double last_time = 0.0;        // and of the last one
+    std::uint64_t collisions = 0;  // at the last one
 };
 
 // The renderer loop on this thread: draws each frame the engine hands over and passes it to the
-// outputs, with a progress line on a terminal.
+// outputs, with a progress line as `run` has (a bar on a terminal, lines in a log).
 RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Renderer& renderer,
-                             Outputs& outputs, std::uint64_t frame_count, const std::string& parameters,
-                             render::Image& image) {
+                             Outputs& outputs, std::uint64_t frame_count, const render::FrameInfo& base,
+                             Progress& progress, render::Image& image) {
     RenderedFrames done;
     std::uint64_t written = 0;  // frames handed to the outputs (dropped ones repeat the frame before)
-    double last_rate = -1.0;
-    const bool progress = ::isatty(STDERR_FILENO) == 1;
-    auto clear_progress = [&] {
-        if (progress) std::cerr << "\r\033[K" << std::flush;
-    };
-    auto last_progress = std::chrono::steady_clock::now();
     auto to_outputs = [&] {
         outputs.push(image);
         ++written;
@@ -327,30 +407,66 @@ RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Ren
     try {
         while (auto item = stream.next()) {
             const LiveFrame& frame = item->frame;
-            if (progress &&
-                std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
-                last_progress = std::chrono::steady_clock::now();
-                std::cerr << "\rvibrogas render: frame " << done.rendered << " / " << frame_count
-                          << std::flush;
-            }
+            progress.update("rendering", frame.snapshot.time, frame.snapshot.counters.collisions,
+                            static_cast<double>(done.rendered) / static_cast<double>(frame_count));
             // Frames dropped on the way (--drop-frames) are filled with the frame before them, so the
             // movie keeps fps x duration frames and its timing.
             while (done.rendered > 0 && written < item->index) to_outputs();
-            if (frame.collisions_per_second >= 0) last_rate = frame.collisions_per_second;
-            render::FrameInfo info{last_rate, parameters};
+            render::FrameInfo info = base;
+            info.collision_frequency = frame.collision_frequency;
             renderer.render(frame.snapshot, info, frame.plots, image);
             to_outputs();
+            if (done.rendered == 0) done.first_time = frame.snapshot.time;
             done.last_time = frame.snapshot.time;
+            done.collisions = frame.snapshot.counters.collisions;
             ++done.rendered;
         }
     } catch (const std::exception& e) {
-        clear_progress();
+        progress.finish();
         throw std::runtime_error(std::string(e.what()) +
                                  " (render stopped: no movie, frames or final.png written; "
                                  "earlier ones are unchanged)");
     }
-    clear_progress();
+    progress.update("done", done.last_time, done.collisions, 1.0, true);
+    progress.finish();
     return done;
+}
+
+// What a render was made from, as PNG text chunks: enough to make it again.
+render::PngText png_text(const RenderOptions& o, const RunFile& run, const WorldDef& d) {
+    return {{"Title", run.title.empty() ? "vibrogas render of " + run.path : run.title},
+            {"Software", std::string("vibrogas ") + kVersion + " (" + kGitRevision + ")"},
+            {"vibrogas.run_file", run.path},
+            {"vibrogas.seed", std::to_string(d.seed)},
+            {"vibrogas.colour", o.colour},
+            {"vibrogas.start", significant(o.start, 15)},
+            {"vibrogas.frame_dt", significant(o.frame_dt, 15)},
+            {"vibrogas.parameters", to_json(run).dump()}};
+}
+
+// render.json: what was rendered, from what, and where it went (written after the outputs).
+nlohmann::json render_manifest(const RenderOptions& o, const RenderPlan& plan, const WorldDef& d,
+                               const RenderedFrames& done, const Outputs& outputs) {
+    nlohmann::json j;
+    j["program"] = "vibrogas render";
+    j["version"] = kVersion;
+    j["git_revision"] = kGitRevision;
+    j["run_file"] = plan.run.path;
+    j["parameters"] = to_json(plan.run);  // after defaults, flags and --set
+    j["seed"] = d.seed;
+    j["time_span"] = nlohmann::json::array({done.first_time, done.last_time});
+    j["frame_dt"] = o.frame_dt;
+    j["frame_count"] = done.rendered;
+    j["fps"] = o.fps;
+    j["colour_mode"] = o.colour;
+    j["size"] = nlohmann::json::array({plan.width, plan.height});
+    j["plots"] = !o.no_plots;
+    j["collisions"] = done.collisions;
+    nlohmann::json files = nlohmann::json::array({"final.png"});
+    if (outputs.frames) files.push_back("frames/");
+    if (outputs.movie) files.push_back(fs::absolute(o.movie).string());
+    j["outputs"] = files;
+    return j;
 }
 
 void print_report(const RenderOptions& o, const Outputs& outputs, const RenderedFrames& done,
@@ -358,7 +474,8 @@ void print_report(const RenderOptions& o, const Outputs& outputs, const Rendered
     std::cout << "vibrogas render: " << done.rendered << " frames (t = " << o.start << " .. "
               << done.last_time << ")";
     if (dropped > 0) std::cout << ", " << dropped << " dropped (full queue) and filled with the frame before";
-    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
+    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << "\n  "
+              << (out_dir / "render.json").string() << '\n';
     if (outputs.frames) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
     if (outputs.movie) {
         std::cout << "  " << o.movie << " (" << outputs.movie->frames_encoded() << " frames, " << o.fps
@@ -371,10 +488,15 @@ int run_render(const RenderOptions& o) {
     const RenderPlan plan = plan_render(o);
     Gl gl;
     start_renderer(o, plan, gl);
-    Outputs outputs(o, plan);
-
     World world = make_world(plan.run.world);
-    const std::string parameters = key_parameters(world.definition());
+    const WorldDef& def = world.definition();
+    const render::PngText text = png_text(o, plan.run, def);
+    Outputs outputs(o, plan, text);
+    render::FrameInfo base;
+    base.parameters = key_parameters(plan.run, def);
+    base.time_unit = time_unit(def);
+    Progress progress(&std::cerr, plan.run.output.progress, ::isatty(STDERR_FILENO) == 1,
+                      plan.run.output.progress_interval);
     const StopSignal signals;  // SIGINT / SIGTERM: stop after the current frame, write nothing
     EngineSide engine(o, plan.run, world, signals, plan.frame_count);
     render::FrameStream<LiveFrame> stream(
@@ -384,7 +506,7 @@ int run_render(const RenderOptions& o) {
 
     render::Image image;
     const RenderedFrames done =
-        render_frames(stream, *gl.renderer, outputs, plan.frame_count, parameters, image);
+        render_frames(stream, *gl.renderer, outputs, plan.frame_count, base, progress, image);
     if (signals.requested()) {
         std::cerr << "vibrogas render: interrupted (signal " << signals.signal() << ") after "
                   << done.rendered << " of " << plan.frame_count
@@ -393,7 +515,8 @@ int run_render(const RenderOptions& o) {
     }
     outputs.finish();
     const std::string final_png = (plan.out_dir / "final.png").string();
-    if (done.rendered > 0) render::write_png(final_png, image, 6);
+    if (done.rendered > 0) render::write_png(final_png, image, 6, text);
+    write_json((plan.out_dir / "render.json").string(), render_manifest(o, plan, def, done, outputs));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     print_report(o, outputs, done, stream.dropped(), plan.out_dir, final_png, wall);
     return kExitOk;
@@ -415,7 +538,10 @@ void add_render_command(CLI::App& cli, int& exit_code) {
         "render",
         "Run a run file and render it offscreen: DIR/final.png, optionally every frame and a movie");
     sub->add_option("runfile", opts->run_file, "run file (TOML)")->required();
-    sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
+    sub->add_option("--set", opts->set,
+                    "override a run-file key, e.g. --set walls.bottom.kind=thermal (repeatable; applied "
+                    "after --seed, --n, --eta0 and --alpha, so --set has the last word)");
+    add_world_flags(*sub, opts->world);
     sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
     sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");
     sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");

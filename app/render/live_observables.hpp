@@ -17,7 +17,9 @@ namespace vg::app {
 struct LiveFrame {
     Snapshot snapshot;
     render::PlotPanels plots;
-    double collisions_per_second = -1.0;  // engine compute rate over this frame interval
+    // Pair collisions per disk per unit simulated time since the first frame (2 per collision, one
+    // for each disk); < 0 on the first frame. Simulated time only: two renders give the same bits.
+    double collision_frequency = -1.0;
 };
 
 class LiveObservables {

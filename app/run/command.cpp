@@ -371,28 +371,7 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
     sub->add_option("--set", opts->sets,
                     "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
-    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
-    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
-    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
-        return CLI::Validator(
-            [lo, hi, what](std::string& text) -> std::string {
-                std::uint64_t v = 0;
-                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
-                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                           " (" + what + "), got " + text;
-                }
-                return "";
-            },
-            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    };
-    sub->add_option("--seed", opts->seed, "random seed")
-        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
-                      "2^63 - 1, the largest integer a run file holds"));
-    sub->add_option("--n", opts->n, "total number of particles (the run file's composition, scaled)")
-        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
-    sub->add_option("--eta0", opts->eta0, "mean packing fraction (box from eta0 and aspect)");
-    sub->add_option("--alpha", opts->alpha, "normal restitution for every pair");
+    add_world_flags(*sub, *opts);
     sub->add_option("--average-time", opts->average_time, "simulated averaging time");
     sub->add_option("--bins", opts->bins, "number of y slices of the profiles");
     sub->callback([opts, &exit_code] { exit_code = run_main(*opts); });

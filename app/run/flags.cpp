@@ -1,13 +1,42 @@
 // `vibrogas run`'s flags (see app/run/flags.hpp).
 #include "app/run/flags.hpp"
 
+#include <CLI/CLI.hpp>
+#include <charconv>
+#include <limits>
+
 #include "app/cli_errors.hpp"
 #include "app/number_format.hpp"
 #include "app/run/times.hpp"
 
 namespace vg::app {
 
-RunFile load_with_flags(const RunOptions& o) {
+void add_world_flags(CLI::App& command, RunOptions& o) {
+    // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
+    // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
+    auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
+        return CLI::Validator(
+            [lo, hi, what](std::string& text) -> std::string {
+                std::uint64_t v = 0;
+                const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+                if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+                    return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           " (" + what + "), got " + text;
+                }
+                return "";
+            },
+            "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    };
+    command.add_option("--seed", o.seed, "random seed")
+        ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
+                      "2^63 - 1, the largest integer a run file holds"));
+    command.add_option("--n", o.n, "total number of particles (the run file's composition, scaled)")
+        ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
+    command.add_option("--eta0", o.eta0, "mean packing fraction (box from eta0 and aspect)");
+    command.add_option("--alpha", o.alpha, "normal restitution for every pair");
+}
+
+LoadOptions flag_load_options(const RunOptions& o) {
     const auto num = toml_float;
     LoadOptions lo;
     auto flag = [&](const std::string& name, const std::string& value, std::vector<std::string> sets) {
@@ -22,6 +51,11 @@ RunFile load_with_flags(const RunOptions& o) {
     }
     if (o.bins) flag("--bins", std::to_string(*o.bins), {"observables.bins=" + std::to_string(*o.bins)});
     lo.n_total = o.n;  // scales the run file's composition (see LoadOptions)
+    return lo;
+}
+
+RunFile load_with_flags(const RunOptions& o) {
+    LoadOptions lo = flag_load_options(o);
     lo.require_steady_state = true;
     RunFile run = load_run_file(o.run_file, o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;

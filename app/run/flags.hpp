@@ -11,6 +11,10 @@
 
 #include "app/run_file/run_file.hpp"
 
+namespace CLI {
+class App;
+}
+
 namespace vg::app {
 
 struct RunOptions {
@@ -22,6 +26,14 @@ struct RunOptions {
     std::optional<double> eta0, alpha, average_time;
     std::optional<int> bins;
 };
+
+// Adds --seed, --n, --eta0 and --alpha (into `options`) to a command: `run` and `render` take them
+// with the same checks, help and precedence (flags first, then --set).
+void add_world_flags(CLI::App& command, RunOptions& options);
+
+// The flags as run-file assignments (LoadOptions::flags, n_total), for load_run_file; `vibrogas
+// render` takes the same ones.
+LoadOptions flag_load_options(const RunOptions& options);
 
 // The run file with the flags applied (flags first, then --set, so --set has the last word).
 RunFile load_with_flags(const RunOptions& options);

@@ -36,7 +36,7 @@ constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 std::string wall_name(WallKind k) {
     switch (k) {
         case WallKind::Sawtooth:
-            return "vibrating";
+            return "sawtooth";  // the run file's names
         case WallKind::Sinusoidal:
             return "sinusoidal";
         case WallKind::Thermal:
@@ -63,15 +63,16 @@ const std::string kHeaderGap = "   ";
 std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info) {
     char buf[160];
     std::vector<HeaderField> fields;
+    const std::string unit = info.time_unit.empty() ? "" : " " + info.time_unit;
     std::snprintf(buf, sizeof buf, "t = %.2f", s.time);
-    fields.push_back({buf, 13});  // t = 100000.00
+    fields.push_back({buf + unit, 13 + unit.size()});  // t = 100000.00
     std::snprintf(buf, sizeof buf, "collisions = %llu",
                   static_cast<unsigned long long>(s.counters.collisions));
     fields.push_back({buf, 23});  // 10^10 collisions
     buf[0] = '\0';
-    if (info.collisions_per_second >= 0)
-        std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
-    fields.push_back({buf, 15});  // 1.23e+06 coll/s
+    if (info.collision_frequency >= 0)
+        std::snprintf(buf, sizeof buf, "%.3g coll/disk/time", info.collision_frequency);
+    fields.push_back({buf, 20});  // 0.123 coll/disk/time (collisions per disk per unit time)
     std::snprintf(buf, sizeof buf, "N = %zu", s.size());
     fields.push_back({buf});
     std::snprintf(buf, sizeof buf, "box %.4g x %.4g", s.lx, s.ly);

@@ -32,8 +32,14 @@ struct RendererOptions {
 
 // The header line's content that a snapshot does not hold.
 struct FrameInfo {
-    double collisions_per_second = -1.0;  // wall-clock rate measured by the caller; < 0 = not shown
-    std::string parameters;               // key parameters, e.g. "N=500 eta0=0.04 alpha=0.9"
+    // A wall-clock rate is never drawn: it made two renders of one run differ (kept so callers
+    // that set it still compile).
+    double collisions_per_second = -1.0;
+    std::string parameters;  // key parameters, e.g. "N=500 eta0=0.04 alpha=0.9", fields 3 spaces apart
+    // Pair collisions per disk per unit of simulated time (each collision counts for both disks),
+    // measured by the caller from simulated time only; < 0 = not shown.
+    double collision_frequency = -1.0;
+    std::string time_unit;  // e.g. "sigma/v0"; empty = none shown
 };
 
 // Smallest and largest frame sizes accepted (the renderer's framebuffer limit is larger).

@@ -12,10 +12,11 @@ std::string frame_path(const std::string& directory, std::uint64_t index) {
     return directory + "/" + name;
 }
 
-PngSequenceSink::PngSequenceSink(std::string directory, std::size_t queue_capacity)
+PngSequenceSink::PngSequenceSink(std::string directory, std::size_t queue_capacity, PngText text)
     : directory_(std::move(directory)),
+      text_(std::move(text)),
       worker_(queue_capacity, [this, index = std::uint64_t{0}](const Image& frame) mutable {
-          write_png(frame_path(directory_, index++), frame, kFastPngLevel);
+          write_png(frame_path(directory_, index++), frame, kFastPngLevel, text_);
       }) {}
 
 }  // namespace vg::render

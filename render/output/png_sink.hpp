@@ -8,13 +8,15 @@
 
 #include "render/output/frame_worker.hpp"
 #include "render/output/image.hpp"
+#include "render/output/png_io.hpp"
 
 namespace vg::render {
 
 // Writes each frame as DIR/000000.png, DIR/000001.png, ... (fast zlib level), atomically.
 class PngSequenceSink {
   public:
-    explicit PngSequenceSink(std::string directory, std::size_t queue_capacity = 4);
+    // Every frame carries `text` as PNG text chunks (png_io.hpp).
+    explicit PngSequenceSink(std::string directory, std::size_t queue_capacity = 4, PngText text = {});
     PngSequenceSink(const PngSequenceSink&) = delete;
     PngSequenceSink& operator=(const PngSequenceSink&) = delete;
 
@@ -24,6 +26,7 @@ class PngSequenceSink {
 
   private:
     std::string directory_;
+    PngText text_;
     FrameWorker worker_;
 };
 

@@ -33,7 +33,8 @@ bool is_grid(const std::uint8_t* p) {
 
 FrameInfo busy_info() {
     FrameInfo info;
-    info.collisions_per_second = 123456.0;
+    info.collision_frequency = 123.456;
+    info.time_unit = "sigma/v0";
     info.parameters = "eta0 = 0.04   alpha = 0.9   seed = 1";
     return info;
 }
@@ -91,7 +92,7 @@ TEST_F(FrameLayout, HeaderLinesDoNotChangeFromFrameToFrame) {
     Image image;
     Snapshot s = testing::fixed_state();
     FrameInfo first = busy_info();
-    first.collisions_per_second = -1;
+    first.collision_frequency = -1;
     renderer.render(s, first, testing::fixed_panels(24.0), image);
     const double top = renderer.box_layout().top;
     s.time = 98765.43;

@@ -30,6 +30,18 @@ TEST(PngIo, RoundTripIsLosslessAndTopRowFirst) {
     EXPECT_EQ(back.rgba, img.rgba);
 }
 
+// Text chunks (tEXt) are written before the image and read back in order, the image unchanged.
+TEST(PngIo, TextChunksRoundTrip) {
+    const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/text.png";
+    const Image img = pattern(9, 7, 3);
+    const PngText text{
+        {"Title", "a gas"}, {"vibrogas.seed", "42"}, {"vibrogas.parameters", "{\"a\": [1, 2]}"}};
+    write_png(path, img, kFastPngLevel, text);
+    EXPECT_EQ(read_png_text(path), text);
+    EXPECT_EQ(read_png(path).rgba, img.rgba);
+    EXPECT_THROW(write_png(path, img, kFastPngLevel, {{"", "no keyword"}}), std::runtime_error);
+}
+
 // A written file gets the mode any program's would, 0666 under the umask: a temporary made
 // with mkstemp kept its 0600 through the rename, so others could not read the frames.
 TEST(PngIo, WrittenFilesHonourTheUmask) {

@@ -7,12 +7,16 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 
+#include <nlohmann/json.hpp>
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
+
 #include "movie_probe.hpp"
 #include "render/output/png_io.hpp"
+#include "render/output/png_sink.hpp"
 
 namespace vg::app {
 namespace {
@@ -171,6 +175,80 @@ TEST(RenderCommand, AGasOfOneOrTwoDisksRendersWithItsPlots) {
     }
 }
 
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// DESIGN.md: same run file + seed + build = same bits. The frame once showed a wall-clock
+// collision rate, so two renders of one run differed; now every frame is the same bytes.
+TEST(RenderCommand, TwoRendersOfOneRunAreByteIdentical) {
+    const std::string rf = small_run_file();
+    std::vector<std::string> frames[2];
+    for (int k = 0; k < 2; ++k) {
+        const std::string out = kOut + "/repeat" + std::to_string(k);
+        fs::remove_all(out);
+        ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "480x320", "--fps", "5", "--duration", "1",
+                               "--start", "5", "--frames"}),
+                  kExitOk);
+        for (int f = 0; f < 5; ++f) frames[k].push_back(file_bytes(render::frame_path(out + "/frames", f)));
+        frames[k].push_back(file_bytes(out + "/final.png"));
+    }
+    ASSERT_EQ(frames[0].size(), 6u);
+    for (std::size_t f = 0; f < frames[0].size(); ++f) {
+        EXPECT_FALSE(frames[0][f].empty());
+        EXPECT_TRUE(frames[0][f] == frames[1][f]) << "file " << f << " differs between two renders";
+    }
+}
+
+// A render documents itself: render.json beside final.png (run file, parameters after defaults and
+// flags, seed, version, time span, frame count, colour mode), and the PNGs carry the key parameters
+// as text chunks.
+TEST(RenderCommand, WritesRenderJsonAndPngTextChunks) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/documented";
+    fs::remove_all(out);
+    ASSERT_EQ(run_quietly({rf, "--out", out, "--size", "320x240", "--fps", "10", "--duration", "0.5",
+                           "--start", "2", "--color", "speed", "--seed", "9", "--no-plots"}),
+              kExitOk);
+    std::ifstream in(out + "/render.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("run_file"), rf);
+    EXPECT_EQ(j.at("seed"), 9) << "--seed";
+    EXPECT_EQ(j.at("parameters").at("seed"), 9);
+    EXPECT_EQ(j.at("parameters").at("particles").at("n"), 60);
+    EXPECT_EQ(j.at("frame_count"), 5);
+    EXPECT_EQ(j.at("colour_mode"), "speed");
+    EXPECT_DOUBLE_EQ(j.at("time_span").at(0).get<double>(), 2.0);
+    EXPECT_NEAR(j.at("time_span").at(1).get<double>(), 2.4, 1e-12);
+    EXPECT_FALSE(j.at("version").get<std::string>().empty());
+    std::map<std::string, std::string> text;
+    for (const auto& [key, value] : render::read_png_text(out + "/final.png")) text[key] = value;
+    EXPECT_EQ(text["vibrogas.seed"], "9");
+    EXPECT_EQ(text["vibrogas.run_file"], rf);
+    EXPECT_EQ(text["vibrogas.colour"], "speed");
+    EXPECT_EQ(nlohmann::json::parse(text["vibrogas.parameters"]), j.at("parameters"));
+    EXPECT_NE(text["Software"].find("vibrogas"), std::string::npos);
+}
+
+// --seed, --n, --eta0 and --alpha are run's flags with run's precedence: --set has the last word.
+TEST(RenderCommand, WorldFlagsComeBeforeSet) {
+    const std::string rf = small_run_file();
+    const std::string out = kOut + "/flags";
+    fs::remove_all(out);
+    ASSERT_EQ(run_quietly({rf,      "--out",  out,          "--size", "160x120",
+                           "--fps", "5",      "--duration", "0.2",    "--no-plots",
+                           "--n",   "40",     "--alpha",    "0.8",    "--eta0",
+                           "0.1",   "--seed", "3",          "--set",  "restitution.alpha=0.7"}),
+              kExitOk);
+    std::ifstream in(out + "/render.json");
+    const nlohmann::json p = nlohmann::json::parse(in).at("parameters");
+    EXPECT_EQ(p.at("seed"), 3);
+    EXPECT_EQ(p.at("particles").at("n"), 40);
+    EXPECT_DOUBLE_EQ(p.at("box").at("eta0").get<double>(), 0.1);
+    EXPECT_DOUBLE_EQ(p.at("restitution").at("alpha").get<double>(), 0.7) << "--set after --alpha";
+}
+
 // DIR/frames is replaced as a whole: a shorter render leaves exactly its own frames and no staging
 // folder behind.
 TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
@@ -185,7 +263,7 @@ TEST(RenderCommand, FramesOfAnEarlierRenderAreReplacedAsAWhole) {
                            "--frames", "--no-plots"}),
               kExitOk);
     EXPECT_EQ(files_in(out + "/frames"), 4u);
-    EXPECT_EQ(files_in(out), 2u) << "final.png and frames/ only";
+    EXPECT_EQ(files_in(out), 3u) << "final.png, render.json and frames/ only";
 }
 
 // --drop-frames never makes the engine wait, but the movie keeps fps x duration frames (dropped
@@ -232,7 +310,7 @@ TEST(RenderCommand, InterruptedRenderWritesNothingAndKeepsEarlierFiles) {
     std::raise(SIGTERM);
     worker.join();
     EXPECT_EQ(code, 128 + SIGTERM);
-    EXPECT_EQ(files_in(out), 3u) << "final.png, m.mp4 and frames/ of the first render only";
+    EXPECT_EQ(files_in(out), 4u) << "final.png, render.json, m.mp4 and frames/ of the first render only";
     EXPECT_EQ(fs::file_size(out + "/final.png"), final_size);
     EXPECT_EQ(fs::file_size(out + "/m.mp4"), movie_size);
     EXPECT_EQ(files_in(out + "/frames"), 5u);
