@@ -59,6 +59,7 @@ add_library(vibrogas_render STATIC
   output/frame_worker.cpp
   output/png_sink.cpp
   output/movie_sink.cpp
+  output/gif_palette.cpp
 )
 target_include_directories(vibrogas_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_render

@@ -10,10 +10,13 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <cstring>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "fileio/atomic_file.hpp"
+#include "render/output/gif_palette.hpp"
 
 namespace vg::render {
 namespace {
@@ -105,7 +108,9 @@ struct MovieSink::Encoder {
     AVStream* stream = nullptr;
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
-    SwsContext* sws = nullptr;
+    SwsContext* sws = nullptr;              // RGBA -> YUV (MP4, WebM)
+    std::optional<GifPalette> gif_palette;  // GIF: one palette for the movie, from its first frame
+    bool gif = false;
     std::unique_ptr<fileio::AtomicFile> file;  // the movie's temporary name, renamed by finish()
     std::int64_t next_pts = 0;
 
@@ -143,7 +148,8 @@ struct MovieSink::Encoder {
                 break;
             case MovieFormat::Gif:
                 encoder = avcodec_find_encoder(AV_CODEC_ID_GIF);
-                pix = AV_PIX_FMT_RGB8;
+                pix = AV_PIX_FMT_PAL8;  // quantised here (gif_palette.hpp), not by swscale's 3-3-2
+                gif = true;
                 break;
         }
         if (encoder == nullptr)
@@ -185,9 +191,11 @@ struct MovieSink::Encoder {
         frame->width = o.width;
         frame->height = o.height;
         check(av_frame_get_buffer(frame, 0), "frame buffer");
-        sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, pix, SWS_BILINEAR,
-                             nullptr, nullptr, nullptr);
-        if (sws == nullptr) throw std::runtime_error("no RGBA to video pixel format conversion");
+        if (!gif) {
+            sws = sws_getContext(o.width, o.height, AV_PIX_FMT_RGBA, o.width, o.height, pix, SWS_BILINEAR,
+                                 nullptr, nullptr, nullptr);
+            if (sws == nullptr) throw std::runtime_error("no RGBA to video pixel format conversion");
+        }
         if (!(format->oformat->flags & AVFMT_NOFILE)) {
             check(avio_open(&format->pb, temporary.c_str(), AVIO_FLAG_WRITE),
                   "cannot write the movie next to " + path + " (folder missing or not writable)");
@@ -228,9 +236,15 @@ struct MovieSink::Encoder {
                                      std::to_string(codec->width) + "x" + std::to_string(codec->height));
         }
         check(av_frame_make_writable(frame), "frame buffer");
-        const std::uint8_t* src[1] = {image.rgba.data()};
-        const int stride[1] = {image.width * 4};
-        sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+        if (gif) {
+            if (!gif_palette) gif_palette.emplace(image);
+            gif_palette->quantise(image, frame->data[0], frame->linesize[0]);
+            std::memcpy(frame->data[1], gif_palette->entries().data(), 256 * sizeof(std::uint32_t));
+        } else {
+            const std::uint8_t* src[1] = {image.rgba.data()};
+            const int stride[1] = {image.width * 4};
+            sws_scale(sws, src, stride, 0, image.height, frame->data, frame->linesize);
+        }
         frame->pts = next_pts++;
         check(avcodec_send_frame(codec, frame), "encoding a frame");
         drain();

@@ -16,7 +16,7 @@ namespace vg::render {
 enum class MovieFormat {
     Mp4H264,  // H.264 (libx264) in MP4, yuv420p: the default
     WebmVp9,  // VP9 (libvpx) in WebM
-    Gif,      // animated GIF, 3-3-2 bit colour
+    Gif,      // animated GIF, one 256-colour palette for the movie (gif_palette.hpp)
 };
 
 struct MovieOptions {

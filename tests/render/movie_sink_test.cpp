@@ -237,3 +237,134 @@ TEST(MovieSink, FrameOfTheWrongSizeIsAnError) {
 
 }  // namespace
 }  // namespace vg::render
+
+namespace vg::render {
+namespace {
+
+// Every decoded frame of a movie as RGBA.
+std::vector<Image> decode_movie(const std::string& path) {
+    std::vector<Image> frames;
+    AVFormatContext* ctx = nullptr;
+    if (avformat_open_input(&ctx, path.c_str(), nullptr, nullptr) < 0) return frames;
+    avformat_find_stream_info(ctx, nullptr);
+    const int video = av_find_best_stream(ctx, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    const AVCodec* decoder = avcodec_find_decoder(ctx->streams[video]->codecpar->codec_id);
+    AVCodecContext* dec = avcodec_alloc_context3(decoder);
+    avcodec_parameters_to_context(dec, ctx->streams[video]->codecpar);
+    avcodec_open2(dec, decoder, nullptr);
+    AVPacket* pkt = av_packet_alloc();
+    AVFrame* f = av_frame_alloc();
+    auto receive = [&] {
+        while (avcodec_receive_frame(dec, f) >= 0) {
+            Image img;
+            img.resize(f->width, f->height);
+            SwsContext* sws =
+                sws_getContext(f->width, f->height, static_cast<AVPixelFormat>(f->format), f->width,
+                               f->height, AV_PIX_FMT_RGBA, SWS_POINT, nullptr, nullptr, nullptr);
+            std::uint8_t* dst[1] = {img.rgba.data()};
+            const int stride[1] = {f->width * 4};
+            sws_scale(sws, f->data, f->linesize, 0, f->height, dst, stride);
+            sws_freeContext(sws);
+            frames.push_back(std::move(img));
+        }
+    };
+    while (av_read_frame(ctx, pkt) >= 0) {
+        if (pkt->stream_index == video && avcodec_send_packet(dec, pkt) >= 0) receive();
+        av_packet_unref(pkt);
+    }
+    avcodec_send_packet(dec, nullptr);
+    receive();
+    av_frame_free(&f);
+    av_packet_free(&pkt);
+    avcodec_free_context(&dec);
+    avformat_close_input(&ctx);
+    return frames;
+}
+
+// A renderer-like frame: off-white background, dark ink lines (header text, panel frames), a static
+// gradient, and a tab10-blue square that moves by 12 px a frame.
+constexpr int kSquare = 10;
+Image ui_frame(int w, int h, int k) {
+    Image img;
+    img.resize(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t* p = img.at(x, y);
+            const std::uint8_t bg[3] = {248, 247, 244};
+            const bool ink = y == 5 || x == 3 || (y > 10 && y < 14 && x % 3 == 0);
+            const bool gradient = y >= h - 12;
+            const bool square = x >= 20 + 12 * k && x < 20 + 12 * k + kSquare && y >= 30 && y < 30 + kSquare;
+            for (int c = 0; c < 3; ++c) p[c] = bg[c];
+            if (ink) p[0] = p[1] = p[2] = 40;
+            if (gradient) {
+                p[0] = static_cast<std::uint8_t>(x * 255 / w);
+                p[1] = static_cast<std::uint8_t>(255 - x * 255 / w);
+                p[2] = 128;
+            }
+            if (square) {
+                p[0] = 31;
+                p[1] = 119;
+                p[2] = 180;
+            }
+            p[3] = 255;
+        }
+    }
+    return img;
+}
+
+bool in_square(int x, int y, int k) {
+    return x >= 20 + 12 * k && x < 20 + 12 * k + kSquare && y >= 30 && y < 30 + kSquare;
+}
+
+// From the second frame of a GIF on, every pixel that changed was drawn yellow, and the header
+// text, tick labels and panel frames with it. With one palette for the movie, the static parts of
+// frame k decode exactly as in frame 0, the UI colours exactly as drawn, and the moving square in its
+// own colour wherever it goes.
+TEST(MovieSink, GifStaticPartsOfEveryFrameEqualFrameZeroAndColoursAreTrue) {
+    const std::string path = out_path("colours.gif");
+    const int w = 120, h = 64, n = 6;
+    {
+        MovieSink sink(path, options(w, h, 10, MovieFormat::Gif));
+        for (int k = 0; k < n; ++k) sink.push(ui_frame(w, h, k));
+        sink.finish();
+    }
+    const std::vector<Image> frames = decode_movie(path);
+    ASSERT_EQ(frames.size(), static_cast<std::size_t>(n));
+    const Image& first = frames[0];
+    const Image drawn = ui_frame(w, h, 0);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (y < h - 12) {  // UI colours (not the gradient): exact
+                for (int c = 0; c < 3; ++c) ASSERT_EQ(first.at(x, y)[c], drawn.at(x, y)[c]) << x << "," << y;
+            }
+        }
+    }
+    for (int k = 1; k < n; ++k) {
+        int static_pixels = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const std::uint8_t* a = frames[static_cast<std::size_t>(k)].at(x, y);
+                if (in_square(x, y, k)) {
+                    EXPECT_EQ(a[0], 31);
+                    EXPECT_EQ(a[1], 119);
+                    EXPECT_EQ(a[2], 180);
+                } else if (!in_square(x, y, 0)) {
+                    ++static_pixels;
+                    const std::uint8_t* b = first.at(x, y);
+                    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2])
+                        << "frame " << k << " pixel " << x << "," << y << " changed: " << int(a[0]) << " "
+                        << int(a[1]) << " " << int(a[2]) << " vs " << int(b[0]) << " " << int(b[1]) << " "
+                        << int(b[2]);
+                } else {  // uncovered by the square: back to the background
+                    EXPECT_EQ(a[0], 248);
+                    EXPECT_EQ(a[1], 247);
+                    EXPECT_EQ(a[2], 244);
+                }
+            }
+        }
+        EXPECT_GT(static_pixels, w * h / 2);
+    }
+}
+
+}  // namespace
+}  // namespace vg::render
