@@ -57,7 +57,7 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
         }
         PlotData pyy{"", linear("P_yy"), height, {}};
         if (const obs::Column* c = p.find("P_yy_measured"))
-            pyy.series.push_back(profile_series(p, *c, "measured"));
+            pyy.series.push_back(profile_series(p, *c, "meas."));
         if (const obs::Column* c = p.find("P_yy_eos"))
             pyy.series.push_back(profile_series(p, *c, "EOS", 1.0, false, true));
         if (!pyy.series.empty()) panels.profiles.push_back(std::move(pyy));

@@ -44,6 +44,12 @@ struct PlotPanels {
     bool empty() const { return profiles.empty() && others.empty(); }
 };
 
+// What the plot widget drew of a panel (plot_draw.hpp), for tests of what a reader gets.
+struct PlotDrawn {
+    int legend_entries = 0;     // 0 = no legend (a single labelled series, or no room anywhere)
+    bool legend_below = false;  // under the x label: the panel was too narrow for it inside
+};
+
 // Tick positions for an axis range: "nice" steps (1, 2, 5 x 10^k) for linear axes, decades (and
 // 2, 5 within a decade when the range is short) for log axes.
 std::vector<double> axis_ticks(double lo, double hi, AxisScale scale, int target_count = 5);

@@ -86,7 +86,8 @@ std::uint32_t series_colour(std::size_t k) {
     return (std::uint32_t{c.r} << 16) | (std::uint32_t{c.g} << 8) | c.b;
 }
 
-void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, const PlotLayout& layout) {
+PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot,
+                    const PlotLayout& layout) {
     const PixelRect r = layout.data;
     auto [xlo, xhi] = data_range(plot, true, plot.x);
     auto [ylo, yhi] = layout.y_range ? *layout.y_range : data_range(plot, false, plot.y);
@@ -141,7 +142,12 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
     // Series, clipped to the data area.
     list.PushClipRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), true);
     std::size_t auto_colour = 0;
-    std::vector<std::pair<std::string, ImU32>> legend;
+    struct LegendEntry {
+        std::string label;
+        ImU32 colour;
+        bool dashed;
+    };
+    std::vector<LegendEntry> legend;
     for (const Series& s : plot.series) {
         const std::uint32_t rgb = s.colour != 0 ? s.colour : series_colour(auto_colour++);
         const ImU32 col = to_imu32(rgb);
@@ -170,13 +176,14 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
             if (s.markers) list.AddCircleFilled(p, 2.5f, col, 8);
         }
         flush();
-        if (!s.label.empty()) legend.emplace_back(s.label, col);
+        if (!s.label.empty()) legend.push_back({s.label, col, s.line && s.dashed});
     }
     if (legend.size() < 2) legend.clear();  // one series: the axis label names it
     list.PopClipRect();
     list.AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), kInk);
 
     // Axis labels and title.
+    float below = r.y1 + 6 + fs;  // the first free row under the x tick labels
     if (!plot.x.label.empty()) {
         const auto [lo, hi] = layout.x_label_room.value_or(std::make_pair(r.x0, r.x1));
         std::vector<std::string> lines{plot.x.label};
@@ -193,28 +200,55 @@ void draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& plot, c
                       0.0f);
         }
         list.PopClipRect();
+        below += fs * n;
     }
     std::string top = plot.title;
     if (!plot.y.label.empty() && !layout.y_range)
         top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
     if (!top.empty()) draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3), top, 0.0f, 1.0f);
 
-    // Legend in the top-right corner, unless the panel is too narrow to hold it.
+    // Legend in the top-right corner, or under the x label when the panel is too narrow for it.
+    PlotDrawn drawn;
+    auto swatch = [&](float x0, float x1, float y, const LegendEntry& e) {
+        if (e.dashed) {
+            for (float x = x0; x < x1; x += 6)
+                list.AddLine(ImVec2(x, y), ImVec2(std::min(x + 3, x1), y), e.colour, 2.0f);
+        } else {
+            list.AddLine(ImVec2(x0, y), ImVec2(x1, y), e.colour, 2.0f);
+        }
+    };
     float w = 0;
-    for (const auto& [label, col] : legend)
-        w = std::max(w, font->CalcTextSizeA(fs, 1e9f, 0.0f, label.c_str()).x);
+    for (const LegendEntry& e : legend) w = std::max(w, text_width(e.label));
     if (!legend.empty() && w + 32 <= r.x1 - r.x0) {
         const float line_h = fs + 2, x1 = r.x1 - 4, x0 = x1 - w - 24, y0 = r.y0 + 4;
         const ImVec2 corner(x1, y0 + line_h * static_cast<float>(legend.size()) + 4);
         list.AddRectFilled(ImVec2(x0, y0), corner, IM_COL32(255, 255, 255, 220));
         list.AddRect(ImVec2(x0, y0), corner, IM_COL32(160, 160, 160, 255));
         float y = y0 + 2;
-        for (const auto& [label, col] : legend) {
-            list.AddLine(ImVec2(x0 + 4, y + 0.5f * line_h), ImVec2(x0 + 18, y + 0.5f * line_h), col, 2.0f);
-            list.AddText(font, fs, ImVec2(x0 + 21, y + 1), kInk, label.c_str());
+        for (const LegendEntry& e : legend) {
+            swatch(x0 + 4, x0 + 18, y + 0.5f * line_h, e);
+            list.AddText(font, fs, ImVec2(x0 + 21, y + 1), kInk, e.label.c_str());
             y += line_h;
         }
+        drawn.legend_entries = static_cast<int>(legend.size());
+    } else if (!legend.empty() && layout.x_label_room) {
+        // Short swatches, one entry a line, inside the label room and above the frame's bottom.
+        const auto [lo, hi] = *layout.x_label_room;
+        const float line_h = fs + 1;
+        const bool fits =
+            lo + 13 + w <= hi && below + 4 + line_h * static_cast<float>(legend.size()) <= layout.bottom;
+        if (fits) {
+            float y = below + 4;
+            for (const LegendEntry& e : legend) {
+                swatch(lo + 1, lo + 11, y + 0.5f * line_h, e);
+                list.AddText(font, fs, ImVec2(lo + 13, y), kInk, e.label.c_str());
+                y += line_h;
+            }
+            drawn.legend_entries = static_cast<int>(legend.size());
+            drawn.legend_below = true;
+        }
     }
+    return drawn;
 }
 
 }  // namespace vg::render

@@ -27,12 +27,15 @@ struct PlotLayout {
     // to x_label_lines lines. Unset: centred under the panel, one line, clipped to the panel.
     std::optional<std::pair<float, float>> x_label_room;
     int x_label_lines = 1;
+    float bottom = 1e9f;  // lowest pixel row labels and a legend below the panel may use
 };
 
 // Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
 // `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
-void draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot,
-               const PlotLayout& layout);
+// The legend (two or more labelled series) goes in the top-right corner, or, in a panel too narrow
+// for it, under the x label inside x_label_room; dashed series have dashed swatches.
+PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot,
+                    const PlotLayout& layout);
 
 // `s` in the ink colour, placed so that the point (align_x, align_y) of its extent (0 = left/top,
 // 1 = right/bottom) lands on `at`, rounded to whole pixels.

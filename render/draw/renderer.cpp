@@ -294,7 +294,8 @@ PlotColumns fit_plot_columns(const PlotPanels& plots, float cursor, int frame_wi
 
 // Profiles side by side from pixel column `cursor`, sharing the box's heights and height ticks.
 void draw_profiles(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
-                   const BoxLayout& box, const std::vector<double>& height_ticks, int frame_height) {
+                   const BoxLayout& box, const std::vector<double>& height_ticks, int frame_height,
+                   std::vector<PlotDrawn>& drawn) {
     const float w = c.profile_width, gap = PlotColumns::kGap;
     for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
         PlotLayout pl;
@@ -309,13 +310,14 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const PlotColumns&
         pl.x_label_room = std::make_pair(x0 - 0.5f * gap + 1, std::round(x0 + w) + 0.5f * gap - 1);
         pl.x_label_lines =
             std::max(1, static_cast<int>((static_cast<float>(frame_height) - o.by1 - 8) / o.fs) - 1);
-        draw_plot(o.list, o.font, o.fs, plots.profiles[k], pl);
+        pl.bottom = static_cast<float>(frame_height) - 2;
+        drawn.push_back(draw_plot(o.list, o.font, o.fs, plots.profiles[k], pl));
     }
 }
 
 // The other plots (distributions) stacked in a column at the right edge, or from `cursor` alone.
 void draw_other_plots(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
-                      int frame_height) {
+                      int frame_height, std::vector<PlotDrawn>& drawn) {
     const float x0 = c.profiles ? c.right_edge - c.others_width + kAxisPx : cursor + kAxisPx;
     const float x1 = c.right_edge;
     const float top = o.by0, bottom = static_cast<float>(frame_height) - kBottomPx;
@@ -326,7 +328,8 @@ void draw_other_plots(const Overlay& o, const PlotPanels& plots, const PlotColum
         // Room below each plot for its tick labels and x label, above the next for its title.
         const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? o.fs + 8 : 0.0f));
         pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (2 * o.fs + 12))};
-        if (pl.data.y1 - pl.data.y0 > 20) draw_plot(o.list, o.font, o.fs, plots.others[k], pl);
+        drawn.push_back(pl.data.y1 - pl.data.y0 > 20 ? draw_plot(o.list, o.font, o.fs, plots.others[k], pl)
+                                                     : PlotDrawn{});
     }
 }
 
@@ -359,6 +362,8 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
                             const PlotPanels& plots) {
     ImGuiLayer& ui = impl_->overlay;
     ImDrawList& list = ui.begin(options_.width, options_.height);
+    profiles_drawn_.clear();
+    others_drawn_.clear();
     if (!box_.box_only) {  // else no room for text: the box alone
         const Overlay o{list,
                         ui.font(),
@@ -378,8 +383,9 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
         if (!plots.empty()) {
             const PlotColumns columns = fit_plot_columns(plots, cursor, options_.width);
             if (columns.profiles)
-                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height);
-            if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height);
+                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height,
+                              profiles_drawn_);
+            if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height, others_drawn_);
         }
     }
     ui.end();

@@ -61,6 +61,10 @@ class Renderer {
     const BoxLayout& box_layout() const { return box_; }
     const ColourScale& colour_scale() const { return scale_; }
     const RendererOptions& options() const { return options_; }
+    // What each plot panel of the last frame drew (legend entries...), in the order of
+    // PlotPanels::profiles and ::others; panels that did not fit the frame are missing.
+    const std::vector<PlotDrawn>& profiles_drawn() const { return profiles_drawn_; }
+    const std::vector<PlotDrawn>& others_drawn() const { return others_drawn_; }
 
   private:
     // The stages of render(): header lines and box layout; the GL pass of the box (background,
@@ -75,6 +79,7 @@ class Renderer {
     int header_lines_ = 1;  // most lines of any header so far
     BoxLayout box_;
     ColourScale scale_;
+    std::vector<PlotDrawn> profiles_drawn_, others_drawn_;
 };
 
 // Lays the box of `s` out in a frame: header on top, the box on the left at the largest size that

@@ -3,6 +3,7 @@
 // a profile point between empty slices still shows. Checks on pixels of hand-built states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -215,6 +216,57 @@ TEST_F(FrameLayout, IsolatedProfilePointsAreDrawnAsDots) {
         }
     }
     EXPECT_GE(dot_pixels, 3 * 4) << "three dots of a few pixels each";
+}
+
+}  // namespace
+}  // namespace vg::render
+
+namespace vg::render {
+namespace {
+
+// Issue 14: P_yy's measured (solid) and EOS (dashed) lines were explained nowhere: a panel too
+// narrow for a legend inside dropped it. Every panel drawn with two or more labelled series now has
+// a legend (inside, or under its x label), at every frame size with plots.
+TEST_F(FrameLayout, EveryPanelWithTwoOrMoreSeriesHasALegend) {
+    const Snapshot s = testing::fixed_state();
+    PlotPanels panels = testing::fixed_panels(s.ly);
+    PlotData pyy{"", {"P_yy", AxisScale::Linear, {}, {}}, {"y", AxisScale::Linear, {}, {}}, {}};
+    Series measured{"meas.", {}, {}, 0, true, false, false}, eos{"EOS", {}, {}, 0, true, false, true};
+    for (int k = 0; k < 24; ++k) {
+        const double y = (k + 0.5) * s.ly / 24.0;
+        measured.x.push_back(0.095 + 0.001 * std::sin(y));
+        eos.x.push_back(0.094);
+        measured.y.push_back(y);
+        eos.y.push_back(y);
+    }
+    pyy.series = {measured, eos};
+    panels.profiles.push_back(pyy);
+    auto labelled = [](const PlotData& p) {
+        return std::count_if(p.series.begin(), p.series.end(),
+                             [](const Series& x) { return !x.label.empty(); });
+    };
+    for (auto [w, h] : {std::pair{1280, 720}, {640, 480}, {480, 800}, {1920, 1080}}) {
+        RendererOptions o;
+        o.width = w;
+        o.height = h;
+        Renderer renderer(o);
+        Image image;
+        renderer.render(s, FrameInfo{}, panels, image);
+        // (Portrait 480x800 has no room for profile columns beside the box yet.)
+        if (w >= 640) {
+            ASSERT_FALSE(renderer.profiles_drawn().empty()) << w << "x" << h;
+        }
+        for (std::size_t k = 0; k < renderer.profiles_drawn().size(); ++k) {
+            if (labelled(panels.profiles[k]) < 2) continue;
+            EXPECT_GE(renderer.profiles_drawn()[k].legend_entries, 2)
+                << "profile " << k << " at " << w << "x" << h;
+        }
+        for (std::size_t k = 0; k < renderer.others_drawn().size(); ++k) {
+            if (labelled(panels.others[k]) < 2) continue;
+            EXPECT_GE(renderer.others_drawn()[k].legend_entries, 2)
+                << "other " << k << " at " << w << "x" << h;
+        }
+    }
 }
 
 }  // namespace
