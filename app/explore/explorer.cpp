@@ -14,6 +14,7 @@
 #include "app/explore/ui_panel.hpp"
 #include "app/number_format.hpp"
 #include "app/output_files.hpp"
+#include "app/render/time_unit.hpp"
 #include "render/gl/embedded_files.hpp"
 #include "render/output/movie_sink.hpp"
 #include "render/output/png_io.hpp"
@@ -111,9 +112,8 @@ void Explorer::draw_frame() {
     pass.widgets = [&] { draw_ui(state_, renderer_->box_layout(), actions); };
     const EngineFrame& f = state_.frame;
     render::FrameInfo info;
-    // A wall-clock rate differs from run to run: script mode's frames leave it out.
-    info.collisions_per_second =
-        engine_->mode() == EngineMode::Threaded ? f.live.collisions_per_second : -1.0;
+    info.collision_frequency = f.live.collision_frequency;
+    info.time_unit = time_unit(f.definition);
     char buf[96];
     std::snprintf(buf, sizeof buf, "eta0 = %.3g   alpha = %.3g   %s", packing_fraction(f.definition),
                   f.definition.alpha.empty() ? 1.0 : f.definition.alpha.front(),

@@ -103,23 +103,24 @@ void Simulation::apply(const EngineCommand& c) {
 }
 
 void Simulation::advance(double dt, int samples) {
-    const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t c0 = world_.counters().collisions;
     const double start = world_.time();
     for (int j = 1; j <= samples; ++j) {
         world_.advance_to(j == samples ? start + dt : start + dt * j / samples);
         sample();
     }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (seconds > 0)
-        collisions_per_second_ = static_cast<double>(world_.counters().collisions - c0) / seconds;
+    // Per disk per unit simulated time (2 disks a collision), over this advance: simulated time
+    // only, so the same script draws the same header whatever the machine's speed.
+    const auto n = static_cast<double>(world_.size());
+    if (dt > 0 && n > 0)
+        collision_frequency_ = 2.0 * static_cast<double>(world_.counters().collisions - c0) / (n * dt);
 }
 
 void Simulation::fill(EngineFrame& out) {
     const double t = world_.time();
     world_.fill_snapshot(out.live.snapshot);
     out.live.plots = live_->panels(t);
-    out.live.collisions_per_second = collisions_per_second_;
+    out.live.collision_frequency = collision_frequency_;
     out.world_id = world_id_;
     out.window_start = window_start_;
     out.window_reason = window_reason_;

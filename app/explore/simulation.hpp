@@ -113,7 +113,7 @@ class Simulation {
     double energy_start_ = 0.0, energy_changes_ = 0.0;
     std::vector<ParameterChange> log_;
     std::optional<std::uint32_t> selected_;
-    double collisions_per_second_ = -1.0;
+    double collision_frequency_ = -1.0;  // of the last advance (app/render/live_observables.hpp)
 };
 
 // Mean translational kinetic energy per disk and degree of freedom, sum m |v|^2 / (2 N) in 2D.

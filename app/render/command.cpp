@@ -9,11 +9,13 @@
 // stderr and exit code 2; outputs are written under temporary names and renamed when complete.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -28,11 +30,15 @@
 #include "app/output_files.hpp"
 #include "app/preset_search.hpp"
 #include "app/render/staged_folder.hpp"
+#include "app/render/time_unit.hpp"
 #include "app/resource_limits.hpp"
+#include "app/run/flags.hpp"
+#include "app/run/progress.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
 #include "app/trajectory/trajectory_reader.hpp"
 #include "app/trajectory/trajectory_recorder.hpp"
+#include "app/version.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/render/live_observables.hpp"
@@ -55,7 +61,8 @@ namespace {
 struct RenderOptions {
     std::string run_file;
     std::vector<std::string> set;
-    std::string out;  // empty = the run file's [output] dir
+    RunOptions world;  // --seed, --n, --eta0, --alpha: as `run` takes them (applied before --set)
+    std::string out;   // empty = the run file's [output] dir
     bool frames = false;
     std::string movie;
     int fps = 30;
@@ -98,12 +105,75 @@ std::pair<int, int> parse_size(const std::string& text) {
     return {w, h};
 }
 
-// The header's parameter list (N, box and walls are drawn from the snapshot itself).
-std::string key_parameters(const WorldDef& d) {
-    const double alpha = d.alpha.empty() ? d.alpha_all : d.alpha.front();
-    return "eta0 = " + significant(packing_fraction(d), 3) + "   " +
-           (d.species.size() > 1 ? "alpha_11" : "alpha") + " = " + significant(alpha, 3) +
-           "   seed = " + std::to_string(d.seed);
+std::string joined(const std::vector<double>& values, std::size_t begin, std::size_t count) {
+    std::string out;
+    for (std::size_t k = begin; k < begin + count; ++k)
+        out += (k > begin ? " " : "") + significant(values[k], 3);
+    return out;
+}
+
+// One restitution matrix as the header shows it: "0.9" when every pair has the same value, else
+// its rows, "[0.9 0.8; 0.8 0.7]".
+std::string matrix_text(const std::vector<double>& m, std::size_t ns) {
+    if (m.empty()) return "";
+    if (std::all_of(m.begin(), m.end(), [&](double a) { return a == m.front(); }))
+        return significant(m.front(), 3);
+    std::string out = "[";
+    for (std::size_t i = 0; i < ns; ++i) out += (i > 0 ? "; " : "") + joined(m, i * ns, ns);
+    return out + "]";
+}
+
+// A wall's parameters (its kind is the renderer's "walls:" field, under the run file's names).
+std::string wall_text(const WallDef& w) {
+    switch (w.kind) {
+        case WallKind::Sawtooth:
+            return "v0 = " + significant(w.velocity, 3);
+        case WallKind::Thermal:
+            return "T0 = " + significant(w.temperature, 3);
+        case WallKind::Sinusoidal:
+            return "A = " + significant(w.amplitude, 3) + " f = " + significant(w.frequency, 3);
+        default:
+            return "";  // elastic, periodic: nothing to add
+    }
+}
+
+// The header's parameter fields, three spaces apart (N, the box and the wall kinds are drawn from
+// the snapshot itself): title, eta0, the alpha and alpha_t matrices, masses and fractions, the
+// walls' v0 or T0, driving and seed. `d` is resolved (full matrices, counts).
+std::string key_parameters(const RunFile& run, const WorldDef& d) {
+    const std::size_t ns = d.species.size();
+    std::vector<std::string> fields;
+    if (!run.title.empty()) fields.push_back(run.title);
+    fields.push_back("eta0 = " + significant(packing_fraction(d), 3));
+    fields.push_back("alpha = " + matrix_text(d.alpha, ns));
+    const bool smooth = std::all_of(d.alpha_t.begin(), d.alpha_t.end(), [](double a) { return a == -1.0; });
+    fields.push_back(smooth ? "smooth (alpha_t = -1)" : "rough, alpha_t = " + matrix_text(d.alpha_t, ns));
+    if (ns > 1) {
+        std::vector<double> masses, fractions;
+        for (const SpeciesDef& sp : d.species) {
+            masses.push_back(sp.mass);
+            fractions.push_back(static_cast<double>(sp.count) /
+                                static_cast<double>(std::max<std::size_t>(d.n_total, 1)));
+        }
+        fields.push_back("m = " + joined(masses, 0, ns));
+        fields.push_back("x = " + joined(fractions, 0, ns));
+    } else if (d.species.front().mass != 1.0) {
+        fields.push_back("m = " + significant(d.species.front().mass, 3));
+    }
+    const std::string bottom = wall_text(d.bottom), top = wall_text(d.top);
+    if (!bottom.empty() || !top.empty()) {
+        fields.push_back(bottom.empty()  ? "top: " + top
+                         : top.empty()   ? "bottom: " + bottom
+                         : bottom == top ? "walls: " + bottom
+                                         : "bottom: " + bottom + ", top: " + top);
+    }
+    if (d.driving.kind == Driving::WhiteNoise)
+        fields.push_back("white-noise driving xi0^2 = " + significant(d.driving.strength, 3));
+    if (d.gravity > 0) fields.push_back("g = " + significant(d.gravity, 3));
+    fields.push_back("seed = " + std::to_string(d.seed));
+    std::string out;
+    for (const std::string& f : fields) out += (out.empty() ? "" : "   ") + f;
+    return out;
 }
 
 // Everything the user can get wrong, checked before any work: the run file, the picture, the
@@ -189,8 +259,10 @@ std::optional<render::MovieOptions> checked_movie(const RenderOptions& o, int wi
 RenderPlan plan_render(const RenderOptions& o) {
     RenderPlan plan;
     if (is_trajectory_path(o.run_file)) {
-        if (!o.set.empty())
-            throw UsageError("--set changes a run file; a trajectory is rendered as recorded");
+        if (!o.set.empty() || o.world.seed || o.world.n || o.world.eta0 || o.world.alpha)
+            throw UsageError(
+                "--set, --seed, --n, --eta0 and --alpha change a run file; a trajectory is "
+                "rendered as recorded");
         if (o.frame_dt_given)
             throw UsageError("--frame-dt: a trajectory is rendered frame by frame, as recorded");
         if (o.trajectory_every) throw UsageError("--trajectory-every records a simulation; give a run file");
@@ -207,7 +279,8 @@ RenderPlan plan_render(const RenderOptions& o) {
                              " (t = " + fixed(plan.trajectory->times().back(), 6) + ")");
         }
     } else {
-        plan.run = load_run_file(find_run_file(o.run_file), o.set);
+        plan.run =
+            load_run_file(find_run_file(o.run_file), o.set, flag_load_options(o.world));  // flags, then --set
     }
     const auto mode = render::parse_colour_mode(o.colour);
     if (!mode) {
@@ -271,11 +344,11 @@ struct Outputs {
     std::optional<StagedFolder> frames_dir;
     std::unique_ptr<render::PngSequenceSink> frames;
 
-    Outputs(const RenderOptions& o, const RenderPlan& plan) {
+    Outputs(const RenderOptions& o, const RenderPlan& plan, const render::PngText& text) {
         if (plan.movie) movie = std::make_unique<render::MovieSink>(o.movie, *plan.movie);
         if (o.frames) {
             frames_dir.emplace(plan.out_dir / "frames");
-            frames = std::make_unique<render::PngSequenceSink>(frames_dir->path().string());
+            frames = std::make_unique<render::PngSequenceSink>(frames_dir->path().string(), 4, text);
         }
     }
     void push(const render::Image& image) {
@@ -313,15 +386,19 @@ class EngineSide {
 
     bool produce(std::uint64_t k, LiveFrame& out) {
         if (k >= frame_count_ || signals_.requested()) return false;
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::uint64_t c0 = world_.counters().collisions;
         const double t_frame = o_.start + static_cast<double>(k) * o_.frame_dt;
         if (!(k == 0 ? first_frame(t_frame, out) : next_frame(t_frame, out))) return false;
         if (live_) out.plots = live_->panels(world_.time());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (k > 0 && seconds > 0) {
-            out.collisions_per_second = static_cast<double>(world_.counters().collisions - c0) / seconds;
+        if (k == 0) {
+            c_first_ = world_.counters().collisions;
+            t_first_ = world_.time();
         }
+        const double span = world_.time() - t_first_;
+        const auto n = static_cast<double>(out.snapshot.size());
+        out.collision_frequency =
+            k > 0 && span > 0 && n > 0
+                ? 2.0 * static_cast<double>(world_.counters().collisions - c_first_) / (n * span)
+                : -1.0;
         return true;
     }
 
@@ -358,6 +435,8 @@ class EngineSide {
     InterruptibleAdvance advance_;
     std::optional<TrajectoryRecorder> recorder_;  // --trajectory-every
     std::unique_ptr<LiveObservables> live_;
+    std::uint64_t c_first_ = 0;  // collisions and time at the first frame
+    double t_first_ = 0.0;
 };
 
 // `vibrogas render TRAJ.h5`: hands over the stored frames, with the plots snapshots allow.
@@ -385,23 +464,19 @@ class StoredSide {
 };
 
 struct RenderedFrames {
-    std::uint64_t rendered = 0;  // frames drawn
-    double last_time = 0.0;      // simulated time of the last one
+    std::uint64_t rendered = 0;    // frames drawn
+    double first_time = 0.0;       // simulated time of the first one
+    double last_time = 0.0;        // and of the last one
+    std::uint64_t collisions = 0;  // at the last one
 };
 
 // The renderer loop on this thread: draws each frame the engine hands over and passes it to the
-// outputs, with a progress line on a terminal.
+// outputs, with a progress line as `run` has (a bar on a terminal, lines in a log).
 RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Renderer& renderer,
-                             Outputs& outputs, std::uint64_t frame_count, const std::string& parameters,
-                             render::Image& image) {
+                             Outputs& outputs, std::uint64_t frame_count, const render::FrameInfo& base,
+                             Progress& progress, render::Image& image) {
     RenderedFrames done;
     std::uint64_t written = 0;  // frames handed to the outputs (dropped ones repeat the frame before)
-    double last_rate = -1.0;
-    const bool progress = ::isatty(STDERR_FILENO) == 1;
-    auto clear_progress = [&] {
-        if (progress) std::cerr << "\r\033[K" << std::flush;
-    };
-    auto last_progress = std::chrono::steady_clock::now();
     auto to_outputs = [&] {
         outputs.push(image);
         ++written;
@@ -409,30 +484,92 @@ RenderedFrames render_frames(render::FrameStream<LiveFrame>& stream, render::Ren
     try {
         while (auto item = stream.next()) {
             const LiveFrame& frame = item->frame;
-            if (progress &&
-                std::chrono::steady_clock::now() - last_progress > std::chrono::milliseconds(500)) {
-                last_progress = std::chrono::steady_clock::now();
-                std::cerr << "\rvibrogas render: frame " << done.rendered << " / " << frame_count
-                          << std::flush;
-            }
+            progress.update("rendering", frame.snapshot.time, frame.snapshot.counters.collisions,
+                            static_cast<double>(done.rendered) / static_cast<double>(frame_count));
             // Frames dropped on the way (--drop-frames) are filled with the frame before them, so the
             // movie keeps fps x duration frames and its timing.
             while (done.rendered > 0 && written < item->index) to_outputs();
-            if (frame.collisions_per_second >= 0) last_rate = frame.collisions_per_second;
-            render::FrameInfo info{last_rate, parameters};
+            render::FrameInfo info = base;
+            info.collision_frequency = frame.collision_frequency;
             renderer.render(frame.snapshot, info, frame.plots, image);
             to_outputs();
+            if (done.rendered == 0) done.first_time = frame.snapshot.time;
             done.last_time = frame.snapshot.time;
+            done.collisions = frame.snapshot.counters.collisions;
             ++done.rendered;
         }
     } catch (const std::exception& e) {
-        clear_progress();
+        progress.finish();
         throw std::runtime_error(std::string(e.what()) +
                                  " (render stopped: no movie, frames or final.png written; "
                                  "earlier ones are unchanged)");
     }
-    clear_progress();
+    progress.update("done", done.last_time, done.collisions, 1.0, true);
+    progress.finish();
     return done;
+}
+
+// Where a render's frames come from, for its PNG text chunks and render.json: the run file (after
+// defaults, flags and --set) and its seed, or the run file a trajectory stored.
+struct RenderSource {
+    std::string path;   // the run file, or the trajectory
+    std::string title;  // the run file's title, if any
+    std::uint64_t seed = 0;
+    nlohmann::json parameters;
+};
+
+RenderSource live_source(const RunFile& run, const WorldDef& d) {
+    return {run.path, run.title, d.seed, to_json(run)};
+}
+
+RenderSource stored_source(const std::string& path, const TrajectoryReader& reader) {
+    RenderSource s{path, "", 0, nlohmann::json::parse(reader.run_file_json(), nullptr, false)};
+    if (s.parameters.is_discarded()) s.parameters = nullptr;
+    if (s.parameters.is_object()) {
+        if (s.parameters.contains("seed") && s.parameters["seed"].is_number_unsigned())
+            s.seed = s.parameters["seed"].get<std::uint64_t>();
+        if (s.parameters.contains("title") && s.parameters["title"].is_string())
+            s.title = s.parameters["title"].get<std::string>();
+    }
+    return s;
+}
+
+// What a render was made from, as PNG text chunks: enough to make it again.
+render::PngText png_text(const RenderOptions& o, const RenderSource& src) {
+    return {{"Title", src.title.empty() ? "vibrogas render of " + src.path : src.title},
+            {"Software", std::string("vibrogas ") + kVersion + " (" + kGitRevision + ")"},
+            {"vibrogas.run_file", src.path},
+            {"vibrogas.seed", std::to_string(src.seed)},
+            {"vibrogas.colour", o.colour},
+            {"vibrogas.start", significant(o.start, 15)},
+            {"vibrogas.frame_dt", significant(o.frame_dt, 15)},
+            {"vibrogas.parameters", src.parameters.dump()}};
+}
+
+// render.json: what was rendered, from what, and where it went (written after the outputs).
+nlohmann::json render_manifest(const RenderOptions& o, const RenderPlan& plan, const RenderSource& src,
+                               const RenderedFrames& done, const Outputs& outputs) {
+    nlohmann::json j;
+    j["program"] = "vibrogas render";
+    j["version"] = kVersion;
+    j["git_revision"] = kGitRevision;
+    j["run_file"] = src.path;
+    if (plan.trajectory) j["trajectory"] = o.run_file;
+    j["parameters"] = src.parameters;  // after defaults, flags and --set
+    j["seed"] = src.seed;
+    j["time_span"] = nlohmann::json::array({done.first_time, done.last_time});
+    j["frame_dt"] = plan.trajectory ? plan.trajectory->every() : o.frame_dt;
+    j["frame_count"] = done.rendered;
+    j["fps"] = o.fps;
+    j["colour_mode"] = o.colour;
+    j["size"] = nlohmann::json::array({plan.width, plan.height});
+    j["plots"] = !o.no_plots;
+    j["collisions"] = done.collisions;
+    nlohmann::json files = nlohmann::json::array({"final.png"});
+    if (outputs.frames) files.push_back("frames/");
+    if (outputs.movie) files.push_back(fs::absolute(o.movie).string());
+    j["outputs"] = files;
+    return j;
 }
 
 void print_report(const RenderOptions& o, double first_time, const Outputs& outputs,
@@ -441,7 +578,8 @@ void print_report(const RenderOptions& o, double first_time, const Outputs& outp
     std::cout << "vibrogas render: " << done.rendered << " frames (t = " << first_time << " .. "
               << done.last_time << ")";
     if (dropped > 0) std::cout << ", " << dropped << " dropped (full queue) and filled with the frame before";
-    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << '\n';
+    std::cout << " in " << std::round(wall * 10) / 10 << " s\n  " << final_png << "\n  "
+              << (out_dir / "render.json").string() << '\n';
     if (outputs.frames) std::cout << "  " << (out_dir / "frames").string() << "/000000.png ...\n";
     if (outputs.movie) {
         std::cout << "  " << o.movie << " (" << outputs.movie->frames_encoded() << " frames, " << o.fps
@@ -458,7 +596,9 @@ int run_render(const RenderOptions& o) {
     // process ("LLVM ERROR") when it runs out of address space, so that case must never be reached.
     const RenderCost cost{plan.width, plan.height, o.queue,
                           o.start + static_cast<double>(plan.frame_count) * o.frame_dt};
-    require_simulable(plan.run, memory_available_to_process(), &cost);
+    if (!plan.trajectory)
+        require_simulable(plan.run, memory_available_to_process(),
+                          &cost);  // stored frames: nothing to simulate
 
     // SIGINT / SIGTERM / SIGHUP from here on: stop at once (start-up included), write nothing.
     const StopSignal signals;
@@ -469,17 +609,17 @@ int run_render(const RenderOptions& o) {
     };
     Gl gl;
     start_renderer(o, plan, gl);
-    Outputs outputs(o, plan);
-
     if (signals.requested()) return interrupted("while the renderer started");
     std::optional<World> world;
     std::optional<EngineSide> engine;
     std::optional<StoredSide> stored;
-    std::string parameters;
+    render::FrameInfo base;
+    RenderSource source;
     render::FrameStream<LiveFrame>::Producer producer;
     if (plan.trajectory) {
-        parameters = "from " + fs::path(o.run_file).filename().string() +
-                     (o.no_plots ? "" : ": snapshot plots only (no collisions stored)");
+        source = stored_source(o.run_file, *plan.trajectory);
+        base.parameters = "from " + fs::path(o.run_file).filename().string() +
+                          (o.no_plots ? "" : ": snapshot plots only (no collisions stored)");
         stored.emplace(o, plan, signals);
         producer = [&stored](std::uint64_t k, LiveFrame& out) { return stored->produce(k, out); };
     } else {
@@ -488,16 +628,23 @@ int run_render(const RenderOptions& o) {
         } catch (const Stopped&) {
             return interrupted("while the disks were being placed");
         }
-        parameters = key_parameters(world->definition());
+        const WorldDef& def = world->definition();
+        source = live_source(plan.run, def);
+        base.parameters = key_parameters(plan.run, def);
+        base.time_unit = time_unit(def);
         engine.emplace(o, plan.run, *world, signals, plan.frame_count, plan.out_dir);
         producer = [&engine](std::uint64_t k, LiveFrame& out) { return engine->produce(k, out); };
     }
+    const render::PngText text = png_text(o, source);
+    Outputs outputs(o, plan, text);
+    Progress progress(&std::cerr, plan.run.output.progress, ::isatty(STDERR_FILENO) == 1,
+                      plan.run.output.progress_interval);
     render::FrameStream<LiveFrame> stream(std::move(producer), static_cast<std::size_t>(o.queue),
                                           o.drop_frames ? render::FullQueue::Drop : render::FullQueue::Block);
 
     render::Image image;
     const RenderedFrames done =
-        render_frames(stream, *gl.renderer, outputs, plan.frame_count, parameters, image);
+        render_frames(stream, *gl.renderer, outputs, plan.frame_count, base, progress, image);
     // The frames recorded are complete, interrupted or not (the stream has ended: no engine thread).
     const TrajectoryRecorder* recorded = engine ? engine->finish_trajectory() : nullptr;
     if (signals.requested())
@@ -505,7 +652,8 @@ int run_render(const RenderOptions& o) {
                            std::to_string(plan.frame_count) + " frames");
     outputs.finish();
     const std::string final_png = (plan.out_dir / "final.png").string();
-    if (done.rendered > 0) render::write_png(final_png, image, 6);
+    if (done.rendered > 0) render::write_png(final_png, image, 6, text);
+    write_json((plan.out_dir / "render.json").string(), render_manifest(o, plan, source, done, outputs));
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double first_time = plan.trajectory ? plan.trajectory->times()[plan.first_frame] : o.start;
     print_report(o, first_time, outputs, done, stream.dropped(), plan.out_dir, final_png, wall);
@@ -533,7 +681,10 @@ void add_render_command(CLI::App& cli, int& exit_code) {
                     "run file (TOML), a preset's name (vibrogas presets), or a trajectory (*.h5) to "
                     "render its stored frames without simulating")
         ->required();
-    sub->add_option("--set", opts->set, "override a run-file key, e.g. --set walls.bottom.kind=thermal");
+    sub->add_option("--set", opts->set,
+                    "override a run-file key, e.g. --set walls.bottom.kind=thermal (repeatable; applied "
+                    "after --seed, --n, --eta0 and --alpha, so --set has the last word)");
+    add_world_flags(*sub, opts->world);
     sub->add_option("--out", opts->out, "output folder (default: the run file's [output] dir)");
     sub->add_flag("--frames", opts->frames, "also write every frame as DIR/frames/000000.png, ...");
     sub->add_option("--movie", opts->movie, "movie file: .mp4 (H.264, default codec), .webm (VP9) or .gif");

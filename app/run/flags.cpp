@@ -1,6 +1,7 @@
 // `vibrogas run`'s flags (see app/run/flags.hpp).
 #include "app/run/flags.hpp"
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <limits>
 
@@ -41,11 +42,16 @@ std::vector<FlagOverride> flag_overrides(const RunOptions& o) {
     return flags;
 }
 
-RunFile load_with_flags(const RunOptions& o) {
+LoadOptions flag_load_options(const RunOptions& o) {
     LoadOptions lo;
     lo.flags = flag_overrides(o);
     lo.flags.insert(lo.flags.end(), o.more_flags.begin(), o.more_flags.end());
     lo.n_total = o.n;  // scales the run file's composition (see LoadOptions)
+    return lo;
+}
+
+RunFile load_with_flags(const RunOptions& o) {
+    LoadOptions lo = flag_load_options(o);
     lo.require_steady_state = true;
     RunFile run = load_run_file(find_run_file(o.run_file), o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;
@@ -88,8 +94,7 @@ RunFile load_with_flags(const RunOptions& o) {
     return run;
 }
 
-void add_run_file_flags(CLI::App* sub, RunOptions& o) {
-    sub->add_option("--set", o.sets, "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
+void add_world_flags(CLI::App& command, RunOptions& o) {
     // --n and --seed are checked on the text (CLI11's own range message prints 300 digits, and a
     // seed above 2^63 - 1 cannot be written in a run file, whose integers are TOML's int64).
     auto whole = [](std::uint64_t lo, std::uint64_t hi, std::string what) {
@@ -105,13 +110,18 @@ void add_run_file_flags(CLI::App* sub, RunOptions& o) {
             },
             "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     };
-    sub->add_option("--seed", o.seed, "random seed")
+    command.add_option("--seed", o.seed, "random seed")
         ->check(whole(0, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()),
                       "2^63 - 1, the largest integer a run file holds"));
-    sub->add_option("--n", o.n, "total number of particles (the run file's composition, scaled)")
+    command.add_option("--n", o.n, "total number of particles (the run file's composition, scaled)")
         ->check(whole(1, std::uint64_t{1} << 31, "the engine's limit is 2^31 disks"));
-    sub->add_option("--eta0", o.eta0, "mean packing fraction (box from eta0 and aspect)");
-    sub->add_option("--alpha", o.alpha, "normal restitution for every pair");
+    command.add_option("--eta0", o.eta0, "mean packing fraction (box from eta0 and aspect)");
+    command.add_option("--alpha", o.alpha, "normal restitution for every pair");
+}
+
+void add_run_file_flags(CLI::App* sub, RunOptions& o) {
+    sub->add_option("--set", o.sets, "override a run-file key, e.g. --set walls.kind=thermal (repeatable)");
+    add_world_flags(*sub, o);
     sub->add_option("--average-time", o.average_time, "simulated averaging time");
     sub->add_option("--bins", o.bins, "number of y slices of the profiles");
 }

@@ -9,9 +9,11 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "app/run_file/run_file.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace vg::app {
 
@@ -33,6 +35,13 @@ struct RunOptions {
 // The flags above as the run-file assignments they stand for (--alpha 0.8 is restitution.alpha=0.8;
 // --n is not one: it scales the composition, LoadOptions::n_total).
 std::vector<FlagOverride> flag_overrides(const RunOptions& options);
+// Adds --seed, --n, --eta0 and --alpha (into `options`) to a command: `run` and `render` take them
+// with the same checks, help and precedence (flags first, then --set).
+void add_world_flags(CLI::App& command, RunOptions& options);
+
+// The flags as run-file assignments (LoadOptions::flags, n_total), for load_run_file; `vibrogas
+// render` takes the same ones.
+LoadOptions flag_load_options(const RunOptions& options);
 
 // The run file with the flags applied (flags first, then --set, so --set has the last word).
 // options.run_file is a path, or a preset's name (app/preset_search.hpp).

@@ -34,10 +34,9 @@ constexpr double kMinBoxRoom = 48.0;   // least room (px) for the box beside the
 constexpr double kBoxOnlyWallPx = 4.0, kBoxOnlyMargin = 2.0;  // wall bands and side margins, box alone
 constexpr ImU32 kInk = IM_COL32(40, 40, 40, 255);
 
-// The header's name of a wall kind: the run file's (engine/wall_kind_names.hpp), except that the
-// sawtooth wall reads "vibrating", as the goldens record.
+// The header's name of a wall kind: the run file's (engine/wall_kind_names.hpp).
 std::string wall_name(WallKind k) {
-    return k == WallKind::Sawtooth ? "vibrating" : name_of(kWallKindNames, k);
+    return name_of(kWallKindNames, k);  // the run file's names: "sawtooth", "thermal", ...
 }
 
 // One field of the header. `reserve` (characters) is the width a field that grows during a run
@@ -53,15 +52,16 @@ const std::string kHeaderGap = "   ";
 std::vector<HeaderField> header_fields(const Snapshot& s, const FrameInfo& info) {
     char buf[160];
     std::vector<HeaderField> fields;
+    const std::string unit = info.time_unit.empty() ? "" : " " + info.time_unit;
     std::snprintf(buf, sizeof buf, "t = %.2f", s.time);
-    fields.push_back({buf, 13});  // t = 100000.00
+    fields.push_back({buf + unit, 13 + unit.size()});  // t = 100000.00
     std::snprintf(buf, sizeof buf, "collisions = %llu",
                   static_cast<unsigned long long>(s.counters.collisions));
     fields.push_back({buf, 23});  // 10^10 collisions
     buf[0] = '\0';
-    if (info.collisions_per_second >= 0)
-        std::snprintf(buf, sizeof buf, "%.3g coll/s", info.collisions_per_second);
-    fields.push_back({buf, 15});  // 1.23e+06 coll/s
+    if (info.collision_frequency >= 0)
+        std::snprintf(buf, sizeof buf, "%.3g coll/disk/time", info.collision_frequency);
+    fields.push_back({buf, 20});  // 0.123 coll/disk/time (collisions per disk per unit time)
     std::snprintf(buf, sizeof buf, "N = %zu", s.size());
     fields.push_back({buf});
     std::snprintf(buf, sizeof buf, "box %.4g x %.4g", s.lx, s.ly);
@@ -283,7 +283,8 @@ PlotColumns fit_plot_columns(const PlotPanels& plots, float cursor, int frame_wi
 
 // Profiles side by side from pixel column `cursor`, sharing the box's heights and height ticks.
 void draw_profiles(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
-                   const BoxLayout& box, const std::vector<double>& height_ticks, int frame_height) {
+                   const BoxLayout& box, const std::vector<double>& height_ticks, int frame_height,
+                   std::vector<PlotDrawn>& drawn) {
     const float w = c.profile_width, gap = PlotColumns::kGap;
     for (std::size_t k = 0; k < plots.profiles.size(); ++k) {
         PlotLayout pl;
@@ -298,13 +299,14 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const PlotColumns&
         pl.x_label_room = std::make_pair(x0 - 0.5f * gap + 1, std::round(x0 + w) + 0.5f * gap - 1);
         pl.x_label_lines =
             std::max(1, static_cast<int>((static_cast<float>(frame_height) - o.by1 - 8) / o.fs) - 1);
-        draw_plot(o.list, o.font, o.fs, plots.profiles[k], pl);
+        pl.bottom = static_cast<float>(frame_height) - 2;
+        drawn.push_back(draw_plot(o.list, o.font, o.fs, plots.profiles[k], pl));
     }
 }
 
 // The other plots (distributions) stacked in a column at the right edge, or from `cursor` alone.
 void draw_other_plots(const Overlay& o, const PlotPanels& plots, const PlotColumns& c, float cursor,
-                      int frame_height) {
+                      int frame_height, std::vector<PlotDrawn>& drawn) {
     const float x0 = c.profiles ? c.right_edge - c.others_width + kAxisPx : cursor + kAxisPx;
     const float x1 = c.right_edge;
     const float top = o.by0, bottom = static_cast<float>(frame_height) - kBottomPx;
@@ -315,7 +317,8 @@ void draw_other_plots(const Overlay& o, const PlotPanels& plots, const PlotColum
         // Room below each plot for its tick labels and x label, above the next for its title.
         const float y0 = std::round(top + static_cast<float>(k) * h + (k > 0 ? o.fs + 8 : 0.0f));
         pl.data = {std::round(x0), y0, x1, std::round(top + static_cast<float>(k + 1) * h - (2 * o.fs + 12))};
-        if (pl.data.y1 - pl.data.y0 > 20) draw_plot(o.list, o.font, o.fs, plots.others[k], pl);
+        drawn.push_back(pl.data.y1 - pl.data.y0 > 20 ? draw_plot(o.list, o.font, o.fs, plots.others[k], pl)
+                                                     : PlotDrawn{});
     }
 }
 
@@ -350,6 +353,8 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
     ImGuiLayer& ui = impl_->overlay;
     if (pass.input) pass.input(ui.io());
     ImDrawList& list = ui.begin(options_.width, options_.height);
+    profiles_drawn_.clear();
+    others_drawn_.clear();
     if (!box_.box_only) {  // else no room for text: the box alone
         const Overlay o{list,
                         ui.font(),
@@ -370,8 +375,9 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
             const PlotColumns columns =
                 fit_plot_columns(plots, cursor, options_.width - options_.panel_width);
             if (columns.profiles)
-                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height);
-            if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height);
+                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height,
+                              profiles_drawn_);
+            if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height, others_drawn_);
         }
     }
     if (pass.widgets) pass.widgets();

@@ -46,8 +46,14 @@ struct UiPass {
 
 // The header line's content that a snapshot does not hold.
 struct FrameInfo {
-    double collisions_per_second = -1.0;  // wall-clock rate measured by the caller; < 0 = not shown
-    std::string parameters;               // key parameters, e.g. "N=500 eta0=0.04 alpha=0.9"
+    // A wall-clock rate is never drawn: it made two renders of one run differ (kept so callers
+    // that set it still compile).
+    double collisions_per_second = -1.0;
+    std::string parameters;  // key parameters, e.g. "N=500 eta0=0.04 alpha=0.9", fields 3 spaces apart
+    // Pair collisions per disk per unit of simulated time (each collision counts for both disks),
+    // measured by the caller from simulated time only; < 0 = not shown.
+    double collision_frequency = -1.0;
+    std::string time_unit;  // e.g. "sigma/v0"; empty = none shown
 };
 
 // Smallest and largest frame sizes accepted (the renderer's framebuffer limit is larger).
@@ -76,6 +82,10 @@ class Renderer {
     const BoxLayout& box_layout() const { return box_; }
     const ColourScale& colour_scale() const { return scale_; }
     const RendererOptions& options() const { return options_; }
+    // What each plot panel of the last frame drew (legend entries...), in the order of
+    // PlotPanels::profiles and ::others; panels that did not fit the frame are missing.
+    const std::vector<PlotDrawn>& profiles_drawn() const { return profiles_drawn_; }
+    const std::vector<PlotDrawn>& others_drawn() const { return others_drawn_; }
 
   private:
     // The stages of render(): header lines and box layout; the GL pass of the box (background,
@@ -91,6 +101,7 @@ class Renderer {
     int header_lines_ = 1;  // most lines of any header so far
     BoxLayout box_;
     ColourScale scale_;
+    std::vector<PlotDrawn> profiles_drawn_, others_drawn_;
 };
 
 // Lays the box of `s` out in a frame: header on top, the box on the left at the largest size that
