@@ -46,33 +46,28 @@ std::optional<DefinitionError> check_matrix(const std::vector<double>& m, std::s
     return std::nullopt;
 }
 
+// Every field of a wall is checked, whatever its kind: a run file's values are all valid, so a live
+// change of kind (the explorer) never meets a bad one. The kind then asks for more.
 bool wall_ok(const WallDef& w, const char* side, std::optional<DefinitionError>& err) {
     const std::string key = side;
-    if (w.kind == WallKind::Sawtooth && !(w.velocity > 0.0 && std::isfinite(w.velocity))) {
-        err = DefinitionError{key + ".velocity",
-                              "sawtooth wall velocity v0 must be > 0, got " + fmt(w.velocity)};
+    auto bad = [&](const char* field, std::string message) {
+        err = DefinitionError{key + "." + field, std::move(message)};
         return false;
-    }
-    if (w.kind == WallKind::Thermal && !(w.temperature > 0.0 && std::isfinite(w.temperature))) {
-        err = DefinitionError{key + ".temperature",
-                              "thermal wall temperature T0 must be > 0, got " + fmt(w.temperature)};
-        return false;
-    }
+    };
+    if (!(w.velocity > 0.0 && std::isfinite(w.velocity)))
+        return bad("velocity", "wall velocity v0 must be > 0, got " + fmt(w.velocity));
+    if (!(w.temperature > 0.0 && std::isfinite(w.temperature)))
+        return bad("temperature", "wall temperature T0 must be > 0, got " + fmt(w.temperature));
+    if (!(w.amplitude >= 0.0 && std::isfinite(w.amplitude)))
+        return bad("amplitude", "wall amplitude A must be >= 0, got " + fmt(w.amplitude));
+    if (!(w.frequency >= 0.0 && std::isfinite(w.frequency)))
+        return bad("frequency", "wall frequency f must be >= 0, got " + fmt(w.frequency));
+    if (!std::isfinite(w.phase)) return bad("phase", "wall phase must be finite");
     if (w.kind == WallKind::Sinusoidal) {
-        if (!(w.amplitude > 0.0 && std::isfinite(w.amplitude))) {
-            err = DefinitionError{key + ".amplitude",
-                                  "sinusoidal wall amplitude A must be > 0, got " + fmt(w.amplitude)};
-            return false;
-        }
-        if (!(w.frequency > 0.0 && std::isfinite(w.frequency))) {
-            err = DefinitionError{key + ".frequency",
-                                  "sinusoidal wall frequency f must be > 0, got " + fmt(w.frequency)};
-            return false;
-        }
-        if (!std::isfinite(w.phase)) {
-            err = DefinitionError{key + ".phase", "sinusoidal wall phase must be finite"};
-            return false;
-        }
+        if (!(w.amplitude > 0.0))
+            return bad("amplitude", "sinusoidal wall amplitude A must be > 0, got " + fmt(w.amplitude));
+        if (!(w.frequency > 0.0))
+            return bad("frequency", "sinusoidal wall frequency f must be > 0, got " + fmt(w.frequency));
     }
     return true;
 }
@@ -169,6 +164,9 @@ std::optional<DefinitionError> check(const WorldDef& def) {
             return DefinitionError{species_key(i, "inertia_factor"),
                                    "inertia factor q must be in [" + fmt(kSmallestInertiaFactor) +
                                        ", 1] (1/2 for uniform disks), got " + fmt(s.inertia_factor)};
+        if (!(s.fraction >= 0.0 && s.fraction <= 1.0))
+            return DefinitionError{species_key(i, "fraction"),
+                                   "number fraction must be in [0, 1], got " + fmt(s.fraction)};
         if (s.count == 0 && !(s.fraction > 0.0 && s.fraction <= 1.0))
             return DefinitionError{species_key(i, "count"),
                                    "give a count >= 1 or a number fraction in (0, 1] with n_total"};
@@ -207,12 +205,12 @@ std::optional<DefinitionError> check(const WorldDef& def) {
     std::optional<DefinitionError> err;
     if (!wall_ok(def.bottom, "bottom", err) || !wall_ok(def.top, "top", err)) return err;
 
+    if (!(def.aspect > 0.0 && std::isfinite(def.aspect)))
+        return DefinitionError{"aspect", "aspect ratio ly/lx must be > 0, got " + fmt(def.aspect)};
     if (def.lx == 0.0 && def.ly == 0.0) {
         if (!(def.eta0 > 0.0 && def.eta0 < kClosePacking))
             return DefinitionError{"eta0", "packing fraction eta0 must be in (0, " + fmt(kClosePacking) +
                                                ") (hexagonal close packing), got " + fmt(def.eta0)};
-        if (!(def.aspect > 0.0 && std::isfinite(def.aspect)))
-            return DefinitionError{"aspect", "aspect ratio ly/lx must be > 0, got " + fmt(def.aspect)};
     } else if (!(def.lx > 0.0 && def.ly > 0.0 && std::isfinite(def.lx) && std::isfinite(def.ly))) {
         return DefinitionError{"lx",
                                "box sides lx and ly must both be > 0 (or both 0 to derive them from eta0)"};
@@ -234,14 +232,13 @@ std::optional<DefinitionError> check(const WorldDef& def) {
     if (!(def.initial.temperature > 0.0 && std::isfinite(def.initial.temperature)))
         return DefinitionError{"initial.temperature",
                                "initial temperature must be > 0, got " + fmt(def.initial.temperature)};
-    if (def.driving.kind == Driving::WhiteNoise) {
-        if (!(def.driving.strength > 0.0 && std::isfinite(def.driving.strength)))
-            return DefinitionError{"driving.strength", "white-noise strength xi0^2 must be > 0, got " +
-                                                           fmt(def.driving.strength)};
-        if (!(def.driving.kick_rate > 0.0 && std::isfinite(def.driving.kick_rate)))
-            return DefinitionError{"driving.kick_rate",
-                                   "kick rate per disk must be > 0, got " + fmt(def.driving.kick_rate)};
-    }
+    // Checked with driving off too: a live switch to white noise (the explorer) starts from them.
+    if (!(def.driving.strength > 0.0 && std::isfinite(def.driving.strength)))
+        return DefinitionError{"driving.strength",
+                               "white-noise strength xi0^2 must be > 0, got " + fmt(def.driving.strength)};
+    if (!(def.driving.kick_rate > 0.0 && std::isfinite(def.driving.kick_rate)))
+        return DefinitionError{"driving.kick_rate",
+                               "kick rate per disk must be > 0, got " + fmt(def.driving.kick_rate)};
     if (!(def.engine.tc >= 0.0 && std::isfinite(def.engine.tc)))
         return DefinitionError{"engine.tc",
                                "TC-model duration must be >= 0 (0 = off), got " + fmt(def.engine.tc)};

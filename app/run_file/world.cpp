@@ -18,22 +18,15 @@ void read_wall(const TableReader& r, WallDef& wall) {
     r.read("amplitude", wall.amplitude);
     r.read("frequency", wall.frequency);
     r.read("phase", wall.phase);
-    r.require(std::isfinite(wall.velocity) && wall.velocity > 0.0, "velocity", "must be > 0");
-    r.require(std::isfinite(wall.temperature) && wall.temperature > 0.0, "temperature", "must be > 0");
-    r.require(std::isfinite(wall.amplitude) && wall.amplitude >= 0.0, "amplitude", "must be >= 0");
-    r.require(std::isfinite(wall.frequency) && wall.frequency >= 0.0, "frequency", "must be >= 0");
-    r.require(std::isfinite(wall.phase), "phase", "must be finite");
 }
 
-// alpha = 0.9 or alpha = [[0.9, 0.8], [0.8, 0.7]] (symmetric, ns x ns).
-void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::vector<double>& matrix,
-                 double lo, double hi) {
+// alpha = 0.9 or alpha = [[0.9, 0.8], [0.8, 0.7]]: a number or a square array of arrays (its range,
+// symmetry and size against the species are vg::check()'s).
+void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::vector<double>& matrix) {
     const toml::node* n = r.get(k);
     if (n == nullptr) return;
     if (n->is_number()) {
         scalar = r.as_double(*n, r.key(k));
-        r.require(scalar >= lo && scalar <= hi, k,
-                  "must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + shortest(scalar));
         matrix.clear();
         return;
     }
@@ -47,19 +40,8 @@ void read_matrix(const TableReader& r, std::string_view k, double& scalar, std::
         const toml::array* row = rows->get(i)->as_array();
         if (row == nullptr || row->size() != ns)
             fail(r.ctx(), rows->get(i), r.key(k), "expected a square matrix (one row per species)");
-        for (std::size_t j = 0; j < ns; ++j) {
-            const double v = r.as_double(*row->get(j), r.key(k));
-            if (!(v >= lo && v <= hi)) {
-                fail(r.ctx(), row->get(j), r.key(k),
-                     "entries must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + shortest(v));
-            }
-            matrix[i * ns + j] = v;
-        }
+        for (std::size_t j = 0; j < ns; ++j) matrix[i * ns + j] = r.as_double(*row->get(j), r.key(k));
     }
-    for (std::size_t i = 0; i < ns; ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (matrix[i * ns + j] != matrix[j * ns + i])
-                fail(r.ctx(), n, r.key(k), "matrix must be symmetric (alpha_ij = alpha_ji)");
 }
 
 // Species names are CSV column suffixes (T_<name>, P_<name>) and the keys observables look species up
@@ -121,7 +103,8 @@ void read_seed(const TableReader& root, WorldDef& w) {
     w.seed = static_cast<std::uint64_t>(seed);
 }
 
-// The ranges of eta0, aspect and a given box are vg::check()'s (it names the key's line).
+// Every range here and below is vg::check()'s, run on the whole world once it is read (it names the
+// key's line); the reader checks only what TOML cannot say: types, names, shapes.
 void read_box(const TableReader& root, WorldDef& w) {
     const TableReader r = root.sub("box");
     r.only({"lx", "ly", "eta0", "aspect"});
@@ -129,10 +112,6 @@ void read_box(const TableReader& root, WorldDef& w) {
     r.read("ly", w.ly);
     r.read("eta0", w.eta0);
     r.read("aspect", w.aspect);
-    r.require(w.lx >= 0.0, "lx", "must be >= 0 (0 = from eta0)");
-    r.require(w.ly >= 0.0, "ly", "must be >= 0 (0 = from eta0)");
-    r.require((w.lx > 0.0) == (w.ly > 0.0), w.lx > 0.0 ? "ly" : "lx", "give both lx and ly, or neither");
-    r.require(w.aspect > 0.0, "aspect", "must be > 0");
 }
 
 void read_particles(const TableReader& root, WorldDef& w) {
@@ -150,11 +129,6 @@ SpeciesDef read_one_species(const TableReader& r) {
     r.read("count", s.count, 0);
     r.read("fraction", s.fraction);
     r.read("inertia_factor", s.inertia_factor);
-    r.require(s.mass > 0.0, "mass", "must be > 0");
-    r.require(s.diameter > 0.0, "diameter", "must be > 0");
-    r.require(s.fraction >= 0.0 && s.fraction <= 1.0, "fraction", "must be in [0, 1]");
-    r.require(s.inertia_factor >= kSmallestInertiaFactor && s.inertia_factor <= 1.0, "inertia_factor",
-              "must be in [" + shortest(kSmallestInertiaFactor) + ", 1] (1/2 for uniform disks)");
     return s;
 }
 
@@ -198,13 +172,8 @@ void read_species(const TableReader& root, WorldDef& w) {
 void read_restitution(const TableReader& root, WorldDef& w) {
     const TableReader r = root.sub("restitution");
     r.only({"alpha", "alpha_t"});
-    read_matrix(r, "alpha", w.alpha_all, w.alpha, 0.0, 1.0);
-    read_matrix(r, "alpha_t", w.alpha_t_all, w.alpha_t, -1.0, 1.0);
-    const std::size_t ns = w.species.size();
-    r.require(w.alpha.empty() || w.alpha.size() == ns * ns, "alpha",
-              "matrix size must match the number of species");
-    r.require(w.alpha_t.empty() || w.alpha_t.size() == ns * ns, "alpha_t",
-              "matrix size must match the number of species");
+    read_matrix(r, "alpha", w.alpha_all, w.alpha);
+    read_matrix(r, "alpha_t", w.alpha_t_all, w.alpha_t);
 }
 
 // [walls] sets both walls; [walls.bottom] and [walls.top] then override one side.
@@ -222,16 +191,10 @@ void read_walls(const TableReader& root, WorldDef& w) {
     const TableReader t = r.sub("top");
     t.only({"kind", "velocity", "temperature", "redraw_tangential", "amplitude", "frequency", "phase"});
     read_wall(t, w.top);
-    if ((w.bottom.kind == WallKind::Periodic) != (w.top.kind == WallKind::Periodic)) {
-        fail(r.ctx(), r.get("bottom") ? r.get("bottom") : r.get("top"), "walls",
-             "periodic in y needs both walls periodic");
-    }
 }
 
 void read_gravity(const TableReader& root, WorldDef& w) {
     root.read("gravity", w.gravity);
-    root.require(w.gravity >= 0.0 && std::isfinite(w.gravity), "gravity",
-                 "must be >= 0 (acceleration along -y)");
 }
 
 // [initial.given] position = [[x, y], ...], velocity = [[vx, vy], ...], omega = [w, ...]
@@ -260,7 +223,6 @@ void read_initial(const TableReader& root, WorldDef& w) {
     const TableReader r = root.sub("initial");
     r.only({"temperature", "placement", "velocities", "given"});
     r.read("temperature", w.initial.temperature);
-    r.require(w.initial.temperature > 0.0, "temperature", "must be > 0");
     read_choice(r, "placement", "placement", kPlacements, w.initial.placement);
     read_given(r, w.initial.given);
     if (w.initial.placement == Placement::Given && w.initial.given.position.empty()) {
@@ -278,8 +240,6 @@ void read_driving(const TableReader& root, WorldDef& w) {
     read_choice(r, "convention", "convention", kConventions, w.driving.convention);
     r.read("kick_rate", w.driving.kick_rate);
     r.read("remove_drift", w.driving.remove_drift);
-    r.require(w.driving.strength > 0.0, "strength", "must be > 0");
-    r.require(w.driving.kick_rate > 0.0, "kick_rate", "must be > 0");
 }
 
 void read_engine(const TableReader& root, WorldDef& w) {
@@ -293,10 +253,6 @@ void read_engine(const TableReader& root, WorldDef& w) {
     r.read_int("collapse_streak", streak, 2, std::numeric_limits<std::uint32_t>::max());
     w.engine.collapse_streak = static_cast<std::uint32_t>(streak);
     r.read("tc", w.engine.tc);
-    r.require(w.engine.overlap_tolerance >= 0.0, "overlap_tolerance", "must be >= 0");
-    r.require(w.engine.cell_occupancy > 0.0, "cell_occupancy", "must be > 0");
-    r.require(w.engine.collapse_dt >= 0.0, "collapse_dt", "must be >= 0");
-    r.require(w.engine.tc >= 0.0, "tc", "must be >= 0 (0 = off)");
 }
 
 }  // namespace

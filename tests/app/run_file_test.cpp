@@ -205,6 +205,38 @@ TEST(RunFile, EngineCheckErrorsNameTheParameter) {
     EXPECT_TRUE(mentions(narrow, "parameter lx"));
 }
 
+// Issue 12: the reader checks types, names and shapes; every range of the world is vg::check()'s, so
+// a bad value is refused once, in the engine's words, at the line of its key. "(parameter ...)" is
+// what only a vg::check() refusal prints.
+TEST(RunFile, EveryWorldRangeIsTheEnginesCheckAtTheKeysLine) {
+    struct Case {
+        std::string text, key, parameter;
+    };
+    const std::vector<Case> cases = {
+        {"[walls]\nkind = \"thermal\"\n[walls.top]\nvelocity = -1.0\n", "walls.top.velocity", "top.velocity"},
+        {"[walls]\ntemperature = 0.0\n", "walls.bottom.temperature", "bottom.temperature"},
+        {"[walls.bottom]\namplitude = -0.5\n", "walls.bottom.amplitude", "bottom.amplitude"},
+        {"[[species]]\nmass = 0.0\ncount = 10\n", "species[0].mass", "species[0].mass"},
+        {"[[species]]\ncount = 10\ndiameter = -1.0\n", "species[0].diameter", "species[0].diameter"},
+        {"[[species]]\ncount = 10\ninertia_factor = 2.0\n", "species[0].inertia_factor",
+         "species[0].inertia_factor"},
+        {"[[species]]\nfraction = 1.5\n", "species[0].fraction", "species[0].fraction"},
+        {"[restitution]\nalpha = 1.5\n", "restitution.alpha", "alpha"},
+        {"[box]\naspect = -2.0\n", "box.aspect", "aspect"},
+        {"[box]\nlx = -3.0\nly = 40.0\n", "box.lx", "lx"},
+        {"[initial]\ntemperature = 0.0\n", "initial.temperature", "initial.temperature"},
+        {"[driving]\nkick_rate = -1.0\n", "driving.kick_rate", "driving.kick_rate"},
+        {"[engine]\ncell_occupancy = 0.0\n", "engine.cell_occupancy", "engine.cell_occupancy"},
+        {"gravity = -1.0\n", "gravity", "gravity"},
+    };
+    for (const Case& c : cases) {
+        const std::string e = error_of(c.text);
+        EXPECT_TRUE(mentions(e, "key '" + c.key + "'")) << c.text << " -> " << e;
+        EXPECT_TRUE(mentions(e, "(parameter " + c.parameter + ")")) << c.text << " -> " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
+    }
+}
+
 TEST(RunFile, SetOverridesUseDottedKeys) {
     const auto run = parse_run_file("[walls]\nkind = \"sawtooth\"\n[[species]]\nmass = 1.0\n", "t.toml",
                                     {"walls.bottom.kind=thermal", "species[0].mass=2.5",
