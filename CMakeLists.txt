@@ -15,6 +15,14 @@ option(VIBROGAS_TSAN "Build with ThreadSanitizer (the threaded tests, label thre
 option(VIBROGAS_BUILD_RENDER "Build the offscreen renderer (OSMesa, libpng, FFmpeg, Dear ImGui)" ON)
 option(VIBROGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VIBROGAS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+option(VIBROGAS_CCACHE "Compile through ccache when it is installed (rebuilds of the three CI builds)" ON)
+if(VIBROGAS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(VIBROGAS_CCACHE_PROGRAM ccache)
+  if(VIBROGAS_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${VIBROGAS_CCACHE_PROGRAM}")
+    set(CMAKE_C_COMPILER_LAUNCHER "${VIBROGAS_CCACHE_PROGRAM}")
+  endif()
+endif()
 
 include(cmake/Warnings.cmake)
 
