@@ -18,7 +18,7 @@
 #include "app/make_world.hpp"
 #include "app/run/command.hpp"
 #include "app/run_file/run_file.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/output_files.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 

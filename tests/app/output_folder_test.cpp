@@ -11,8 +11,8 @@
 #include <string>
 
 #include "app/folder_lock.hpp"
-#include "tests/app/subprocess.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace {
 

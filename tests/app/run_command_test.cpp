@@ -14,7 +14,7 @@
 #include "app/run/command.hpp"
 #include "app/run/manifest.hpp"
 #include "app/run_file/run_file.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace vg::app;

@@ -9,7 +9,7 @@
 #include "app/cli_errors.hpp"
 #include "app/run/command.hpp"
 #include "app/run_file/run_file.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 using vg::app::parse_run_file;
 using vg::app::UsageError;

@@ -11,7 +11,7 @@
 #include "app/run/command.hpp"
 #include "app/run/flags.hpp"
 #include "app/run_file/run_file.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "tests/app/subprocess.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
+#include "tests/support/subprocess.hpp"
 
 namespace {
 

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 #ifndef VIBROGAS_BINARY
 #error "VIBROGAS_BINARY must name the vibrogas executable (tests/app/CMakeLists.txt)"

@@ -16,7 +16,7 @@
 #include "app/sweep/replica_merge.hpp"
 #include "app/sweep/result_table.hpp"
 #include "app/sweep/summary_scalars.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace vg::app;

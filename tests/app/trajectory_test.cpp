@@ -23,7 +23,7 @@
 #include "app/trajectory/trajectory_recorder.hpp"
 #include "app/trajectory/trajectory_writer.hpp"
 #include "app/trajectory/xyz_export.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace vg;

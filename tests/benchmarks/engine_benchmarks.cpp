@@ -13,7 +13,7 @@
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
 #include "internal/event_queue.hpp"
-#include "tests/engine/test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
@@ -93,8 +93,8 @@ void run_world(benchmark::State& state, const vg::WorldDef& def) {
 }
 
 void BM_WorldPeriodicElastic(benchmark::State& state) {
-    run_world(state, vg::test::periodic_gas(static_cast<std::size_t>(state.range(0)),
-                                            static_cast<double>(state.range(1)) / 100.0, 1.0, 1));
+    run_world(state, vg::testing::periodic_gas(static_cast<std::size_t>(state.range(0)),
+                                               static_cast<double>(state.range(1)) / 100.0, 1.0, 1));
 }
 // (N, 100 eta): the targets are (1e5, 0.3), (1e4, 0.05) and the growth from 1e4 to 1e6 at 0.3.
 BENCHMARK(BM_WorldPeriodicElastic)

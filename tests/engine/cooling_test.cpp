@@ -7,12 +7,12 @@
 #include <numbers>
 
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
-using vg::test::henderson_chi;
-using vg::test::periodic_gas;
+using vg::testing::henderson_chi;
+using vg::testing::periodic_gas;
 
 vg::WorldDef cooling_gas(std::size_t n, double eta, double alpha, double alpha_t, std::uint64_t seed) {
     vg::WorldDef d = periodic_gas(n, eta, alpha, seed);

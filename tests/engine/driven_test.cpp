@@ -7,12 +7,12 @@
 #include <numbers>
 
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
-using vg::test::henderson_chi;
-using vg::test::periodic_gas;
+using vg::testing::henderson_chi;
+using vg::testing::periodic_gas;
 
 // van Noije & Ernst, Granular Matter 1, 57 (1998), white-noise heating in d dimensions:
 // a2 = 16 (1 - a)(1 - 2 a^2) / (9 + 24 d - a (41 - 8 d) + 30 (1 - a) a^2).

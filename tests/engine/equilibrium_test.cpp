@@ -7,12 +7,12 @@
 #include <numbers>
 
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
-using vg::test::henderson_chi;
-using vg::test::periodic_gas;
+using vg::testing::henderson_chi;
+using vg::testing::periodic_gas;
 
 // <v^4> / <v^2>^2 over all particles of a snapshot.
 void accumulate_moments(const vg::Snapshot& s, double& m2, double& m4) {

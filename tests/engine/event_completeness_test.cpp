@@ -18,8 +18,8 @@
 #include "engine/kernels/sinusoidal_wall.hpp"
 #include "engine/never.hpp"
 #include "engine/world.hpp"
-#include "random_worlds.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/random_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
@@ -219,7 +219,7 @@ vg::WallDef sine_wall(double amplitude, double frequency, double phase = 0.0) {
 constexpr double kWide = 1.4;
 
 vg::WorldDef two_column_gas(std::size_t n, double ly, bool periodic_y, std::uint64_t seed) {
-    auto d = vg::test::periodic_gas(n, 0.1, 1.0, seed);
+    auto d = vg::testing::periodic_gas(n, 0.1, 1.0, seed);
     d.species[0].diameter = kWide;
     d.lx = 3.0 * kWide;
     d.ly = ly;
@@ -230,12 +230,12 @@ vg::WorldDef two_column_gas(std::size_t n, double ly, bool periodic_y, std::uint
 }  // namespace
 
 TEST(EventCompleteness, DiluteElasticPeriodicGas) {
-    expect_every_contact_on_time(vg::test::periodic_gas(150, 0.05, 1.0, 3), "periodic eta 0.05");
+    expect_every_contact_on_time(vg::testing::periodic_gas(150, 0.05, 1.0, 3), "periodic eta 0.05");
 }
 
 TEST(EventCompleteness, DensePeriodicGasOnASmallGrid) {
     // 3 x 3 cells: the neighbourhood wraps onto itself, each column holds several images.
-    auto d = vg::test::periodic_gas(16, 0.35, 1.0, 5);
+    auto d = vg::testing::periodic_gas(16, 0.35, 1.0, 5);
     d.engine.cell_occupancy = 2.0;
     expect_every_contact_on_time(d, "small periodic grid");
 }
@@ -259,7 +259,7 @@ TEST(EventCompleteness, GasUnderGravityOnAVibratingFloor) {
 }
 
 TEST(EventCompleteness, LargeCellsWithManyDisksEach) {
-    auto d = vg::test::periodic_gas(150, 0.1, 0.9, 13);
+    auto d = vg::testing::periodic_gas(150, 0.1, 0.9, 13);
     d.engine.cell_occupancy = 3.0;
     expect_every_contact_on_time(d, "occupancy 3");
 }
@@ -278,7 +278,7 @@ TEST(EventCompleteness, ThermalWallsRedrawingVelocities) {
 TEST(EventCompleteness, WhiteNoiseDrivenPeriodicGas) {
     // Kicks change velocities between contacts (no record); every N kicks the drift is removed,
     // which changes every velocity at once.
-    auto d = vg::test::periodic_gas(60, 0.15, 0.8, 17);
+    auto d = vg::testing::periodic_gas(60, 0.15, 0.8, 17);
     d.driving.kind = vg::Driving::WhiteNoise;
     d.driving.kick_rate = 0.5;
     const WindowResult r = expect_every_contact_on_time(d, "white noise", {.contacts = 4000});
@@ -287,7 +287,7 @@ TEST(EventCompleteness, WhiteNoiseDrivenPeriodicGas) {
 }
 
 TEST(EventCompleteness, DrivenRoughMixtureWithEqualForceKicks) {
-    auto d = vg::test::periodic_gas(0, 0.2, 0.7, 19);
+    auto d = vg::testing::periodic_gas(0, 0.2, 0.7, 19);
     make_bidisperse(d, 30, 15, 1.6, 2.5);
     d.alpha_t_all = 0.2;
     d.driving.kind = vg::Driving::WhiteNoise;
@@ -325,7 +325,7 @@ TEST(EventCompleteness, DrivenGasOnATwoByTwoGridRemovingDriftEveryThreeKicks) {
 }
 
 TEST(EventCompleteness, TallPeriodicBoxThreeCellsWide) {
-    auto d = vg::test::periodic_gas(30, 0.1, 1.0, 27);
+    auto d = vg::testing::periodic_gas(30, 0.1, 1.0, 27);
     d.lx = 3.0;
     d.ly = 20.0;
     expect_every_contact_on_time(d, "3 columns", {.contacts = 4000, .all_images = true});
@@ -370,7 +370,7 @@ TEST(EventCompleteness, NarrowBoxBetweenSinusoidalWalls) {
 TEST(EventCompleteness, SlotsReSortedDuringTheWindow) {
     // Slots are re-sorted in cell order every 20 * max(N, 64) = 1280 events here: partners in the
     // calendar and in the kept candidates must follow their disks.
-    auto d = vg::test::periodic_gas(20, 0.25, 1.0, 37);
+    auto d = vg::testing::periodic_gas(20, 0.25, 1.0, 37);
     const WindowResult r = expect_every_contact_on_time(d, "re-sorted", {.contacts = 4000});
     EXPECT_GT(r.events, 5u * 1280u);
 }
@@ -378,7 +378,7 @@ TEST(EventCompleteness, SlotsReSortedDuringTheWindow) {
 TEST(EventCompleteness, SlotsSortedBeforeAnyDiskHasCollided) {
     // The World sorts its slots once at construction, when every collision counter is still 0: a
     // candidate left naming its partner's old slot would pass the counter check of a crossing.
-    expect_every_contact_on_time(vg::test::periodic_gas(100, 0.02, 1.0, 43), "sorted at the start",
+    expect_every_contact_on_time(vg::testing::periodic_gas(100, 0.02, 1.0, 43), "sorted at the start",
                                  {.contacts = 300, .warmup = 0});
 }
 
@@ -386,7 +386,7 @@ TEST(EventCompleteness, SlotsSortedBeforeAnyDiskHasCollided) {
 // 8 x 8 cells of side 2. Positions on a quarter-unit lattice and speeds of 0 or 1 along the axes
 // make contacts and crossings fall on exactly the same (dyadic) times.
 vg::WorldDef lattice_gas(const vg::GivenState& given) {
-    vg::WorldDef d = vg::test::periodic_gas(given.position.size(), 0.0, 1.0, 1);
+    vg::WorldDef d = vg::testing::periodic_gas(given.position.size(), 0.0, 1.0, 1);
     d.species[0].diameter = 1.25;
     d.lx = d.ly = 16.0;
     d.engine.cell_occupancy = 0.55;  // a target side of 1.88 at N = 40: 8 cells along each axis
@@ -447,7 +447,7 @@ TEST(EventCompleteness, RandomDefinitions) {
     // them (a longer campaign) instead of the default 24.
     const char* env = std::getenv("VIBROGAS_RANDOM_WORLDS");
     const int want = env ? std::atoi(env) : 24;
-    vg::test::RandomRange range;
+    vg::testing::RandomRange range;
     range.max_species = 2;
     range.max_count = 40;
     range.min_alpha = 0.7;
@@ -455,7 +455,7 @@ TEST(EventCompleteness, RandomDefinitions) {
     int checked = 0, skipped = 0, contacts = 0;
     for (std::uint64_t seed = 5000; checked < want && seed < 5000 + 20 * static_cast<std::uint64_t>(want);
          ++seed) {
-        vg::WorldDef def = vg::test::random_definition(seed, range);
+        vg::WorldDef def = vg::testing::random_definition(seed, range);
         def.engine.validate_every = 0;  // the forecast is the stricter check here
         // Nothing feeds energy in: make the gas conservative. A freely cooling one reaches times
         // of 10^20 and more within the window (collision times grow like the time itself), where

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "engine/world.hpp"
-#include "random_worlds.hpp"
+#include "tests/support/random_worlds.hpp"
 
 TEST(RandomDefinitions, AreRefusedByNameOrRunValidatedUntilTheEndOrAnInelasticCollapse) {
     // VIBROGAS_RANDOM_DEFINITIONS=K draws K definitions (a longer campaign) instead of 300.
@@ -22,7 +22,7 @@ TEST(RandomDefinitions, AreRefusedByNameOrRunValidatedUntilTheEndOrAnInelasticCo
     const std::uint64_t cases = env ? std::strtoull(env, nullptr, 10) : 300;
     int refused = 0, ran = 0, collapsed = 0;
     for (std::uint64_t c = 0; c < cases; ++c) {
-        const vg::WorldDef def = vg::test::random_definition(1000 + c);
+        const vg::WorldDef def = vg::testing::random_definition(1000 + c);
         if (const auto err = vg::check(def)) {
             EXPECT_FALSE(err->parameter.empty()) << "case " << c << ": " << err->message;
             EXPECT_FALSE(err->message.empty()) << "case " << c;

@@ -9,7 +9,7 @@
 #include "engine/never.hpp"
 #include "engine/rng.hpp"
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
@@ -104,7 +104,7 @@ TEST(SinusoidalWall, GasBetweenTwoVibratingWallsStaysInsideAndBalancesEnergy) {
     d.top.phase = std::numbers::pi / 3;
     d.engine.validate_every = 5000;
     vg::World w(d);
-    EXPECT_NEAR(vg::test::dissipated_over_injected(w, 200000, 1000000), 1.0, 0.02);
+    EXPECT_NEAR(vg::testing::dissipated_over_injected(w, 200000, 1000000), 1.0, 0.02);
     EXPECT_NO_THROW(w.validate());
     const vg::Snapshot s = w.snapshot();
     for (std::size_t i = 0; i < s.size(); ++i) {

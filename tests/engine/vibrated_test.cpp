@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
@@ -26,7 +26,7 @@ vg::WorldDef paper_gas(std::uint64_t seed) {
 TEST(VibratedGas, SteadyStateBalancesWallInjectionAndCollisionalDissipation) {
     vg::World w(paper_gas(41));
     // Transient of ~2000 collisions per disk, then 3 10^6 collisions of steady state.
-    const double ratio = vg::test::dissipated_over_injected(w, 500000, 3000000);
+    const double ratio = vg::testing::dissipated_over_injected(w, 500000, 3000000);
     EXPECT_NEAR(ratio, 1.0, 0.01);
     std::printf("sawtooth walls: dissipated / injected = %.5f\n", ratio);
     EXPECT_NO_THROW(w.validate());
@@ -36,7 +36,7 @@ TEST(VibratedGas, ThermalWallsAlsoReachABalancedSteadyState) {
     auto d = paper_gas(42);
     d.bottom = d.top = vg::WallDef{vg::WallKind::Thermal, 1.0, 1.0, false};
     vg::World w(d);
-    EXPECT_NEAR(vg::test::dissipated_over_injected(w, 300000, 2000000), 1.0, 0.01);
+    EXPECT_NEAR(vg::testing::dissipated_over_injected(w, 300000, 2000000), 1.0, 0.01);
 }
 
 TEST(VibratedGas, PinnedStateHashGuardsBitExactDeterminism) {

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "engine/world.hpp"
-#include "test_worlds.hpp"
+#include "tests/support/test_worlds.hpp"
 
 namespace {
 
-using vg::test::periodic_gas;
+using vg::testing::periodic_gas;
 
 struct Recorder : vg::EventObserver {
     std::uint64_t collisions = 0, walls = 0;

@@ -9,10 +9,12 @@
 #include "app/explore/script.hpp"
 #include "app/make_world.hpp"
 #include "app/run_file/run_file.hpp"
-#include "explore_fixture.hpp"
+#include "tests/support/explore_fixture.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::app::explore {
 namespace {
+
+using vg::testing::ExploreTest;
 
 struct Outcome {
     int code = -1;
@@ -116,4 +118,4 @@ TEST_F(ScriptTest, ARecordingCarriesTheChangeLogInItsSidecar) {
 }
 
 }  // namespace
-}  // namespace vg::app::explore::testing
+}  // namespace vg::app::explore

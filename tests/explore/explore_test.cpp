@@ -5,11 +5,15 @@
 #include <cmath>
 
 #include "app/explore/explorer_state.hpp"
-#include "explore_fixture.hpp"
-#include "golden_compare.hpp"
+#include "tests/support/explore_fixture.hpp"
+#include "tests/support/golden_compare.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::app::explore {
 namespace {
+
+using vg::testing::expect_golden;
+using vg::testing::ExploreTest;
+using vg::testing::kMixture;
 
 // The mean of the T series of the "T, Tx, Ty" profile panel (its x values: T at each height).
 double mean_profile_t(const render::PlotPanels& panels) {
@@ -133,4 +137,4 @@ TEST_F(ExploreTest, TheSameScriptGivesTheSameFrames) {
 }
 
 }  // namespace
-}  // namespace vg::app::explore::testing
+}  // namespace vg::app::explore

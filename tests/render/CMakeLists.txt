@@ -6,7 +6,7 @@ set(RENDER_TEST_DEFS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(render_image_tests
-  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp frame_layout_test.cpp render_fixture.cpp
+  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp frame_layout_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp
           lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render)
@@ -21,7 +21,7 @@ vibrogas_add_test(render_sink_tests
 target_compile_definitions(render_sink_tests PRIVATE ${RENDER_TEST_DEFS})
 
 vibrogas_add_test(render_thread_tests
-  SOURCES queue_test.cpp frame_pipeline_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  SOURCES queue_test.cpp frame_pipeline_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render unit threads)
 target_compile_definitions(render_thread_tests PRIVATE ${RENDER_TEST_DEFS})
@@ -33,14 +33,14 @@ vibrogas_add_test(render_unit_tests
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(render_benchmark render_benchmark.cpp render_fixture.cpp)
+  add_executable(render_benchmark render_benchmark.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp)
   target_link_libraries(render_benchmark PRIVATE vibrogas_render benchmark::benchmark vibrogas_warnings)
   target_compile_definitions(render_benchmark PRIVATE ${RENDER_TEST_DEFS})
 endif()
 
 # `vibrogas render` through the app library (needs the run-file loader).
 vibrogas_add_test(render_command_tests
-  SOURCES render_command_test.cpp compare_image_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  SOURCES render_command_test.cpp compare_image_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp lsan_suppressions.cpp
   LIBS vibrogas_app PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})

@@ -7,7 +7,7 @@
 
 #include "render/draw/colour_modes.hpp"
 #include "render/gl/embedded_files.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {

@@ -8,11 +8,11 @@
 
 #include "app/cli_errors.hpp"
 #include "app/compare/compare_command.hpp"
-#include "context_test.hpp"
 #include "render/draw/renderer.hpp"
 #include "render/output/image_diff.hpp"
 #include "render/output/png_io.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/context_test.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "context_test.hpp"
 #include "render/draw/renderer.hpp"
+#include "tests/support/context_test.hpp"
 
 namespace vg::render {
 namespace {

@@ -10,14 +10,14 @@
 #include <thread>
 #include <vector>
 
-#include "context_test.hpp"
 #include "engine/world.hpp"
 #include "render/draw/renderer.hpp"
 #include "render/output/frame_worker.hpp"
 #include "render/output/movie_sink.hpp"
 #include "render/output/png_sink.hpp"
 #include "render/stream/frame_stream.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/context_test.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {

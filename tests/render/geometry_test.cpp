@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "context_test.hpp"
 #include "engine/world.hpp"
 #include "render/draw/renderer.hpp"
+#include "tests/support/context_test.hpp"
 
 namespace vg::render {
 namespace {

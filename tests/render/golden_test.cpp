@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "context_test.hpp"
 #include "render/draw/renderer.hpp"
 #include "render/output/image_diff.hpp"
 #include "render/output/png_io.hpp"
+#include "tests/support/context_test.hpp"
 
 namespace vg::render {
 namespace {

@@ -10,9 +10,9 @@ extern "C" {
 #include <filesystem>
 #include <vector>
 
-#include "movie_probe.hpp"
 #include "render/output/movie_sink.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/movie_probe.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {

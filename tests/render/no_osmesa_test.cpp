@@ -10,7 +10,7 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "render/gl/gl_context.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "context_test.hpp"
 #include "render/draw/renderer.hpp"
+#include "tests/support/context_test.hpp"
 
 namespace vg::render {
 namespace {

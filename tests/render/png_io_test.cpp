@@ -6,7 +6,7 @@
 
 #include "render/output/png_io.hpp"
 #include "render/output/png_sink.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::render {
 namespace {

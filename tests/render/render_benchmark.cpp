@@ -6,7 +6,7 @@
 #include "render/draw/renderer.hpp"
 #include "render/output/movie_sink.hpp"
 #include "render/output/png_io.hpp"
-#include "render_fixture.hpp"
+#include "tests/support/render_fixture.hpp"
 
 namespace {
 
@@ -15,7 +15,7 @@ using namespace vg::render;
 // An activated GL context, or nullptr after marking the benchmark skipped with the reason.
 std::unique_ptr<GlContext> context_or_skip(benchmark::State& state) {
     std::string why;
-    auto context = testing::try_context(why);
+    auto context = vg::testing::try_context(why);
     if (!context) state.SkipWithError(why.c_str());
     return context;
 }
@@ -23,7 +23,7 @@ std::unique_ptr<GlContext> context_or_skip(benchmark::State& state) {
 void BM_DrawAndReadback(benchmark::State& state) {
     const auto context = context_or_skip(state);
     if (!context) return;
-    const vg::Snapshot s = testing::dense_state(static_cast<std::size_t>(state.range(0)), 0.3);
+    const vg::Snapshot s = vg::testing::dense_state(static_cast<std::size_t>(state.range(0)), 0.3);
     RendererOptions o;
     o.width = 1280;
     o.height = 720;
@@ -48,8 +48,8 @@ BENCHMARK(BM_DrawAndReadback)
 void BM_PlotsPanel(benchmark::State& state) {
     const auto context = context_or_skip(state);
     if (!context) return;
-    const vg::Snapshot s = testing::fixed_state();
-    const PlotPanels panels = testing::fixed_panels(s.ly);
+    const vg::Snapshot s = vg::testing::fixed_state();
+    const PlotPanels panels = vg::testing::fixed_panels(s.ly);
     RendererOptions o;
     Renderer renderer(o);
     Image image;
@@ -65,7 +65,7 @@ void BM_PngFast(benchmark::State& state) {
     RendererOptions o;
     Renderer renderer(o);
     Image image;
-    renderer.render(testing::dense_state(500, 0.04), {}, {}, image);
+    renderer.render(vg::testing::dense_state(500, 0.04), {}, {}, image);
     const std::string path = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/bench.png";
     for (auto _ : state) write_png(path, image, static_cast<int>(state.range(0)));
 }
@@ -76,7 +76,7 @@ void BM_Mp4_720p_100Frames(benchmark::State& state) {
     if (!context) return;
     RendererOptions o;
     Renderer renderer(o);
-    vg::Snapshot s = testing::dense_state(500, 0.04);
+    vg::Snapshot s = vg::testing::dense_state(500, 0.04);
     std::vector<Image> frames(100);
     for (std::size_t k = 0; k < frames.size(); ++k) {
         for (auto& p : s.position) p.x = std::fmod(p.x + 0.05, s.lx);

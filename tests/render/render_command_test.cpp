@@ -15,10 +15,10 @@
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 
-#include "movie_probe.hpp"
 #include "render/output/png_io.hpp"
 #include "render/output/png_sink.hpp"
-#include "tests/scratch_dir.hpp"
+#include "tests/support/movie_probe.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace vg::app {
 namespace {
@@ -158,10 +158,9 @@ TEST(RenderCommand, QualityZeroIsALosslessMovie) {
     };
     ASSERT_EQ(run_quietly(with({"--movie", out + "/lossless.mp4", "--quality", "0"})), kExitOk);
     ASSERT_EQ(run_quietly(with({"--movie", out + "/default.mp4"})), kExitOk);
-    EXPECT_EQ(render::testing::probe_movie(out + "/lossless.mp4").profile,
-              FF_PROFILE_H264_HIGH_444_PREDICTIVE)
+    EXPECT_EQ(vg::testing::probe_movie(out + "/lossless.mp4").profile, FF_PROFILE_H264_HIGH_444_PREDICTIVE)
         << "x264's lossless mode";
-    EXPECT_EQ(render::testing::probe_movie(out + "/default.mp4").profile, FF_PROFILE_H264_HIGH);
+    EXPECT_EQ(vg::testing::probe_movie(out + "/default.mp4").profile, FF_PROFILE_H264_HIGH);
     expect_usage_error(with({"--movie", out + "/m.mp4", "--quality", "52"}), "0..51 for MP4");
     expect_usage_error(with({"--movie", out + "/m.gif", "--quality", "0"}),
                        "GIF has no constant-rate factor");
@@ -311,7 +310,7 @@ TEST(RenderCommand, DroppedFramesKeepTheMovieLengthAndTheLastFrame) {
     const std::string said = ::testing::internal::GetCapturedStdout();
     ASSERT_EQ(code, kExitOk);
     EXPECT_NE(said.find(".. 2.9)"), std::string::npos) << "the last frame is at t = 29 x 0.1: " << said;
-    EXPECT_EQ(render::testing::probe_movie(out + "/m.mp4").packets, 30);
+    EXPECT_EQ(vg::testing::probe_movie(out + "/m.mp4").packets, 30);
 }
 
 // SIGTERM mid-render: exit 128 + 15, no temporary file left, the earlier render's files untouched.
@@ -402,7 +401,7 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     const render::Image final_png = render::read_png(out + "/final.png");
     EXPECT_EQ(final_png.width, 320);
     EXPECT_EQ(final_png.height, 240);
-    EXPECT_EQ(render::testing::probe_movie(movie).packets, 15);
+    EXPECT_EQ(vg::testing::probe_movie(movie).packets, 15);
     EXPECT_TRUE(fs::exists(out + "/frames/000014.png"));
     EXPECT_FALSE(fs::exists(out + "/frames/000015.png"));
 }

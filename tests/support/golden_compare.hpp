@@ -14,7 +14,7 @@
 #include "render/output/image.hpp"
 #include "render/output/png_io.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::testing {
 
 inline bool regenerating_goldens() {
     const char* v = std::getenv("VIBROGAS_UPDATE_GOLDENS");
@@ -59,4 +59,4 @@ inline void expect_golden(const std::string& name, const render::Image& image) {
     }
 }
 
-}  // namespace vg::app::explore::testing
+}  // namespace vg::testing

@@ -9,11 +9,12 @@
 #include "render/draw/plot.hpp"
 #include "render/gl/gl_context.hpp"
 
-namespace vg::render::testing {
+namespace vg::testing {
 
 // An activated context (OSMesa by default), or nullptr with `why` set (the caller skips with that
 // reason).
-std::unique_ptr<GlContext> try_context(std::string& why, GlBackend backend = GlBackend::OsMesa);
+std::unique_ptr<render::GlContext> try_context(std::string& why,
+                                               render::GlBackend backend = render::GlBackend::OsMesa);
 
 // A fixed two-species state in a 40 x 24 box: a jittered lattice of 150 disks (diameters 1 and
 // 1.6), disks across the periodic x edge and touching both walls, vibrating bottom, thermal top.
@@ -23,6 +24,6 @@ Snapshot fixed_state();
 Snapshot dense_state(std::size_t n, double eta);
 
 // Synthetic profile and distribution plots (shapes, not physics) for the plot-panel golden.
-PlotPanels fixed_panels(double ly);
+render::PlotPanels fixed_panels(double ly);
 
-}  // namespace vg::render::testing
+}  // namespace vg::testing

@@ -6,7 +6,7 @@
 #include "engine/observables/eos.hpp"
 #include "engine/world.hpp"
 
-namespace vg::test {
+namespace vg::testing {
 
 // N disks of unit mass and diameter at packing fraction eta in a fully periodic box.
 inline WorldDef periodic_gas(std::size_t n, double eta, double alpha, std::uint64_t seed) {
@@ -34,4 +34,4 @@ inline double dissipated_over_injected(World& w, std::uint64_t transient, std::u
     return (c1.energy_dissipated - c0.energy_dissipated) / (c1.energy_injected - c0.energy_injected);
 }
 
-}  // namespace vg::test
+}  // namespace vg::testing

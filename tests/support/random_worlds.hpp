@@ -9,7 +9,7 @@
 #include "engine/rng.hpp"
 #include "engine/world_def.hpp"
 
-namespace vg::test {
+namespace vg::testing {
 
 struct RandomRange {
     int max_species = 3;
@@ -91,4 +91,4 @@ inline WorldDef random_definition(std::uint64_t seed, const RandomRange& range =
     return w;
 }
 
-}  // namespace vg::test
+}  // namespace vg::testing

@@ -11,12 +11,12 @@
 #include <sstream>
 #include <string>
 
-#include "../scratch_dir.hpp"
 #include "app/cli_errors.hpp"
 #include "app/explore/explorer.hpp"
 #include "render/gl/gl_context.hpp"
+#include "tests/support/scratch_dir.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::testing {
 
 // 200 disks at eta0 = 0.05 between vibrating walls (the paper's section III gas, smaller).
 inline const char* const kSmallGas = R"(seed = 3
@@ -63,24 +63,24 @@ class ExploreTest : public ::testing::Test {
         return path;
     }
 
-    std::unique_ptr<Explorer> open(const std::string& toml = kSmallGas) {
-        ExplorerOptions o;
+    std::unique_ptr<app::explore::Explorer> open(const std::string& toml = kSmallGas) {
+        app::explore::ExplorerOptions o;
         o.run_path = write("gas.toml", toml);
-        o.mode = EngineMode::Lockstep;
+        o.mode = app::explore::EngineMode::Lockstep;
         o.out_dir = dir_.string();
         o.width = 960;
         o.height = 540;
-        return std::make_unique<Explorer>(o);
+        return std::make_unique<app::explore::Explorer>(o);
     }
 
     // Runs script lines as a script does (parse_action, then Explorer::apply).
-    static void play(Explorer& e, const std::string& lines) {
+    static void play(app::explore::Explorer& e, const std::string& lines) {
         std::istringstream in(lines);
         for (std::string line; std::getline(in, line);)
-            if (auto a = parse_action(line)) e.apply(*a);
+            if (auto a = app::explore::parse_action(line)) e.apply(*a);
     }
 
     std::filesystem::path dir_;
 };
 
-}  // namespace vg::app::explore::testing
+}  // namespace vg::testing

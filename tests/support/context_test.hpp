@@ -11,9 +11,9 @@
 #include <string>
 
 #include "render/draw/colourmap.hpp"
-#include "render_fixture.hpp"
+#include "tests/support/render_fixture.hpp"
 
-namespace vg::render::testing {
+namespace vg::testing {
 
 // VIBROGAS_REQUIRE_RENDER=1 (scripts/test.sh sets it) makes a missing OSMesa a failure, so a
 // machine without it cannot pass the suite by skipping every drawing test.
@@ -23,7 +23,7 @@ inline bool render_required() {
 }
 
 // Whether the pixel at p is colour c within `tol` per channel (anti-aliasing, colour rounding).
-inline bool is_colour(const std::uint8_t* p, Rgba8 c, int tol = 3) {
+inline bool is_colour(const std::uint8_t* p, render::Rgba8 c, int tol = 3) {
     return std::abs(p[0] - c.r) <= tol && std::abs(p[1] - c.g) <= tol && std::abs(p[2] - c.b) <= tol;
 }
 
@@ -34,8 +34,8 @@ class ContextTest : public ::testing::Test {
         if (!context_ && render_required()) FAIL() << why_ << " (VIBROGAS_REQUIRE_RENDER=1)";
         if (!context_) GTEST_SKIP() << why_;
     }
-    std::unique_ptr<GlContext> context_;
+    std::unique_ptr<render::GlContext> context_;
     std::string why_;
 };
 
-}  // namespace vg::render::testing
+}  // namespace vg::testing

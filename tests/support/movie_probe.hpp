@@ -9,7 +9,7 @@ extern "C" {
 #include <cstdint>
 #include <string>
 
-namespace vg::render::testing {
+namespace vg::testing {
 
 struct MovieProbe {
     int packets = 0;  // of the video stream: one per frame
@@ -47,4 +47,4 @@ inline MovieProbe probe_movie(const std::string& path) {
     return p;
 }
 
-}  // namespace vg::render::testing
+}  // namespace vg::testing

@@ -1,9 +1,12 @@
-#include "render_fixture.hpp"
+#include "tests/support/render_fixture.hpp"
 
 #include <cmath>
 #include <cstdint>
 
-namespace vg::render::testing {
+namespace vg::testing {
+
+using namespace vg::render;  // the renderer's types, in this file of its fixtures
+
 namespace {
 
 // splitmix64: a fixed, portable stream of numbers for the test states.
@@ -133,4 +136,4 @@ PlotPanels fixed_panels(double ly) {
     return p;
 }
 
-}  // namespace vg::render::testing
+}  // namespace vg::testing
