@@ -125,6 +125,22 @@ if(VIBROGAS_BUILD_RENDER)
   # every other file.
   set_source_files_properties(explore/serve/web_server.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   target_link_libraries(vibrogas_app PRIVATE PNG::PNG PkgConfig::TURBOJPEG)
+
+  # Window mode (explore without --script/--serve): GLFW's window and GL context (Debian
+  # libglfw3-dev). Optional: without it, explore offers script mode and the browser. GLFW opens
+  # libGL at run time itself, and the renderer reaches GL only through its glad loader, so OSMesa's
+  # entry points are never shadowed (shared STACK.md).
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+  if(GLFW_FOUND)
+    target_sources(vibrogas_app PRIVATE explore/window/glfw_window.cpp explore/window/window_input.cpp
+      explore/window/window_mode.cpp)
+    target_link_libraries(vibrogas_app PRIVATE PkgConfig::GLFW)
+    target_compile_definitions(vibrogas_app PUBLIC VIBROGAS_HAS_WINDOW=1)
+    message(STATUS "vibrogas: explore's window mode on (GLFW ${GLFW_VERSION})")
+  else()
+    message(STATUS "vibrogas: GLFW not found (libglfw3-dev), explore has no window mode")
+  endif()
+  set(VIBROGAS_HAS_WINDOW ${GLFW_FOUND} PARENT_SCOPE)
 endif()
 
 add_executable(vibrogas main.cpp)

@@ -1,6 +1,6 @@
-// `vibrogas explore`: the interactive explorer. Today's front-ends: script mode (--script) and the
-// UI benchmark (--benchmark); window and browser front-ends only have to queue input and show
-// Explorer::image().
+// `vibrogas explore`: the interactive explorer. Its front-ends: a window (the default where a display
+// exists; window/), script mode (--script), the browser (--serve) and the UI benchmark
+// (--benchmark); each only queues input and shows Explorer::image().
 #include <time.h>
 
 #include <chrono>
@@ -18,6 +18,9 @@
 #include "app/explore/serve/access_token.hpp"
 #include "app/explore/serve/serve_mode.hpp"
 #include "app/explore/ui_panel.hpp"
+#ifdef VIBROGAS_HAS_WINDOW
+#include "app/explore/window/window_mode.hpp"
+#endif
 #endif
 
 namespace vg::app {
@@ -34,6 +37,8 @@ struct ExploreOptions {
     std::string backend = "osmesa";
     std::string serve;  // [ADDR:]PORT of the browser front-end
     std::string token_file;
+    bool window = false;          // --window: show the script's frames in a window too
+    bool window_capture = false;  // --window-capture: save what the window shows at each screenshot
 };
 
 const char* const kFooter = R"(
@@ -61,6 +66,12 @@ Script verbs (one a line, # comments):
     energy.residual, selected, selected.species|x|y|vx|vy|omega|energy_over_T, plot.NAME,
     panel, color, playing, log.size, restitution.alpha, gravity, walls.bottom.kind, ...)
 A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1.
+
+Window (the default, where DISPLAY is set): the frame in a window of --size; the mouse (click,
+  drag, wheel) and the keys above go to the panel and the box. Close the window, or Ctrl-C, to quit
+  (a running recording is finished). With --script and --window the window shows the script's
+  frames in lockstep (its own input is not used, so the frames are the script mode's) and closes
+  at the script's end. Tests: xvfb-run -a -s "-screen 0 1280x720x24" vibrogas explore ...
 
 Browser (--serve [ADDR:]PORT): prints "explore: open http://ADDR:PORT/?token=TOKEN"; open it (over
   ssh -L 8080:localhost:8080 HOST from elsewhere). The page shows the frames and sends the mouse,
@@ -163,14 +174,20 @@ int run_explore(const ExploreOptions& o) {
         if (!o.script.empty()) throw UsageError("give either --script or --serve, not both");
         return run_serve(o);
     }
-    if (o.script.empty()) {
-        throw UsageError(
-            "explore needs a front-end: give --script FILE --out DIR, or --serve [ADDR:]PORT for a browser "
-            "(the "
-            "window front-end is not built yet)");
-    }
     if (!(o.frame_dt > 0)) throw UsageError("--frame-dt must be a positive simulated time");
-    const auto lines = explore::read_script(o.script);  // every line checked before any work
+    if (o.window_capture && !o.window) throw UsageError("--window-capture goes with --window");
+    if (o.window && o.script.empty())
+        throw UsageError("--window shows a script's frames: give --script FILE too");
+    const bool windowed = o.window || o.script.empty();
+#ifndef VIBROGAS_HAS_WINDOW
+    if (windowed)
+        throw UsageError(
+            "this vibrogas was built without window mode (libglfw3-dev was missing): give --script FILE "
+            "--out "
+            "DIR, or --serve [ADDR:]PORT for a browser");
+#endif
+    std::vector<explore::ScriptLine> lines;
+    if (!o.script.empty()) lines = explore::read_script(o.script);  // every line checked before any work
     require_writable_dir(o.out, "output");
     explore::ExplorerOptions eo;
     eo.run_path = o.run_file;
@@ -180,6 +197,15 @@ int run_explore(const ExploreOptions& o) {
     std::tie(eo.width, eo.height) = parse_frame_size(o.size);
     eo.frame_dt = o.frame_dt;
     eo.backend = o.backend;
+#ifdef VIBROGAS_HAS_WINDOW
+    if (windowed) {
+        explore::WindowOptions wo;
+        wo.script = o.script;
+        wo.lines = std::move(lines);
+        wo.capture = o.window_capture;
+        return explore::run_window(eo, wo, std::cout, std::cerr);
+    }
+#endif
     explore::Explorer explorer(eo);
     return explore::run_script(explorer, o.script, lines, std::cerr);
 }
@@ -197,7 +223,9 @@ int run_explore(const ExploreOptions&) {
 void add_explore_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<ExploreOptions>();
     CLI::App* sub = cli.add_subcommand(
-        "explore", "The interactive explorer: change the physics while you watch it (script mode: --script)");
+        "explore",
+        "The interactive explorer: change the physics while you watch it (a window; script mode: --script; a "
+        "browser: --serve)");
     sub->add_option("runfile", opts->run_file, "run file (TOML)")->required()->check(CLI::ExistingFile);
     sub->add_option("--set", opts->set, "override a run-file key, e.g. --set particles.n=2000");
     sub->add_option("--script", opts->script, "replay this script of actions offscreen (see below)");
@@ -216,6 +244,13 @@ void add_explore_command(CLI::App& cli, int& exit_code) {
         "one); prints the URL with its token");
     sub->add_option("--token-file", opts->token_file,
                     "with --serve: keep the access token in FILE across starts (created 0600)");
+    sub->add_flag(
+        "--window", opts->window,
+        "with --script: show the script's frames in a window as well (the window closes at the end)");
+    sub->add_flag(
+        "--window-capture", opts->window_capture,
+        "with --window: after each screenshot NAME also write OUT/NAME.window.png, read back from the "
+        "window (for tests)");
     sub->footer(kFooter);
     sub->callback([opts, &exit_code] { exit_code = run_explore(*opts); });
 }

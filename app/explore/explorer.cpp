@@ -32,7 +32,10 @@ bool kind_fixes_grid(WallKind k) {
 
 }  // namespace
 
-Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
+Explorer::Explorer(const ExplorerOptions& options) : Explorer(options, nullptr) {}
+
+Explorer::Explorer(const ExplorerOptions& options, std::unique_ptr<render::GlContext> context)
+    : options_(options) {
     state_.run_path = options.run_path;
     state_.overrides = options.set;
     state_.run = load_run_file(options.run_path, options.set);
@@ -42,10 +45,11 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     const auto backend = render::parse_gl_backend(options.backend);
     if (!backend) throw UsageError("unknown --backend '" + options.backend + "' (choose osmesa or egl)");
     try {
-        context_ = render::create_context(*backend);
+        context_ = context ? std::move(context) : render::create_context(*backend);
         render::activate(*context_);
     } catch (const render::RenderUnavailable& e) {
-        throw UsageError(std::string("no offscreen renderer: ") + e.what());
+        throw UsageError(std::string(context_ ? "no renderer in the window: " : "no offscreen renderer: ") +
+                         e.what());
     }
     try {
         new_renderer(options.width, options.height);
@@ -121,6 +125,7 @@ void Explorer::draw_frame() {
     info.parameters = buf;
     renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
     if (movie_) movie_->push(image_);
+    if (frame_hook_) frame_hook_();
     for (const Action& a : actions) apply(a);
 }
 

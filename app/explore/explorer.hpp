@@ -6,6 +6,7 @@
 // A front-end only queues input (click_pixel, key, ...) and shows image().
 
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,8 @@ struct ExpectFailed {
 class Explorer {
   public:
     explicit Explorer(const ExplorerOptions& options);  // throws UsageError
+    // The same, drawing with `context` (a window's) instead of options.backend's offscreen one.
+    Explorer(const ExplorerOptions& options, std::unique_ptr<render::GlContext> context);
     ~Explorer();
 
     // Throws ActionError for an action it cannot run, ExpectFailed for a failed expect.
@@ -62,6 +65,15 @@ class Explorer {
     };
     void queue_input(const InputEvent& e) { input_.push_back({e.x, e.y, e.down, e.key, e.wheel}); }
     bool input_pending() const { return !input_.empty(); }
+
+    // Called after every UI frame is drawn (a window shows it then), before the frame's actions run.
+    void set_frame_hook(std::function<void()> hook) { frame_hook_ = std::move(hook); }
+    // Copies the last frame into the context's own framebuffer of width x height pixels (a window's
+    // back buffer), and reads that buffer back: what a window shows, drawn by nothing else.
+    void present(int width, int height) const { renderer_->present(width, height); }
+    static void read_presented(int width, int height, render::Image& out) {
+        render::Renderer::read_presented(width, height, out);
+    }
 
     const render::Image& image() const { return image_; }
     const ExplorerState& state() const { return state_; }
@@ -95,6 +107,7 @@ class Explorer {
     float mouse_x_ = -1, mouse_y_ = -1;
     std::unique_ptr<render::MovieSink> movie_;
     std::string movie_path_;
+    std::function<void()> frame_hook_;
 };
 
 }  // namespace vg::app::explore

@@ -25,11 +25,12 @@ std::vector<ScriptLine> read_script(const std::string& path) {
 }
 
 int run_script(Explorer& explorer, const std::string& path, const std::vector<ScriptLine>& lines,
-               std::ostream& err) {
+               std::ostream& err, const std::function<void(const Action&)>& after) {
     for (const ScriptLine& line : lines) {
         const std::string where = path + ":" + std::to_string(line.number) + ": ";
         try {
             explorer.apply(line.action);
+            if (after) after(line.action);
         } catch (const ActionError& e) {
             print_error(where + e.message, err);
             return kExitBadInput;

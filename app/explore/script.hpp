@@ -4,6 +4,7 @@
 // a typo on line 40 does not cost the 39 before it. A line that cannot be parsed or run stops the
 // script naming FILE:LINE (exit 2); a failed `expect` stops it the same way with exit 1.
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -23,8 +24,9 @@ struct ScriptLine {
 std::vector<ScriptLine> read_script(const std::string& path);
 
 // Runs the lines in order; returns the exit status (0, 1 for a failed expect, 2 for a line that
-// could not run), printing one line on `err` for a failure.
+// could not run), printing one line on `err` for a failure. `after` (if any) is called after each
+// line has run, e.g. for the window to save what it shows after a screenshot.
 int run_script(Explorer& explorer, const std::string& path, const std::vector<ScriptLine>& lines,
-               std::ostream& err);
+               std::ostream& err, const std::function<void(const Action&)>& after = {});
 
 }  // namespace vg::app::explore

@@ -384,6 +384,14 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
     ui.end();
 }
 
+void Renderer::present(int width, int height) const {
+    impl_->target.blit_to_default(width, height);
+}
+
+void Renderer::read_presented(int width, int height, Image& out) {
+    read_default_framebuffer(width, height, out);
+}
+
 void Renderer::set_options(const RendererOptions& options) {
     if (options.width != options_.width || options.height != options_.height)
         throw std::invalid_argument("Renderer::set_options: the frame size is fixed at construction");

@@ -74,6 +74,12 @@ class Renderer {
     void render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out,
                 const UiPass& ui);
 
+    // Shows the last frame in the context's own framebuffer (a window's back buffer, which the
+    // caller then swaps), scaled to width x height pixels. No drawing: a copy of the frame's pixels.
+    void present(int width, int height) const;
+    // The window's back buffer as present() left it (width x height), row 0 at the top.
+    static void read_presented(int width, int height, Image& out);
+
     // Changes what is drawn from the next frame on (colour mode, arrows, panel width...). The frame
     // size is fixed at construction: throws std::invalid_argument when `options` has another one.
     void set_options(const RendererOptions& options);

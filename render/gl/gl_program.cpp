@@ -181,4 +181,26 @@ void Framebuffer::read(Image& out) const {
     }
 }
 
+void Framebuffer::blit_to_default(int width, int height) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    // Same size: an exact copy; another (a HiDPI window): linear filtering.
+    const GLenum filter = width == width_ && height == height_ ? GL_NEAREST : GL_LINEAR;
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void read_default_framebuffer(int width, int height, Image& out) {
+    out.resize(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.rgba.data());
+    for (int y = 0; y < height / 2; ++y) {
+        std::swap_ranges(out.at(0, y), out.at(0, y + 1), out.at(0, height - 1 - y));
+    }
+    check_gl("reading the window's framebuffer");
+}
+
 }  // namespace vg::render

@@ -54,6 +54,9 @@ class Framebuffer {
     static void unbind();  // back to the context's own framebuffer (a frame's passes are done)
     // Reads the pixels into `out`, flipped so that row 0 is the top of the picture.
     void read(Image& out) const;
+    // Copies the picture into the context's own framebuffer (a window's back buffer), scaled to
+    // width x height pixels: how the explorer's window shows the frame without drawing it again.
+    void blit_to_default(int width, int height) const;
     int width() const { return width_; }
     int height() const { return height_; }
 
@@ -61,6 +64,10 @@ class Framebuffer {
     GLuint fbo_ = 0, colour_ = 0;
     int width_ = 0, height_ = 0;
 };
+
+// Reads width x height pixels of the context's own framebuffer (a window's back buffer) into
+// `out`, row 0 at the top: what a window shows, for tests that compare it with the frame.
+void read_default_framebuffer(int width, int height, Image& out);
 
 // Throws std::runtime_error naming `where` when glGetError reports a problem.
 void check_gl(const char* where);

@@ -14,9 +14,20 @@ vibrogas_add_test(explore_unit_tests
   SOURCES action_test.cpp
   LIBS vibrogas_app
   LABELS unit)
+if(VIBROGAS_HAS_WINDOW)
+  target_sources(explore_unit_tests PRIVATE window_input_test.cpp)
+endif()
 
 # The README's example script, end to end through the binary (about 10 s).
 add_test(NAME explore_tour_script
   COMMAND vibrogas explore ${PROJECT_SOURCE_DIR}/assets/presets/default.toml
           --script ${PROJECT_SOURCE_DIR}/assets/scripts/tour.explore --out ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(explore_tour_script PROPERTIES LABELS render)
+
+# Window mode under Xvfb (tests/explore/window_test.sh); skipped (77) with its reason where no X
+# server can start or GLFW is missing; VIBROGAS_REQUIRE_RENDER=1 makes the skip a failure.
+add_test(NAME explore_window
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:vibrogas>
+          ${PROJECT_SOURCE_DIR}/assets/presets/default.toml ${CMAKE_CURRENT_BINARY_DIR}/output/window
+          ${VIBROGAS_HAS_WINDOW})
+set_tests_properties(explore_window PROPERTIES LABELS render TIMEOUT 300 SKIP_RETURN_CODE 77)
