@@ -175,7 +175,8 @@ std::optional<Action> parse_action(const std::string& raw) {
         return act::SaveRunfile{w[1]};
     }
     if (verb == "compare") {
-        need(w, 3, "a run-file key and the other world's value, e.g. compare restitution.alpha 0.7");
+        if (w.size() == 2 && w[1] == "off") return act::Compare{"off", ""};
+        need(w, 3, "a run-file key and the other world's value, e.g. compare restitution.alpha 0.7, or off");
         return act::Compare{w[1], w[2]};
     }
     if (verb == "expect") {
@@ -236,7 +237,8 @@ std::string to_line(const Action& a) {
             if constexpr (std::is_same_v<T, act::RecordStart>) o << "record start " << x.file;
             if constexpr (std::is_same_v<T, act::RecordStop>) o << "record stop";
             if constexpr (std::is_same_v<T, act::SaveRunfile>) o << "save-runfile " << x.file;
-            if constexpr (std::is_same_v<T, act::Compare>) o << "compare " << x.key << ' ' << x.value;
+            if constexpr (std::is_same_v<T, act::Compare>)
+                o << "compare " << x.key << (x.value.empty() ? "" : " ") << x.value;
             if constexpr (std::is_same_v<T, act::Expect>)
                 o << "expect " << x.key << ' ' << op_text(x.op) << ' ' << x.value;
         },

@@ -7,7 +7,7 @@
 //   size WxH | set KEY VALUE | restart | run T | pause | play | step [collision|event|T]
 //   speed X|max | color MODE | arrows on|off | trail K | plot NAME on|off | reset-averages | panel
 //   open|closed click X Y | click-pixel X Y | key NAME | select I | screenshot NAME | record start FILE
-//   record stop | save-runfile FILE | compare KEY VALUE | expect KEY OP VALUE
+//   record stop | save-runfile FILE | compare KEY VALUE | compare off | expect KEY OP VALUE
 
 #include <cstdint>
 #include <optional>
@@ -76,7 +76,7 @@ struct RecordStop {};
 struct SaveRunfile {
     std::string file;
 };
-struct Compare {
+struct Compare {  // a second world with key = value beside the first; key "off" (no value): stop
     std::string key, value;
 };
 enum class Op { Less, LessEq, Greater, GreaterEq, Equal, NotEqual };

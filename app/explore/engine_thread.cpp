@@ -17,10 +17,10 @@ Engine::~Engine() {
     if (thread_.joinable()) thread_.join();
 }
 
-void Engine::post(EngineCommand c) {
+void Engine::post(EngineCommand c, bool to_second) {
     {
         std::lock_guard lock(queue_mutex_);
-        queue_.push_back(std::move(c));
+        queue_.push_back({std::move(c), to_second});
     }
     wake_.notify_all();
 }
@@ -41,15 +41,38 @@ void Engine::rethrow_failure() {
     if (failed_) std::rethrow_exception(failure_);
 }
 
+void Engine::carry_out(const Queued& q) {
+    if (const auto* c = std::get_if<cmd::Compare>(&q.command)) {
+        // Both built before either is replaced: a world that cannot be built changes nothing.
+        std::unique_ptr<Simulation> second = c->second ? std::make_unique<Simulation>(*c->second) : nullptr;
+        if (c->second) sim_.apply(cmd::Rebuild{c->first, c->change});
+        second_ = std::move(second);
+        return;
+    }
+    if (q.to_second) {
+        if (second_) second_->apply(q.command);
+        return;
+    }
+    sim_.apply(q.command);
+    // A step of the first world (one event, one collision) takes the second to the same time.
+    if (second_ && std::holds_alternative<cmd::Step>(q.command) && second_->time() < sim_.time())
+        second_->advance(sim_.time() - second_->time(), 1);
+}
+
+void Engine::advance_worlds(double dt, int samples) {
+    sim_.advance(dt, samples);
+    if (second_) second_->advance(dt, samples);
+}
+
 void Engine::drain(bool rethrow) {
-    std::vector<EngineCommand> commands;
+    std::vector<Queued> commands;
     {
         std::lock_guard lock(queue_mutex_);
         commands.swap(queue_);
     }
-    for (const EngineCommand& c : commands) {
+    for (const Queued& c : commands) {
         try {
-            sim_.apply(c);
+            carry_out(c);
         } catch (const std::invalid_argument& e) {
             if (rethrow) throw;
             std::lock_guard lock(queue_mutex_);
@@ -66,6 +89,8 @@ void Engine::publish() {
         if (latest_) return;
     }
     sim_.fill(back_);
+    back_.twin.resize(second_ ? 1 : 0);
+    if (second_) second_->fill(back_.twin.front());
     std::lock_guard lock(frame_mutex_);
     if (!latest_) latest_.emplace();
     std::swap(*latest_, back_);
@@ -80,7 +105,7 @@ void Engine::flush() {
 void Engine::advance(double dt, int samples) {
     if (mode_ != EngineMode::Lockstep) throw std::logic_error("Engine::advance is for lockstep mode");
     drain(true);
-    sim_.advance(dt, samples);
+    advance_worlds(dt, samples);
     publish();
 }
 
@@ -102,7 +127,7 @@ void Engine::loop() {
                 const double dt = speed > 0 ? speed * std::min(wall, 0.1) : chunk;
                 if (dt > 0) {
                     const auto t0 = clock::now();
-                    sim_.advance(dt, 1);
+                    advance_worlds(dt, 1);
                     const double took = std::chrono::duration<double>(clock::now() - t0).count();
                     if (speed <= 0) chunk *= std::clamp(kChunkSeconds / std::max(took, 1e-6), 0.5, 2.0);
                 }

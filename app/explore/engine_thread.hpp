@@ -1,6 +1,7 @@
 #pragma once
-// The explorer's engine: a Simulation driven either by its own thread (a person at the controls:
-// it runs at the chosen speed and never waits for the UI) or in lockstep by a script (nothing runs
+// The explorer's engine: a Simulation (two in compare mode, advanced by the same steps of simulated
+// time, so the frames of both worlds are at the same time) driven either by its own thread (a person at the
+// controls: it runs at the chosen speed and never waits for the UI) or in lockstep by a script (nothing runs
 // until the script says `run T`, so the same script gives the same frames).
 //
 // Both directions are non-blocking for the UI: commands go into a queue the engine drains at its
@@ -33,7 +34,8 @@ class Engine {
     EngineMode mode() const { return mode_; }
 
     // Queued; carried out at the engine's next boundary (threaded), or by the next flush/advance.
-    void post(EngineCommand c);
+    // `to_second`: for compare mode's second world (dropped when there is none).
+    void post(EngineCommand c, bool to_second = false);
     void set_playing(bool playing) { playing_ = playing; }
     bool playing() const { return playing_; }
     // Simulated time per second of wall time; 0 = as fast as it goes (threaded mode).
@@ -53,15 +55,22 @@ class Engine {
     void advance(double dt, int samples);
 
   private:
+    struct Queued {
+        EngineCommand command;
+        bool to_second = false;
+    };
     void loop();
     void drain(bool rethrow);
+    void carry_out(const Queued& q);
+    void advance_worlds(double dt, int samples);
     void publish();
 
     EngineMode mode_;
     Simulation sim_;
+    std::unique_ptr<Simulation> second_;  // compare mode's second world
     std::mutex queue_mutex_;
     std::condition_variable wake_;
-    std::vector<EngineCommand> queue_;
+    std::vector<Queued> queue_;
     std::vector<std::string> errors_;
     std::mutex frame_mutex_;
     std::optional<EngineFrame> latest_;

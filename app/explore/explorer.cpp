@@ -86,6 +86,8 @@ void Explorer::draw_frame() {
     o.arrows = state_.arrows;
     o.trail = state_.trail;
     o.panel_width = state_.panel_open ? panel_width(state_.width) : 0;
+    const bool pair = !state_.frame.twin.empty();
+    o.boxes = pair ? 2 : 1;
     renderer_->set_options(o);
 
     InputFrame in;
@@ -123,7 +125,19 @@ void Explorer::draw_frame() {
                   f.definition.alpha.empty() ? 1.0 : f.definition.alpha.front(),
                   state_.playing ? "playing" : "paused");
     info.parameters = buf;
-    renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
+    if (pair) {
+        const EngineFrame& b = f.twin.front();
+        const Comparison* c = state_.compare ? &*state_.compare : nullptr;
+        const std::string key = c ? c->key : "?";
+        info.box_captions = {"A (solid): " + key + " = " + (c ? c->first_value : "?"),
+                             "B (dashed): " + key + " = " + (c ? c->value : "?")};
+        renderer_->render_pair(f.live.snapshot, b.live.snapshot, info,
+                               overlay_plots(shown_plots(f.live.plots, state_.plots_off),
+                                             shown_plots(b.live.plots, state_.plots_off)),
+                               image_, pass);
+    } else {
+        renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
+    }
     if (movie_) movie_->push(image_);
     if (frame_hook_) frame_hook_();
     for (const Action& a : actions) apply(a);
@@ -164,17 +178,32 @@ void Explorer::set(const act::Set& s) {
         (kind_fixes_grid(wanted.bottom.kind) || kind_fixes_grid(now.bottom.kind) ||
          kind_fixes_grid(wanted.top.kind) || kind_fixes_grid(now.top.kind)))
         effect = KeyEffect::Restart;  // a periodic or sinusoidal wall fixes the cell grid
+    // Compare mode: the second world gets the change too, and keeps its own value of the compared key.
+    std::optional<RunFile> second;
+    if (state_.compare) {
+        std::vector<std::string> o2 = overrides;
+        o2.push_back(state_.compare->key + "=" + state_.compare->value);
+        try {
+            second = load_run_file(state_.run_path, o2);
+        } catch (const UsageError& e) {
+            fail(std::string("compare mode's second world: ") + e.what());
+        }
+    }
     switch (effect) {
         case KeyEffect::Live:
             engine_->post(cmd::ApplyLive{live_parameters(wanted), next, change});
+            if (second)
+                engine_->post(cmd::ApplyLive{live_parameters(resolve(second->world)), *second, change}, true);
             break;
         case KeyEffect::Averages:
             engine_->post(cmd::ResetAverages{next, change});
+            if (second) engine_->post(cmd::ResetAverages{*second, change}, true);
             break;
         case KeyEffect::Restart:
             state_.pending_restart.push_back(change);
             break;
     }
+    if (second) state_.compare->run = *second;
     if (engine_->mode() == EngineMode::Lockstep) {
         try {
             engine_->flush();
@@ -185,6 +214,46 @@ void Explorer::set(const act::Set& s) {
     }
     state_.overrides = std::move(overrides);
     state_.run = std::move(next);
+}
+
+void Explorer::compare(const act::Compare& c) {
+    if (c.key == "off") {
+        if (!state_.compare) fail("compare off: compare mode is not on");
+        engine_->post(cmd::Compare{state_.run, std::nullopt, "compare off"});
+        state_.compare.reset();
+    } else {
+        if (key_effect(c.key) == KeyEffect::Averages)
+            fail("compare " + c.key + ": both worlds would be the same (it changes only what is measured)");
+        std::vector<std::string> o2 = state_.overrides;
+        o2.push_back(c.key + "=" + c.value);
+        Comparison next;
+        try {
+            next.run = load_run_file(state_.run_path, o2);
+        } catch (const UsageError& e) {
+            fail(std::string("compare: ") + e.what());
+        }
+        // The first world's value as the run file holds it (a restart key may wait for restart).
+        const auto first = value(c.key);
+        next.key = c.key;
+        next.value = c.value;
+        std::string given = "(the run file's)";
+        for (const std::string& o : state_.overrides)
+            if (o.rfind(c.key + "=", 0) == 0) given = o.substr(c.key.size() + 1);
+        next.first_value = first ? *first : given;
+        // Both worlds from time 0 with the same seed: they differ in this key alone. Changes
+        // waiting for a restart are made now.
+        engine_->post(cmd::Compare{state_.run, next.run, "compare " + c.key + " " + c.value});
+        state_.pending_restart.clear();
+        state_.compare = std::move(next);
+    }
+    if (engine_->mode() == EngineMode::Lockstep) {
+        try {
+            engine_->flush();
+        } catch (const std::exception& e) {
+            fail(std::string("compare: ") + e.what());
+        }
+        take_engine_frame();
+    }
 }
 
 void Explorer::run_for(double t) {
@@ -240,6 +309,7 @@ void Explorer::apply(const Action& action) {
                 std::string change;
                 for (const auto& p : state_.pending_restart) change += (change.empty() ? "" : ", ") + p;
                 engine_->post(cmd::Rebuild{state_.run, change});
+                if (state_.compare) engine_->post(cmd::Rebuild{state_.compare->run, change}, true);
                 state_.pending_restart.clear();
                 if (engine_->mode() == EngineMode::Lockstep) {
                     try {
@@ -286,6 +356,7 @@ void Explorer::apply(const Action& action) {
                     state_.plots_off.insert(a.name);
             } else if constexpr (std::is_same_v<T, act::ResetAverages>) {
                 engine_->post(cmd::ResetAverages{std::nullopt, ""});
+                if (state_.compare) engine_->post(cmd::ResetAverages{std::nullopt, ""}, true);
                 if (engine_->mode() == EngineMode::Lockstep) {
                     engine_->flush();
                     take_engine_frame();
@@ -356,7 +427,7 @@ void Explorer::apply(const Action& action) {
                                                      state_.frame.live.snapshot.time));
                 state_.message = "saved " + path;
             } else if constexpr (std::is_same_v<T, act::Compare>) {
-                fail("compare mode is not built yet (compare " + a.key + " " + a.value + ")");
+                compare(a);
             } else if constexpr (std::is_same_v<T, act::Expect>) {
                 const auto v = value(a.key);
                 if (!v) fail("expect: unknown key '" + a.key + "'");

@@ -91,6 +91,7 @@ class Explorer {
     void new_renderer(int width, int height);
     void take_engine_frame();
     void set(const act::Set& s);
+    void compare(const act::Compare& c);
     void run_for(double t);
     void queue_click(float x, float y);
     std::string output_path(const std::string& name) const;

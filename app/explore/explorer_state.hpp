@@ -18,6 +18,13 @@ namespace vg::app::explore {
 // The plots the panel can switch on and off, by the names the script's `plot NAME on|off` takes.
 inline constexpr const char* kPlotNames[] = {"eta", "T", "A", "gamma", "Pyy", "cx", "mu"};
 
+// Compare mode: the second world is the first one's run file with one more change, key = value.
+struct Comparison {
+    std::string key, value;
+    std::string first_value;  // the key's value in the first world when the comparison started
+    RunFile run;              // the second world's run file (the first one's, then key = value)
+};
+
 struct ExplorerState {
     std::string run_path;                      // the run file the explorer was opened with
     std::vector<std::string> overrides;        // "key=value" changes since, in order
@@ -34,6 +41,8 @@ struct ExplorerState {
     std::optional<std::uint32_t> selected;
     int width = 1280, height = 720;
 
+    std::optional<Comparison> compare;  // compare mode, if on
+
     std::string recording;  // movie file being recorded, empty = none
     std::string message;    // the last notice shown in the panel (a refused change, a file written)
 
@@ -45,5 +54,10 @@ bool is_plot(const render::PlotData& panel, const std::string& name);
 
 // The panels with the plots switched off removed.
 render::PlotPanels shown_plots(const render::PlotPanels& all, const std::set<std::string>& off);
+
+// Compare mode's plots: each panel of `first` with the series of the same panel of `second` drawn
+// over it in the same colours, dashed and without markers, labelled "... (B)". Reference curves
+// (already dashed, the same for both worlds) are not repeated.
+render::PlotPanels overlay_plots(const render::PlotPanels& first, const render::PlotPanels& second);
 
 }  // namespace vg::app::explore

@@ -30,3 +30,40 @@ render::PlotPanels shown_plots(const render::PlotPanels& all, const std::set<std
 }
 
 }  // namespace vg::app::explore
+
+namespace vg::app::explore {
+namespace {
+
+void overlay(std::vector<render::PlotData>& into, const std::vector<render::PlotData>& from) {
+    for (render::PlotData& p : into) {
+        const render::PlotData* other = nullptr;
+        for (const render::PlotData& q : from)
+            if (q.title == p.title && q.x.label == p.x.label && q.y.label == p.y.label) other = &q;
+        if (other == nullptr) continue;
+        // The colours fixed first, so that each series of B takes its A partner's.
+        for (std::size_t k = 0; k < p.series.size(); ++k)
+            if (p.series[k].colour == 0) p.series[k].colour = render::series_colour(k);
+        const std::size_t own = p.series.size();
+        for (std::size_t k = 0; k < other->series.size(); ++k) {
+            render::Series b = other->series[k];
+            if (b.dashed) continue;  // a reference curve, the same for both worlds
+            if (b.colour == 0) b.colour = k < own ? p.series[k].colour : render::series_colour(k);
+            b.dashed = true;
+            b.markers = false;
+            b.y_err.clear();
+            if (!b.label.empty()) b.label += " (B)";
+            p.series.push_back(std::move(b));
+        }
+    }
+}
+
+}  // namespace
+
+render::PlotPanels overlay_plots(const render::PlotPanels& first, const render::PlotPanels& second) {
+    render::PlotPanels out = first;
+    overlay(out.profiles, second.profiles);
+    overlay(out.others, second.others);
+    return out;
+}
+
+}  // namespace vg::app::explore

@@ -49,9 +49,17 @@ struct SelectDisk {
 struct Step {
     act::Step step;
 };
+// Compare mode (carried out by the Engine, which holds the second world): the first world rebuilt
+// from `first` and a second one built from `second` (the same but for one key), both at time 0,
+// or (`second` empty) the second world dropped.
+struct Compare {
+    RunFile first;
+    std::optional<RunFile> second;
+    std::string change;
+};
 }  // namespace cmd
 using EngineCommand =
-    std::variant<cmd::ApplyLive, cmd::Rebuild, cmd::ResetAverages, cmd::SelectDisk, cmd::Step>;
+    std::variant<cmd::ApplyLive, cmd::Rebuild, cmd::ResetAverages, cmd::SelectDisk, cmd::Step, cmd::Compare>;
 
 // The selected disk as the inspector shows it.
 struct DiskInfo {
@@ -78,6 +86,8 @@ struct EngineFrame {
     std::vector<ParameterChange> log;
     std::optional<DiskInfo> selected;
     WorldDef definition;  // resolved, with the live parameters now in force
+    // Compare mode: the second world's frame at the same simulated time (empty: not comparing).
+    std::vector<EngineFrame> twin;
 };
 
 class Simulation {

@@ -7,8 +7,8 @@
 
 #include "app/explore/explorer.hpp"
 #include "app/number_format.hpp"
-#include "app/run_file/parts.hpp"
 #include "app/run_file/run_file.hpp"
+#include "engine/wall_kind_names.hpp"
 
 namespace vg::app::explore {
 namespace {
@@ -18,7 +18,7 @@ std::string num(double v) {
 }
 
 std::optional<std::string> wall_value(const WallDef& w, const std::string& field) {
-    if (field == "kind") return std::string(reading::to_string(w.kind));
+    if (field == "kind") return std::string(name_of(kWallKindNames, w.kind));
     if (field == "velocity") return num(w.velocity);
     if (field == "temperature") return num(w.temperature);
     if (field == "amplitude") return num(w.amplitude);
@@ -61,8 +61,25 @@ std::optional<std::string> Explorer::value(const std::string& key) const {
         {"driving.kind",
          [&] { return std::string(d.driving.kind == Driving::None ? "none" : "white_noise"); }},
         {"driving.strength", [&] { return num(d.driving.strength); }},
+        {"compare", [&] { return s.compare ? s.compare->key + "=" + s.compare->value : std::string("off"); }},
     };
     if (const auto it = values.find(key); it != values.end()) return it->second();
+    // Compare mode's second world: compare.time, compare.T, compare.T.window, compare.N, ...
+    if (key.rfind("compare.", 0) == 0) {
+        if (f.twin.empty()) return std::string("off");
+        const EngineFrame& b = f.twin.front();
+        const std::string field = key.substr(8);
+        if (field == "time") return num(b.live.snapshot.time);
+        if (field == "collisions") return num(static_cast<double>(b.live.snapshot.counters.collisions));
+        if (field == "N") return num(static_cast<double>(b.live.snapshot.size()));
+        if (field == "T") return num(b.temperature);
+        if (field == "T.window") return num(b.temperature_window);
+        if (field == "energy.residual") return num(b.energy_residual);
+        if (field == "restitution.alpha")
+            return num(b.definition.alpha.empty() ? 1.0 : b.definition.alpha.front());
+        if (field == "gravity") return num(b.definition.gravity);
+        return std::nullopt;
+    }
     if (key.rfind("plot.", 0) == 0) {
         const std::string name = key.substr(5);
         for (const char* n : kPlotNames)

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "app/number_format.hpp"
-#include "app/run_file/parts.hpp"
 #include "app/run_file/run_file.hpp"
+#include "engine/wall_kind_names.hpp"
 
 namespace vg::app::explore {
 namespace {
@@ -50,7 +50,7 @@ void wall_controls(const char* side, const WallDef& w, std::vector<Action>& out)
     const int choice = wall_choice(w.kind);
     ImGui::PushID(side);
     if (choice < 0) {
-        ImGui::Text("%s wall: %s (restart to change)", side, reading::to_string(w.kind));
+        ImGui::TextWrapped("%s wall: %s (restart to change)", side, name_of(kWallKindNames, w.kind));
     } else {
         int c = choice;
         if (ImGui::Combo((std::string(side) + " wall").c_str(), &c, kWallChoices, 3) && c != choice)
@@ -124,13 +124,35 @@ void view_section(const ExplorerState& s, std::vector<Action>& out) {
     }
 }
 
+// Compare mode: a second world beside the first, the same but for one key (chosen here, with the
+// value B gets); both restart from time 0. The choice lives in ImGui's state storage until used.
+void compare_section(const ExplorerState& s, std::vector<Action>& out) {
+    static const char* const keys[] = {"restitution.alpha", "restitution.alpha_t", "gravity",
+                                       "walls.bottom.velocity", "driving.strength"};
+    static const float lo[] = {0.0f, -1.0f, 0.0f, 0.1f, 0.001f}, hi[] = {1.0f, 1.0f, 2.0f, 5.0f, 10.0f};
+    if (s.compare) {
+        ImGui::TextWrapped("A: %s = %s (solid), B: %s = %s (dashed), from t = 0", s.compare->key.c_str(),
+                           s.compare->first_value.c_str(), s.compare->key.c_str(), s.compare->value.c_str());
+        if (ImGui::Button("stop comparing")) out.push_back(act::Compare{"off", ""});
+        return;
+    }
+    ImGuiStorage* store = ImGui::GetStateStorage();
+    int* key = store->GetIntRef(ImGui::GetID("compare key"), 0);
+    float* value = store->GetFloatRef(ImGui::GetID("compare value"), 0.7f);
+    ImGui::Combo("key", key, keys, 5);
+    *key = std::clamp(*key, 0, 4);
+    ImGui::SliderFloat("B's value", value, lo[*key], hi[*key], "%.3f");
+    if (ImGui::Button("compare (restarts both)"))
+        out.push_back(act::Compare{keys[*key], number_text(*value)});
+}
+
 void averages_section(const ExplorerState& s, std::vector<Action>& out) {
     const EngineFrame& f = s.frame;
-    ImGui::Text("window t = %.2f .. %.2f (%zu samples)", f.window_start, f.live.snapshot.time,
-                f.window_samples);
+    ImGui::TextWrapped("window t = %.2f .. %.2f (%zu samples)", f.window_start, f.live.snapshot.time,
+                       f.window_samples);
     if (f.window_reason != "start")
         ImGui::TextWrapped("averages restarted at t = %.2f: %s", f.window_start, f.window_reason.c_str());
-    ImGui::Text("T now %.4g, window mean %.4g", f.temperature, f.temperature_window);
+    ImGui::TextWrapped("T now %.4g, window mean %.4g", f.temperature, f.temperature_window);
     if (ImGui::Button("reset averages")) out.push_back(act::ResetAverages{});
 }
 
@@ -140,17 +162,17 @@ void inspector_section(const ExplorerState& s) {
         ImGui::TextUnformatted("click a disk to inspect it");
         return;
     }
-    ImGui::Text("disk %u, species %s", d->index, d->species_name.c_str());
-    ImGui::Text("r = (%.3f, %.3f)", d->position.x, d->position.y);
-    ImGui::Text("v = (%.4f, %.4f)", d->velocity.x, d->velocity.y);
-    ImGui::Text("spin w = %.4f", d->omega);
+    ImGui::TextWrapped("disk %u, species %s", d->index, d->species_name.c_str());
+    ImGui::TextWrapped("r = (%.3f, %.3f)", d->position.x, d->position.y);
+    ImGui::TextWrapped("v = (%.4f, %.4f)", d->velocity.x, d->velocity.y);
+    ImGui::TextWrapped("spin w = %.4f", d->omega);
     if (std::isfinite(d->local_temperature) && d->local_temperature > 0)
-        ImGui::Text("E_kin / T_local = %.3f", d->kinetic_energy / d->local_temperature);
+        ImGui::TextWrapped("E_kin / T_local = %.3f", d->kinetic_energy / d->local_temperature);
     else
-        ImGui::Text("E_kin = %.4f (no local T yet)", d->kinetic_energy);
+        ImGui::TextWrapped("E_kin = %.4f (no local T yet)", d->kinetic_energy);
     if (d->collisions.empty()) ImGui::TextUnformatted("no collision seen yet");
     for (const DiskCollision& c : d->collisions)
-        ImGui::Text("t = %.3f  with %u  alpha_1d = %.3f", c.time, c.partner, c.alpha_1d);
+        ImGui::TextWrapped("t = %.3f  with %u  alpha_1d = %.3f", c.time, c.partner, c.alpha_1d);
 }
 
 void log_section(const ExplorerState& s) {
@@ -273,8 +295,8 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<A
     if (open) {
         ImGui::PushItemWidth(std::round(0.5f * pw));
         const Snapshot& snap = s.frame.live.snapshot;
-        ImGui::Text("t = %.2f   collisions = %llu", snap.time,
-                    static_cast<unsigned long long>(snap.counters.collisions));
+        ImGui::TextWrapped("t = %.2f   collisions = %llu", snap.time,
+                           static_cast<unsigned long long>(snap.counters.collisions));
         if (ImGui::Button(s.playing ? "pause" : "play"))
             out.push_back(s.playing ? Action{act::Pause{}} : Action{act::Play{}});
         ImGui::SameLine();
@@ -297,6 +319,8 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<A
             physics_section(s, out);
         if (ImGui::CollapsingHeader("averages", ImGuiTreeNodeFlags_DefaultOpen)) averages_section(s, out);
         if (ImGui::CollapsingHeader("view", ImGuiTreeNodeFlags_DefaultOpen)) view_section(s, out);
+        if (ImGui::CollapsingHeader("compare", s.compare ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+            compare_section(s, out);
         if (ImGui::CollapsingHeader("output")) {
             if (ImGui::Button("save PNG")) out.push_back(act::Screenshot{"frame-" + number_text(snap.time)});
             ImGui::SameLine();

@@ -108,6 +108,7 @@ double header_px(int lines) {
 struct Renderer::Impl {
     Framebuffer target;
     DiskRenderer disks;
+    std::unique_ptr<DiskRenderer> second_disks;  // the second box of render_pair, made when first needed
     ImGuiLayer overlay;
     std::vector<Rgba8> colours;
     Impl(int w, int h) : target(w, h) {}
@@ -145,7 +146,10 @@ BoxLayout layout_box(const RendererOptions& o, const Snapshot& s, const PlotPane
     const double right = o.colour_bar ? kColourBarPx : kMargin;
     const double width = o.width - o.panel_width;  // the panel's strip on the right is not ours
     const double share = plots.profiles.size() > 4 ? 0.36 : 0.42;
-    const double avail_w = !plots.empty() ? share * width : width - kAxisPx - right;
+    const double boxes = std::max(1, o.boxes);
+    // Two boxes share the room of one (with more of the frame when there are plots), a gap apart.
+    const double room_w = !plots.empty() ? (boxes > 1 ? 0.55 : share) * width : width - kAxisPx - right;
+    const double avail_w = (room_w - kPairGapPx * (boxes - 1)) / boxes;
     if (avail_h >= kMinBoxRoom && avail_w >= kMinBoxRoom) {
         b.scale = std::min(avail_h / height, avail_w / lx);
         b.left = kAxisPx;
@@ -157,10 +161,10 @@ BoxLayout layout_box(const RendererOptions& o, const Snapshot& s, const PlotPane
     // accepted, and someone asking for a tiny picture wants the gas in it, not a box spilling out.
     b.box_only = true;
     b.wall_px = kBoxOnlyWallPx;
-    const double room_w = std::max(1.0, width - 2.0 * kBoxOnlyMargin),
+    const double fit_w = std::max(1.0, (width - 2.0 * kBoxOnlyMargin - kPairGapPx * (boxes - 1)) / boxes),
                  room_h = std::max(1.0, o.height - 2.0 * b.wall_px);
-    b.scale = std::min(room_h / height, room_w / lx);
-    b.left = std::floor(0.5 * (width - b.scale * lx));
+    b.scale = std::min(room_h / height, fit_w / lx);
+    b.left = std::floor(0.5 * (width - boxes * b.scale * lx - kPairGapPx * (boxes - 1)));
     b.top = std::floor(0.5 * (o.height - b.scale * height));
     return b;
 }
@@ -210,7 +214,12 @@ std::vector<double> draw_height_axis(const Overlay& o, const BoxLayout& box) {
 }
 
 // The box's size under it and its colour bar; the unit goes first when that is too narrow.
-void draw_box_caption(const Overlay& o, const Snapshot& s, bool colour_bar) {
+void draw_box_caption(const Overlay& o, const Snapshot& s, bool colour_bar, const std::string& caption) {
+    if (!caption.empty()) {  // wrapped to the box's width, so two boxes' captions stay apart
+        o.list.AddText(o.font, o.fs, ImVec2(o.bx0, o.by1 + 12), kInk, caption.c_str(), nullptr,
+                       o.bx1 - o.bx0);
+        return;
+    }
     char buf[96];
     std::snprintf(buf, sizeof buf, "x: 0..%.4g  y: 0..%.4g", s.lx, s.ly);
     std::string label = std::string(buf) + "  (units of sigma)";
@@ -339,17 +348,28 @@ std::vector<std::string> Renderer::lay_out(const Snapshot& s, const FrameInfo& i
     return header;
 }
 
-void Renderer::draw_box(const Snapshot& s) {
+void Renderer::draw_box(const Snapshot& s, const Snapshot* second) {
     scale_ = colour_particles(s, options_.colour, options_.range, impl_->colours);
     glDisable(GL_SCISSOR_TEST);
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    impl_->disks.draw(s, impl_->colours, box_, options_.width, options_.height,
-                      BoxDrawOptions{options_.arrows, options_.trail});
+    const BoxDrawOptions draw{options_.arrows, options_.trail};
+    impl_->disks.draw(s, impl_->colours, box_, options_.width, options_.height, draw);
+    if (second == nullptr) return;
+    // The first box's scale for both, unless the caller fixed one.
+    ColourRange range = options_.range;
+    if (!scale_.categorical()) {
+        range.lo = range.lo.value_or(scale_.lo);
+        range.hi = range.hi.value_or(scale_.hi);
+    }
+    colour_particles(*second, options_.colour, range, impl_->colours);
+    if (!impl_->second_disks) impl_->second_disks = std::make_unique<DiskRenderer>();
+    impl_->second_disks->draw(*second, impl_->colours, box2_, options_.width, options_.height, draw);
 }
 
-void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& header,
-                            const PlotPanels& plots, const UiPass& pass) {
+void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const FrameInfo& info,
+                            const std::vector<std::string>& header, const PlotPanels& plots,
+                            const UiPass& pass) {
     ImGuiLayer& ui = impl_->overlay;
     if (pass.input) pass.input(ui.io());
     ImDrawList& list = ui.begin(options_.width, options_.height);
@@ -365,8 +385,18 @@ void Renderer::draw_overlay(const Snapshot& s, const std::vector<std::string>& h
                         static_cast<float>(box_.top + box_.height_px())};
         draw_header(o, header);
         const std::vector<double> height_ticks = draw_height_axis(o, box_);
-        draw_box_caption(o, s, options_.colour_bar);
-        float cursor = o.bx1 + 12;  // the next free pixel column right of the box
+        auto caption = [&](std::size_t k) {
+            return k < info.box_captions.size() ? info.box_captions[k] : "";
+        };
+        draw_box_caption(o, s, options_.colour_bar && second == nullptr, caption(0));
+        float right = o.bx1;
+        if (second != nullptr) {
+            Overlay o2 = o;
+            o2.bx0 = static_cast<float>(box2_.left);
+            o2.bx1 = right = static_cast<float>(box2_.left + box2_.width_px());
+            draw_box_caption(o2, *second, options_.colour_bar, caption(1));
+        }
+        float cursor = right + 12;  // the next free pixel column right of the box(es)
         if (options_.colour_bar) {
             draw_colour_bar(o, scale_, cursor);
             cursor += kColourBarPx;
@@ -404,10 +434,34 @@ void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels
 
 void Renderer::render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out,
                       const UiPass& pass) {
+    render_frame(s, nullptr, info, plots, out, pass);
+}
+
+void Renderer::render_pair(const Snapshot& a, const Snapshot& b, const FrameInfo& info,
+                           const PlotPanels& plots, Image& out, const UiPass& pass) {
+    if (options_.boxes != 2) throw std::invalid_argument("Renderer::render_pair needs options.boxes = 2");
+    render_frame(a, &b, info, plots, out, pass);
+}
+
+void Renderer::render_frame(const Snapshot& s, const Snapshot* second, const FrameInfo& info,
+                            const PlotPanels& plots, Image& out, const UiPass& pass) {
     const std::vector<std::string> header = lay_out(s, info, plots);
+    // The second box: one gap right of the first, in the first one's room (at the same scale when it
+    // is as large, e.g. when the worlds differ in alpha; smaller to fit when it is larger).
+    box2_ = box_;
+    if (second != nullptr) {
+        box2_.left = box_.left + box_.width_px() + kPairGapPx;
+        box2_.lx = second->lx;
+        box2_.y_min = second->y_min();
+        box2_.y_max = second->y_max();
+        const double fit = std::min({1.0, box_.lx / std::max(box2_.lx, 1e-9),
+                                     (box_.y_max - box_.y_min) / std::max(box2_.y_max - box2_.y_min, 1e-9)});
+        box2_.scale = box_.scale * fit;
+        box2_.top = box_.top + box_.height_px() - box2_.height_px();  // both stand on the same floor
+    }
     impl_->target.bind();
-    draw_box(s);
-    draw_overlay(s, header, plots, pass);
+    draw_box(s, second);
+    draw_overlay(s, second, info, header, plots, pass);
     impl_->target.read(out);
     Framebuffer::unbind();
 }

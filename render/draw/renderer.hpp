@@ -34,6 +34,9 @@ struct RendererOptions {
     // Pixels on the right of the frame left free for an interactive panel (the explorer's): the
     // header, box, colour bar and plots are laid out in the width that remains.
     int panel_width = 0;
+    // Boxes side by side (2: the explorer's compare mode, render_pair): each gets its share of the
+    // box's room, and the plots follow the last one.
+    int boxes = 1;
 };
 
 // An interactive pass in the frame's Dear ImGui frame (the explorer's controls): `input` is called
@@ -54,6 +57,8 @@ struct FrameInfo {
     // measured by the caller from simulated time only; < 0 = not shown.
     double collision_frequency = -1.0;
     std::string time_unit;  // e.g. "sigma/v0"; empty = none shown
+    // Captions under the boxes in place of their size (compare mode: what differs); empty = the size.
+    std::vector<std::string> box_captions;
 };
 
 // Smallest and largest frame sizes accepted (the renderer's framebuffer limit is larger).
@@ -73,6 +78,14 @@ class Renderer {
     // The same with an interactive pass (see UiPass).
     void render(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots, Image& out,
                 const UiPass& ui);
+
+    // Two boxes side by side (options().boxes must be 2), e.g. two worlds that differ in one
+    // parameter; `plots` are drawn once, beside the second box (overlay the two worlds' series).
+    // The second box is coloured on the first one's colour scale, so equal colours mean equal values.
+    void render_pair(const Snapshot& a, const Snapshot& b, const FrameInfo& info, const PlotPanels& plots,
+                     Image& out, const UiPass& ui);
+    // Where the second box was drawn in the last render_pair frame.
+    const BoxLayout& second_box_layout() const { return box2_; }
 
     // Shows the last frame in the context's own framebuffer (a window's back buffer, which the
     // caller then swaps), scaled to width x height pixels. No drawing: a copy of the frame's pixels.
@@ -97,18 +110,23 @@ class Renderer {
     // The stages of render(): header lines and box layout; the GL pass of the box (background,
     // walls, disks, arrows, trails); the ImGui pass of text, colour bar and plots around it.
     std::vector<std::string> lay_out(const Snapshot& s, const FrameInfo& info, const PlotPanels& plots);
-    void draw_box(const Snapshot& s);
-    void draw_overlay(const Snapshot& s, const std::vector<std::string>& header, const PlotPanels& plots,
-                      const UiPass& pass);
+    void draw_box(const Snapshot& s, const Snapshot* second);
+    void draw_overlay(const Snapshot& s, const Snapshot* second, const FrameInfo& info,
+                      const std::vector<std::string>& header, const PlotPanels& plots, const UiPass& pass);
+    void render_frame(const Snapshot& s, const Snapshot* second, const FrameInfo& info,
+                      const PlotPanels& plots, Image& out, const UiPass& pass);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;
     RendererOptions options_;
     int header_lines_ = 1;  // most lines of any header so far
-    BoxLayout box_;
+    BoxLayout box_, box2_;
     ColourScale scale_;
     std::vector<PlotDrawn> profiles_drawn_, others_drawn_;
 };
+
+// Pixels between two boxes side by side.
+inline constexpr double kPairGapPx = 24.0;
 
 // Lays the box of `s` out in a frame: header on top, the box on the left at the largest size that
 // leaves room for the colour bar and the plot panels (a smaller share when there are many panels).
