@@ -117,6 +117,33 @@ std::optional<Action> parse_action(const std::string& raw) {
         need(w, 2, "a colour mode: species, temperature, speed, vx or spin");
         return act::Color{w[1]};
     }
+    if (verb == "colormap" || verb == "colourmap") {
+        need(w, 2, "a colourmap: viridis, magma, coolwarm, or auto (each colour mode's own)");
+        return act::Colormap{w[1]};
+    }
+    if (verb == "zoom") {
+        if (w.size() != 2 && w.size() != 4)
+            fail(
+                "'zoom' takes a factor 1..64 (1 = the whole box) and optionally the centre X Y, e.g. zoom 4 "
+                "20 30");
+        const double f = number(w[1], "the zoom factor");
+        if (!(f >= 1.0 && f <= 64.0)) fail("the zoom factor must be 1..64 (1 = the whole box), got " + w[1]);
+        act::Zoom z{f, std::nullopt, std::nullopt};
+        if (w.size() == 4) {
+            z.x = number(w[2], "the zoom centre's x");
+            z.y = number(w[3], "the zoom centre's y");
+        }
+        return z;
+    }
+    if (verb == "pan") {
+        need(w, 3, "DX DY, the view's move in units of sigma, e.g. pan 5 -2");
+        return act::Pan{number(w[1], "pan's DX"), number(w[2], "pan's DY")};
+    }
+    if (verb == "view") {
+        need(w, 2, "reset");
+        if (w[1] != "reset") fail("'view' takes reset, got '" + w[1] + "'");
+        return act::ViewReset{};
+    }
     if (verb == "arrows") {
         need(w, 2, "on or off");
         return act::Arrows{on_off(w[1], "arrows")};
@@ -217,6 +244,13 @@ std::string to_line(const Action& a) {
                     o << "max";
             }
             if constexpr (std::is_same_v<T, act::Color>) o << "color " << x.mode;
+            if constexpr (std::is_same_v<T, act::Colormap>) o << "colormap " << x.name;
+            if constexpr (std::is_same_v<T, act::Zoom>) {
+                o << "zoom " << x.factor;
+                if (x.x && x.y) o << ' ' << *x.x << ' ' << *x.y;
+            }
+            if constexpr (std::is_same_v<T, act::Pan>) o << "pan " << x.dx << ' ' << x.dy;
+            if constexpr (std::is_same_v<T, act::ViewReset>) o << "view reset";
             if constexpr (std::is_same_v<T, act::Arrows>) o << "arrows " << (x.on ? "on" : "off");
             if constexpr (std::is_same_v<T, act::Trail>) o << "trail " << x.frames;
             if constexpr (std::is_same_v<T, act::Plot>)

@@ -5,7 +5,8 @@
 //
 // Script syntax, one action per line (`#` starts a comment):
 //   size WxH | set KEY VALUE | restart | run T | pause | play | step [collision|event|T]
-//   speed X|max | color MODE | arrows on|off | trail K | plot NAME on|off | reset-averages | panel
+//   speed X|max | color MODE | colormap NAME|auto | arrows on|off | zoom F [X Y] | pan DX DY
+//   view reset | trail K | plot NAME on|off | reset-averages | panel
 //   open|closed click X Y | click-pixel X Y | key NAME | select I | screenshot NAME | record start FILE
 //   record stop | save-runfile FILE | compare KEY VALUE | compare off | expect KEY OP VALUE
 
@@ -43,7 +44,18 @@ struct Color {
 struct Arrows {
     bool on = false;
 };
-struct Trail {  // trails over this many past frames, 0..64 (0 = none)
+struct Colormap {  // the colourmap of the continuous colour modes; "auto" = each mode's own
+    std::string name;
+};
+struct Zoom {  // the box drawn `factor` times larger (1 = whole box, up to 64), centred on (x, y)
+    double factor = 1.0;
+    std::optional<double> x, y;  // box coordinates (sigma); unset = the view's centre stays
+};
+struct Pan {  // the view's centre moves by (dx, dy) sigma
+    double dx = 0.0, dy = 0.0;
+};
+struct ViewReset {};  // the whole box again
+struct Trail {        // trails over this many past frames, 0..64 (0 = none)
     int frames = 0;
 };
 struct Plot {
@@ -88,9 +100,10 @@ struct Expect {
 }  // namespace act
 
 using Action = std::variant<act::Size, act::Set, act::Restart, act::Run, act::Pause, act::Play, act::Step,
-                            act::Speed, act::Color, act::Arrows, act::Trail, act::Plot, act::ResetAverages,
-                            act::Panel, act::Click, act::ClickPixel, act::Key, act::Select, act::Screenshot,
-                            act::RecordStart, act::RecordStop, act::SaveRunfile, act::Compare, act::Expect>;
+                            act::Speed, act::Color, act::Colormap, act::Arrows, act::Zoom, act::Pan,
+                            act::ViewReset, act::Trail, act::Plot, act::ResetAverages, act::Panel, act::Click,
+                            act::ClickPixel, act::Key, act::Select, act::Screenshot, act::RecordStart,
+                            act::RecordStop, act::SaveRunfile, act::Compare, act::Expect>;
 
 // A line that is not an action: what is wrong, in one line.
 struct ActionError {
@@ -105,8 +118,9 @@ std::string to_line(const Action& a);
 
 // The verbs, for --help and error messages.
 inline constexpr const char* kVerbs =
-    "size, set, restart, run, pause, play, step, speed, color, arrows, trail, plot, reset-averages, panel, "
-    "click, "
-    "click-pixel, key, select, screenshot, record, save-runfile, compare, expect";
+    "size, set, restart, run, pause, play, step, speed, color, colormap, arrows, zoom, pan, view, trail, "
+    "plot, "
+    "reset-averages, panel, click, click-pixel, key, select, screenshot, record, save-runfile, compare, "
+    "expect";
 
 }  // namespace vg::app::explore

@@ -86,6 +86,9 @@ void Explorer::draw_frame() {
     o.arrows = state_.arrows;
     o.trail = state_.trail;
     o.panel_width = state_.panel_open ? panel_width(state_.width) : 0;
+    o.colourmap = state_.colourmap;
+    o.view = box_view();
+    view_changed_ = false;
     const bool pair = !state_.frame.twin.empty();
     o.boxes = pair ? 2 : 1;
     renderer_->set_options(o);
@@ -115,7 +118,7 @@ void Explorer::draw_frame() {
         for (bool& k : io.KeysDown) k = false;
         if (in.key >= 0) io.KeysDown[in.key] = true;
     };
-    pass.widgets = [&] { draw_ui(state_, renderer_->box_layout(), actions); };
+    pass.widgets = [&] { draw_ui(state_, renderer_->box_layout(), renderer_->view_layout(), actions); };
     const EngineFrame& f = state_.frame;
     render::FrameInfo info;
     info.collision_frequency = f.live.collision_frequency;
@@ -214,6 +217,29 @@ void Explorer::set(const act::Set& s) {
     }
     state_.overrides = std::move(overrides);
     state_.run = std::move(next);
+}
+
+render::BoxView Explorer::box_view() const {
+    const Snapshot& s = state_.frame.live.snapshot;
+    render::BoxView v;
+    v.zoom = state_.zoom;
+    const double height = s.y_max() - s.y_min();
+    if (std::isfinite(state_.view_x) && s.lx > 0) v.cx = state_.view_x / s.lx;
+    if (std::isfinite(state_.view_y) && height > 0) v.cy = (state_.view_y - s.y_min()) / height;
+    return v;
+}
+
+void Explorer::set_view(double zoom, double x, double y) {
+    // The centre kept where the view stays inside the box, so a pan beyond an edge costs nothing
+    // to come back from.
+    const Snapshot& s = state_.frame.live.snapshot;
+    const double lo_y = s.y_min(), height = s.y_max() - s.y_min();
+    const double w = s.lx / zoom, h = height / zoom;
+    view_changed_ = true;
+    state_.zoom = zoom;
+    state_.view_x = std::clamp(std::isfinite(x) ? x : 0.5 * s.lx, 0.5 * w, s.lx - 0.5 * w);
+    state_.view_y =
+        std::clamp(std::isfinite(y) ? y : lo_y + 0.5 * height, lo_y + 0.5 * h, lo_y + height - 0.5 * h);
 }
 
 void Explorer::compare(const act::Compare& c) {
@@ -342,6 +368,23 @@ void Explorer::apply(const Action& action) {
                     fail("unknown colour mode '" + a.mode + "' (choose from " +
                          list_names(render::kColourModes, ", ") + ")");
                 state_.color = *mode;
+            } else if constexpr (std::is_same_v<T, act::Colormap>) {
+                if (a.name == "auto") {
+                    state_.colourmap.reset();
+                } else {
+                    const auto map = value_of(render::kContinuousColourmaps, a.name);
+                    if (!map)
+                        fail("unknown colourmap '" + a.name + "' (choose from " +
+                             list_names(render::kContinuousColourmaps, ", ") +
+                             ", or auto; species always use tab10)");
+                    state_.colourmap = *map;
+                }
+            } else if constexpr (std::is_same_v<T, act::Zoom>) {
+                set_view(a.factor, a.x.value_or(state_.view_x), a.y.value_or(state_.view_y));
+            } else if constexpr (std::is_same_v<T, act::Pan>) {
+                set_view(state_.zoom, state_.view_x + a.dx, state_.view_y + a.dy);
+            } else if constexpr (std::is_same_v<T, act::ViewReset>) {
+                set_view(1.0, std::nan(""), std::nan(""));
             } else if constexpr (std::is_same_v<T, act::Arrows>) {
                 state_.arrows = a.on;
             } else if constexpr (std::is_same_v<T, act::Trail>) {
@@ -364,11 +407,16 @@ void Explorer::apply(const Action& action) {
             } else if constexpr (std::is_same_v<T, act::Panel>) {
                 state_.panel_open = a.open;
             } else if constexpr (std::is_same_v<T, act::Click>) {
-                const render::BoxLayout& b = renderer_->box_layout();
-                if (!(a.x >= 0 && a.x <= b.lx && a.y >= b.y_min && a.y <= b.y_max))
-                    fail("click " + shortest(a.x) + " " + shortest(a.y) + " is outside the box (x 0.." +
-                         significant(b.lx, 6) + ", y " + significant(b.y_min, 6) + ".." +
-                         significant(b.y_max, 6) + ")");
+                // The part of the box in view (all of it unless zoomed), as the next frame draws it.
+                if (view_changed_) draw_frame();
+                const render::BoxLayout& b = renderer_->view_layout();
+                const render::BoxLayout& frame = renderer_->box_layout();
+                const double x0 = (frame.left - b.left) / b.scale, x1 = x0 + frame.width_px() / b.scale;
+                if (!(a.x >= std::max(0.0, x0) && a.x <= std::min(b.lx, x1) && a.y >= b.y_min &&
+                      a.y <= b.y_max))
+                    fail("click " + shortest(a.x) + " " + shortest(a.y) + " is outside the box in view (x " +
+                         significant(std::max(0.0, x0), 6) + ".." + significant(std::min(b.lx, x1), 6) +
+                         ", y " + significant(b.y_min, 6) + ".." + significant(b.y_max, 6) + ")");
                 queue_click(static_cast<float>(b.pixel_x(a.x)), static_cast<float>(b.pixel_row(a.y)));
                 settle();
             } else if constexpr (std::is_same_v<T, act::ClickPixel>) {

@@ -76,6 +76,8 @@ class Explorer {
     }
 
     const render::Image& image() const { return image_; }
+    // The renderer, for where the last frame put the box (box_layout, view_layout).
+    const render::Renderer& renderer() const { return *renderer_; }
     const ExplorerState& state() const { return state_; }
     Engine& engine() { return *engine_; }
     // A value of the state by name, as `expect` reads it (nothing for an unknown key).
@@ -92,6 +94,8 @@ class Explorer {
     void take_engine_frame();
     void set(const act::Set& s);
     void compare(const act::Compare& c);
+    render::BoxView box_view() const;
+    void set_view(double zoom, double x, double y);
     void run_for(double t);
     void queue_click(float x, float y);
     std::string output_path(const std::string& name) const;
@@ -109,6 +113,7 @@ class Explorer {
     std::unique_ptr<render::MovieSink> movie_;
     std::string movie_path_;
     std::function<void()> frame_hook_;
+    bool view_changed_ = false;  // zoom or pan changed since the last frame was drawn
 };
 
 }  // namespace vg::app::explore

@@ -4,6 +4,7 @@
 // panel), the selected disk, and the engine's newest frame (parameters in force, averaging window,
 // log of parameter changes with their simulated times).
 
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -34,7 +35,13 @@ struct ExplorerState {
     bool playing = false;
     double speed = 0.0;  // simulated time per wall second; 0 = as fast as it goes
     render::ColourMode color = render::ColourMode::Species;
+    std::optional<render::ColourmapId> colourmap;  // unset: each colour mode's own
     bool arrows = false;
+    // Zoom and pan: the box drawn zoom times larger around (view_x, view_y) (box coordinates;
+    // NaN = the box's middle). The renderer keeps the view inside the box.
+    double zoom = 1.0;
+    double view_x = std::numeric_limits<double>::quiet_NaN(),
+           view_y = std::numeric_limits<double>::quiet_NaN();
     int trail = 0;                    // past frames joined into trails
     std::set<std::string> plots_off;  // names from kPlotNames
     bool panel_open = true;

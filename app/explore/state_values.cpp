@@ -42,6 +42,14 @@ std::optional<std::string> Explorer::value(const std::string& key) const {
         {"speed", [&] { return s.speed > 0 ? num(s.speed) : std::string("max"); }},
         {"color", [&] { return std::string(render::colour_mode_name(s.color)); }},
         {"arrows", [&] { return std::string(s.arrows ? "on" : "off"); }},
+        {"colormap",
+         [&] {
+             return s.colourmap ? std::string(render::colourmap_name(*s.colourmap)) : std::string("auto");
+         }},
+        {"zoom", [&] { return num(s.zoom); }},
+        {"view.x", [&] { return num(std::isfinite(s.view_x) ? s.view_x : 0.5 * snap.lx); }},
+        {"view.y",
+         [&] { return num(std::isfinite(s.view_y) ? s.view_y : 0.5 * (snap.y_min() + snap.y_max())); }},
         {"trail", [&] { return num(s.trail); }},
         {"panel", [&] { return std::string(s.panel_open ? "open" : "closed"); }},
         {"size", [&] { return std::to_string(s.width) + "x" + std::to_string(s.height); }},

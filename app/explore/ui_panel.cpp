@@ -109,6 +109,15 @@ void view_section(const ExplorerState& s, std::vector<Action>& out) {
     int mode = static_cast<int>(s.color);
     if (ImGui::Combo("colour", &mode, modes, 5) && mode != static_cast<int>(s.color))
         out.push_back(act::Color{modes[mode]});
+    static const char* const maps[] = {"auto", "viridis", "magma", "coolwarm"};
+    int map = 0;
+    for (int k = 1; k < 4; ++k)
+        if (s.colourmap && render::colourmap_name(*s.colourmap) == maps[k]) map = k;
+    const int was = map;
+    if (s.color != render::ColourMode::Species && ImGui::Combo("colormap", &map, maps, 4) && map != was)
+        out.push_back(act::Colormap{maps[map]});
+    ImGui::TextWrapped("zoom %.3gx (wheel on the box; drag to pan)", s.zoom);
+    if (s.zoom > 1.0 && ImGui::Button("reset view (v)")) out.push_back(act::ViewReset{});
     bool arrows = s.arrows;
     if (ImGui::Checkbox("arrows", &arrows)) out.push_back(act::Arrows{arrows});
     ImGui::SameLine();
@@ -202,25 +211,46 @@ std::optional<std::uint32_t> disk_at(const Snapshot& s, const render::BoxLayout&
     return best;
 }
 
-void picking_and_highlight(const ExplorerState& s, const render::BoxLayout& box, std::vector<Action>& out) {
+// Picking, zoom and pan on the box: a click (press and release without moving) selects the disk
+// under the pointer, the wheel zooms about the point under it, a drag moves the view. `box` is
+// the box's frame in the picture, `view` how box points map to its pixels (zoomed or not).
+void box_mouse_and_highlight(const ExplorerState& s, const render::BoxLayout& box,
+                             const render::BoxLayout& view, std::vector<Action>& out) {
     const Snapshot& snap = s.frame.live.snapshot;
     ImGuiIO& io = ImGui::GetIO();
     const float x0 = static_cast<float>(box.left), y0 = static_cast<float>(box.top);
     const float x1 = x0 + static_cast<float>(box.width_px()), y1 = y0 + static_cast<float>(box.height_px());
-    if (ImGui::IsMouseReleased(0) && !io.WantCaptureMouse) {
+    auto inside = [&](ImVec2 m) { return m.x >= x0 && m.x < x1 && m.y >= y0 && m.y < y1; };
+    auto box_x = [&](float px) { return (px - view.left) / view.scale; };
+    auto box_y = [&](float py) { return view.y_max - (py - view.top) / view.scale; };
+    const bool pressed_on_box = inside(io.MouseClickedPos[0]);
+    if (!io.WantCaptureMouse) {
         const ImVec2 m = io.MousePos;
-        if (m.x >= x0 && m.x < x1 && m.y >= y0 && m.y < y1)
-            out.push_back(act::Select{disk_at(snap, box, m.x, m.y)});
+        if (ImGui::IsMouseReleased(0) && inside(m) && io.MouseDragMaxDistanceSqr[0] < 9.0f)
+            out.push_back(act::Select{disk_at(snap, view, m.x, m.y)});
+        if (io.MouseWheel != 0.0f && inside(m)) {
+            // The box point under the pointer stays under it.
+            const double z =
+                std::clamp(s.zoom * std::pow(1.25, static_cast<double>(io.MouseWheel)), 1.0, 64.0);
+            const double px = box_x(m.x), py = box_y(m.y);
+            const double cx = box_x(0.5f * (x0 + x1)), cy = box_y(0.5f * (y0 + y1));
+            out.push_back(act::Zoom{z, px + (cx - px) * s.zoom / z, py + (cy - py) * s.zoom / z});
+        }
+        if (ImGui::IsMouseDragging(0, 3.0f) && pressed_on_box && s.zoom > 1.0 &&
+            (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f))
+            out.push_back(act::Pan{-io.MouseDelta.x / view.scale, io.MouseDelta.y / view.scale});
     }
     if (s.frame.selected && s.frame.selected->index < snap.size()) {
         const auto& d = *s.frame.selected;
         const float r =
-            std::max(4.0f, static_cast<float>(0.5 * snap.species[d.species].diameter * box.scale) + 3);
-        const ImVec2 c(static_cast<float>(box.pixel_x(d.position.x)),
-                       static_cast<float>(box.pixel_row(d.position.y)));
-        ImDrawList* list = ImGui::GetForegroundDrawList();
-        list->AddCircle(c, r + 1, IM_COL32(255, 255, 255, 255), 32, 2.0f);
-        list->AddCircle(c, r, IM_COL32(230, 20, 20, 255), 32, 2.0f);
+            std::max(4.0f, static_cast<float>(0.5 * snap.species[d.species].diameter * view.scale) + 3);
+        const ImVec2 c(static_cast<float>(view.pixel_x(d.position.x)),
+                       static_cast<float>(view.pixel_row(d.position.y)));
+        if (inside(c)) {  // out of a zoomed view: no ring drawn over the axes
+            ImDrawList* list = ImGui::GetForegroundDrawList();
+            list->AddCircle(c, r + 1, IM_COL32(255, 255, 255, 255), 32, 2.0f);
+            list->AddCircle(c, r, IM_COL32(230, 20, 20, 255), 32, 2.0f);
+        }
     }
 }
 
@@ -237,6 +267,7 @@ void shortcuts(const ExplorerState& s, std::vector<Action>& out) {
         out.push_back(act::Color{modes[(static_cast<int>(s.color) + 1) % 5]});
     }
     if (ImGui::IsKeyPressed(kKeyEscape, false)) out.push_back(act::Select{});
+    if (ImGui::IsKeyPressed('V', false)) out.push_back(act::ViewReset{});
 }
 
 }  // namespace
@@ -280,7 +311,8 @@ void set_key_map(int* m) {
     m[ImGuiKey_Z] = 'Z';
 }
 
-void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<Action>& out) {
+void draw_ui(const ExplorerState& s, const render::BoxLayout& box, const render::BoxLayout& view,
+             std::vector<Action>& out) {
     const auto W = static_cast<float>(s.width), H = static_cast<float>(s.height);
     const auto pw = static_cast<float>(panel_width(s.width));
     // Closed, the panel is its title bar in the bottom-right corner, clear of the header.
@@ -347,7 +379,7 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, std::vector<A
             inspector_section(s);
         ImGui::End();
     }
-    picking_and_highlight(s, box, out);
+    box_mouse_and_highlight(s, box, view, out);
     shortcuts(s, out);
 }
 

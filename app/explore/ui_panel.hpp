@@ -25,9 +25,11 @@ void set_key_map(int* key_map);  // io.KeyMap
 // The keyboard shortcuts, for --help.
 inline constexpr const char* kShortcuts =
     "space play/pause, s step one collision, r reset averages, p panel open/closed, c next colour mode, "
-    "a arrows on/off, escape deselect";
+    "a arrows on/off, escape deselect, v reset the view (zoom and pan)";
 
-// Draws the UI of one frame (inside the ImGui frame) and appends what the person asked for.
-void draw_ui(const ExplorerState& state, const render::BoxLayout& box, std::vector<Action>& out);
+// Draws the UI of one frame (inside the ImGui frame) and appends what the person asked for. `box`
+// is the box's frame in the picture, `view` how box points map to pixels (they differ when zoomed).
+void draw_ui(const ExplorerState& state, const render::BoxLayout& box, const render::BoxLayout& view,
+             std::vector<Action>& out);
 
 }  // namespace vg::app::explore

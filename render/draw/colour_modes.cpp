@@ -48,7 +48,7 @@ double nice_ceiling(double v) {
 }
 
 ColourScale colour_particles(const Snapshot& s, ColourMode mode, const ColourRange& range,
-                             std::vector<Rgba8>& out) {
+                             std::vector<Rgba8>& out, std::optional<ColourmapId> map) {
     const std::size_t n = s.size();
     ColourScale scale;
     if (mode == ColourMode::Species) {
@@ -123,6 +123,7 @@ ColourScale colour_particles(const Snapshot& s, ColourMode mode, const ColourRan
             break;
         }
     }
+    if (map && *map != ColourmapId::Tab10) scale.map = *map;
     map_values(value, scale, out);
     return scale;
 }

@@ -45,9 +45,15 @@ struct ColourRange {
 // particles per slab on average, at most 64 slabs).
 int temperature_slabs(std::size_t particles);
 
-// Fills `out` with one colour per particle of `s` and returns the scale used.
+// Fills `out` with one colour per particle of `s` and returns the scale used. `map` replaces the
+// mode's own colourmap (magma for temperature, viridis for speed, coolwarm for vx and spin) in the
+// continuous modes; species always use the categorical palette.
 ColourScale colour_particles(const Snapshot& s, ColourMode mode, const ColourRange& range,
-                             std::vector<Rgba8>& out);
+                             std::vector<Rgba8>& out, std::optional<ColourmapId> map = std::nullopt);
+
+// The colourmaps a continuous mode may use instead of its own (all but the categorical tab10).
+inline constexpr Choice<ColourmapId> kContinuousColourmaps[] = {
+    {"viridis", ColourmapId::Viridis}, {"magma", ColourmapId::Magma}, {"coolwarm", ColourmapId::Coolwarm}};
 
 // Smallest of {1, 2, 2.5, 5} x 10^k that is >= v (v > 0); 1 for v <= 0.
 double nice_ceiling(double v);

@@ -35,17 +35,28 @@ WallHeights wall_heights(const Snapshot& s) {
 
 // Scissor to the gas between the walls as they are now, inside the heights laid out: the box
 // background, disks, trails and arrows stop at a wall wherever it has moved to.
-void scissor_gas(const Snapshot& s, const BoxLayout& box) {
+// The scissor rectangle {x, y, w, h}, cut to `clip` when it has a width (a zoomed view).
+void scissor(long x, long y, long w, long h, const int* clip) {
+    if (clip[2] > 0) {
+        const long x1 = std::min<long>(x + w, clip[0] + clip[2]),
+                   y1 = std::min<long>(y + h, clip[1] + clip[3]);
+        x = std::max<long>(x, clip[0]);
+        y = std::max<long>(y, clip[1]);
+        w = std::max<long>(0, x1 - x);
+        h = std::max<long>(0, y1 - y);
+    }
+    glScissor(static_cast<GLint>(x), static_cast<GLint>(y), static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+}
+
+void scissor_gas(const Snapshot& s, const BoxLayout& box, const int* clip) {
     const WallHeights w = wall_heights(s);
     double lo = std::max(box.y_min, w.bottom), hi = std::min(box.y_max, w.top);
     if (!(hi > lo)) {  // wall heights not filled in (a hand-built snapshot): the whole layout
         lo = box.y_min;
         hi = box.y_max;
     }
-    glScissor(static_cast<GLint>(std::lround(box.gl_origin_x())),
-              static_cast<GLint>(std::lround(box.gl_y(lo))),
-              static_cast<GLsizei>(std::lround(box.width_px())),
-              static_cast<GLsizei>(std::lround(box.scale * (hi - lo))));
+    scissor(std::lround(box.gl_origin_x()), std::lround(box.gl_y(lo)), std::lround(box.width_px()),
+            std::lround(box.scale * (hi - lo)), clip);
 }
 
 // Where a disk of radius r at p is drawn: itself, and once more one period across each periodic
@@ -124,13 +135,18 @@ DiskRenderer::~DiskRenderer() {
 void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, const BoxLayout& box, int width,
                         int height, const BoxDrawOptions& options) {
     // Box background (scissored to the box) and walls (outside it).
-    scissor_gas(s, box);
+    scissor_gas(s, box, options.clip);
     glEnable(GL_SCISSOR_TEST);
     glClearColor(0.97f, 0.97f, 0.96f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_SCISSOR_TEST);
     enable_alpha_blending();
+    if (options.clip[2] > 0) {  // zoomed: the walls' bands are cut to the view too
+        scissor(options.clip[0], options.clip[1], options.clip[2], options.clip[3], options.clip);
+        glEnable(GL_SCISSOR_TEST);
+    }
     draw_walls(s, box, width, height);
+    glDisable(GL_SCISSOR_TEST);
 
     // Disks and their periodic images across x (and across y in a y-periodic box, corners
     // included); the same scissor cuts them at the box edges.
@@ -148,6 +164,7 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
             instances_.push_back({static_cast<float>(p.x), static_cast<float>(p.y), drawn_r, c});
         }
     }
+    scissor_gas(s, box, options.clip);
     glEnable(GL_SCISSOR_TEST);
     disks_.use();
     set_box_uniforms(disks_, box, width, height);

@@ -17,6 +17,9 @@ namespace vg::render {
 struct BoxDrawOptions {
     bool arrows = false;  // velocity arrows, length 1.5 sigma at the rms speed
     int trail = 0;        // past positions joined by fading lines (0 = none)
+    // A zoomed view: everything (walls included) is cut to this rectangle of GL pixels
+    // {x, y, width, height}; width 0 = no cut (the whole box is in view).
+    int clip[4] = {0, 0, 0, 0};
 };
 
 class DiskRenderer {

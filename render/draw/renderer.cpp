@@ -169,6 +169,20 @@ BoxLayout layout_box(const RendererOptions& o, const Snapshot& s, const PlotPane
     return b;
 }
 
+BoxLayout zoomed_layout(const BoxLayout& frame, const BoxView& view) {
+    if (!(view.zoom > 1.0)) return frame;
+    const double z = view.zoom, height = frame.y_max - frame.y_min;
+    const double w = frame.lx / z, h = height / z;  // the part in view, box units
+    const double x0 = std::clamp(view.cx * frame.lx - 0.5 * w, 0.0, frame.lx - w);
+    const double top = std::clamp(frame.y_min + view.cy * height + 0.5 * h, frame.y_min + h, frame.y_max);
+    BoxLayout v = frame;
+    v.scale = frame.scale * z;
+    v.left = frame.left - v.scale * x0;
+    v.y_max = top;  // pixel_row(top) = frame.top: the view's top edge is the frame's
+    v.y_min = top - h;
+    return v;
+}
+
 Renderer::Renderer(const RendererOptions& options) : options_(options) {
     if (options.width < kMinFrameSide || options.height < kMinFrameSide || options.width > kMaxFrameSide ||
         options.height > kMaxFrameSide) {
@@ -349,12 +363,22 @@ std::vector<std::string> Renderer::lay_out(const Snapshot& s, const FrameInfo& i
 }
 
 void Renderer::draw_box(const Snapshot& s, const Snapshot* second) {
-    scale_ = colour_particles(s, options_.colour, options_.range, impl_->colours);
+    scale_ = colour_particles(s, options_.colour, options_.range, impl_->colours, options_.colourmap);
     glDisable(GL_SCISSOR_TEST);
     glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    const BoxDrawOptions draw{options_.arrows, options_.trail};
-    impl_->disks.draw(s, impl_->colours, box_, options_.width, options_.height, draw);
+    // Zoomed: the view's mapping, cut to the box's frame (its wall bands included).
+    auto options_for = [&](const BoxLayout& frame, const BoxLayout& view) {
+        BoxDrawOptions d{options_.arrows, options_.trail, {0, 0, 0, 0}};
+        if (view.scale != frame.scale) {
+            d.clip[0] = static_cast<int>(std::lround(frame.gl_origin_x()));
+            d.clip[1] = static_cast<int>(std::lround(frame.gl_y(frame.y_min) - frame.wall_px));
+            d.clip[2] = static_cast<int>(std::lround(frame.width_px()));
+            d.clip[3] = static_cast<int>(std::lround(frame.height_px() + 2 * frame.wall_px));
+        }
+        return d;
+    };
+    impl_->disks.draw(s, impl_->colours, view_, options_.width, options_.height, options_for(box_, view_));
     if (second == nullptr) return;
     // The first box's scale for both, unless the caller fixed one.
     ColourRange range = options_.range;
@@ -362,9 +386,10 @@ void Renderer::draw_box(const Snapshot& s, const Snapshot* second) {
         range.lo = range.lo.value_or(scale_.lo);
         range.hi = range.hi.value_or(scale_.hi);
     }
-    colour_particles(*second, options_.colour, range, impl_->colours);
+    colour_particles(*second, options_.colour, range, impl_->colours, options_.colourmap);
     if (!impl_->second_disks) impl_->second_disks = std::make_unique<DiskRenderer>();
-    impl_->second_disks->draw(*second, impl_->colours, box2_, options_.width, options_.height, draw);
+    impl_->second_disks->draw(*second, impl_->colours, view2_, options_.width, options_.height,
+                              options_for(box2_, view2_));
 }
 
 void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const FrameInfo& info,
@@ -384,9 +409,16 @@ void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const Fra
                         static_cast<float>(box_.left + box_.width_px()),
                         static_cast<float>(box_.top + box_.height_px())};
         draw_header(o, header);
-        const std::vector<double> height_ticks = draw_height_axis(o, box_);
-        auto caption = [&](std::size_t k) {
-            return k < info.box_captions.size() ? info.box_captions[k] : "";
+        const std::vector<double> height_ticks = draw_height_axis(o, view_);
+        auto caption = [&](std::size_t k) -> std::string {
+            if (k < info.box_captions.size() && !info.box_captions[k].empty()) return info.box_captions[k];
+            if (view_.scale == box_.scale) return "";
+            // Zoomed: the part of the box in view.
+            const double vx0 = (box_.left - view_.left) / view_.scale;
+            char buf[128];
+            std::snprintf(buf, sizeof buf, "view x: %.4g..%.4g  y: %.4g..%.4g  (zoom %.3gx)", vx0,
+                          vx0 + box_.lx / options_.view.zoom, view_.y_min, view_.y_max, options_.view.zoom);
+            return buf;
         };
         draw_box_caption(o, s, options_.colour_bar && second == nullptr, caption(0));
         float right = o.bx1;
@@ -405,7 +437,7 @@ void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const Fra
             const PlotColumns columns =
                 fit_plot_columns(plots, cursor, options_.width - options_.panel_width);
             if (columns.profiles)
-                draw_profiles(o, plots, columns, cursor, box_, height_ticks, options_.height,
+                draw_profiles(o, plots, columns, cursor, view_, height_ticks, options_.height,
                               profiles_drawn_);
             if (columns.others) draw_other_plots(o, plots, columns, cursor, options_.height, others_drawn_);
         }
@@ -459,6 +491,8 @@ void Renderer::render_frame(const Snapshot& s, const Snapshot* second, const Fra
         box2_.scale = box_.scale * fit;
         box2_.top = box_.top + box_.height_px() - box2_.height_px();  // both stand on the same floor
     }
+    view_ = zoomed_layout(box_, options_.view);
+    view2_ = zoomed_layout(box2_, options_.view);
     impl_->target.bind();
     draw_box(s, second);
     draw_overlay(s, second, info, header, plots, pass);

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,13 +24,22 @@ struct ImGuiIO;  // Dear ImGui's input and settings (imgui.h)
 
 namespace vg::render {
 
+// A zoomed view of the box: `zoom` times the box's scale (1 = the whole box), centred on the point
+// at fractions (cx, cy) of the box's width and drawn height (0.5, 0.5 = its middle); the view is
+// kept inside the box.
+struct BoxView {
+    double zoom = 1.0;
+    double cx = 0.5, cy = 0.5;
+};
+
 struct RendererOptions {
     int width = 1280, height = 720;  // frame size in pixels
     ColourMode colour = ColourMode::Species;
-    ColourRange range;    // fixed colour range (unset = from each frame's data)
-    bool arrows = false;  // velocity arrows
-    int trail = 0;        // number of past frames joined into trails (0 = none)
-    bool header = true;   // header line with time, collisions, rate and parameters
+    ColourRange range;                     // fixed colour range (unset = from each frame's data)
+    std::optional<ColourmapId> colourmap;  // in place of the colour mode's own map (continuous modes)
+    bool arrows = false;                   // velocity arrows
+    int trail = 0;                         // number of past frames joined into trails (0 = none)
+    bool header = true;                    // header line with time, collisions, rate and parameters
     bool colour_bar = true;
     // Pixels on the right of the frame left free for an interactive panel (the explorer's): the
     // header, box, colour bar and plots are laid out in the width that remains.
@@ -37,6 +47,7 @@ struct RendererOptions {
     // Boxes side by side (2: the explorer's compare mode, render_pair): each gets its share of the
     // box's room, and the plots follow the last one.
     int boxes = 1;
+    BoxView view;  // zoom and pan of the box (the profiles follow its heights)
 };
 
 // An interactive pass in the frame's Dear ImGui frame (the explorer's controls): `input` is called
@@ -97,8 +108,11 @@ class Renderer {
     // size is fixed at construction: throws std::invalid_argument when `options` has another one.
     void set_options(const RendererOptions& options);
 
-    // Where the box was drawn in the last frame.
+    // Where the box was drawn in the last frame (its frame on the picture).
     const BoxLayout& box_layout() const { return box_; }
+    // How box points map to pixels in the last frame: box_layout() unless zoomed (then the same
+    // frame shows the part of the box in view, at the zoomed scale).
+    const BoxLayout& view_layout() const { return view_; }
     const ColourScale& colour_scale() const { return scale_; }
     const RendererOptions& options() const { return options_; }
     // What each plot panel of the last frame drew (legend entries...), in the order of
@@ -119,11 +133,16 @@ class Renderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
     RendererOptions options_;
-    int header_lines_ = 1;  // most lines of any header so far
-    BoxLayout box_, box2_;
+    int header_lines_ = 1;    // most lines of any header so far
+    BoxLayout box_, box2_;    // the boxes' frames on the picture
+    BoxLayout view_, view2_;  // their zoomed views (the same unless zoomed)
     ColourScale scale_;
     std::vector<PlotDrawn> profiles_drawn_, others_drawn_;
 };
+
+// The view of `frame` (a box's place in the picture) that `view` shows: the same pixels, a part of
+// the box at zoom times the scale, kept inside the box.
+BoxLayout zoomed_layout(const BoxLayout& frame, const BoxView& view);
 
 // Pixels between two boxes side by side.
 inline constexpr double kPairGapPx = 24.0;
