@@ -91,7 +91,7 @@ target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables v
                       PkgConfig::TOMLPP HDF5::HDF5 PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
   target_sources(vibrogas_app PRIVATE render/live_observables.cpp
-    explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explorer.cpp
+    explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explore_bench.cpp explore/explorer.cpp
     explore/parameter_keys.cpp explore/plot_selection.cpp explore/runfile_writer.cpp explore/script.cpp
     explore/simulation.cpp explore/state_values.cpp explore/ui_panel.cpp
     compare/compare_plots.cpp

@@ -16,17 +16,23 @@
 #include "app/commands.hpp"
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"
+#include "app/preset_search.hpp"
 #include "app/version.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/world.hpp"
+
+#ifdef VIBROGAS_HAS_RENDER
+#include "app/explore/explore_bench.hpp"
+#endif
 
 namespace vg::app {
 namespace {
 
 // The benchmark geometries: a fully periodic box, or the paper's box between two sawtooth walls.
-enum class BenchCase { Periodic, Vibrated };
-constexpr Choice<BenchCase> kBenchCases[] = {{"periodic", BenchCase::Periodic},
-                                             {"vibrated", BenchCase::Vibrated}};
+// `explore`: the explorer's UI speed (app/explore/explore_bench.hpp).
+enum class BenchCase { Periodic, Vibrated, Explore };
+constexpr Choice<BenchCase> kBenchCases[] = {
+    {"periodic", BenchCase::Periodic}, {"vibrated", BenchCase::Vibrated}, {"explore", BenchCase::Explore}};
 
 struct BenchOptions {
     std::size_t n = 10000;
@@ -36,6 +42,8 @@ struct BenchOptions {
     std::uint64_t seed = 1;
     BenchCase kase = BenchCase::Periodic;
     double occupancy = 0.0;  // 0 = engine default
+    double seconds = 3.0;    // explore: per measurement
+    bool no_large = false;   // explore: skip N = 10^5
 };
 
 // CPU time of this process: unlike wall time, not inflated when other work shares the cores.
@@ -69,6 +77,7 @@ WorldDef bench_definition(const BenchOptions& o) {
             d.bottom.kind = d.top.kind = WallKind::Periodic;
             break;
         case BenchCase::Vibrated:
+        case BenchCase::Explore:  // (run_explore_bench builds its own worlds)
             d.bottom = d.top = WallDef{.kind = WallKind::Sawtooth, .velocity = 1.0};
             break;
     }
@@ -124,7 +133,26 @@ void advance_checked(World& world, std::uint64_t collisions, double e_start, con
     }
 }
 
+int run_explore_bench(const BenchOptions& o) {
+#ifdef VIBROGAS_HAS_RENDER
+    explore::ExploreBenchOptions eo;
+    eo.run_path = find_run_file("default");
+    eo.seconds = o.seconds;
+    eo.large = !o.no_large;
+    nlohmann::json j = explore::bench_explore(eo, std::cerr);
+    j["version"] = kVersion;
+    j["git_revision"] = kGitRevision;
+    std::cout << j.dump() << std::endl;
+    return kExitOk;
+#else
+    (void)o;
+    throw UsageError(
+        "--case explore needs the renderer (this vibrogas was built with VIBROGAS_BUILD_RENDER=OFF)");
+#endif
+}
+
 int run_bench(const BenchOptions& o) {
+    if (o.kase == BenchCase::Explore) return run_explore_bench(o);
     World world = bench_world(o);
     const double e_start = world.kinetic_energy();
     // Warm up (melt the start, fill caches) with a tenth of the collisions, untimed.
@@ -196,10 +224,15 @@ void add_bench_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--seed", opts->seed, "random seed");
     sub->add_option_function<std::string>(
            "--case", [opts](const std::string& name) { opts->kase = *value_of(kBenchCases, name); },
-           "periodic | vibrated (two sawtooth walls, v0 = 1)")
+           "periodic | vibrated (two sawtooth walls, v0 = 1) | explore (the explorer's UI speed targets: "
+           "1280x720 frames at N = 500, motion at N = 2000, answers at N = 10^5; other flags but --seconds "
+           "ignored)")
         ->check(CLI::IsMember(case_names()));
     sub->add_option("--cell-occupancy", opts->occupancy, "target particles per cell (engine tuning)")
         ->check(positive("a number > 0"));
+    sub->add_option("--seconds", opts->seconds, "explore: seconds per measurement (default 3)")
+        ->check(positive("a number > 0"));
+    sub->add_flag("--no-large", opts->no_large, "explore: skip the N = 10^5 measurement");
     sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });
 }
 

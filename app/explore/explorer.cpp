@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,14 @@ void Explorer::draw_frame() {
     o.colourmap = state_.colourmap;
     o.view = box_view();
     view_changed_ = false;
+    // A box too large to draw in every UI frame (10^5 disks take 100-200 ms) is drawn at most every
+    // third frame's time, and never in a frame that answers input: the UI answers in the time of
+    // the panel and overlay. Only with the engine in its own thread: script mode draws every frame.
+    using clock = std::chrono::steady_clock;
+    const bool large = engine_->mode() == EngineMode::Threaded && state_.frame.live.snapshot.size() >= 20000;
+    o.cache_box = large;
+    const auto now = clock::now();
+    const bool reuse = large && (!input_.empty() || now - last_box_draw_ < 2 * last_box_duration_);
     const bool pair = !state_.frame.twin.empty();
     o.boxes = pair ? 2 : 1;
     renderer_->set_options(o);
@@ -105,6 +114,7 @@ void Explorer::draw_frame() {
     }
     std::vector<Action> actions;
     render::UiPass pass;
+    pass.reuse_box = reuse;
     pass.input = [&](ImGuiIO& io) {
         if (!styled_) {
             ImGui::StyleColorsLight();
@@ -140,6 +150,10 @@ void Explorer::draw_frame() {
                                image_, pass);
     } else {
         renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
+    }
+    if (!reuse) {
+        last_box_draw_ = clock::now();
+        last_box_duration_ = last_box_draw_ - now;
     }
     if (movie_) movie_->push(image_);
     if (frame_hook_) frame_hook_();

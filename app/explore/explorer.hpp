@@ -5,6 +5,7 @@
 // ImGui the input queued by the front-end, and applies the Actions the widgets returned.
 // A front-end only queues input (click_pixel, key, ...) and shows image().
 
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -113,7 +114,10 @@ class Explorer {
     std::unique_ptr<render::MovieSink> movie_;
     std::string movie_path_;
     std::function<void()> frame_hook_;
-    bool view_changed_ = false;  // zoom or pan changed since the last frame was drawn
+    bool view_changed_ = false;
+    std::chrono::steady_clock::time_point last_box_draw_{};  // large boxes: when last drawn, and how long
+    std::chrono::steady_clock::duration
+        last_box_duration_{};  // zoom or pan changed since the last frame was drawn
 };
 
 }  // namespace vg::app::explore

@@ -109,6 +109,7 @@ struct Renderer::Impl {
     Framebuffer target;
     DiskRenderer disks;
     std::unique_ptr<DiskRenderer> second_disks;  // the second box of render_pair, made when first needed
+    std::unique_ptr<Framebuffer> box_cache;      // the last box pass (RendererOptions::cache_box)
     ImGuiLayer overlay;
     std::vector<Rgba8> colours;
     Impl(int w, int h) : target(w, h) {}
@@ -493,8 +494,33 @@ void Renderer::render_frame(const Snapshot& s, const Snapshot* second, const Fra
     }
     view_ = zoomed_layout(box_, options_.view);
     view2_ = zoomed_layout(box2_, options_.view);
-    impl_->target.bind();
-    draw_box(s, second);
+    // The box from the cache when asked and still the same picture (only the header and overlay
+    // change: the options that shape the box, and its layout, are those it was drawn with).
+    const RendererOptions& c = cached_options_;
+    const bool same = box_cached_ && c.colour == options_.colour && c.range.lo == options_.range.lo &&
+                      c.range.hi == options_.range.hi && c.colourmap == options_.colourmap &&
+                      c.arrows == options_.arrows && c.trail == options_.trail && c.boxes == options_.boxes &&
+                      c.view.zoom == options_.view.zoom && c.view.cx == options_.view.cx &&
+                      c.view.cy == options_.view.cy && c.panel_width == options_.panel_width &&
+                      cached_box_.left == box_.left && cached_box_.top == box_.top &&
+                      cached_box_.scale == box_.scale;
+    if (pass.reuse_box && options_.cache_box && same) {
+        impl_->box_cache->copy_to(impl_->target);
+        impl_->target.bind();
+    } else {
+        impl_->target.bind();
+        draw_box(s, second);
+        box_cached_ = false;
+        if (options_.cache_box) {
+            if (!impl_->box_cache)
+                impl_->box_cache = std::make_unique<Framebuffer>(options_.width, options_.height);
+            impl_->target.copy_to(*impl_->box_cache);
+            impl_->target.bind();
+            box_cached_ = true;
+            cached_options_ = options_;
+            cached_box_ = box_;
+        }
+    }
     draw_overlay(s, second, info, header, plots, pass);
     impl_->target.read(out);
     Framebuffer::unbind();

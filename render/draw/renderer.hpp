@@ -47,7 +47,8 @@ struct RendererOptions {
     // Boxes side by side (2: the explorer's compare mode, render_pair): each gets its share of the
     // box's room, and the plots follow the last one.
     int boxes = 1;
-    BoxView view;  // zoom and pan of the box (the profiles follow its heights)
+    BoxView view;            // zoom and pan of the box (the profiles follow its heights)
+    bool cache_box = false;  // keep a copy of each frame's box pass for UiPass::reuse_box
 };
 
 // An interactive pass in the frame's Dear ImGui frame (the explorer's controls): `input` is called
@@ -56,6 +57,11 @@ struct RendererOptions {
 struct UiPass {
     std::function<void(ImGuiIO&)> input;
     std::function<void()> widgets;
+    // Draw the box as in the last frame (a copy of its pixels) instead of drawing the snapshot
+    // again: a UI that must answer quickly with a box too large to redraw every frame (10^5 disks).
+    // Honoured only when options().cache_box is on and nothing that changes the box's picture (size,
+    // layout, colours, view) changed since; otherwise the box is drawn.
+    bool reuse_box = false;
 };
 
 // The header line's content that a snapshot does not hold.
@@ -133,7 +139,10 @@ class Renderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
     RendererOptions options_;
-    int header_lines_ = 1;    // most lines of any header so far
+    int header_lines_ = 1;     // most lines of any header so far
+    bool box_cached_ = false;  // the cache holds the last box pass, drawn with cached_options_
+    RendererOptions cached_options_;
+    BoxLayout cached_box_;
     BoxLayout box_, box2_;    // the boxes' frames on the picture
     BoxLayout view_, view2_;  // their zoomed views (the same unless zoomed)
     ColourScale scale_;

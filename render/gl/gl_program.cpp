@@ -191,6 +191,14 @@ void Framebuffer::blit_to_default(int width, int height) const {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void Framebuffer::copy_to(const Framebuffer& other) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, other.fbo_);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, other.width_, other.height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 void read_default_framebuffer(int width, int height, Image& out) {
     out.resize(width, height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

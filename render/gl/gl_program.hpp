@@ -57,6 +57,8 @@ class Framebuffer {
     // Copies the picture into the context's own framebuffer (a window's back buffer), scaled to
     // width x height pixels: how the explorer's window shows the frame without drawing it again.
     void blit_to_default(int width, int height) const;
+    // Copies the picture into `other` (of the same size).
+    void copy_to(const Framebuffer& other) const;
     int width() const { return width_; }
     int height() const { return height_; }
 
