@@ -46,25 +46,32 @@ Controls (the panel on the right; collapse it with its arrow or p):
   play/pause, step (one collision), restart (applies changes that need a new world), speed
   (simulated time per second, or as fast as it goes); live physics applied at an event boundary:
   alpha (alpha_ij of a mixture), alpha_t, gravity, each wall's kind (elastic, sawtooth, thermal)
-  with its v0 or T0, white-noise driving and its strength; colour mode, arrows, the plots shown;
-  reset averages (a parameter change restarts the averaging window, and the panel says so); a
+  with its v0 or T0, white-noise driving and its strength; colour mode and colormap, arrows, trail,
+  the plots shown; reset averages (a parameter change restarts the averaging window, and the panel
+  says so); compare (a second world with one key changed, side by side, profiles overlaid); a
   click on a disk opens the inspector (species, position, velocity, spin, E_kin / T_local, its
-  last collisions) and highlights it; save PNG, record a movie, save the run file.
+  last collisions) and highlights it; the wheel over the box zooms about the pointer, a drag pans,
+  "reset view" (v) shows the whole box; save PNG, record a movie, save the run file.
 Keys: space play/pause, s step, r reset averages, p panel, c next colour mode, a arrows,
-  escape deselect.
+  v reset the view, escape deselect.
 
 Script verbs (one a line, # comments):
   size WxH | set KEY VALUE (run-file keys, e.g. set restitution.alpha 0.7) | restart
   run T (let T of simulated time pass while playing, drawing a UI frame every --frame-dt)
   pause | play | step [collision|event|T] | speed X|max | color MODE | arrows on|off
-  trail K (0..64 past frames)
+  colormap viridis|magma|coolwarm|auto (continuous colour modes; auto: each mode's own)
+  zoom F [X Y] (F = 1..64 times the whole box, centred on box point X Y) | pan DX DY (sigma)
+  view reset | trail K (0..64 past frames)
   plot eta|T|A|gamma|Pyy|cx|mu on|off | reset-averages | panel open|closed
-  click X Y (box coordinates, sigma) | click-pixel X Y | key NAME | select I|none
+  click X Y (box coordinates, sigma, in view) | click-pixel X Y | key NAME | select I|none
   screenshot NAME (OUT/NAME.png) | record start FILE | record stop (FILE.json: the changes)
-  save-runfile FILE | compare KEY VALUE (not built yet: exit 2)
+  save-runfile FILE
+  compare KEY VALUE (both worlds restart from the run file; the second with KEY = VALUE; they run
+    in lockstep, drawn side by side with overlaid profiles) | compare off
   expect KEY OP VALUE (OP: < <= > >= == !=; keys: time, collisions, T, T.window, window.start,
     energy.residual, selected, selected.species|x|y|vx|vy|omega|energy_over_T, plot.NAME,
-    panel, color, playing, log.size, restitution.alpha, gravity, walls.bottom.kind, ...)
+    panel, color, colormap, zoom, view.x, view.y, playing, log.size, restitution.alpha, gravity,
+    walls.bottom.kind, ..., compare, compare.time|T|T.window|N|restitution.alpha|gravity)
 A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1.
 
 Window (the default, where DISPLAY is set): the frame in a window of --size; the mouse (click,
