@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -32,7 +33,10 @@ bool kind_fixes_grid(WallKind k) {
 
 }  // namespace
 
-Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
+Explorer::Explorer(const ExplorerOptions& options) : Explorer(options, nullptr) {}
+
+Explorer::Explorer(const ExplorerOptions& options, std::unique_ptr<render::GlContext> context)
+    : options_(options) {
     state_.run_path = options.run_path;
     state_.overrides = options.set;
     state_.run = load_run_file(options.run_path, options.set);
@@ -42,10 +46,11 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     const auto backend = render::parse_gl_backend(options.backend);
     if (!backend) throw UsageError("unknown --backend '" + options.backend + "' (choose osmesa or egl)");
     try {
-        context_ = render::create_context(*backend);
+        context_ = context ? std::move(context) : render::create_context(*backend);
         render::activate(*context_);
     } catch (const render::RenderUnavailable& e) {
-        throw UsageError(std::string("no offscreen renderer: ") + e.what());
+        throw UsageError(std::string(context_ ? "no renderer in the window: " : "no offscreen renderer: ") +
+                         e.what());
     }
     try {
         new_renderer(options.width, options.height);
@@ -82,6 +87,19 @@ void Explorer::draw_frame() {
     o.arrows = state_.arrows;
     o.trail = state_.trail;
     o.panel_width = state_.panel_open ? panel_width(state_.width) : 0;
+    o.colourmap = state_.colourmap;
+    o.view = box_view();
+    view_changed_ = false;
+    // A box too large to draw in every UI frame (10^5 disks take 100-200 ms) is drawn at most every
+    // third frame's time, and never in a frame that answers input: the UI answers in the time of
+    // the panel and overlay. Only with the engine in its own thread: script mode draws every frame.
+    using clock = std::chrono::steady_clock;
+    const bool large = engine_->mode() == EngineMode::Threaded && state_.frame.live.snapshot.size() >= 20000;
+    o.cache_box = large;
+    const auto now = clock::now();
+    const bool reuse = large && (!input_.empty() || now - last_box_draw_ < 2 * last_box_duration_);
+    const bool pair = !state_.frame.twin.empty();
+    o.boxes = pair ? 2 : 1;
     renderer_->set_options(o);
 
     InputFrame in;
@@ -96,6 +114,7 @@ void Explorer::draw_frame() {
     }
     std::vector<Action> actions;
     render::UiPass pass;
+    pass.reuse_box = reuse;
     pass.input = [&](ImGuiIO& io) {
         if (!styled_) {
             ImGui::StyleColorsLight();
@@ -109,7 +128,7 @@ void Explorer::draw_frame() {
         for (bool& k : io.KeysDown) k = false;
         if (in.key >= 0) io.KeysDown[in.key] = true;
     };
-    pass.widgets = [&] { draw_ui(state_, renderer_->box_layout(), actions); };
+    pass.widgets = [&] { draw_ui(state_, renderer_->box_layout(), renderer_->view_layout(), actions); };
     const EngineFrame& f = state_.frame;
     render::FrameInfo info;
     info.collision_frequency = f.live.collision_frequency;
@@ -119,8 +138,25 @@ void Explorer::draw_frame() {
                   f.definition.alpha.empty() ? 1.0 : f.definition.alpha.front(),
                   state_.playing ? "playing" : "paused");
     info.parameters = buf;
-    renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
+    if (pair) {
+        const EngineFrame& b = f.twin.front();
+        const Comparison* c = state_.compare ? &*state_.compare : nullptr;
+        const std::string key = c ? c->key : "?";
+        info.box_captions = {"A (solid): " + key + " = " + (c ? c->first_value : "?"),
+                             "B (dashed): " + key + " = " + (c ? c->value : "?")};
+        renderer_->render_pair(f.live.snapshot, b.live.snapshot, info,
+                               overlay_plots(shown_plots(f.live.plots, state_.plots_off),
+                                             shown_plots(b.live.plots, state_.plots_off)),
+                               image_, pass);
+    } else {
+        renderer_->render(f.live.snapshot, info, shown_plots(f.live.plots, state_.plots_off), image_, pass);
+    }
+    if (!reuse) {
+        last_box_draw_ = clock::now();
+        last_box_duration_ = last_box_draw_ - now;
+    }
     if (movie_) movie_->push(image_);
+    if (frame_hook_) frame_hook_();
     for (const Action& a : actions) apply(a);
 }
 
@@ -159,17 +195,32 @@ void Explorer::set(const act::Set& s) {
         (kind_fixes_grid(wanted.bottom.kind) || kind_fixes_grid(now.bottom.kind) ||
          kind_fixes_grid(wanted.top.kind) || kind_fixes_grid(now.top.kind)))
         effect = KeyEffect::Restart;  // a periodic or sinusoidal wall fixes the cell grid
+    // Compare mode: the second world gets the change too, and keeps its own value of the compared key.
+    std::optional<RunFile> second;
+    if (state_.compare) {
+        std::vector<std::string> o2 = overrides;
+        o2.push_back(state_.compare->key + "=" + state_.compare->value);
+        try {
+            second = load_run_file(state_.run_path, o2);
+        } catch (const UsageError& e) {
+            fail(std::string("compare mode's second world: ") + e.what());
+        }
+    }
     switch (effect) {
         case KeyEffect::Live:
             engine_->post(cmd::ApplyLive{live_parameters(wanted), next, change});
+            if (second)
+                engine_->post(cmd::ApplyLive{live_parameters(resolve(second->world)), *second, change}, true);
             break;
         case KeyEffect::Averages:
             engine_->post(cmd::ResetAverages{next, change});
+            if (second) engine_->post(cmd::ResetAverages{*second, change}, true);
             break;
         case KeyEffect::Restart:
             state_.pending_restart.push_back(change);
             break;
     }
+    if (second) state_.compare->run = *second;
     if (engine_->mode() == EngineMode::Lockstep) {
         try {
             engine_->flush();
@@ -180,6 +231,69 @@ void Explorer::set(const act::Set& s) {
     }
     state_.overrides = std::move(overrides);
     state_.run = std::move(next);
+}
+
+render::BoxView Explorer::box_view() const {
+    const Snapshot& s = state_.frame.live.snapshot;
+    render::BoxView v;
+    v.zoom = state_.zoom;
+    const double height = s.y_max() - s.y_min();
+    if (std::isfinite(state_.view_x) && s.lx > 0) v.cx = state_.view_x / s.lx;
+    if (std::isfinite(state_.view_y) && height > 0) v.cy = (state_.view_y - s.y_min()) / height;
+    return v;
+}
+
+void Explorer::set_view(double zoom, double x, double y) {
+    // The centre kept where the view stays inside the box, so a pan beyond an edge costs nothing
+    // to come back from.
+    const Snapshot& s = state_.frame.live.snapshot;
+    const double lo_y = s.y_min(), height = s.y_max() - s.y_min();
+    const double w = s.lx / zoom, h = height / zoom;
+    view_changed_ = true;
+    state_.zoom = zoom;
+    state_.view_x = std::clamp(std::isfinite(x) ? x : 0.5 * s.lx, 0.5 * w, s.lx - 0.5 * w);
+    state_.view_y =
+        std::clamp(std::isfinite(y) ? y : lo_y + 0.5 * height, lo_y + 0.5 * h, lo_y + height - 0.5 * h);
+}
+
+void Explorer::compare(const act::Compare& c) {
+    if (c.key == "off") {
+        if (!state_.compare) fail("compare off: compare mode is not on");
+        engine_->post(cmd::Compare{state_.run, std::nullopt, "compare off"});
+        state_.compare.reset();
+    } else {
+        if (key_effect(c.key) == KeyEffect::Averages)
+            fail("compare " + c.key + ": both worlds would be the same (it changes only what is measured)");
+        std::vector<std::string> o2 = state_.overrides;
+        o2.push_back(c.key + "=" + c.value);
+        Comparison next;
+        try {
+            next.run = load_run_file(state_.run_path, o2);
+        } catch (const UsageError& e) {
+            fail(std::string("compare: ") + e.what());
+        }
+        // The first world's value as the run file holds it (a restart key may wait for restart).
+        const auto first = value(c.key);
+        next.key = c.key;
+        next.value = c.value;
+        std::string given = "(the run file's)";
+        for (const std::string& o : state_.overrides)
+            if (o.rfind(c.key + "=", 0) == 0) given = o.substr(c.key.size() + 1);
+        next.first_value = first ? *first : given;
+        // Both worlds from time 0 with the same seed: they differ in this key alone. Changes
+        // waiting for a restart are made now.
+        engine_->post(cmd::Compare{state_.run, next.run, "compare " + c.key + " " + c.value});
+        state_.pending_restart.clear();
+        state_.compare = std::move(next);
+    }
+    if (engine_->mode() == EngineMode::Lockstep) {
+        try {
+            engine_->flush();
+        } catch (const std::exception& e) {
+            fail(std::string("compare: ") + e.what());
+        }
+        take_engine_frame();
+    }
 }
 
 void Explorer::run_for(double t) {
@@ -235,6 +349,7 @@ void Explorer::apply(const Action& action) {
                 std::string change;
                 for (const auto& p : state_.pending_restart) change += (change.empty() ? "" : ", ") + p;
                 engine_->post(cmd::Rebuild{state_.run, change});
+                if (state_.compare) engine_->post(cmd::Rebuild{state_.compare->run, change}, true);
                 state_.pending_restart.clear();
                 if (engine_->mode() == EngineMode::Lockstep) {
                     try {
@@ -267,6 +382,23 @@ void Explorer::apply(const Action& action) {
                     fail("unknown colour mode '" + a.mode + "' (choose from " +
                          list_names(render::kColourModes, ", ") + ")");
                 state_.color = *mode;
+            } else if constexpr (std::is_same_v<T, act::Colormap>) {
+                if (a.name == "auto") {
+                    state_.colourmap.reset();
+                } else {
+                    const auto map = value_of(render::kContinuousColourmaps, a.name);
+                    if (!map)
+                        fail("unknown colourmap '" + a.name + "' (choose from " +
+                             list_names(render::kContinuousColourmaps, ", ") +
+                             ", or auto; species always use tab10)");
+                    state_.colourmap = *map;
+                }
+            } else if constexpr (std::is_same_v<T, act::Zoom>) {
+                set_view(a.factor, a.x.value_or(state_.view_x), a.y.value_or(state_.view_y));
+            } else if constexpr (std::is_same_v<T, act::Pan>) {
+                set_view(state_.zoom, state_.view_x + a.dx, state_.view_y + a.dy);
+            } else if constexpr (std::is_same_v<T, act::ViewReset>) {
+                set_view(1.0, std::nan(""), std::nan(""));
             } else if constexpr (std::is_same_v<T, act::Arrows>) {
                 state_.arrows = a.on;
             } else if constexpr (std::is_same_v<T, act::Trail>) {
@@ -281,6 +413,7 @@ void Explorer::apply(const Action& action) {
                     state_.plots_off.insert(a.name);
             } else if constexpr (std::is_same_v<T, act::ResetAverages>) {
                 engine_->post(cmd::ResetAverages{std::nullopt, ""});
+                if (state_.compare) engine_->post(cmd::ResetAverages{std::nullopt, ""}, true);
                 if (engine_->mode() == EngineMode::Lockstep) {
                     engine_->flush();
                     take_engine_frame();
@@ -288,11 +421,16 @@ void Explorer::apply(const Action& action) {
             } else if constexpr (std::is_same_v<T, act::Panel>) {
                 state_.panel_open = a.open;
             } else if constexpr (std::is_same_v<T, act::Click>) {
-                const render::BoxLayout& b = renderer_->box_layout();
-                if (!(a.x >= 0 && a.x <= b.lx && a.y >= b.y_min && a.y <= b.y_max))
-                    fail("click " + shortest(a.x) + " " + shortest(a.y) + " is outside the box (x 0.." +
-                         significant(b.lx, 6) + ", y " + significant(b.y_min, 6) + ".." +
-                         significant(b.y_max, 6) + ")");
+                // The part of the box in view (all of it unless zoomed), as the next frame draws it.
+                if (view_changed_) draw_frame();
+                const render::BoxLayout& b = renderer_->view_layout();
+                const render::BoxLayout& frame = renderer_->box_layout();
+                const double x0 = (frame.left - b.left) / b.scale, x1 = x0 + frame.width_px() / b.scale;
+                if (!(a.x >= std::max(0.0, x0) && a.x <= std::min(b.lx, x1) && a.y >= b.y_min &&
+                      a.y <= b.y_max))
+                    fail("click " + shortest(a.x) + " " + shortest(a.y) + " is outside the box in view (x " +
+                         significant(std::max(0.0, x0), 6) + ".." + significant(std::min(b.lx, x1), 6) +
+                         ", y " + significant(b.y_min, 6) + ".." + significant(b.y_max, 6) + ")");
                 queue_click(static_cast<float>(b.pixel_x(a.x)), static_cast<float>(b.pixel_row(a.y)));
                 settle();
             } else if constexpr (std::is_same_v<T, act::ClickPixel>) {
@@ -351,7 +489,7 @@ void Explorer::apply(const Action& action) {
                                                      state_.frame.live.snapshot.time));
                 state_.message = "saved " + path;
             } else if constexpr (std::is_same_v<T, act::Compare>) {
-                fail("compare mode is not built yet (compare " + a.key + " " + a.value + ")");
+                compare(a);
             } else if constexpr (std::is_same_v<T, act::Expect>) {
                 const auto v = value(a.key);
                 if (!v) fail("expect: unknown key '" + a.key + "'");

@@ -5,7 +5,9 @@
 // ImGui the input queued by the front-end, and applies the Actions the widgets returned.
 // A front-end only queues input (click_pixel, key, ...) and shows image().
 
+#include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +45,8 @@ struct ExpectFailed {
 class Explorer {
   public:
     explicit Explorer(const ExplorerOptions& options);  // throws UsageError
+    // The same, drawing with `context` (a window's) instead of options.backend's offscreen one.
+    Explorer(const ExplorerOptions& options, std::unique_ptr<render::GlContext> context);
     ~Explorer();
 
     // Throws ActionError for an action it cannot run, ExpectFailed for a failed expect.
@@ -63,7 +67,18 @@ class Explorer {
     void queue_input(const InputEvent& e) { input_.push_back({e.x, e.y, e.down, e.key, e.wheel}); }
     bool input_pending() const { return !input_.empty(); }
 
+    // Called after every UI frame is drawn (a window shows it then), before the frame's actions run.
+    void set_frame_hook(std::function<void()> hook) { frame_hook_ = std::move(hook); }
+    // Copies the last frame into the context's own framebuffer of width x height pixels (a window's
+    // back buffer), and reads that buffer back: what a window shows, drawn by nothing else.
+    void present(int width, int height) const { renderer_->present(width, height); }
+    static void read_presented(int width, int height, render::Image& out) {
+        render::Renderer::read_presented(width, height, out);
+    }
+
     const render::Image& image() const { return image_; }
+    // The renderer, for where the last frame put the box (box_layout, view_layout).
+    const render::Renderer& renderer() const { return *renderer_; }
     const ExplorerState& state() const { return state_; }
     Engine& engine() { return *engine_; }
     // A value of the state by name, as `expect` reads it (nothing for an unknown key).
@@ -79,6 +94,9 @@ class Explorer {
     void new_renderer(int width, int height);
     void take_engine_frame();
     void set(const act::Set& s);
+    void compare(const act::Compare& c);
+    render::BoxView box_view() const;
+    void set_view(double zoom, double x, double y);
     void run_for(double t);
     void queue_click(float x, float y);
     std::string output_path(const std::string& name) const;
@@ -95,6 +113,11 @@ class Explorer {
     float mouse_x_ = -1, mouse_y_ = -1;
     std::unique_ptr<render::MovieSink> movie_;
     std::string movie_path_;
+    std::function<void()> frame_hook_;
+    bool view_changed_ = false;
+    std::chrono::steady_clock::time_point last_box_draw_{};  // large boxes: when last drawn, and how long
+    std::chrono::steady_clock::duration
+        last_box_duration_{};  // zoom or pan changed since the last frame was drawn
 };
 
 }  // namespace vg::app::explore
