@@ -31,6 +31,16 @@ add_library(vibrogas_app STATIC
   presets/command.cpp
   resource_limits.cpp
   folder_lock.cpp
+  reproduce/claims.cpp
+  reproduce/command.cpp
+  reproduce/figure_files.cpp
+  reproduce/figures_mixture.cpp
+  reproduce/figures_mono.cpp
+  reproduce/plot_helpers.cpp
+  reproduce/registry.cpp
+  reproduce/report.cpp
+  reproduce/study_data.cpp
+  reproduce/tables.cpp
   stop_signal.cpp
   run_file/checks.cpp
   run_file/control.cpp
