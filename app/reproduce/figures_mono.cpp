@@ -44,7 +44,7 @@ ItemOutput build_fig3(const Inputs& in) {
     out.claims.push_back(stated(check_above(T, Tx, 0.0, 1.0, 2.0, "T", "T_x"), "T > T_x at every height"));
     out.claims.push_back(stated(check_walls_vs_middle(A, 0.1, 0.4, 0.6, 3.0, +1, "A"),
                                 "the anisotropy A is larger at the boundaries"));
-    out.claims.push_back(stated(check_plateau(A, 0.3, 0.1, 0.25, "A"),
+    out.claims.push_back(stated(check_plateau(A, 0.3, 0.1, 0.1, "A"),
                                 "A reaches a plateau in the middle of the slab"));
     return out;
 }

@@ -109,7 +109,7 @@ void add_table_items(std::vector<Item>& items) {
         s.name = "table1";
         s.preset = "table1_mixture";
         s.vary = {"species[0].mass=3.0,5.0", "restitution.alpha_t=-1.0,-0.5,0.0"};
-        s.replicas = 4;
+        s.replicas = 8;  // 7 dof: a replica-spread error estimated from 3 would make z's t tails heavy
         s.quick_replicas = 4;
         it.studies.push_back(s);
         it.build = [](const Inputs& in) {
@@ -137,7 +137,7 @@ void add_table_items(std::vector<Item>& items) {
         s.preset = "table2_mixture";
         s.vary = {"restitution.alpha=[[0.9,0.8],[0.8,0.7]],[[0.7,0.8],[0.8,0.9]]",
                   "restitution.alpha_t=-1.0,-0.5,0.0"};
-        s.replicas = 4;
+        s.replicas = 8;  // 7 dof: a replica-spread error estimated from 3 would make z's t tails heavy
         s.quick_replicas = 4;
         it.studies.push_back(s);
         it.build = [](const Inputs& in) {

@@ -4,6 +4,21 @@ vibrogas_add_test(app_run_file_tests
   LIBS vibrogas_app
   LABELS unit)
 
+# `vibrogas reproduce`: the claim checks on synthetic data, the tables' files.
+vibrogas_add_test(app_reproduce_tests
+  SOURCES reproduce_claims_test.cpp
+  LIBS vibrogas_app
+  LABELS unit)
+
+# The whole command on three items with reduced statistics (about 25 s on 2 cores): its claims pass.
+# It draws PNGs, so it needs the renderer.
+if(VIBROGAS_BUILD_RENDER)
+  add_test(NAME reproduce_quick_fig3_fig8_table1
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_quick_test.sh $<TARGET_FILE:vibrogas>
+                   ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick)
+  set_tests_properties(reproduce_quick_fig3_fig8_table1 PROPERTIES LABELS physics TIMEOUT 900)
+endif()
+
 vibrogas_add_test(app_run_command_tests
   SOURCES run_command_test.cpp steady_claims_test.cpp
   LIBS vibrogas_app
