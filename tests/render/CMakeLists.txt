@@ -45,6 +45,13 @@ vibrogas_add_test(render_command_tests
   LABELS render)
 target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})
 
+# The figures of `vibrogas reproduce` on fixed synthetic data against tests/golden/reproduce/.
+vibrogas_add_test(reproduce_figure_tests
+  SOURCES reproduce_golden_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  LIBS vibrogas_app
+  LABELS render)
+target_compile_definitions(reproduce_figure_tests PRIVATE ${RENDER_TEST_DEFS})
+
 vibrogas_add_test(render_no_osmesa_tests
   SOURCES no_osmesa_test.cpp
   LIBS vibrogas_app
