@@ -35,7 +35,9 @@ add_library(vibrogas_app STATIC
   reproduce/command.cpp
   reproduce/figure_files.cpp
   reproduce/figures_mixture.cpp
+  reproduce/figures_distributions.cpp
   reproduce/figures_mono.cpp
+  reproduce/figures_profiles.cpp
   reproduce/plot_helpers.cpp
   reproduce/registry.cpp
   reproduce/report.cpp

@@ -29,19 +29,20 @@ Claim make(bool passed, std::string quantity, std::string threshold, std::string
     return c;
 }
 
-// Spread (max - min) / |mean| over [lo, hi].
+// The excess rms about the mean over [lo, hi], relative to the mean.
 double relative_spread(const Profile& p, double lo, double hi) {
-    double mn = std::numeric_limits<double>::infinity(), mx = -mn, sum = 0;
-    int n = 0;
+    std::vector<double> v, e;
+    double sum = 0;
     for (std::size_t i = 0; i < p.y.size(); ++i) {
         if (!usable(p, i) || p.y[i] < lo || p.y[i] > hi) continue;
-        mn = std::min(mn, p.value[i]);
-        mx = std::max(mx, p.value[i]);
+        v.push_back(p.value[i]);
+        e.push_back(err_at(p, i));
         sum += p.value[i];
-        ++n;
     }
-    if (n < 2 || sum == 0) return kNaN;
-    return (mx - mn) / std::fabs(sum / n);
+    if (v.size() < 2 || sum == 0) return kNaN;
+    const double mean = sum / static_cast<double>(v.size());
+    for (double& x : v) x -= mean;
+    return excess_rms(v, e) / std::fabs(mean);
 }
 
 }  // namespace
@@ -154,18 +155,32 @@ Claim check_plateau(const Profile& p, double lo, double wall, double fraction, c
                 "line's change " + num(change) + ", wall-to-middle change " + num(step));
 }
 
-Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name) {
+double excess_rms(const std::vector<double>& residual, const std::vector<double>& error) {
+    double r2 = 0, e2 = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < residual.size(); ++i) {
+        if (!std::isfinite(residual[i])) continue;
+        r2 += residual[i] * residual[i];
+        if (i < error.size() && std::isfinite(error[i])) e2 += error[i] * error[i];
+        ++n;
+    }
+    if (n == 0) return kNaN;
+    return std::sqrt(std::max(0.0, (r2 - e2) / n));
+}
+
+Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat) {
     const double s = relative_spread(p, lo, hi);
-    return make(std::isfinite(s) && s < tolerance,
-                "(max - min) / mean of " + name + " over y/L in [" + num(lo) + ", " + num(hi) + "]",
-                "< " + num(tolerance), num(s));
+    return make(std::isfinite(s) && (flat ? s < tolerance : s > tolerance),
+                "rms deviation of " + name + " from its mean beyond the error bars, over the mean, y/L in [" +
+                    num(lo) + ", " + num(hi) + "]",
+                (flat ? "< " : "> ") + num(tolerance), num(s));
 }
 
 Claim check_less_flat(const Profile& p, const Profile& reference, double lo, double hi, double factor,
                       const std::string& name, const std::string& reference_name) {
     const double s = relative_spread(p, lo, hi), r = relative_spread(reference, lo, hi);
-    return make(std::isfinite(s) && std::isfinite(r) && s > factor * r,
-                "(max - min) / mean over y/L in [" + num(lo) + ", " + num(hi) + "] of " + name + " and of " +
+    return make(std::isfinite(s) && std::isfinite(r) && s > 0 && s > factor * r,
+                "rms deviation from the mean beyond the error bars, over the mean, y/L in [" + num(lo) + ", " + num(hi) + "] of " + name + " and of " +
                     reference_name,
                 name + "'s > " + num(factor) + " x " + reference_name + "'s",
                 name + " " + num(s) + ", " + reference_name + " " + num(r));
@@ -240,6 +255,59 @@ PaperComparison compare_with_paper(double value, double error, double dof, doubl
     c.p_value = std::isfinite(c.z) ? compare::two_sided_p(c.z, dof) : 0.0;
     c.passed = std::isfinite(value) && std::isfinite(error) && c.p_value >= level;
     return c;
+}
+
+double dip_ratio(const std::vector<double>& x, const std::vector<double>& y, double separation) {
+    const std::size_t n = std::min(x.size(), y.size());
+    if (n < 3) return 1.0;
+    std::vector<double> s(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        double sum = 0;
+        int k = 0;
+        for (std::size_t j = (i == 0 ? 0 : i - 1); j <= std::min(n - 1, i + 1); ++j) {
+            if (!std::isfinite(y[j])) continue;
+            sum += y[j];
+            ++k;
+        }
+        s[i] = k ? sum / k : 0.0;
+    }
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (s[i] > s[first]) first = i;
+    std::size_t second = n;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        if (std::fabs(x[i] - x[first]) < separation) continue;
+        if (s[i] < s[i - 1] || s[i] < s[i + 1]) continue;  // not a local maximum
+        if (second == n || s[i] > s[second]) second = i;
+    }
+    if (second == n || s[second] <= 0) return 1.0;
+    double low = s[first];
+    for (std::size_t i = std::min(first, second); i <= std::max(first, second); ++i) low = std::min(low, s[i]);
+    return low / std::min(s[first], s[second]);
+}
+
+MeanError band_sum(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
+                   double lo, double hi) {
+    double sum = 0, var = 0;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+        if (std::fabs(x[i]) < lo || std::fabs(x[i]) > hi || !std::isfinite(y[i])) continue;
+        sum += y[i];
+        if (i < e.size() && std::isfinite(e[i])) var += e[i] * e[i];
+    }
+    return {sum, std::sqrt(var)};
+}
+
+MeanError histogram_mean_std(const std::vector<double>& x, const std::vector<double>& y) {
+    double w = 0, m = 0, m2 = 0;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+        if (!std::isfinite(y[i])) continue;
+        w += y[i];
+        m += y[i] * x[i];
+        m2 += y[i] * x[i] * x[i];
+    }
+    if (w <= 0) return {kNaN, kNaN};
+    m /= w;
+    return {m, std::sqrt(std::max(0.0, m2 / w - m * m))};
 }
 
 int decimals_of(const std::string& printed) {

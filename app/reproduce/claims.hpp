@@ -51,12 +51,16 @@ Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double
 // wall-to-middle change |mean(y' < wall) - mean(middle)| (and that change must be nonzero).
 Claim check_plateau(const Profile& p, double lo, double wall, double fraction, const std::string& name);
 
-// Flat across [lo, hi]: (max - min) / mean of the points there is below `tolerance` (a relative
-// spread; the points' own noise counts against it).
-Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name);
+// The spread of residuals beyond their noise: sqrt(max(0, mean(r^2) - mean(e^2))), over the finite
+// ones (a profile whose points scatter only by their error bars has 0).
+double excess_rms(const std::vector<double>& residual, const std::vector<double>& error);
 
-// Less flat than a reference: the relative spread of `p` over [lo, hi] exceeds the reference's by
-// the factor `factor`.
+// Flat across [lo, hi]: the excess rms (above) of the points about their mean, over the mean, is
+// below `tolerance`; with flat = false the claim is the opposite (above `tolerance`: not flat).
+Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat = true);
+
+// Less flat than a reference: the relative excess rms of `p` over [lo, hi] exceeds the reference's
+// by the factor `factor` (and is above zero).
 Claim check_less_flat(const Profile& p, const Profile& reference, double lo, double hi, double factor,
                       const std::string& name, const std::string& reference_name);
 
@@ -87,6 +91,18 @@ struct PaperComparison {
 };
 PaperComparison compare_with_paper(double value, double error, double dof, double paper, int paper_decimals,
                                    double level);
+
+// The dip between the two highest peaks of a histogram (smoothed by a 3-bin moving average; the
+// second peak is the highest point at least `separation` away in x from the first that is a local
+// maximum): the lowest value between them over the lower peak. 1 for a histogram with one peak.
+double dip_ratio(const std::vector<double>& x, const std::vector<double>& y, double separation);
+
+// The sum of y over the bins with lo <= |x| <= hi, and its error (errors in quadrature).
+MeanError band_sum(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
+                   double lo, double hi);
+
+// Mean and standard deviation of a histogram (densities y at bin centres x).
+MeanError histogram_mean_std(const std::vector<double>& x, const std::vector<double>& y);
 
 // Decimals printed in the paper's value as written ("0.825" -> 3, "1.0" -> 1).
 int decimals_of(const std::string& printed);

@@ -58,8 +58,11 @@ struct Item {
 // Every figure and table, in the paper's order.
 const std::vector<Item>& paper_items();
 
-// The figures and tables of each part (figures_mono.cpp, figures_mixture.cpp, tables.cpp).
+// The figures and tables of each part (figures_profiles.cpp: Figs. 1, 2, 4, 5; figures_mono.cpp:
+// 3, 8; figures_distributions.cpp: 6, 7, 9, 10; figures_mixture.cpp: 11-17; tables.cpp).
+void add_profile_items(std::vector<Item>& items);
 void add_mono_items(std::vector<Item>& items);
+void add_distribution_items(std::vector<Item>& items);
 void add_mixture_items(std::vector<Item>& items);
 void add_table_items(std::vector<Item>& items);
 

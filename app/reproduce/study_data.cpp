@@ -56,6 +56,19 @@ std::string point_value(const PointData& p, const std::string& key) {
     return "";
 }
 
+double table_stat(const ResultTable& t, const std::string& name) {
+    const std::string prefix = name + " = ";
+    for (const std::string& c : t.comments) {
+        if (c.rfind(prefix, 0) != 0) continue;
+        try {
+            return std::stod(c.substr(prefix.size()));
+        } catch (const std::exception&) {
+            break;
+        }
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
 namespace {
 nlohmann::json read_json(const fs::path& path) {
     std::ifstream in(path);

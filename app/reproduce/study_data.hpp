@@ -47,6 +47,10 @@ std::pair<double, double> summary_value(const PointData& p, const std::string& p
 // The value of the point's --vary key (empty when the point does not vary it).
 std::string point_value(const PointData& p, const std::string& key);
 
+// A "# name = value" statistic of a table's comments (P_all.a2, P_all_y0.200-0.300.kurtosis), NaN
+// when absent.
+double table_stat(const ResultTable& t, const std::string& name);
+
 // Reads a point folder (merged/ or rep0/): profiles.csv, every distributions/*.csv, summary.json,
 // and run.json's box height and averaging blocks. Throws std::runtime_error naming the file.
 PointData read_point(const std::filesystem::path& dir);

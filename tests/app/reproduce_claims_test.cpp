@@ -68,8 +68,15 @@ TEST(ReproduceClaims, PlateauPassesAFlatMiddleAndFailsAParabola) {
 TEST(ReproduceClaims, FlatAndLessFlatCompareRelativeSpreads) {
     const Profile flat = synthetic([](double) { return 1.0; });
     const Profile bowed = synthetic([](double y) { return 1.0 + 0.5 * std::pow(y - 0.5, 2); });
-    EXPECT_TRUE(check_flat(flat, 0.1, 0.9, 0.05, "P").passed);
-    EXPECT_FALSE(check_flat(bowed, 0.1, 0.9, 0.05, "P").passed);
+    EXPECT_TRUE(check_flat(flat, 0.1, 0.9, 0.01, "P").passed);
+    EXPECT_FALSE(check_flat(bowed, 0.1, 0.9, 0.01, "P").passed);
+    EXPECT_TRUE(check_flat(bowed, 0.1, 0.9, 0.01, "P", false).passed);
+    EXPECT_FALSE(check_flat(flat, 0.1, 0.9, 0.01, "P", false).passed);
+    // Scatter within the error bars is noise, not a lack of flatness.
+    Profile noisy = flat;
+    for (std::size_t i = 0; i < noisy.value.size(); ++i) noisy.value[i] += (i % 2 ? 0.01 : -0.01);
+    EXPECT_TRUE(check_flat(noisy, 0.1, 0.9, 0.002, "P").passed);
+    EXPECT_NEAR(excess_rms({0.03, -0.03}, {0.01, 0.01}), std::sqrt(0.0008), 1e-12);
     EXPECT_TRUE(check_less_flat(bowed, flat, 0.1, 0.9, 1.5, "ideal", "eos").passed);
     EXPECT_FALSE(check_less_flat(flat, bowed, 0.1, 0.9, 1.5, "eos", "ideal").passed);
 }
