@@ -10,27 +10,6 @@ namespace {
 
 using render::AxisScale;
 
-Claim stated(Claim c, std::string statement) {
-    c.statement = std::move(statement);
-    return c;
-}
-
-const ResultTable& need(const PointData& p, const std::string& file) {
-    const ResultTable* t = table(p, file);
-    if (t == nullptr) throw std::runtime_error(file + " is missing in " + p.folder);
-    return *t;
-}
-
-Study study_of(const std::string& name, const std::string& preset, std::vector<std::string> vary) {
-    Study s;
-    s.name = name;
-    s.preset = preset;
-    s.vary = std::move(vary);
-    s.replicas = 4;
-    s.quick_replicas = 2;
-    return s;
-}
-
 // ---- Fig. 6 ------------------------------------------------------------------------------------
 
 // The cy slices of the folded cell (10 of L/2): nearest the wall first.

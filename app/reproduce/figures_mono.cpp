@@ -12,11 +12,6 @@ using render::AxisScale;
 
 constexpr const char* kHeight = "height y / L";
 
-Claim stated(Claim c, std::string statement) {
-    c.statement = std::move(statement);
-    return c;
-}
-
 // ---- Fig. 3 ------------------------------------------------------------------------------------
 
 ItemOutput build_fig3(const Inputs& in) {

@@ -11,26 +11,6 @@ namespace {
 
 constexpr const char* kHeight = "height y / L";
 
-Claim stated(Claim c, std::string statement) {
-    c.statement = std::move(statement);
-    return c;
-}
-
-// How heterogeneous a density profile is: mid-cell (0.4-0.6 L) over wall-layer (outer 0.1 L) density.
-MeanError heterogeneity(const Profile& rho) {
-    Profile outer;
-    for (std::size_t i = 0; i < rho.y.size(); ++i) {
-        if (rho.y[i] >= 0.1 && rho.y[i] <= 0.9) continue;
-        if (!(rho.value[i] > 0)) continue;  // the layers centres cannot reach
-        outer.y.push_back(0);
-        outer.value.push_back(rho.value[i]);
-        outer.error.push_back(rho.error[i]);
-    }
-    const MeanError w = region_mean(outer, 0, 0), m = region_mean(rho, 0.4, 0.6);
-    const double h = m.mean / w.mean;
-    return {h, h * std::hypot(m.error / m.mean, w.error / w.mean)};
-}
-
 std::string label_of(const PointData& p) {
     std::string s;
     for (const auto& [k, v] : p.values) {
@@ -230,16 +210,6 @@ ItemOutput build_fig5(const Inputs& in) {
     out.notes = "T0 is fitted together with xi_m (the paper does not say how it sets T0; README, Physics). The caption "
                 "gives no parameters: eta0 = 0.015 and 0.04 at alpha = 0.9 were chosen, the paper's two densities.";
     return out;
-}
-
-Study study_of(const std::string& name, const std::string& preset, std::vector<std::string> vary) {
-    Study s;
-    s.name = name;
-    s.preset = preset;
-    s.vary = std::move(vary);
-    s.replicas = 4;
-    s.quick_replicas = 2;
-    return s;
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "app/reproduce/plot_helpers.hpp"
 
 #include <array>
+#include <cmath>
+#include <stdexcept>
 
 namespace vg::app::reproduce {
 
@@ -9,6 +11,41 @@ std::uint32_t colour(std::size_t k) {
     static constexpr std::array<std::uint32_t, 10> kTab10 = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
                                                              0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
     return kTab10[k % kTab10.size()];
+}
+
+Claim stated(Claim c, std::string statement) {
+    c.statement = std::move(statement);
+    return c;
+}
+
+Study study_of(const std::string& name, const std::string& preset, std::vector<std::string> vary) {
+    Study s;
+    s.name = name;
+    s.preset = preset;
+    s.vary = std::move(vary);
+    s.replicas = 4;
+    s.quick_replicas = 2;
+    return s;
+}
+
+MeanError heterogeneity(const Profile& rho) {
+    Profile outer;
+    for (std::size_t i = 0; i < rho.y.size(); ++i) {
+        if (rho.y[i] >= 0.1 && rho.y[i] <= 0.9) continue;
+        if (!(rho.value[i] > 0)) continue;  // the layers no centre reaches
+        outer.y.push_back(0);
+        outer.value.push_back(rho.value[i]);
+        outer.error.push_back(rho.error[i]);
+    }
+    const MeanError w = region_mean(outer, 0, 0), m = region_mean(rho, 0.4, 0.6);
+    const double h = m.mean / w.mean;
+    return {h, h * std::hypot(m.error / m.mean, w.error / w.mean)};
+}
+
+const ResultTable& need(const PointData& p, const std::string& file) {
+    const ResultTable* t = table(p, file);
+    if (t == nullptr) throw std::runtime_error(file + " is missing in " + p.folder);
+    return *t;
 }
 
 render::Series profile_series(const Profile& p, const std::string& label, std::uint32_t c, bool markers) {

@@ -86,6 +86,7 @@ PointData read_point(const fs::path& dir) {
     p.summary = read_json(dir / "summary.json");
     const nlohmann::json run = read_json(dir / "run.json");
     p.ly = run.at("resolved").at("ly").get<double>();
+    p.eta0 = run.at("resolved").value("eta0", 0.0);
     const int blocks = run.contains("averaging") ? run["averaging"].value("blocks", 10) : 10;
     p.error_dof = std::max(1, blocks - 1);
     p.tables["profiles.csv"] = read_result_table(dir / "profiles.csv");

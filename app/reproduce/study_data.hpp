@@ -22,6 +22,7 @@ struct PointData {
     std::string status = "ok";                                // sweep.csv's: ok, partial, failed, ...
     int replicas = 1;                                         // merged into the numbers
     double ly = 1.0;                                          // box height (profiles' y / ly = y / L)
+    double eta0 = 0.0;                                        // the actual mean packing fraction
     double error_dof = 9.0;  // degrees of freedom of the errors: replicas - 1, or blocks - 1
     std::map<std::string, ResultTable> tables;  // "profiles.csv", "distributions/cx.csv", ...
     nlohmann::json summary;
