@@ -29,15 +29,20 @@ Claim make(bool passed, std::string quantity, std::string threshold, std::string
     return c;
 }
 
-// The excess rms about the mean over [lo, hi], relative to the mean.
+// The excess rms about the mean over [lo, hi], relative to the mean, of the profile pooled into
+// slabs of 0.1 L (weighted means with their errors): single slices scatter more than their error
+// bars say when those come from a few replicas, slabs of five slices much less.
 double relative_spread(const Profile& p, double lo, double hi) {
     std::vector<double> v, e;
     double sum = 0;
-    for (std::size_t i = 0; i < p.y.size(); ++i) {
-        if (!usable(p, i) || p.y[i] < lo || p.y[i] > hi) continue;
-        v.push_back(p.value[i]);
-        e.push_back(err_at(p, i));
-        sum += p.value[i];
+    const int slabs = std::max(1, static_cast<int>(std::lround((hi - lo) / 0.1)));
+    const double width = (hi - lo) / slabs;
+    for (int k = 0; k < slabs; ++k) {
+        const MeanError m = region_mean(p, lo + k * width, lo + (k + 1) * width - 1e-12);
+        if (!std::isfinite(m.mean)) continue;
+        v.push_back(m.mean);
+        e.push_back(std::isfinite(m.error) ? m.error : 0.0);
+        sum += m.mean;
     }
     if (v.size() < 2 || sum == 0) return kNaN;
     const double mean = sum / static_cast<double>(v.size());
@@ -171,7 +176,7 @@ double excess_rms(const std::vector<double>& residual, const std::vector<double>
 Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat) {
     const double s = relative_spread(p, lo, hi);
     return make(std::isfinite(s) && (flat ? s < tolerance : s > tolerance),
-                "rms deviation of " + name + " from its mean beyond the error bars, over the mean, y/L in [" +
+                "rms deviation of " + name + " (slabs of 0.1 L) from its mean beyond the error bars, over the mean, y/L in [" +
                     num(lo) + ", " + num(hi) + "]",
                 (flat ? "< " : "> ") + num(tolerance), num(s));
 }
@@ -180,7 +185,7 @@ Claim check_less_flat(const Profile& p, const Profile& reference, double lo, dou
                       const std::string& name, const std::string& reference_name) {
     const double s = relative_spread(p, lo, hi), r = relative_spread(reference, lo, hi);
     return make(std::isfinite(s) && std::isfinite(r) && s > 0 && s > factor * r,
-                "rms deviation from the mean beyond the error bars, over the mean, y/L in [" + num(lo) + ", " + num(hi) + "] of " + name + " and of " +
+                "rms deviation (slabs of 0.1 L) from the mean beyond the error bars, over the mean, y/L in [" + num(lo) + ", " + num(hi) + "] of " + name + " and of " +
                     reference_name,
                 name + "'s > " + num(factor) + " x " + reference_name + "'s",
                 name + " " + num(s) + ", " + reference_name + " " + num(r));
@@ -308,6 +313,37 @@ MeanError histogram_mean_std(const std::vector<double>& x, const std::vector<dou
     if (w <= 0) return {kNaN, kNaN};
     m /= w;
     return {m, std::sqrt(std::max(0.0, m2 / w - m * m))};
+}
+
+LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
+                            double lo, double hi, double max_rel_error) {
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    std::vector<double> xs, ls, ws;
+    for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+        if (x[i] < lo || x[i] > hi || !(y[i] > 0)) continue;
+        const double rel = i < e.size() && std::isfinite(e[i]) ? e[i] / y[i] : 0.0;
+        if (rel > max_rel_error) continue;
+        const double w = rel > 0 ? 1 / (rel * rel) : 1.0;
+        const double l = std::log(y[i]);
+        xs.push_back(x[i]);
+        ls.push_back(l);
+        ws.push_back(w);
+        sw += w;
+        sx += w * x[i];
+        sy += w * l;
+        sxx += w * x[i] * x[i];
+        sxy += w * x[i] * l;
+    }
+    LogLinearFit f{kNaN, kNaN, kNaN, 0};
+    const double det = sw * sxx - sx * sx;
+    if (xs.size() < 3 || !(det > 0)) return f;
+    f.slope = (sw * sxy - sx * sy) / det;
+    f.intercept = (sy - f.slope * sx) / sw;
+    double r2 = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) r2 += ws[i] * std::pow(ls[i] - f.intercept - f.slope * xs[i], 2);
+    f.rms = std::sqrt(r2 / sw);
+    f.points = static_cast<int>(xs.size());
+    return f;
 }
 
 int decimals_of(const std::string& printed) {

@@ -55,7 +55,8 @@ Claim check_plateau(const Profile& p, double lo, double wall, double fraction, c
 // ones (a profile whose points scatter only by their error bars has 0).
 double excess_rms(const std::vector<double>& residual, const std::vector<double>& error);
 
-// Flat across [lo, hi]: the excess rms (above) of the points about their mean, over the mean, is
+// Flat across [lo, hi]: the profile pooled into slabs of 0.1 L (weighted means), the excess rms
+// (above) of the slabs about their mean, over the mean, is
 // below `tolerance`; with flat = false the claim is the opposite (above `tolerance`: not flat).
 Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat = true);
 
@@ -103,6 +104,16 @@ MeanError band_sum(const std::vector<double>& x, const std::vector<double>& y, c
 
 // Mean and standard deviation of a histogram (densities y at bin centres x).
 MeanError histogram_mean_std(const std::vector<double>& x, const std::vector<double>& y);
+
+// Least squares of ln y against x over the points with x in [lo, hi], y > 0 and a relative error
+// below max_rel_error (weights 1 / (relative error)^2): slope, intercept and the weighted rms of
+// the residuals of ln y. points = 0 when fewer than 3 are usable.
+struct LogLinearFit {
+    double slope, intercept, rms;
+    int points;
+};
+LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
+                            double lo, double hi, double max_rel_error);
 
 // Decimals printed in the paper's value as written ("0.825" -> 3, "1.0" -> 1).
 int decimals_of(const std::string& printed);

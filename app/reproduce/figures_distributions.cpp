@@ -1,6 +1,7 @@
 // The distributions of section III (Figs. 6, 7, 9, 10): P(c_y) by height, P(c_x) and the angular
 // velocities, mu(alpha_1d | g_x), rho(beta).
 #include <cmath>
+#include <tuple>
 
 #include "app/reproduce/plot_helpers.hpp"
 #include "app/reproduce/registry.hpp"
@@ -139,6 +140,101 @@ ItemOutput build_fig7(const Inputs& in) {
     return out;
 }
 
+// ---- Fig. 9 ------------------------------------------------------------------------------------
+
+struct ShapeFits {
+    LogLinearFit gauss, expo;  // ln mu against (alpha_1d g_x)^2 and against alpha_1d g_x
+};
+
+// The large-alpha_1d side of mu(alpha_1d | g_x) (alpha_1d g_x from 1.2 g_x on) in both forms.
+ShapeFits shape_fits(const ResultTable& t, const std::string& col, double gx) {
+    const obs::Column* c = column(t, col);
+    if (c == nullptr) throw std::runtime_error("alpha1d_given_gx.csv lacks " + col);
+    std::vector<double> ag, ag2;
+    for (double a : t.x) {
+        ag.push_back(a * gx);
+        ag2.push_back(a * a * gx * gx);
+    }
+    const double lo = 1.2 * gx;
+    return {fit_log_linear(ag2, c->value, c->error, lo * lo, 1e9, 0.3), fit_log_linear(ag, c->value, c->error, lo, 1e9, 0.3)};
+}
+
+ItemOutput build_fig9(const Inputs& in) {
+    const PointData& vib = study(in, "fig9").points.at(0);
+    const PointData& thermal = study(in, "fig9-thermal").points.at(0);
+    const PointData& soft = study(in, "fig9-alpha0.8").points.at(0);
+    ItemOutput out;
+    PlotFile f;
+    f.name = "fig09";
+    f.figure.title = "Fig. 9: mu(alpha_1d | g_x), g = v_12 / sqrt(2T); alpha = 0.9, alpha_t = 0, eta0 = 0.015, N = 500";
+    render::FigurePanel a, b;
+    a.plot = plot("(a) g_x = 1: vibrating and thermal walls", "alpha_1d", "mu(alpha_1d | g_x = 1)", AxisScale::Linear,
+                  AxisScale::Log);
+    a.plot.x.min = -2;
+    a.plot.x.max = 6;
+    a.plot.y.min = 1e-4;
+    const ResultTable& tv = need(vib, "distributions/alpha1d_given_gx.csv");
+    const ResultTable& tt = need(thermal, "distributions/alpha1d_given_gx.csv");
+    for (const auto& [t, label, k] : {std::tuple{&tv, "vibrating walls", 0}, std::tuple{&tt, "thermal walls (T0 = 1)", 1}}) {
+        render::Series ser = clip_x(column_series(*t, "mu_gx1", label, colour(static_cast<std::size_t>(k))), -2, 6);
+        ser.line = false;
+        a.plot.series.push_back(std::move(ser));
+    }
+    b.plot = plot("(b) vibrating walls, against (alpha_1d g_x)^2 (alpha_1d > 0)", "(alpha_1d g_x)^2",
+                  "mu(alpha_1d | g_x)", AxisScale::Linear, AxisScale::Log);
+    b.plot.x.min = 0;
+    b.plot.x.max = 25;
+    b.plot.y.min = 1e-4;
+    const char* gxs[] = {"0.2", "0.5", "1", "1.5", "2", "3", "4", "5"};
+    for (std::size_t k = 0; k < 8; ++k) {
+        const obs::Column* c = column(tv, std::string("mu_gx") + gxs[k]);
+        if (c == nullptr) continue;
+        const double gx = std::stod(gxs[k]);
+        render::Series ser;
+        ser.label = std::string("g_x = ") + gxs[k];
+        ser.colour = colour(k);
+        ser.markers = true;
+        ser.line = false;
+        for (std::size_t i = 0; i < tv.x.size(); ++i) {
+            if (tv.x[i] <= 0 || !(c->value[i] > 0)) continue;
+            const double x = std::pow(tv.x[i] * gx, 2);
+            if (x > 25) continue;
+            ser.x.push_back(x);
+            ser.y.push_back(c->value[i]);
+            ser.y_err.push_back(c->error[i]);
+        }
+        b.plot.series.push_back(std::move(ser));
+    }
+    f.figure.panels.push_back(std::move(a));
+    f.figure.panels.push_back(std::move(b));
+    out.plots.push_back(std::move(f));
+
+    const ShapeFits v = shape_fits(tv, "mu_gx1", 1.0), th = shape_fits(tt, "mu_gx1", 1.0);
+    auto shape_claim = [](const ShapeFits& s, bool gaussian, const std::string& statement) {
+        Claim c;
+        c.statement = statement;
+        c.quantity = "weighted rms of ln mu about a straight line against (alpha_1d g_x)^2 and against alpha_1d g_x, "
+                     "g_x = 1, alpha_1d >= 1.2 (bins with a relative error below 0.3)";
+        c.threshold = gaussian ? "rms against (alpha_1d g_x)^2 smaller" : "rms against alpha_1d g_x smaller";
+        c.measured = "against (a g)^2: " + num(s.gauss.rms) + " (" + std::to_string(s.gauss.points) +
+                     " bins), against a g: " + num(s.expo.rms) + " (" + std::to_string(s.expo.points) + " bins)";
+        c.passed = s.gauss.points >= 3 && s.expo.points >= 3 && (gaussian ? s.gauss.rms < s.expo.rms : s.expo.rms < s.gauss.rms);
+        return c;
+    };
+    out.claims.push_back(shape_claim(v, true, "vibrating walls: mu(alpha_1d | g_x) decays like exp(-(alpha_1d g_x)^2 / R)"));
+    out.claims.push_back(shape_claim(th, false, "thermal walls: mu(alpha_1d | g_x) decays like exp(-alpha_1d g_x / R')"));
+    const ShapeFits s8 = shape_fits(need(soft, "distributions/alpha1d_given_gx.csv"), "mu_gx1", 1.0);
+    const double r9 = -1 / v.gauss.slope, r8 = -1 / s8.gauss.slope;
+    Claim r = check_monotonic({r9, r8}, {0.0, 0.0}, true, 0, {"R(alpha 0.9)", "R(alpha 0.8)"});
+    r.quantity = "R = -1 / slope of ln mu(alpha_1d | g_x = 1) against (alpha_1d g_x)^2, alpha_1d >= 1.2; " + r.quantity;
+    r.threshold = "R(0.8) > R(0.9) (point estimates)";
+    out.claims.push_back(stated(r, "the cutoff R increases as alpha decreases"));
+    out.notes = "g_x is the component of g = v_12 / sqrt(2 T(y)) with the local total temperature; a collision counts in "
+                "the g_x window when |g_x| is within 10% of the value (observables.gx_halfwidth). The thermal walls are at "
+                "T0 = 1. Which form fits better is decided on the same bins by the rms of ln mu about each straight line.";
+    return out;
+}
+
 // ---- Fig. 10 -----------------------------------------------------------------------------------
 
 ItemOutput build_fig10(const Inputs& in) {
@@ -193,6 +289,15 @@ void add_distribution_items(std::vector<Item>& items) {
                      "alpha' = 0. The solid line is the unit Gaussian. (b) PDF of the angular velocities for the "
                      "same parameters.",
                      {study_of("fig7", "fig07_horizontal_velocity", {"alpha=0.9,0.8"})}, build_fig7});
+    Study f9t = study_of("fig9-thermal", "fig09_conditional_alpha1d", {});
+    f9t.sets = {"walls.kind=thermal"};
+    items.push_back({"fig9", "Fig. 9: the conditional distribution mu(alpha_1d | g_x)",
+                     "(a) Conditional PDF of alpha_1d for a given value g_x of order unity. Note the different shapes for "
+                     "thermal and vibrating walls. (b) Same, as a function of (alpha_1d g_x)^2 (g_x = 0.2, 0.5, 1, 1.5, 2, "
+                     "3, 4, 5) for vibrated walls with alpha = 0.9, alpha' = 0 and eta0 = 0.015.",
+                     {study_of("fig9", "fig09_conditional_alpha1d", {}), f9t,
+                      study_of("fig9-alpha0.8", "fig09_conditional_alpha1d", {"alpha=0.8"})},
+                     build_fig9});
     items.push_back({"fig10", "Fig. 10: the energy restitution coefficient beta",
                      "Probability distribution function of energy restitution coefficients beta. Various tangential "
                      "restitution coefficients alpha' are considered for alpha = 0.9 and eta0 = 1.5%.",

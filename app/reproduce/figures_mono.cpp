@@ -144,7 +144,7 @@ void add_mono_items(std::vector<Item>& items) {
         s.name = "fig3";
         s.preset = "fig03_temperature_anisotropy";
         s.replicas = 4;
-        s.quick_replicas = 2;
+        s.quick_replicas = 3;
         it.studies.push_back(s);
         it.build = build_fig3;
         items.push_back(std::move(it));
@@ -163,7 +163,7 @@ void add_mono_items(std::vector<Item>& items) {
             s.preset = "fig08_alpha1d";
             if (*changes[k]) s.vary = {changes[k]};
             s.replicas = 4;
-            s.quick_replicas = 2;
+            s.quick_replicas = 3;
             it.studies.push_back(s);
         }
         it.build = build_fig8;

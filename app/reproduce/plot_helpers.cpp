@@ -24,7 +24,7 @@ Study study_of(const std::string& name, const std::string& preset, std::vector<s
     s.preset = preset;
     s.vary = std::move(vary);
     s.replicas = 4;
-    s.quick_replicas = 2;
+    s.quick_replicas = 3;  // an error bar from 1 degree of freedom is too rough for the claims
     return s;
 }
 

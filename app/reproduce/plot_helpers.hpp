@@ -30,7 +30,7 @@ render::PlotData plot(const std::string& title, const std::string& x_label, cons
 
 // A claim with the paper's statement.
 Claim stated(Claim c, std::string statement);
-// A study of `preset` swept over `vary`, 4 replicas (2 with --quick).
+// A study of `preset` swept over `vary`, 4 replicas (3 with --quick).
 Study study_of(const std::string& name, const std::string& preset, std::vector<std::string> vary);
 // How heterogeneous a density profile is: mid-cell (0.4-0.6 L) over wall-layer (outer 0.1 L)
 // density, with its error.

@@ -23,7 +23,7 @@ struct Study {
     std::vector<std::string> vary;   // "KEY=v1,v2,..." as for `vibrogas sweep --vary`
     bool zip = false;                // the --vary lists side by side
     int replicas = 4;                // full statistics: seeds S..S+R-1, merged (replica-spread errors)
-    int quick_replicas = 2;          // --quick
+    int quick_replicas = 3;          // --quick
     double quick_average_time = 4000;  // --quick: average.time (full: the preset's)
     std::vector<std::string> sets;   // --set for every run of the study
 };

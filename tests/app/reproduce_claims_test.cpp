@@ -110,6 +110,26 @@ TEST(ReproduceClaims, PaperValuesAreMatchedWithinStatisticalAndRoundingErrors) {
     EXPECT_FALSE(compare_with_paper(NAN, 0.001, 3, 0.8, 1, kPaperLevel).passed);
 }
 
+TEST(ReproduceClaims, LogLinearFitTellsAGaussianDecayFromAnExponentialOne) {
+    // mu ~ exp(-x^2 / R) against x^2 is a line; against x it is not (Fig. 9's two shapes).
+    std::vector<double> x, x2, gauss, expo, err_g, err_e;
+    for (double a = 1.0; a <= 4.0; a += 0.1) {
+        x.push_back(a);
+        x2.push_back(a * a);
+        gauss.push_back(std::exp(-a * a / 2.0));
+        expo.push_back(std::exp(-a / 0.5));
+        err_g.push_back(0.01 * gauss.back());
+        err_e.push_back(0.01 * expo.back());
+    }
+    const LogLinearFit g2 = fit_log_linear(x2, gauss, err_g, 0, 100, 0.3), g1 = fit_log_linear(x, gauss, err_g, 0, 100, 0.3);
+    EXPECT_NEAR(-1 / g2.slope, 2.0, 1e-9);  // R
+    EXPECT_LT(g2.rms, 1e-9);
+    EXPECT_GT(g1.rms, 0.1);
+    const LogLinearFit e1 = fit_log_linear(x, expo, err_e, 0, 100, 0.3), e2 = fit_log_linear(x2, expo, err_e, 0, 100, 0.3);
+    EXPECT_LT(e1.rms, e2.rms);
+    EXPECT_EQ(fit_log_linear(x, expo, err_e, 10, 20, 0.3).points, 0) << "no points in the window";
+}
+
 TEST(ReproduceTables, CsvHasThePaperOrderAndTheIssuesColumns) {
     const std::vector<PaperRow> paper = {{"3", "-1", "0.88", "0.92", ""}, {"3", "0", "0.79", "0.86", "0.8"}};
     const std::vector<MeasuredRow> measured = {{0.875, 0.004, 0.915, 0.005, NAN, NAN, 3},

@@ -15,4 +15,4 @@ head -1 "$out/table1.csv" | grep -qx 'mass_ratio,alpha_t,gamma,gamma_err,gamma_x
 test "$(wc -l < "$out/table1.csv")" -eq 7 || { echo "table1.csv: not 6 lines"; exit 1; }
 grep -q 'claims pass, 0 fail' "$out/index.html" || { echo "index.html does not report 0 failed claims"; exit 1; }
 "$bin" reproduce --quick --only fig3,table1 --jobs 2 --out "$out" > "$out/second.txt"
-grep -q '(26 already complete)' "$out/second.txt" || { cat "$out/second.txt"; echo "the second call ran again"; exit 1; }
+grep -q '(27 already complete)' "$out/second.txt" || { cat "$out/second.txt"; echo "the second call ran again"; exit 1; }
