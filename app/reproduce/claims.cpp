@@ -78,8 +78,8 @@ MeanError region_mean(const Profile& p, double lo, double hi) {
     return {sx / n, kNaN};
 }
 
-Claim check_above(const Profile& a, const Profile& b, double lo, double hi, double sigmas, const std::string& a_name,
-                  const std::string& b_name) {
+Claim check_above(const Profile& a, const Profile& b, double lo, double hi, double sigmas,
+                  const std::string& a_name, const std::string& b_name) {
     Profile d;
     double worst = std::numeric_limits<double>::infinity(), worst_y = kNaN;
     for (std::size_t i = 0; i < a.y.size() && i < b.y.size(); ++i) {
@@ -99,15 +99,15 @@ Claim check_above(const Profile& a, const Profile& b, double lo, double hi, doub
     const double pooled_z = pooled.error > 0 ? pooled.mean / pooled.error : (pooled.mean > 0 ? 1e300 : 0.0);
     const bool ok = !d.y.empty() && worst > -sigmas && pooled_z > sigmas;
     return make(ok,
-                a_name + " - " + b_name + " at each of " + std::to_string(d.y.size()) + " heights in [" + num(lo) +
-                    ", " + num(hi) + "] L, and pooled",
+                a_name + " - " + b_name + " at each of " + std::to_string(d.y.size()) + " heights in [" +
+                    num(lo) + ", " + num(hi) + "] L, and pooled",
                 "every point > -" + num(sigmas) + " sigma, pooled > +" + num(sigmas) + " sigma",
-                "lowest point " + num(worst) + " sigma at y/L = " + num(worst_y) + "; pooled " + num(pooled.mean) +
-                    " = " + num(pooled_z) + " sigma");
+                "lowest point " + num(worst) + " sigma at y/L = " + num(worst_y) + "; pooled " +
+                    num(pooled.mean) + " = " + num(pooled_z) + " sigma");
 }
 
-Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double mid_hi, double sigmas, int sign,
-                            const std::string& name) {
+Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double mid_hi, double sigmas,
+                            int sign, const std::string& name) {
     Profile walls = p;  // the points of both outer layers
     Profile outer;
     for (std::size_t i = 0; i < p.y.size(); ++i) {
@@ -118,15 +118,17 @@ Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double
     }
     const MeanError w = region_mean(outer, 0, 0);
     const MeanError m = region_mean(p, mid_lo, mid_hi);
-    const double e = std::hypot(std::isfinite(w.error) ? w.error : 0.0, std::isfinite(m.error) ? m.error : 0.0);
+    const double e =
+        std::hypot(std::isfinite(w.error) ? w.error : 0.0, std::isfinite(m.error) ? m.error : 0.0);
     const double diff = w.mean - m.mean;
     const double z = e > 0 ? diff / e : (diff > 0 ? 1e300 : (diff < 0 ? -1e300 : 0.0));
     const bool ok = std::isfinite(diff) && (sign > 0 ? z > sigmas : z < -sigmas);
-    return make(ok,
-                name + " in the outer " + num(wall) + " L of each wall minus " + name + " in [" + num(mid_lo) + ", " +
-                    num(mid_hi) + "] L",
-                sign > 0 ? "difference > +" + num(sigmas) + " sigma" : "difference < -" + num(sigmas) + " sigma",
-                "walls " + num(w.mean) + ", middle " + num(m.mean) + ": " + num(diff) + " = " + num(z) + " sigma");
+    return make(
+        ok,
+        name + " in the outer " + num(wall) + " L of each wall minus " + name + " in [" + num(mid_lo) + ", " +
+            num(mid_hi) + "] L",
+        sign > 0 ? "difference > +" + num(sigmas) + " sigma" : "difference < -" + num(sigmas) + " sigma",
+        "walls " + num(w.mean) + ", middle " + num(m.mean) + ": " + num(diff) + " = " + num(z) + " sigma");
 }
 
 Claim check_plateau(const Profile& p, double lo, double wall, double fraction, const std::string& name) {
@@ -173,10 +175,12 @@ double excess_rms(const std::vector<double>& residual, const std::vector<double>
     return std::sqrt(std::max(0.0, (r2 - e2) / n));
 }
 
-Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat) {
+Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name,
+                 bool flat) {
     const double s = relative_spread(p, lo, hi);
     return make(std::isfinite(s) && (flat ? s < tolerance : s > tolerance),
-                "rms deviation of " + name + " (slabs of 0.1 L) from its mean beyond the error bars, over the mean, y/L in [" +
+                "rms deviation of " + name +
+                    " (slabs of 0.1 L) from its mean beyond the error bars, over the mean, y/L in [" +
                     num(lo) + ", " + num(hi) + "]",
                 (flat ? "< " : "> ") + num(tolerance), num(s));
 }
@@ -184,19 +188,23 @@ Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const
 Claim check_less_flat(const Profile& p, const Profile& reference, double lo, double hi, double factor,
                       const std::string& name, const std::string& reference_name) {
     const double s = relative_spread(p, lo, hi), r = relative_spread(reference, lo, hi);
-    return make(std::isfinite(s) && std::isfinite(r) && s > 0 && s > factor * r,
-                "rms deviation (slabs of 0.1 L) from the mean beyond the error bars, over the mean, y/L in [" + num(lo) + ", " + num(hi) + "] of " + name + " and of " +
-                    reference_name,
-                name + "'s > " + num(factor) + " x " + reference_name + "'s",
-                name + " " + num(s) + ", " + reference_name + " " + num(r));
+    return make(
+        std::isfinite(s) && std::isfinite(r) && s > 0 && s > factor * r,
+        "rms deviation (slabs of 0.1 L) from the mean beyond the error bars, over the mean, y/L in [" +
+            num(lo) + ", " + num(hi) + "] of " + name + " and of " + reference_name,
+        name + "'s > " + num(factor) + " x " + reference_name + "'s",
+        name + " " + num(s) + ", " + reference_name + " " + num(r));
 }
 
 Claim check_between(double value, double lo, double hi, const std::string& name) {
     const bool ok = std::isfinite(value) && value >= lo && value <= hi;
     std::string rule;
-    if (std::isinf(lo)) rule = "<= " + num(hi);
-    else if (std::isinf(hi)) rule = ">= " + num(lo);
-    else rule = "in [" + num(lo) + ", " + num(hi) + "]";
+    if (std::isinf(lo))
+        rule = "<= " + num(hi);
+    else if (std::isinf(hi))
+        rule = ">= " + num(lo);
+    else
+        rule = "in [" + num(lo) + ", " + num(hi) + "]";
     return make(ok, name, rule, num(value));
 }
 
@@ -220,7 +228,8 @@ Claim check_all_close(const std::vector<double>& values, const std::vector<doubl
         for (std::size_t j = i + 1; j < values.size(); ++j) {
             const double ei = std::isfinite(errors.at(i)) ? errors[i] : 0.0;
             const double ej = std::isfinite(errors.at(j)) ? errors[j] : 0.0;
-            const double excess = std::fabs(values[i] - values[j]) - (tolerance + sigmas * std::hypot(ei, ej));
+            const double excess =
+                std::fabs(values[i] - values[j]) - (tolerance + sigmas * std::hypot(ei, ej));
             if (!std::isfinite(values[i]) || !std::isfinite(values[j]) || excess > 0) ok = false;
             if (!std::isfinite(excess) || excess > worst || worst_pair == "-") {
                 worst = excess;
@@ -245,8 +254,9 @@ Claim check_monotonic(const std::vector<double>& values, const std::vector<doubl
         const double step = increasing ? values[k + 1] - values[k] : values[k] - values[k + 1];
         if (!(step > sigmas * std::hypot(e0, e1))) ok = false;
     }
-    return make(ok, std::string(increasing ? "increasing" : "decreasing") + " order of " +
-                        std::to_string(values.size()) + " values",
+    return make(ok,
+                std::string(increasing ? "increasing" : "decreasing") + " order of " +
+                    std::to_string(values.size()) + " values",
                 "each step > " + num(sigmas) + " x combined error", list);
 }
 
@@ -287,7 +297,8 @@ double dip_ratio(const std::vector<double>& x, const std::vector<double>& y, dou
     }
     if (second == n || s[second] <= 0) return 1.0;
     double low = s[first];
-    for (std::size_t i = std::min(first, second); i <= std::max(first, second); ++i) low = std::min(low, s[i]);
+    for (std::size_t i = std::min(first, second); i <= std::max(first, second); ++i)
+        low = std::min(low, s[i]);
     return low / std::min(s[first], s[second]);
 }
 
@@ -315,8 +326,8 @@ MeanError histogram_mean_std(const std::vector<double>& x, const std::vector<dou
     return {m, std::sqrt(std::max(0.0, m2 / w - m * m))};
 }
 
-LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
-                            double lo, double hi, double max_rel_error) {
+LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y,
+                            const std::vector<double>& e, double lo, double hi, double max_rel_error) {
     double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     std::vector<double> xs, ls, ws;
     for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
@@ -340,7 +351,8 @@ LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<doub
     f.slope = (sw * sxy - sx * sy) / det;
     f.intercept = (sy - f.slope * sx) / sw;
     double r2 = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) r2 += ws[i] * std::pow(ls[i] - f.intercept - f.slope * xs[i], 2);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+        r2 += ws[i] * std::pow(ls[i] - f.intercept - f.slope * xs[i], 2);
     f.rms = std::sqrt(r2 / sw);
     f.points = static_cast<int>(xs.size());
     return f;

@@ -43,8 +43,8 @@ Claim check_above(const Profile& a, const Profile& b, double lo, double hi, doub
 // Larger at the walls than in the middle: the mean over the outer `wall` of each side (y/L < wall,
 // y/L > 1 - wall) minus the mean over [mid_lo, mid_hi], in units of its combined error, is above
 // `sigmas` (sign = +1), or below -sigmas (sign = -1: smaller at the walls).
-Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double mid_hi, double sigmas, int sign,
-                            const std::string& name);
+Claim check_walls_vs_middle(const Profile& p, double wall, double mid_lo, double mid_hi, double sigmas,
+                            int sign, const std::string& name);
 
 // A plateau in the middle: the folded profile (y' = min(y, 1 - y)) over [lo, 0.5] fitted with a
 // straight line changes by |slope| (0.5 - lo) across it, which must be below `fraction` of the
@@ -58,7 +58,8 @@ double excess_rms(const std::vector<double>& residual, const std::vector<double>
 // Flat across [lo, hi]: the profile pooled into slabs of 0.1 L (weighted means), the excess rms
 // (above) of the slabs about their mean, over the mean, is
 // below `tolerance`; with flat = false the claim is the opposite (above `tolerance`: not flat).
-Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name, bool flat = true);
+Claim check_flat(const Profile& p, double lo, double hi, double tolerance, const std::string& name,
+                 bool flat = true);
 
 // Less flat than a reference: the relative excess rms of `p` over [lo, hi] exceeds the reference's
 // by the factor `factor` (and is above zero).
@@ -112,8 +113,8 @@ struct LogLinearFit {
     double slope, intercept, rms;
     int points;
 };
-LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& e,
-                            double lo, double hi, double max_rel_error);
+LogLinearFit fit_log_linear(const std::vector<double>& x, const std::vector<double>& y,
+                            const std::vector<double>& e, double lo, double hi, double max_rel_error);
 
 // Decimals printed in the paper's value as written ("0.825" -> 3, "1.0" -> 1).
 int decimals_of(const std::string& printed);

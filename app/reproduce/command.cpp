@@ -95,8 +95,8 @@ StudyData read_study(const PlannedStudy& ps, const std::vector<PointRow>& rows) 
     for (std::size_t p = 0; p < ps.plan.points.size(); ++p) {
         const PointRow& row = rows.at(p);
         if (row.status != "ok" && row.status != "partial")
-            throw std::runtime_error("study " + d.name + ", point " + ps.plan.points[p].folder + ": " + row.status +
-                                     (row.reason.empty() ? "" : " (" + row.reason + ")"));
+            throw std::runtime_error("study " + d.name + ", point " + ps.plan.points[p].folder + ": " +
+                                     row.status + (row.reason.empty() ? "" : " (" + row.reason + ")"));
         PointData pd = read_point(point_dir(ps.plan, p));
         pd.values = ps.plan.points[p].values;
         pd.folder = ps.plan.points[p].folder;
@@ -110,7 +110,8 @@ StudyData read_study(const PlannedStudy& ps, const std::vector<PointRow>& rows) 
 
 int reproduce_main(const ReproduceOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (o.jobs < 0) throw UsageError("--jobs " + std::to_string(o.jobs) + ": give at least 1 (0 = every core)");
+    if (o.jobs < 0)
+        throw UsageError("--jobs " + std::to_string(o.jobs) + ": give at least 1 (0 = every core)");
     const std::vector<const Item*> items = chosen_items(o.only);
     const fs::path out = o.out;
     require_writable_dir(out, "reproduce output");
@@ -143,19 +144,22 @@ int reproduce_main(const ReproduceOptions& o) {
     std::vector<RunResult> results(all.runs.size());
     std::vector<std::size_t> todo;
     for (const auto& r : all.runs) {
-        if (already_complete(r)) results[r.index].state = RunState::Ok;
-        else todo.push_back(r.index);
+        if (already_complete(r))
+            results[r.index].state = RunState::Ok;
+        else
+            todo.push_back(r.index);
     }
-    const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    std::cout << "vibrogas reproduce: " << items.size() << " figures and tables, " << studies.size() << " studies, "
-              << all.runs.size() << " runs (" << all.runs.size() - todo.size() << " already complete) on " << jobs
-              << " worker thread" << (jobs == 1 ? "" : "s") << (o.quick ? ", reduced statistics (--quick)" : "")
-              << '\n'
+    const int jobs =
+        o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::cout << "vibrogas reproduce: " << items.size() << " figures and tables, " << studies.size()
+              << " studies, " << all.runs.size() << " runs (" << all.runs.size() - todo.size()
+              << " already complete) on " << jobs << " worker thread" << (jobs == 1 ? "" : "s")
+              << (o.quick ? ", reduced statistics (--quick)" : "") << '\n'
               << std::flush;
     const StopSignal stop;
     {
-        SweepProgress progress(&std::cerr, ProgressMode::Auto, ::isatty(STDERR_FILENO) != 0, 10.0, all.runs.size(),
-                               all.runs.size() - todo.size(), "reproduce: ");
+        SweepProgress progress(&std::cerr, ProgressMode::Auto, ::isatty(STDERR_FILENO) != 0, 10.0,
+                               all.runs.size(), all.runs.size() - todo.size(), "reproduce: ");
         run_on_threads(all, todo, jobs, stop, progress, results);
     }
     if (stop.requested()) {
@@ -215,7 +219,8 @@ int reproduce_main(const ReproduceOptions& o) {
     for (const auto& e : entries) {
         for (const auto& c : e.output.claims) {
             (c.passed ? passed : failed)++;
-            if (!c.passed) std::cout << "  FAIL " << e.item->id << ": " << c.statement << " (" << c.measured << ")\n";
+            if (!c.passed)
+                std::cout << "  FAIL " << e.item->id << ": " << c.statement << " (" << c.measured << ")\n";
         }
         if (!e.error.empty()) std::cout << "  NOT DRAWN " << e.item->id << ": " << e.error << '\n';
     }
@@ -236,7 +241,8 @@ void add_reproduce_command(CLI::App& cli, int& exit_code) {
         "Regenerate the paper's figures and tables (Barrat & Trizac 2002) with a report checking each claim");
     sub->add_option("--out", opts->out, "output folder: index.html, figNN.png/.csv, table1.csv/.md, runs/")
         ->required();
-    sub->add_option("--only", opts->only, "comma-separated figures and tables, e.g. fig3,fig8,table1 (default: all)");
+    sub->add_option("--only", opts->only,
+                    "comma-separated figures and tables, e.g. fig3,fig8,table1 (default: all)");
     sub->add_flag("--quick", opts->quick,
                   "reduced statistics (shorter averaging, fewer replicas) for a first look or CI");
     sub->add_option("--jobs", opts->jobs, "worker threads for the runs (default: every core)");

@@ -65,8 +65,9 @@ void write_figure_pngs(const std::vector<PlotFile>& plots, const std::filesystem
 #else
 void write_figure_pngs(const std::vector<PlotFile>& plots, const std::filesystem::path&) {
     if (!plots.empty())
-        throw UsageError("this vibrogas was built without the renderer (VIBROGAS_BUILD_RENDER=OFF): "
-                         "the figures' CSV files are written, their PNGs are not");
+        throw UsageError(
+            "this vibrogas was built without the renderer (VIBROGAS_BUILD_RENDER=OFF): "
+            "the figures' CSV files are written, their PNGs are not");
 }
 #endif
 

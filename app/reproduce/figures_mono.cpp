@@ -39,8 +39,8 @@ ItemOutput build_fig3(const Inputs& in) {
     out.claims.push_back(stated(check_above(T, Tx, 0.0, 1.0, 2.0, "T", "T_x"), "T > T_x at every height"));
     out.claims.push_back(stated(check_walls_vs_middle(A, 0.1, 0.4, 0.6, 3.0, +1, "A"),
                                 "the anisotropy A is larger at the boundaries"));
-    out.claims.push_back(stated(check_plateau(A, 0.3, 0.1, 0.1, "A"),
-                                "A reaches a plateau in the middle of the slab"));
+    out.claims.push_back(
+        stated(check_plateau(A, 0.3, 0.1, 0.1, "A"), "A reaches a plateau in the middle of the slab"));
     return out;
 }
 
@@ -137,9 +137,10 @@ void add_mono_items(std::vector<Item>& items) {
         Item it;
         it.id = "fig3";
         it.title = "Fig. 3: temperature profiles and anisotropy";
-        it.caption = "Temperature profile for alpha = 0.9 and eta0 = 4%. The horizontal temperature T_x, "
-                     "vertical temperature T_y, and the total temperature T = (T_x + T_y)/2 are shown. The "
-                     "inset shows the anisotropy factor A = (T_y - T_x)/(2T) as a function of height.";
+        it.caption =
+            "Temperature profile for alpha = 0.9 and eta0 = 4%. The horizontal temperature T_x, "
+            "vertical temperature T_y, and the total temperature T = (T_x + T_y)/2 are shown. The "
+            "inset shows the anisotropy factor A = (T_y - T_x)/(2T) as a function of height.";
         Study s;
         s.name = "fig3";
         s.preset = "fig03_temperature_anisotropy";
@@ -153,9 +154,10 @@ void add_mono_items(std::vector<Item>& items) {
         Item it;
         it.id = "fig8";
         it.title = "Fig. 8: distribution of the effective restitution coefficient alpha_1d";
-        it.caption = "Probability distribution function of effective one-dimensional restitution coefficients "
-                     "alpha_1d. The MD results are compared to the experimental measures of Feitosa and Menon "
-                     "on steel and glass samples (nominal restitution coefficient close to 0.9).";
+        it.caption =
+            "Probability distribution function of effective one-dimensional restitution coefficients "
+            "alpha_1d. The MD results are compared to the experimental measures of Feitosa and Menon "
+            "on steel and glass samples (nominal restitution coefficient close to 0.9).";
         const char* const changes[] = {"", "restitution.alpha=0.8", "restitution.alpha_t=0.0", "eta0=0.015"};
         for (std::size_t k = 0; k < kFig8Curves.size(); ++k) {
             Study s;

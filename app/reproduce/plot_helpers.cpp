@@ -8,8 +8,8 @@ namespace vg::app::reproduce {
 
 std::uint32_t colour(std::size_t k) {
     // tab10 (assets/colourmaps/tab10.csv), the renderer's categorical palette.
-    static constexpr std::array<std::uint32_t, 10> kTab10 = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
-                                                             0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+    static constexpr std::array<std::uint32_t, 10> kTab10 = {
+        0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd, 0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
     return kTab10[k % kTab10.size()];
 }
 

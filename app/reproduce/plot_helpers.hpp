@@ -18,8 +18,8 @@ render::Series profile_series(const Profile& p, const std::string& label, std::u
 render::Series column_series(const ResultTable& t, const std::string& name, const std::string& label,
                              std::uint32_t colour = 0);
 // A reference curve (no markers, dashed when asked).
-render::Series curve(std::vector<double> x, std::vector<double> y, const std::string& label, std::uint32_t colour,
-                     bool dashed = false);
+render::Series curve(std::vector<double> x, std::vector<double> y, const std::string& label,
+                     std::uint32_t colour, bool dashed = false);
 // Keeps the points with x in [lo, hi] (and their errors).
 render::Series clip_x(render::Series s, double lo, double hi);
 

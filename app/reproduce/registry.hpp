@@ -18,14 +18,14 @@
 namespace vg::app::reproduce {
 
 struct Study {
-    std::string name;                // unique over the registry: the folder under DIR/runs/<mode>/
-    std::string preset;              // a preset's name (assets/presets/<preset>.toml)
-    std::vector<std::string> vary;   // "KEY=v1,v2,..." as for `vibrogas sweep --vary`
-    bool zip = false;                // the --vary lists side by side
-    int replicas = 4;                // full statistics: seeds S..S+R-1, merged (replica-spread errors)
-    int quick_replicas = 3;          // --quick
+    std::string name;                  // unique over the registry: the folder under DIR/runs/<mode>/
+    std::string preset;                // a preset's name (assets/presets/<preset>.toml)
+    std::vector<std::string> vary;     // "KEY=v1,v2,..." as for `vibrogas sweep --vary`
+    bool zip = false;                  // the --vary lists side by side
+    int replicas = 4;                  // full statistics: seeds S..S+R-1, merged (replica-spread errors)
+    int quick_replicas = 3;            // --quick
     double quick_average_time = 4000;  // --quick: average.time (full: the preset's)
-    std::vector<std::string> sets;   // --set for every run of the study
+    std::vector<std::string> sets;     // --set for every run of the study
 };
 
 struct PlotFile {

@@ -9,11 +9,20 @@ std::string esc(const std::string& s) {
     std::string o;
     for (char c : s) {
         switch (c) {
-            case '<': o += "&lt;"; break;
-            case '>': o += "&gt;"; break;
-            case '&': o += "&amp;"; break;
-            case '"': o += "&quot;"; break;
-            default: o += c;
+            case '<':
+                o += "&lt;";
+                break;
+            case '>':
+                o += "&gt;";
+                break;
+            case '&':
+                o += "&amp;";
+                break;
+            case '"':
+                o += "&quot;";
+                break;
+            default:
+                o += c;
         }
     }
     return o;
@@ -37,18 +46,21 @@ std::string report_html(const std::vector<ReportEntry>& entries, const ReportRun
     for (const auto& e : entries)
         for (const auto& c : e.output.claims) (c.passed ? passed : failed)++;
     char head[512];
-    std::snprintf(head, sizeof head,
-                  "<p>%s statistics; %zu runs (%zu reused from earlier calls); %.0f s wall time; vibrogas %s. "
-                  "<b>%zu claims pass, %zu fail.</b></p>\n",
-                  run.quick ? "Reduced (--quick)" : "Full", run.runs, run.reused, run.wall_seconds,
-                  esc(run.version).c_str(), passed, failed);
-    std::string h = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vibrogas reproduce: Barrat &amp; "
-                    "Trizac, PRE 66, 051303 (2002)</title>\n";
+    std::snprintf(
+        head, sizeof head,
+        "<p>%s statistics; %zu runs (%zu reused from earlier calls); %.0f s wall time; vibrogas %s. "
+        "<b>%zu claims pass, %zu fail.</b></p>\n",
+        run.quick ? "Reduced (--quick)" : "Full", run.runs, run.reused, run.wall_seconds,
+        esc(run.version).c_str(), passed, failed);
+    std::string h =
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>vibrogas reproduce: Barrat &amp; "
+        "Trizac, PRE 66, 051303 (2002)</title>\n";
     h += kStyle;
     h += "</head><body>\n<h1>Barrat &amp; Trizac, Phys. Rev. E 66, 051303 (2002), regenerated</h1>\n";
     h += head;
     h += "<p>Each claim states the quantity it computed from the data and the rule that decides; where the "
-         "paper is qualitative the rule is ours. A failed claim is a finding, not a tuned-away result.</p>\n<ul>\n";
+         "paper is qualitative the rule is ours. A failed claim is a finding, not a tuned-away "
+         "result.</p>\n<ul>\n";
     for (const auto& e : entries) {
         std::size_t f = 0;
         for (const auto& c : e.output.claims) f += c.passed ? 0 : 1;
@@ -67,17 +79,18 @@ std::string report_html(const std::vector<ReportEntry>& entries, const ReportRun
             continue;
         }
         for (const auto& p : e.output.plots) {
-            h += "<p><img src=\"" + p.name + ".png\" alt=\"" + esc(p.figure.title) + "\"><br>data: <a href=\"" +
-                 p.name + ".csv\">" + p.name + ".csv</a></p>\n";
+            h += "<p><img src=\"" + p.name + ".png\" alt=\"" + esc(p.figure.title) +
+                 "\"><br>data: <a href=\"" + p.name + ".csv\">" + p.name + ".csv</a></p>\n";
         }
         if (!e.output.html.empty()) h += e.output.html;
         for (const auto& f : e.output.files) h += "<a href=\"" + f.name + "\">" + f.name + "</a> ";
         if (!e.output.claims.empty()) {
             h += "<table><tr><th>claim</th><th>quantity</th><th>rule</th><th>measured</th><th></th></tr>\n";
             for (const auto& c : e.output.claims) {
-                h += std::string("<tr class=\"") + (c.passed ? "pass" : "fail") + "\"><td>" + esc(c.statement) +
-                     "</td><td>" + esc(c.quantity) + "</td><td>" + esc(c.threshold) + "</td><td>" +
-                     esc(c.measured) + "</td><td>" + (c.passed ? "pass" : "<b>fail</b>") + "</td></tr>\n";
+                h += std::string("<tr class=\"") + (c.passed ? "pass" : "fail") + "\"><td>" +
+                     esc(c.statement) + "</td><td>" + esc(c.quantity) + "</td><td>" + esc(c.threshold) +
+                     "</td><td>" + esc(c.measured) + "</td><td>" + (c.passed ? "pass" : "<b>fail</b>") +
+                     "</td></tr>\n";
             }
             h += "</table>\n";
         }

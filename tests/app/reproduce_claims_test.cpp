@@ -48,10 +48,11 @@ TEST(ReproduceClaims, NaNSlicesAreLeftOutNotCountedAsFailures) {
 
 TEST(ReproduceClaims, WallsVsMiddleSeesTheAnisotropyPeakAndNotAFlatProfile) {
     EXPECT_TRUE(check_walls_vs_middle(synthetic(fig3_like), 0.1, 0.4, 0.6, 3, +1, "A").passed);
-    EXPECT_FALSE(check_walls_vs_middle(synthetic([](double) { return 0.1; }), 0.1, 0.4, 0.6, 3, +1, "A").passed);
+    EXPECT_FALSE(
+        check_walls_vs_middle(synthetic([](double) { return 0.1; }), 0.1, 0.4, 0.6, 3, +1, "A").passed);
     // Density is lower at the walls: sign -1 passes for a dip, fails for the peak.
-    EXPECT_TRUE(check_walls_vs_middle(synthetic([](double y) { return 1 - fig3_like(y); }), 0.1, 0.4, 0.6, 3, -1,
-                                      "rho")
+    EXPECT_TRUE(check_walls_vs_middle(synthetic([](double y) { return 1 - fig3_like(y); }), 0.1, 0.4, 0.6, 3,
+                                      -1, "rho")
                     .passed);
     EXPECT_FALSE(check_walls_vs_middle(synthetic(fig3_like), 0.1, 0.4, 0.6, 3, -1, "A").passed);
 }
@@ -89,8 +90,10 @@ TEST(ReproduceClaims, BetweenNearAllCloseAndMonotonic) {
     EXPECT_FALSE(check_near(-1.5, 0.02, -2.0, 0.1, 2, "p").passed);
     EXPECT_TRUE(check_all_close({-2.0, -2.05, -1.98}, {0.02, 0.02, 0.02}, 0.1, 2, {"a", "b", "c"}).passed);
     EXPECT_FALSE(check_all_close({-2.0, -2.6}, {0.02, 0.02}, 0.1, 2, {"a", "b"}).passed);
-    EXPECT_TRUE(check_monotonic({0.88, 0.825, 0.79}, {0.005, 0.005, 0.005}, false, 2, {"a", "b", "c"}).passed);
-    EXPECT_FALSE(check_monotonic({0.88, 0.875, 0.79}, {0.005, 0.005, 0.005}, false, 2, {"a", "b", "c"}).passed)
+    EXPECT_TRUE(
+        check_monotonic({0.88, 0.825, 0.79}, {0.005, 0.005, 0.005}, false, 2, {"a", "b", "c"}).passed);
+    EXPECT_FALSE(
+        check_monotonic({0.88, 0.875, 0.79}, {0.005, 0.005, 0.005}, false, 2, {"a", "b", "c"}).passed)
         << "a step within its errors is no order";
     EXPECT_FALSE(check_monotonic({0.7, 0.8}, {0.01, 0.01}, false, 2, {"a", "b"}).passed);
 }
@@ -121,11 +124,13 @@ TEST(ReproduceClaims, LogLinearFitTellsAGaussianDecayFromAnExponentialOne) {
         err_g.push_back(0.01 * gauss.back());
         err_e.push_back(0.01 * expo.back());
     }
-    const LogLinearFit g2 = fit_log_linear(x2, gauss, err_g, 0, 100, 0.3), g1 = fit_log_linear(x, gauss, err_g, 0, 100, 0.3);
+    const LogLinearFit g2 = fit_log_linear(x2, gauss, err_g, 0, 100, 0.3),
+                       g1 = fit_log_linear(x, gauss, err_g, 0, 100, 0.3);
     EXPECT_NEAR(-1 / g2.slope, 2.0, 1e-9);  // R
     EXPECT_LT(g2.rms, 1e-9);
     EXPECT_GT(g1.rms, 0.1);
-    const LogLinearFit e1 = fit_log_linear(x, expo, err_e, 0, 100, 0.3), e2 = fit_log_linear(x2, expo, err_e, 0, 100, 0.3);
+    const LogLinearFit e1 = fit_log_linear(x, expo, err_e, 0, 100, 0.3),
+                       e2 = fit_log_linear(x2, expo, err_e, 0, 100, 0.3);
     EXPECT_LT(e1.rms, e2.rms);
     EXPECT_EQ(fit_log_linear(x, expo, err_e, 10, 20, 0.3).points, 0) << "no points in the window";
 }
@@ -138,7 +143,8 @@ TEST(ReproduceTables, CsvHasThePaperOrderAndTheIssuesColumns) {
     ASSERT_EQ(out.files.size(), 2u);
     EXPECT_EQ(out.files[0].name, "table1.csv");
     EXPECT_EQ(out.files[0].text,
-              "mass_ratio,alpha_t,gamma,gamma_err,gamma_x,gamma_x_err,gamma_r,gamma_r_err,paper_gamma,paper_gamma_x,"
+              "mass_ratio,alpha_t,gamma,gamma_err,gamma_x,gamma_x_err,gamma_r,gamma_r_err,paper_gamma,paper_"
+              "gamma_x,"
               "paper_gamma_r\n"
               "3,-1,0.8750,0.0040,0.9150,0.0050,,,0.88,0.92,\n"
               "3,0,0.7000,0.0040,0.8600,0.0050,0.8000,0.0100,0.79,0.86,0.8\n");
@@ -161,7 +167,8 @@ TEST(ReproduceFigures, CsvHoldsEveryPlottedPointWithItsError) {
     s.y_err = {0.01, NAN};
     f.panels[0].plot.series.push_back(s);
     EXPECT_EQ(figure_csv(f),
-              "panel,panel_title,series,x_label,x,y_label,y,y_err\n1,,T_x,y / L,0.1,T,1.5,0.01\n1,,T_x,y / L,0.2,T,nan,nan\n");
+              "panel,panel_title,series,x_label,x,y_label,y,y_err\n1,,T_x,y / L,0.1,T,1.5,0.01\n1,,T_x,y / "
+              "L,0.2,T,nan,nan\n");
 }
 
 }  // namespace

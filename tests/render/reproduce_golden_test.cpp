@@ -41,9 +41,10 @@ PointData fig3_point() {
     for (int i = 0; i < 50; ++i) t.x.push_back((i + 0.5) * 2);
     auto T = [](double y) { return 1.1 * std::cosh((y - 50) / 30); };
     auto A = [](double y) { return 0.05 + 0.35 * std::exp(-std::min(y, 100 - y) / 6); };
-    t.columns.push_back(col("T", t.x, +[](double y) { return 1.1 * std::cosh((y - 50) / 30); }, 0.01));
-    t.columns.push_back(col("A", t.x, +[](double y) { return 0.05 + 0.35 * std::exp(-std::min(y, 100 - y) / 6); },
-                            0.05));
+    t.columns.push_back(col(
+        "T", t.x, +[](double y) { return 1.1 * std::cosh((y - 50) / 30); }, 0.01));
+    t.columns.push_back(col(
+        "A", t.x, +[](double y) { return 0.05 + 0.35 * std::exp(-std::min(y, 100 - y) / 6); }, 0.05));
     obs::Column tx{"Tx", {}, {}}, ty{"Ty", {}, {}};
     for (double y : t.x) {
         tx.value.push_back(T(y) * (1 - A(y)));
@@ -82,7 +83,8 @@ PointData fig8_point(double alpha, double scale) {
     tail.columns.push_back(tm);
     p.tables["distributions/alpha1d.csv"] = lin;
     p.tables["distributions/alpha1d_tail.csv"] = tail;
-    p.summary = {{"alpha1d", {{"tail_exponent", -2.0}, {"tail_exponent_error", 0.02}, {"fraction_above_1", 0.27}}}};
+    p.summary = {
+        {"alpha1d", {{"tail_exponent", -2.0}, {"tail_exponent_error", 0.02}, {"fraction_above_1", 0.27}}}};
     return p;
 }
 
@@ -108,7 +110,8 @@ class ReproduceGolden : public render::testing::ContextTest {
             const std::string out = std::string(VIBROGAS_TEST_OUTPUT_DIR) + "/reproduce_" + plot.name;
             render::write_png(out + ".actual.png", image);
             render::write_png(out + ".diff.png", d.heatmap);
-            ADD_FAILURE() << plot.name << ": " << d.differing << " pixels differ; see " << out << ".actual.png";
+            ADD_FAILURE() << plot.name << ": " << d.differing << " pixels differ; see " << out
+                          << ".actual.png";
         }
     }
 };
