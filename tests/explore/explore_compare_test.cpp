@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "app/explore/explorer_state.hpp"
-#include "explore_fixture.hpp"
-#include "golden_compare.hpp"
+#include "tests/support/explore_fixture.hpp"
+#include "tests/support/golden_compare.hpp"
 
 namespace vg::app::explore::testing {
 namespace {

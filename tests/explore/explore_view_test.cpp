@@ -3,8 +3,8 @@
 // a drag moves the view, and neither selects a disk); a golden of a zoomed, magma-coloured view.
 #include <cmath>
 
-#include "explore_fixture.hpp"
-#include "golden_compare.hpp"
+#include "tests/support/explore_fixture.hpp"
+#include "tests/support/golden_compare.hpp"
 
 namespace vg::app::explore::testing {
 namespace {
