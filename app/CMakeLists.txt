@@ -114,6 +114,7 @@ if(VIBROGAS_BUILD_RENDER)
     COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/explore/web/explore.html -DOUT=${EXPLORE_PAGE_CPP}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/embed_page.cmake
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/explore.html ${CMAKE_CURRENT_SOURCE_DIR}/explore/web/embed_page.cmake
+            ${PROJECT_SOURCE_DIR}/cmake/EmbedBytes.cmake
     COMMENT "Embedding the explorer's browser page"
     VERBATIM)
   target_sources(vibrogas_app PRIVATE ${EXPLORE_PAGE_CPP} explore/serve/access_token.cpp

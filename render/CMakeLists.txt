@@ -33,6 +33,7 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -DOUT=${EMBED_CPP} "-DFILES=${VIBROGAS_SHADERS};${VIBROGAS_COLOURMAPS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${VIBROGAS_SHADERS} ${VIBROGAS_COLOURMAPS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+          ${PROJECT_SOURCE_DIR}/cmake/EmbedBytes.cmake
   COMMENT "Embedding shaders and colourmaps"
   VERBATIM)
 

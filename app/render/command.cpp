@@ -449,7 +449,7 @@ class StoredSide {
         if (k >= plan_.frame_count || signals_.requested()) return false;
         plan_.trajectory->read_frame(plan_.first_frame + k, out.snapshot);
         if (plots_) {
-            if (!plots) plots = std::make_unique<TrajectoryPlots>(*plan_.trajectory, out.snapshot);
+            if (!plots) plots = trajectory_plots(*plan_.trajectory, out.snapshot);
             plots->sample(out.snapshot);
             out.plots = plots->panels(out.snapshot.time);
         }
@@ -460,7 +460,7 @@ class StoredSide {
     bool plots_;
     const RenderPlan& plan_;
     const StopSignal& signals_;
-    std::unique_ptr<TrajectoryPlots> plots;
+    std::unique_ptr<LiveObservables> plots;
 };
 
 struct RenderedFrames {

@@ -15,8 +15,17 @@ LiveObservables::LiveObservables(const RunFile& run, const World& world, const S
     profiles_.start(first.time);
 }
 
+LiveObservables::LiveObservables(const ObservablesDef& o, const Snapshot& first,
+                                 const std::vector<double>& alpha, double eta0)
+    : profiles_(profile_config(o, first, alpha)), pdfs_(velocity_pdf_config(o, first)), eta0_(eta0) {
+    profiles_.start(first.time);
+}
+
 render::PlotPanels LiveObservables::panels(double t) {
-    const obs::Profiles p = profiles_.profiles(t);
+    obs::Profiles p = profiles_.profiles(t);
+    // Without the collisions between samples the collisional virial is unknown.
+    if (!restitution_)
+        std::erase_if(p.columns, [](const obs::Column& c) { return c.name.starts_with("P_yy_measured"); });
     if (p.samples > 0) {
         obs::TemperatureField field = obs::temperature_field(p);
         // Slices nobody has visited yet have no temperature: use the wall unit there.
@@ -26,10 +35,11 @@ render::PlotPanels LiveObservables::panels(double t) {
             }
         }
         pdfs_.set_field(field);
-        restitution_.set_field(field);
+        if (restitution_) restitution_->set_field(field);
     }
     const obs::PdfTable cx = pdfs_.cx();
-    const obs::PdfTable mu = restitution_.alpha1d();
+    if (!restitution_) return render::observable_panels(p, eta0_, &cx, nullptr);
+    const obs::PdfTable mu = restitution_->alpha1d();
     return render::observable_panels(p, eta0_, &cx, &mu);
 }
 

@@ -1,7 +1,12 @@
 #pragma once
-// The running observables of `vibrogas render`, owned and fed by the engine thread: profiles,
-// velocity distributions and effective restitution since the first frame, turned into the live
-// plot panels of each frame.
+// The running observables behind the plots of `vibrogas render` and `explore`: profiles, velocity
+// distributions and (from a live world) effective restitution since the first frame, turned into
+// the plot panels of each frame. The same class serves `render TRAJ.h5` (trajectory_plots.hpp),
+// where the collisions between frames are not stored: there the measured P_yy (its collisional
+// virial) and mu(alpha_1d) are left out.
+
+#include <optional>
+#include <vector>
 
 #include "app/run_file/run_file.hpp"
 #include "engine/observables/profiles.hpp"
@@ -24,10 +29,15 @@ struct LiveFrame {
 
 class LiveObservables {
   public:
+    // From a live world: the caller adds profiles() and restitution() to its observers.
     LiveObservables(const RunFile& run, const World& world, const Snapshot& first);
+    // From snapshots alone (a stored trajectory): no collision record, so no restitution.
+    LiveObservables(const ObservablesDef& o, const Snapshot& first, const std::vector<double>& alpha,
+                    double eta0);
 
     obs::ProfileAccumulator& profiles() { return profiles_; }
-    obs::RestitutionAccumulator& restitution() { return restitution_; }
+    // Precondition: made from a live world.
+    obs::RestitutionAccumulator& restitution() { return *restitution_; }
 
     void sample(const Snapshot& s) {
         profiles_.sample(s);
@@ -40,7 +50,7 @@ class LiveObservables {
   private:
     obs::ProfileAccumulator profiles_;
     obs::VelocityPdfAccumulator pdfs_;
-    obs::RestitutionAccumulator restitution_;
+    std::optional<obs::RestitutionAccumulator> restitution_;
     double eta0_;
 };
 

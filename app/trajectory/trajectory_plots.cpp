@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "app/run_file/run_file.hpp"
-#include "render/draw/obs_plots.hpp"
 
 namespace vg::app {
 
@@ -38,31 +37,6 @@ ObservablesDef stored_observables(const TrajectoryReader& reader) {
     return o;
 }
 
-obs::ProfileConfig profile_config(const TrajectoryReader& reader, const ObservablesDef& o,
-                                  const Snapshot& s) {
-    obs::ProfileConfig c;
-    c.bins = o.bins;
-    c.lx = s.lx;
-    c.ly = s.ly;
-    c.periodic_y = s.bottom == WallKind::Periodic;
-    c.species = s.species;
-    c.alpha = reader.alpha();
-    c.regions = {{"mid_cell", o.mid_cell.first, o.mid_cell.second}, {"bulk", o.bulk.first, o.bulk.second}};
-    return c;
-}
-
-obs::VelocityPdfConfig pdf_config(const ObservablesDef& o, const Snapshot& s) {
-    obs::VelocityPdfConfig c;
-    c.ly = s.ly;
-    c.species = s.species;
-    c.bulk = o.bulk;
-    c.cx_slices = o.cx_slices;
-    c.cy_slices = o.cy_slices;
-    c.bins = o.pdf_bins;
-    c.range = o.pdf_range;
-    return c;
-}
-
 double eta_of(const Snapshot& s) {
     double area = 0.0;
     for (std::uint32_t k : s.species_of) area += std::numbers::pi * 0.25 * std::pow(s.species[k].diameter, 2);
@@ -71,28 +45,9 @@ double eta_of(const Snapshot& s) {
 
 }  // namespace
 
-TrajectoryPlots::TrajectoryPlots(const TrajectoryReader& reader, const Snapshot& first)
-    : profiles_(profile_config(reader, stored_observables(reader), first)),
-      pdfs_(pdf_config(stored_observables(reader), first)),
-      eta0_(eta_of(first)) {
-    profiles_.start(first.time);
-}
-
-render::PlotPanels TrajectoryPlots::panels(double t) {
-    obs::Profiles p = profiles_.profiles(t);
-    // The measured P_yy needs the collisional virial of the collisions between frames: not stored.
-    std::erase_if(p.columns, [](const obs::Column& c) { return c.name.starts_with("P_yy_measured"); });
-    if (p.samples > 0) {
-        obs::TemperatureField field = obs::temperature_field(p);
-        for (auto* v : {&field.tx, &field.ty, &field.tr, &field.t_total}) {
-            for (double& x : *v) {
-                if (!(x > 0) || !std::isfinite(x)) x = 1.0;  // slices not visited yet
-            }
-        }
-        pdfs_.set_field(field);
-    }
-    const obs::PdfTable cx = pdfs_.cx();
-    return render::observable_panels(p, eta0_, &cx, nullptr);
+std::unique_ptr<LiveObservables> trajectory_plots(const TrajectoryReader& reader, const Snapshot& first) {
+    return std::make_unique<LiveObservables>(stored_observables(reader), first, reader.alpha(),
+                                             eta_of(first));
 }
 
 }  // namespace vg::app
