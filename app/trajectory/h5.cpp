@@ -274,6 +274,9 @@ Handle create_series(hid_t parent, const std::string& name, hid_t file_type, con
         H5Sclose);
     Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "dataset properties"), H5Pclose);
     check_status(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()), "chunking " + name);
+    // Every row is written before it is read (the reader checks each frame's checksum): filling new
+    // chunks with the fill value first was a memset of every chunk, ~5% of the writer's time.
+    check_status(H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER), "fill time of " + name);
     return Handle(
         check(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
               "creating dataset " + name),

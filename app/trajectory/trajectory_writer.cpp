@@ -141,57 +141,112 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
     }
     // From here on no object is created: frames only grow datasets, which SWMR allows.
     check_status(H5Fstart_swmr_write(f), "starting SWMR writing");
-    last_write_ = std::chrono::steady_clock::now();
+    wait_for_writes_ = frames_per_write > 0;
+    for (Batch* b : {&gathering_, &writing_}) {
+        b->position.resize(batch_frames_ * 2 * n_);
+        b->velocity.resize(batch_frames_ * 2 * n_);
+        b->spin.resize(batch_frames_ * n_);
+    }
+    last_hand_over_ = std::chrono::steady_clock::now();
+    thread_ = std::thread([this] { writer_loop(); });
 }
 
 TrajectoryWriter::~TrajectoryWriter() {
     // Not finished (the run failed): the gathered frames are complete, keep them in the .partial file.
     if (!finished_) {
         try {
-            write_batch();
+            hand_over(true);
         } catch (const std::exception&) {
         }
     }
+    stop_thread();
 }  // then the handles close the datasets, then the file
 
 void TrajectoryWriter::append(const Snapshot& s) {
     if (finished_) throw h5::TrajectoryError("trajectory already finished");
     if (s.size() != n_) throw h5::TrajectoryError("a snapshot with another number of disks");
-    Batch& b = batch_;
-    const std::size_t p0 = b.position.size();
-    b.position.resize(p0 + 2 * n_);
-    b.velocity.resize(p0 + 2 * n_);
+    Batch& b = gathering_;
+    // The only per-frame work on the caller's thread: copies into rows sized once.
+    double* position = b.position.data() + b.frames * 2 * n_;
+    double* velocity = b.velocity.data() + b.frames * 2 * n_;
     for (std::size_t i = 0; i < n_; ++i) {
-        b.position[p0 + 2 * i] = s.position[i].x;
-        b.position[p0 + 2 * i + 1] = s.position[i].y;
-        b.velocity[p0 + 2 * i] = s.velocity[i].x;
-        b.velocity[p0 + 2 * i + 1] = s.velocity[i].y;
+        position[2 * i] = s.position[i].x;
+        position[2 * i + 1] = s.position[i].y;
+        velocity[2 * i] = s.velocity[i].x;
+        velocity[2 * i + 1] = s.velocity[i].y;
     }
-    b.spin.insert(b.spin.end(), s.omega.begin(), s.omega.end());
+    std::copy(s.omega.begin(), s.omega.end(), b.spin.begin() + static_cast<std::ptrdiff_t>(b.frames * n_));
     b.walls.insert(b.walls.end(), {s.wall_y[0], s.wall_y[1]});
     b.collisions.push_back(static_cast<std::int64_t>(s.counters.collisions));
     b.time.push_back(s.time);
     b.step.push_back(static_cast<std::int64_t>(frames_));
-    FrameChecksum sum;
-    sum.add(&b.position[p0], 2 * n_ * sizeof(double));
-    sum.add(&b.velocity[p0], 2 * n_ * sizeof(double));
-    sum.add(s.omega.data(), n_ * sizeof(double));
-    sum.add(s.wall_y, sizeof s.wall_y);
-    sum.add(&b.collisions.back(), sizeof(std::int64_t));
-    sum.add(&s.time, sizeof s.time);
-    sum.add(&b.step.back(), sizeof(std::int64_t));
-    b.checksum.push_back(sum.value());
     ++b.frames;
     ++frames_;
     if (b.frames >= batch_frames_ ||
-        std::chrono::steady_clock::now() - last_write_ >= std::chrono::seconds(1))
-        write_batch();
+        std::chrono::steady_clock::now() - last_hand_over_ >= std::chrono::seconds(1))
+        hand_over(wait_for_writes_);
 }
 
-void TrajectoryWriter::write_batch() {
-    Batch& b = batch_;
-    if (b.frames == 0) return;
+void TrajectoryWriter::hand_over(bool wait) {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [this] { return !busy_ || error_; });
+    if (error_) std::rethrow_exception(error_);
+    last_hand_over_ = std::chrono::steady_clock::now();
+    if (gathering_.frames == 0) return;
+    std::swap(gathering_, writing_);
+    busy_ = true;
+    cv_.notify_all();
+    if (wait) {
+        cv_.wait(lock, [this] { return !busy_ || error_; });
+        if (error_) std::rethrow_exception(error_);
+    }
+}
+
+void TrajectoryWriter::writer_loop() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+        cv_.wait(lock, [this] { return busy_ || stop_; });
+        if (!busy_) return;  // stopped with nothing left to write
+        lock.unlock();
+        std::exception_ptr error;
+        try {
+            write_batch(writing_);
+        } catch (...) {
+            error = std::current_exception();
+        }
+        lock.lock();
+        busy_ = false;
+        if (error) error_ = error;
+        cv_.notify_all();
+        if (error_) return;
+    }
+}
+
+void TrajectoryWriter::stop_thread() noexcept {
+    if (!thread_.joinable()) return;
+    {
+        const std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+}
+
+void TrajectoryWriter::write_batch(Batch& b) {
     const hsize_t k = written_, c = b.frames;
+    // The checksums of frame_checksum.hpp, over the rows as they will be stored.
+    b.checksum.clear();
+    for (std::size_t f = 0; f < b.frames; ++f) {
+        FrameChecksum sum;
+        sum.add(&b.position[f * 2 * n_], 2 * n_ * sizeof(double));
+        sum.add(&b.velocity[f * 2 * n_], 2 * n_ * sizeof(double));
+        sum.add(&b.spin[f * n_], n_ * sizeof(double));
+        sum.add(&b.walls[2 * f], 2 * sizeof(double));
+        sum.add(&b.collisions[f], sizeof(std::int64_t));
+        sum.add(&b.time[f], sizeof(double));
+        sum.add(&b.step[f], sizeof(std::int64_t));
+        b.checksum.push_back(sum.value());
+    }
     h5::append_rows(position_.get(), k, c, H5T_NATIVE_DOUBLE, b.position.data());
     h5::append_rows(velocity_.get(), k, c, H5T_NATIVE_DOUBLE, b.velocity.data());
     h5::append_rows(spin_.get(), k, c, H5T_NATIVE_DOUBLE, b.spin.data());
@@ -203,18 +258,18 @@ void TrajectoryWriter::write_batch() {
     h5::append_rows(step_.get(), k, c, H5T_NATIVE_INT64, b.step.data());
     check_status(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "flushing " + partial_.string());
     written_ += c;
-    for (auto* v : {&b.position, &b.velocity, &b.spin, &b.walls, &b.time}) v->clear();
+    b.walls.clear();
+    b.time.clear();
     b.collisions.clear();
     b.step.clear();
-    b.checksum.clear();
     b.frames = 0;
-    last_write_ = std::chrono::steady_clock::now();
 }
 
 void TrajectoryWriter::finish() {
     if (finished_) return;
-    write_batch();
+    hand_over(true);
     finished_ = true;
+    stop_thread();
     for (Handle* h : {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_})
         h->close();
     if (!file_.close()) throw h5::TrajectoryError("closing " + partial_.string() + " failed");

@@ -2,14 +2,26 @@
 // Writes snapshots of a World into an H5MD trajectory (layout and crash safety: h5md_layout.hpp).
 // Frames are gathered in memory and written, then flushed, a batch at a time: about 1 MiB of
 // frames (at most 256, at least 1), or whatever has gathered once a second of wall time has passed
-// since the last write. Per-frame HDF5 calls cost ~0.3 ms, which at N = 500 is 20x the cost of the
-// data. A killed run loses the frames of the batch it was gathering (at most ~1 s of work).
-// Memory use is one batch whatever the length of the run.
+// since the last hand-over. Per-frame HDF5 calls cost ~0.3 ms, which at N = 500 is 20x the cost of
+// the data.
+//
+// A batch is written by a thread of the writer's own, so the simulation only copies each frame
+// into the batch (~1 us at N = 500): the checksums, HDF5 and the kernel's copy into the page cache
+// (~12 us a frame at N = 500, most of it the kernel's; README "Trajectories", Cost) run beside it.
+// One batch is gathered while the one before is written; a hand-over waits for that write, so
+// memory stays two batches whatever the length of the run. A killed run loses the frames of the
+// batch being gathered and of the one being written (at most ~2 s of work); what was flushed
+// before stays readable. HDF5 is Debian's thread-safe build, and only this thread writes the file
+// between the constructor and finish().
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/trajectory/h5.hpp"
@@ -27,7 +39,8 @@ class TrajectoryWriter {
   public:
     // Creates `final_path` + ".partial" (which must not exist) with the layout and the metadata;
     // `first` gives the box, walls, species and N. Throws h5::TrajectoryError.
-    // `frames_per_write` 0 = the batch above; 1 writes and flushes every frame (tests).
+    // `frames_per_write` 0 = the batch above; K > 0: every K frames, and append() returns only once
+    // they are flushed (1: every frame is on disk when append() returns; tests).
     TrajectoryWriter(std::filesystem::path final_path, const Snapshot& first, const TrajectoryMetadata& meta,
                      std::size_t frames_per_write = 0);
     // Closes the file, leaving the .partial name, unless finish() was called.
@@ -35,7 +48,8 @@ class TrajectoryWriter {
     TrajectoryWriter(const TrajectoryWriter&) = delete;
     TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
-    // Appends frame number frames() (step = that number); written with its batch.
+    // Appends frame number frames() (step = that number); written with its batch. Throws
+    // h5::TrajectoryError when an earlier batch could not be written.
     void append(const Snapshot& s);
     std::uint64_t frames() const { return frames_; }
 
@@ -50,18 +64,34 @@ class TrajectoryWriter {
     std::size_t n_ = 0;
     std::uint64_t frames_ = 0;
     h5::Handle file_, position_, velocity_, spin_, walls_, collisions_, checksum_, time_, step_;
-    void write_batch();  // the gathered frames, then H5Fflush
 
+    // Frames in row order; position, velocity and spin are sized for a whole batch once.
     struct Batch {
         std::vector<double> position, velocity, spin, walls, time;
         std::vector<std::int64_t> collisions, step;
         std::vector<std::uint64_t> checksum;
         std::size_t frames = 0;
-    } batch_;
+    };
+    void write_batch(Batch& b);  // on the writer thread: checksums, the rows, then H5Fflush
+    void writer_loop();
+    // Gives the gathered frames to the writer thread (after the batch before is written); with
+    // `wait`, returns once they are flushed. Rethrows the writer thread's error.
+    void hand_over(bool wait);
+    void stop_thread() noexcept;
+
+    Batch gathering_, writing_;
     std::size_t batch_frames_ = 1;
-    std::uint64_t written_ = 0;  // frames on disk
-    std::chrono::steady_clock::time_point last_write_;
+    bool wait_for_writes_ = false;
+    std::uint64_t written_ = 0;  // frames on disk (writer thread)
+    std::chrono::steady_clock::time_point last_hand_over_;
     bool finished_ = false;
+
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    bool busy_ = false;  // writing_ holds frames not yet flushed
+    bool stop_ = false;
+    std::exception_ptr error_;  // the writer thread's failure
+    std::thread thread_;
 };
 
 }  // namespace vg::app

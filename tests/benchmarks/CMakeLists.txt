@@ -7,3 +7,12 @@ add_test(NAME benchmarks_smoke
          COMMAND vibrogas_benchmarks --benchmark_min_time=0.001
                  "--benchmark_filter=BM_(Pair|Collide|EventQueue|WorldVibrated|WorldPeriodicElastic/10000/)")
 set_tests_properties(benchmarks_smoke PROPERTIES LABELS smoke TIMEOUT 300)
+
+# The trajectory's cost (README, Trajectories): through the app library, on the default preset.
+add_executable(vibrogas_trajectory_benchmarks trajectory_benchmarks.cpp)
+target_link_libraries(vibrogas_trajectory_benchmarks PRIVATE vibrogas_app benchmark::benchmark vibrogas_warnings)
+target_compile_definitions(vibrogas_trajectory_benchmarks PRIVATE
+  VIBROGAS_DEFAULT_PRESET="${PROJECT_SOURCE_DIR}/assets/presets/default.toml")
+add_test(NAME trajectory_benchmarks_smoke
+         COMMAND vibrogas_trajectory_benchmarks --benchmark_min_time=0.001 "--benchmark_filter=BM_TrajectoryWriter/500")
+set_tests_properties(trajectory_benchmarks_smoke PROPERTIES LABELS smoke TIMEOUT 300)
