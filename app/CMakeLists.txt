@@ -22,6 +22,8 @@ add_library(vibrogas_app STATIC
   compare/run_comparison.cpp
   compare/run_folder.cpp
   compare/statistics.cpp
+  compare/trajectory_compare.cpp
+  compare/trajectory_comparison.cpp
   interruptible_advance.cpp
   make_world.cpp
   number_format.cpp

@@ -11,7 +11,9 @@
 #include "app/compare/compare_report.hpp"
 #include "app/compare/run_comparison.hpp"
 #include "app/compare/run_folder.hpp"
+#include "app/compare/trajectory_compare.hpp"
 #include "app/output_files.hpp"
+#include "app/trajectory/trajectory_reader.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "app/compare/compare_plots.hpp"
@@ -99,11 +101,18 @@ int compare_run_folders(const CompareOptions& o) {
 }  // namespace
 
 int run_compare(const CompareOptions& o) {
-    if (o.inputs.empty()) throw UsageError("compare needs two run folders or two PNG images");
-    std::size_t pngs = 0;
-    for (const std::string& s : o.inputs) pngs += is_png_name(s) ? 1 : 0;
+    if (o.inputs.empty())
+        throw UsageError("compare needs two run folders, two PNG images or two trajectories");
+    std::size_t pngs = 0, trajectories = 0;
+    for (const std::string& s : o.inputs) {
+        pngs += is_png_name(s) ? 1 : 0;
+        trajectories += is_trajectory_path(s) ? 1 : 0;
+    }
+    if (trajectories == o.inputs.size()) return compare_trajectories(o);
+    if (o.frame) throw UsageError("--frame is for trajectories (.h5), not run folders or images");
     if (pngs == o.inputs.size()) return compare_images(o);
-    if (pngs > 0) throw UsageError("compare takes run folders or PNG images, not a mix of both");
+    if (pngs > 0 || trajectories > 0)
+        throw UsageError("compare takes run folders, PNG images or trajectories, not a mix of them");
     return compare_run_folders(o);
 }
 
@@ -111,7 +120,8 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<CompareOptions>();
     CLI::App* sub = cli.add_subcommand(
         "compare",
-        "Compare run folders (measurements within their errors?) or two PNG images (the same picture?)");
+        "Compare run folders (measurements within their errors?), two PNG images (the same picture?) or two "
+        "trajectories (the same disks at frame K?)");
     sub->footer(
         "Runs: every profile column, distribution column and summary scalar with an error is compared\n"
         "with the first run's, point by point: z = (b - a) / sqrt(ea^2 + eb^2), errors x --error-scale.\n"
@@ -124,12 +134,23 @@ void add_compare_command(CLI::App& cli, int& exit_code) {
         "(nan) are skipped. Writes DIR/compare.json and DIR/plots/<table>/<column>.png.\n"
         "Images: a pixel differs when a channel differs by more than --tolerance levels (default 2);\n"
         "they match when at most --fraction of the pixels differ (default 0.001). Writes DIR/diff.png.\n"
+        "Trajectories (TRAJ_A.h5 TRAJ_B.h5, or .h5.partial): frame --frame K (default: the last both hold)\n"
+        "disk by disk: disks differing, largest displacement (minimum image across periodic sides),\n"
+        "velocity and spin differences, walls, collisions, and the first frame whose stored checksum\n"
+        "differs. They agree when frame K is the same bit for bit, or with --tolerance D when every\n"
+        "difference is at most D. Writes DIR/frame_K.png: A left, B right, the most displaced disk circled.\n"
+        "Two runs of the same run file, seed and build agree bit for bit. Same N and box required.\n"
         "Exit status: 0 agree/match, 1 differ, 2 bad input.");
-    sub->add_option("inputs", opts->inputs, "run folders (the first is the reference), or two .png files")
+    sub->add_option("inputs", opts->inputs,
+                    "run folders (the first is the reference), two .png files or two trajectories (.h5)")
         ->required();
-    sub->add_option("--out", opts->out, "folder for compare.json, plots, diff.png")->capture_default_str();
+    sub->add_option("--out", opts->out, "folder for compare.json, plots, diff.png, frame_K.png")
+        ->capture_default_str();
     sub->add_option("--tolerance", opts->tolerance,
-                    "runs: sigmas, family-wise (default 3); images: levels per channel (default 2)");
+                    "runs: sigmas, family-wise (default 3); images: levels per channel (default 2); "
+                    "trajectories: largest difference allowed (default 0: bit for bit)");
+    sub->add_option("--frame", opts->frame,
+                    "trajectories: the frame compared, 0 = t = 0 (default: the last frame both hold)");
     sub->add_option("--fraction", opts->fraction,
                     "images: allowed fraction of differing pixels (default 0.001)");
     sub->add_option("--error-scale", opts->error_scale,

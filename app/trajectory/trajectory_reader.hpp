@@ -37,6 +37,9 @@ class TrajectoryReader {
     const std::vector<double>& alpha() const { return alpha_; }
     const std::string& creator() const { return creator_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
+    // The stored checksum of complete frame k < frames() (frame_checksum.hpp): equal checksums mean
+    // equal frames, short of a 64-bit collision.
+    std::uint64_t checksum(std::uint64_t k) const { return checksums_[k]; }
 
     // Frame k < frames() into `out` (buffers reused). Throws h5::TrajectoryError if HDF5 cannot read
     // it after all (a chunk damaged in the middle of the file).

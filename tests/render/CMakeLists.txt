@@ -40,7 +40,8 @@ endif()
 
 # `vibrogas render` through the app library (needs the run-file loader).
 vibrogas_add_test(render_command_tests
-  SOURCES render_command_test.cpp compare_image_test.cpp render_fixture.cpp lsan_suppressions.cpp
+  SOURCES render_command_test.cpp compare_image_test.cpp compare_trajectory_test.cpp render_fixture.cpp
+          lsan_suppressions.cpp
   LIBS vibrogas_app PkgConfig::LIBAV
   LABELS render)
 target_compile_definitions(render_command_tests PRIVATE ${RENDER_TEST_DEFS})
