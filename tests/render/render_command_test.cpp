@@ -14,8 +14,10 @@
 #include <nlohmann/json.hpp>
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
-
+#include "app/trajectory/trajectory_reader.hpp"
 #include "movie_probe.hpp"
+#include "render/draw/renderer.hpp"
+#include "render/output/image_diff.hpp"
 #include "render/output/png_io.hpp"
 #include "render/output/png_sink.hpp"
 #include "tests/scratch_dir.hpp"
@@ -405,6 +407,64 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
     EXPECT_EQ(render::testing::probe_movie(movie).packets, 15);
     EXPECT_TRUE(fs::exists(out + "/frames/000014.png"));
     EXPECT_FALSE(fs::exists(out + "/frames/000015.png"));
+}
+
+// Issue 17: `vibrogas render TRAJ.h5` re-renders what the live render of the same run showed. A
+// colour mode that needs no collision record (speed), no plots: frame k of the re-render is frame
+// k of the live render pixel for pixel, below the header (whose text differs by design: "from
+// trajectory.h5" instead of the run's parameters and rate).
+TEST(RenderCommand, ATrajectoryRerendersTheLiveRendersPictureOfTheSameFrame) {
+    const std::string rf = small_run_file();
+    const std::string live = kOut + "/rerender_live", stored = kOut + "/rerender_stored";
+    for (const std::string& d : {live, stored}) {
+        fs::remove_all(d);
+        fs::create_directories(d);
+    }
+    const std::vector<std::string> picture{"--size",  "1280x480", "--frames",
+                                           "--color", "speed",    "--no-plots"};
+    auto with_picture = [&](std::vector<std::string> args) {
+        args.insert(args.end(), picture.begin(), picture.end());
+        return args;
+    };
+    testing::internal::CaptureStdout();
+    std::string error;
+    try {
+        // Frames at t = 0, 0.5, 1, 1.5, and the trajectory recorded at the same times.
+        EXPECT_EQ(run(with_picture({rf, "--out", live, "--fps", "4", "--duration", "1", "--frame-dt", "0.5",
+                                    "--trajectory-every", "0.5"})),
+                  kExitOk);
+        EXPECT_EQ(run(with_picture({live + "/trajectory.h5", "--out", stored})), kExitOk);
+    } catch (const std::exception& e) {
+        error = e.what();
+    }
+    testing::internal::GetCapturedStdout();
+    ASSERT_TRUE(error.empty()) << error;
+    const TrajectoryReader reader(live + "/trajectory.h5");
+    ASSERT_EQ(reader.frames(), 4u);
+    for (const char* k : {"000001", "000003"}) {
+        const render::Image a = render::read_png(live + "/frames/" + k + ".png");
+        const render::Image b = render::read_png(stored + "/frames/" + k + ".png");
+        ASSERT_EQ(a.width, b.width);
+        ASSERT_EQ(a.height, b.height);
+        // Rows from just above the top wall band down: the box, the walls, the colour bar.
+        render::RendererOptions options;
+        options.width = a.width;
+        options.height = a.height;
+        const render::BoxLayout box = render::layout_box(options, reader.frame(1), {});
+        const int first_row = std::max(0, static_cast<int>(box.top - box.wall_px) - 2);
+        ASSERT_LT(first_row, a.height / 4) << "the header takes a line or two, not the picture";
+        auto below_header = [&](const render::Image& full) {
+            render::Image crop;
+            crop.resize(full.width, full.height - first_row);
+            std::copy(full.rgba.begin() + static_cast<std::ptrdiff_t>(first_row) * full.width * 4,
+                      full.rgba.end(), crop.rgba.begin());
+            return crop;
+        };
+        const render::ImageDiff d = render::compare_images(below_header(a), below_header(b), {0, 0.0});
+        EXPECT_TRUE(d.matches) << "frame " << k << ": " << d.differing << " pixels differ, by up to "
+                               << d.worst;
+        EXPECT_EQ(d.differing, 0u) << "frame " << k;
+    }
 }
 
 }  // namespace
