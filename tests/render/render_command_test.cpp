@@ -415,7 +415,7 @@ TEST(RenderCommand, WritesFinalPngAndExactlyFpsTimesDurationFrames) {
 // trajectory.h5" instead of the run's parameters and rate).
 TEST(RenderCommand, ATrajectoryRerendersTheLiveRendersPictureOfTheSameFrame) {
     const std::string rf = small_run_file();
-    const std::string live = kOut + "/rerender_live", stored = kOut + "/rerender_stored";
+    const std::string live = out_root() + "/rerender_live", stored = out_root() + "/rerender_stored";
     for (const std::string& d : {live, stored}) {
         fs::remove_all(d);
         fs::create_directories(d);
@@ -426,7 +426,7 @@ TEST(RenderCommand, ATrajectoryRerendersTheLiveRendersPictureOfTheSameFrame) {
         args.insert(args.end(), picture.begin(), picture.end());
         return args;
     };
-    testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStdout();
     std::string error;
     try {
         // Frames at t = 0, 0.5, 1, 1.5, and the trajectory recorded at the same times.
@@ -437,7 +437,7 @@ TEST(RenderCommand, ATrajectoryRerendersTheLiveRendersPictureOfTheSameFrame) {
     } catch (const std::exception& e) {
         error = e.what();
     }
-    testing::internal::GetCapturedStdout();
+    ::testing::internal::GetCapturedStdout();
     ASSERT_TRUE(error.empty()) << error;
     const TrajectoryReader reader(live + "/trajectory.h5");
     ASSERT_EQ(reader.frames(), 4u);
