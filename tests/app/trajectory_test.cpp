@@ -372,6 +372,55 @@ TEST(Trajectory, AKilledRunsFileCutAtARandomByteIsReadToItsLastCompleteFrame) {
     }
 }
 
+// The default writer hands a batch to its own thread at least once a second; killed (SIGKILL, no
+// close) after ~1.5 s of frames, its file holds the frames of the batches handed over, each the
+// World at k * DT bit for bit, and none that is incomplete (the reader checks every frame's
+// checksum in a file its writer left open).
+TEST(Trajectory, AKilledRunsFileFromTheWriterThreadHoldsItsHandedOverFramesExactly) {
+    const fs::path dir = vg::testing::scratch_dir();
+    const fs::path final_path = dir / "trajectory.h5", partial = dir / "trajectory.h5.partial";
+    constexpr int kFrames = 40;
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        try {
+            World world = make_world(small_run().world);
+            Snapshot s = world.snapshot();
+            TrajectoryMetadata meta;
+            meta.every = 1.0;
+            meta.run_file_json = "{}";
+            meta.alpha = world.definition().alpha;
+            TrajectoryWriter writer(final_path, s, meta);  // batches on the writer's thread
+            const std::uintmax_t empty = fs::file_size(partial);
+            for (int k = 0; k < kFrames; ++k) {
+                world.advance_to(static_cast<double>(k));
+                world.fill_snapshot(s);
+                writer.append(s);
+                ::usleep(35000);  // 40 frames over ~1.4 s: one hand-over by time, then more gathered
+            }
+            // Until the handed-over batch (~29 frames of 60 disks, 40 bytes each) is on disk, at most
+            // 10 s on a loaded machine; the batch gathering is never written.
+            for (int wait = 0; wait < 1000 && fs::file_size(partial) < empty + 20 * 60 * 40; ++wait)
+                ::usleep(10000);
+            ::kill(::getpid(), SIGKILL);
+        } catch (...) {
+        }
+        ::_exit(3);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    const TrajectoryReader reader(partial);
+    EXPECT_GT(reader.frames(), 0u) << "a batch was handed over after a second";
+    EXPECT_LT(reader.frames(), static_cast<std::uint64_t>(kFrames)) << "the last batch was still gathering";
+    EXPECT_FALSE(reader.warnings().empty());
+    World world = make_world(small_run().world);
+    for (std::uint64_t k = 0; k < reader.frames(); ++k) {
+        world.advance_to(static_cast<double>(k));
+        expect_same_particles(reader.frame(k), world.snapshot());
+    }
+}
+
 TEST(Trajectory, ACleanlyClosedFileCutShortIsRefusedByName) {
     const fs::path dir = vg::testing::scratch_dir();
     const fs::path file = record(dir, 1.0, 8.0, 1.0);
