@@ -14,5 +14,5 @@ target_link_libraries(vibrogas_trajectory_benchmarks PRIVATE vibrogas_app benchm
 target_compile_definitions(vibrogas_trajectory_benchmarks PRIVATE
   VIBROGAS_DEFAULT_PRESET="${PROJECT_SOURCE_DIR}/assets/presets/default.toml")
 add_test(NAME trajectory_benchmarks_smoke
-         COMMAND vibrogas_trajectory_benchmarks --benchmark_min_time=0.001 "--benchmark_filter=BM_TrajectoryWriter/500")
+         COMMAND vibrogas_trajectory_benchmarks --benchmark_min_time=0.001 "--benchmark_filter=BM_TrajectoryWriter/500/0")
 set_tests_properties(trajectory_benchmarks_smoke PROPERTIES LABELS smoke TIMEOUT 300)

@@ -2,9 +2,9 @@
 // costs under 5% of the run's time"), README "Trajectories". Benchmarks, not tests: nothing here
 // asserts a time. Run: build/tests/benchmarks/vibrogas_trajectory_benchmarks
 //
-// BM_TrajectoryWriter: one frame of N disks appended (gathered, checksummed, written by the batch),
-// per frame, process CPU time (every thread's) and wall time; BM_TrajectoryWriterCallerThread: the
-// CPU time of the calling (simulation) thread alone.
+// BM_TrajectoryWriter: one frame of N disks appended (gathered, checksummed, written by the batch):
+// wall time per frame, and the CPU time per frame of the calling (simulation) thread and of the
+// whole process (the writer's thread included).
 // BM_DefaultRunTrajectoryCost: the default preset (N = 500) with its averaging cut to
 // --average-time, run without and then with --trajectory-every 1 in each iteration (pairs, so a
 // change in the machine's load hits both), reporting each one's CPU and wall seconds and the
@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -50,19 +51,26 @@ vg::app::RunFile default_run(double average_time) {
     return run;
 }
 
+// Arguments: N, and 0 = batches written by the writer's thread while the next gathers (the
+// default), 1 = the caller waits for each batch's write (the wall time of writing on the
+// simulation thread, as before the writer thread; the CPU time is then the writer thread's).
 void BM_TrajectoryWriter(benchmark::State& state) {
     vg::WorldDef def = default_run(1.0).world;
     def.species[0].count = 0;
     def.n_total = static_cast<std::size_t>(state.range(0));
+    const bool wait_for_writes = state.range(1) == 1;
     vg::World world = vg::app::make_world(def);
     vg::Snapshot s;
     world.fill_snapshot(s);
     const fs::path dir = scratch("writer");
     vg::app::TrajectoryMetadata meta;
     meta.every = 1.0;
+    const std::size_t batch = std::clamp<std::size_t>((std::size_t{1} << 20) / (40 * s.size()), 1, 256);
     std::size_t frames = 0;
+    double caller = 0.0, process = 0.0;
     {
-        vg::app::TrajectoryWriter writer(dir / "trajectory.h5", s, meta);
+        vg::app::TrajectoryWriter writer(dir / "trajectory.h5", s, meta, wait_for_writes ? batch : 0);
+        const double c0 = cpu_seconds(RUSAGE_THREAD), p0 = cpu_seconds(RUSAGE_SELF);
         for (auto _ : state) {
             s.time += 1.0;  // the data of every frame differs a little, as in a run
             s.position[frames % s.size()].x += 1e-9;
@@ -70,14 +78,15 @@ void BM_TrajectoryWriter(benchmark::State& state) {
             ++frames;
         }
         writer.finish();
+        caller = cpu_seconds(RUSAGE_THREAD) - c0;
+        process = cpu_seconds(RUSAGE_SELF) - p0;
     }
     state.SetItemsProcessed(static_cast<std::int64_t>(frames));
-    state.SetBytesProcessed(static_cast<std::int64_t>(frames * s.size() * 40));
+    state.counters["caller_cpu_us_per_frame"] = 1e6 * caller / static_cast<double>(frames);
+    state.counters["process_cpu_us_per_frame"] = 1e6 * process / static_cast<double>(frames);
     fs::remove_all(dir);
 }
-BENCHMARK(BM_TrajectoryWriter)->Arg(500)->Arg(10000)->MeasureProcessCPUTime()->UseRealTime();
-// The same, timing only the caller's thread (CPU): what the simulation itself spends per frame.
-BENCHMARK(BM_TrajectoryWriter)->Name("BM_TrajectoryWriterCallerThread")->Arg(500)->Arg(10000);
+BENCHMARK(BM_TrajectoryWriter)->ArgsProduct({{500, 10000}, {0, 1}})->UseRealTime();
 
 void BM_DefaultRunTrajectoryCost(benchmark::State& state) {
     const double average_time = static_cast<double>(state.range(0));
