@@ -81,6 +81,15 @@ fs::path record(const fs::path& dir, double every, double t_end, double step, Wo
     return dir / kTrajectoryFile;
 }
 
+// The metadata of a writer fed by hand: a frame every 1.0, no run file.
+TrajectoryMetadata frame_every_1(const World& world) {
+    TrajectoryMetadata meta;
+    meta.every = 1.0;
+    meta.run_file_json = "{}";
+    meta.alpha = world.definition().alpha;
+    return meta;
+}
+
 void expect_same_particles(const Snapshot& a, const Snapshot& b) {
     ASSERT_EQ(a.size(), b.size());
     EXPECT_EQ(a.time, b.time);
@@ -317,11 +326,7 @@ TEST(Trajectory, AKilledRunsFileCutAtARandomByteIsReadToItsLastCompleteFrame) {
         try {
             World world = make_world(small_run().world);
             Snapshot s = world.snapshot();
-            TrajectoryMetadata meta;
-            meta.every = 1.0;
-            meta.run_file_json = "{}";
-            meta.alpha = world.definition().alpha;
-            TrajectoryWriter writer(final_path, s, meta, 1);  // a write and flush per frame
+            TrajectoryWriter writer(final_path, s, frame_every_1(world), 1);  // a write and flush per frame
             std::ofstream sizes(sizes_file);
             for (int k = 0; k < kFrames; ++k) {
                 world.advance_to(static_cast<double>(k));
@@ -386,11 +391,7 @@ TEST(Trajectory, AKilledRunsFileFromTheWriterThreadHoldsItsHandedOverFramesExact
         try {
             World world = make_world(small_run().world);
             Snapshot s = world.snapshot();
-            TrajectoryMetadata meta;
-            meta.every = 1.0;
-            meta.run_file_json = "{}";
-            meta.alpha = world.definition().alpha;
-            TrajectoryWriter writer(final_path, s, meta);  // batches on the writer's thread
+            TrajectoryWriter writer(final_path, s, frame_every_1(world));  // batches on the writer's thread
             const std::uintmax_t empty = fs::file_size(partial);
             for (int k = 0; k < kFrames; ++k) {
                 world.advance_to(static_cast<double>(k));
