@@ -80,10 +80,14 @@ void write_side_by_side(const std::string& path, const Snapshot& a, const Snapsh
     render::Image out;
     out.resize(2 * kPanelWidth, kPanelHeight);
     const std::pair<const Snapshot*, std::string> panels[] = {{&a, "A: " + name_a}, {&b, "B: " + name_b}};
+    auto info = [](const std::string& parameters) {
+        render::FrameInfo i;
+        i.parameters = parameters;  // as `render TRAJ.h5`: no rate (no collisions stored), no unit
+        return i;
+    };
     for (int k = 0; k < 2; ++k) {
         render::Image image;
-        renderer.render(*panels[k].first, render::FrameInfo{-1.0, panels[k].second}, render::PlotPanels{},
-                        image);
+        renderer.render(*panels[k].first, info(panels[k].second), render::PlotPanels{}, image);
         for (int y = 0; y < kPanelHeight; ++y)
             std::copy_n(image.at(0, y), 4 * kPanelWidth, out.at(k * kPanelWidth, y));
         if (c.displacement.value > 0) {

@@ -420,7 +420,9 @@ TEST(RenderCommand, ATrajectoryRerendersTheLiveRendersPictureOfTheSameFrame) {
         fs::remove_all(d);
         fs::create_directories(d);
     }
-    const std::vector<std::string> picture{"--size",  "1280x480", "--frames",
+    // Wide enough for the live header (the run's parameters) on one line, as the stored one's: the
+    // box is then laid out alike in both.
+    const std::vector<std::string> picture{"--size",  "2400x480", "--frames",
                                            "--color", "speed",    "--no-plots"};
     auto with_picture = [&](std::vector<std::string> args) {
         args.insert(args.end(), picture.begin(), picture.end());
