@@ -8,9 +8,9 @@
 #include <filesystem>
 
 #include "app/reproduce/registry.hpp"
-#include "tests/support/context_test.hpp"
 #include "render/output/image_diff.hpp"
 #include "render/output/png_io.hpp"
+#include "tests/support/context_test.hpp"
 
 namespace vg::app::reproduce {
 namespace {
