@@ -18,6 +18,7 @@ add_library(vibrogas_engine STATIC
   internal/validation.cpp
   internal/slot_order.cpp
   world_live.cpp
+  world_state_io.cpp
 )
 target_include_directories(vibrogas_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrogas_engine PUBLIC Eigen3::Eigen PRIVATE vibrogas_warnings)

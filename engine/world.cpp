@@ -64,28 +64,16 @@ void hash_bytes(std::uint64_t& h, const void* data, std::size_t n) {
 
 }  // namespace
 
-World::World(const WorldDef& def) : World(def, [] { return false; }) {}
-
-World::World(const WorldDef& def, const std::function<bool()>& stop) : s_(std::make_unique<WorldState>()) {
-    auto check_stop = [&stop] {
-        if (stop()) throw Stopped("stopped while the world was being set up");
-    };
+// What follows from the definition alone: the resolved def, the tables, the walls, the cell grid's
+// geometry for n disks. Shared by a new World and a restored one (world_state_io.cpp).
+void set_up_static(WorldState& s, const WorldDef& def, std::size_t n) {
     if (auto err = check(def)) throw std::invalid_argument(err->parameter + ": " + err->message);
-    WorldState& s = *s_;
     s.def = resolve(def);
     s.lx = s.def.lx;
     s.ly = s.def.ly;
     s.periodic_y = is_periodic_y(s.def);
     s.gravity = s.def.gravity;
     build_tables(s);
-
-    Rng init_rng(stream_seed(s.def.seed, Stream::Initial));
-    s.wall_rng = Rng(stream_seed(s.def.seed, Stream::Walls));
-    s.drive_rng = Rng(stream_seed(s.def.seed, Stream::Driving));
-    InitialState init = make_initial_state(s.def, init_rng, stop);
-    check_stop();
-
-    const std::size_t n = init.position.size();
     double max_d = 0.0;
     for (const auto& sp : s.species) max_d = std::max(max_d, sp.diameter);
     const double density = static_cast<double>(n) / (s.lx * s.ly);
@@ -97,6 +85,24 @@ World::World(const WorldDef& def, const std::function<bool()>& stop) : s_(std::m
     // A sinusoidal wall dips below its rest position: the cells cover its whole reach.
     s.grid.build(s.lx, -wall_reach(s.def.bottom), s.ly + wall_reach(s.def.top), s.periodic_y, max_d,
                  std::sqrt(s.def.engine.cell_occupancy / density), n);
+}
+
+World::World(const WorldDef& def) : World(def, [] { return false; }) {}
+
+World::World(const WorldDef& def, const std::function<bool()>& stop) : s_(std::make_unique<WorldState>()) {
+    auto check_stop = [&stop] {
+        if (stop()) throw Stopped("stopped while the world was being set up");
+    };
+    if (auto err = check(def)) throw std::invalid_argument(err->parameter + ": " + err->message);
+    WorldState& s = *s_;
+    const WorldDef resolved = resolve(def);
+    Rng init_rng(stream_seed(resolved.seed, Stream::Initial));
+    s.wall_rng = Rng(stream_seed(resolved.seed, Stream::Walls));
+    s.drive_rng = Rng(stream_seed(resolved.seed, Stream::Driving));
+    InitialState init = make_initial_state(resolved, init_rng, stop);
+    check_stop();
+    const std::size_t n = init.position.size();
+    set_up_static(s, def, n);
     check_stop();
 
     s.p.resize(n);

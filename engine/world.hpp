@@ -19,6 +19,7 @@
 #include "engine/event_observer.hpp"
 #include "engine/live_parameters.hpp"
 #include "engine/snapshot.hpp"
+#include "engine/state_bytes.hpp"
 #include "engine/world_def.hpp"
 
 namespace vg {
@@ -97,7 +98,22 @@ class World {
     void add_observer(EventObserver* observer);
     void remove_observer(EventObserver* observer);
 
+    // The complete state as bytes (engine/world_state_io.cpp): clock, particles in their slots, every
+    // pending predicted event with its pair candidate, the calendar as it is (keys, buckets, width,
+    // ring position), the cell lists, both random streams, the counters and the sort schedule.
+    // Nothing is re-predicted on restore, so the restored World continues with the same computation
+    // as this one, bit for bit (re-predicting at the checkpoint's time would round differently).
+    // Observers are not part of it: the caller saves its own and adds them again.
+    void save_state(ByteWriter& out) const;
+    // A World in the state save_state wrote, for the definition `def` the saved World was built from
+    // (the caller's to check, e.g. by a hash of its run file; a live parameter changed since
+    // construction is not in the bytes). Throws std::invalid_argument if check(def) fails, StateError
+    // for bytes that cannot be that state (truncated, out of range, another N or grid, inconsistent
+    // lists) and EngineError if the restored state fails validate().
+    static World restore(const WorldDef& def, ByteReader& in);
+
   private:
+    explicit World(std::unique_ptr<WorldState> s);
     std::unique_ptr<WorldState> s_;
 };
 

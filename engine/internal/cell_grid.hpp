@@ -50,7 +50,12 @@ class CellGrid {
     double y_lo(std::uint32_t y) const { return y0_ + y * ch_; }
     double y_hi(std::uint32_t y) const { return y + 1 == ny_ ? y0_ + ly_ : y0_ + (y + 1) * ch_; }
 
-    void clear() { lists_.clear(); }  // empties every cell (before a re-insertion of all particles)
+    void clear() { lists_.clear(); }
+    // The cells' lists (checkpoints); load() after build() with the same geometry and n.
+    void save_lists(ByteWriter& out) const { lists_.save(out); }
+    void load_lists(ByteReader& in) {
+        lists_.load(in);
+    }  // empties every cell (before a re-insertion of all particles)
     void insert(std::uint32_t id, std::uint32_t cell) {
         VG_ASSERT(cell < nx_ * ny_, "insert: the cell exists");
         lists_.push_front(id, cell);

@@ -195,6 +195,75 @@ void EventQueue::find_min() {
     }
 }
 
+void EventQueue::save(ByteWriter& out) const {
+    out.tag("CALQ");
+    out.put(end_);
+    out.put(nb_);
+    out.reserve(node_.size() * 20 + head_.size() * 4);
+    out.put<std::uint64_t>(node_.size());
+    for (const Node& e : node_) {
+        out.put(e.time);
+        out.put(e.next);
+        out.put(e.prev);
+        out.put(e.bucket);
+    }
+    out.put_values(head_);
+    out.put(width_);
+    out.put(inv_width_);
+    out.put(cur_);
+    out.put(year_end_);
+    out.put<std::uint64_t>(in_ring_);
+    out.put(pops_in_year_);
+    out.put(last_min_time_);
+    out.put(min_valid_);
+    out.put(min_id_);
+    out.put(second_id_);
+    out.put(track_second_);
+}
+
+void EventQueue::load(ByteReader& in) {
+    in.expect_tag("CALQ");
+    if (in.get<std::uint32_t>("calendar size") != end_) throw StateError("calendar: another number of slots");
+    nb_ = in.get<std::uint32_t>("calendar ring size");
+    if (nb_ == 0 || !std::has_single_bit(nb_) || nb_ >= kHeadTag)
+        throw StateError("calendar: a ring size that is not a power of two");
+    if (in.count(20, "calendar nodes") != node_.size()) throw StateError("calendar: another number of nodes");
+    for (Node& e : node_) {
+        e.time = in.get<double>("calendar key");
+        e.next = in.get<std::uint32_t>("calendar link");
+        e.prev = in.get<std::uint32_t>("calendar link");
+        e.bucket = in.get<std::uint32_t>("calendar bucket");
+        if (std::isnan(e.time)) throw StateError("calendar: a key that is not a number");
+    }
+    in.get_values(head_, "calendar buckets", std::size_t{nb_} + 1);
+    width_ = in.get<double>("calendar width");
+    inv_width_ = in.get<double>("calendar width");
+    cur_ = in.get<std::uint64_t>("calendar position");
+    year_end_ = in.get<std::uint64_t>("calendar position");
+    in_ring_ = in.get<std::uint64_t>("calendar ring count");
+    pops_in_year_ = in.get<std::uint64_t>("calendar year");
+    last_min_time_ = in.get<double>("calendar minimum");
+    min_valid_ = in.get_bool("calendar minimum");
+    min_id_ = in.get<std::uint32_t>("calendar minimum");
+    second_id_ = in.get<std::uint32_t>("calendar runner-up");
+    track_second_ = in.get_bool("calendar runner-up");
+    if (!(width_ > 0.0) || !std::isfinite(width_) || !(inv_width_ > 0.0) ||
+        !(cur_ < year_end_ && year_end_ - cur_ <= nb_) || (min_valid_ && min_id_ >= end_) ||
+        (second_id_ != kNil && second_id_ >= end_))
+        throw StateError("calendar: width, position or minimum out of range");
+    // Every link must name a node, the sentinel or a bucket before valid() may walk them.
+    for (std::uint32_t id = 0; id <= end_; ++id) {
+        const Node& e = node_[id];
+        if (id == end_) continue;  // the sentinel's links absorb writes and are never read
+        if (e.next > end_ || e.bucket > nb_ ||
+            (e.prev & kHeadTag ? (e.prev & ~kHeadTag) > nb_ : e.prev >= end_))
+            throw StateError("calendar: a link names no slot");
+    }
+    for (std::uint32_t h : head_)
+        if (h > end_) throw StateError("calendar: a bucket names no slot");
+    if (!valid()) throw StateError("calendar: the bucket lists are inconsistent");
+}
+
 bool EventQueue::valid() const {
     std::size_t ring = 0;
     std::vector<char> seen(end_, 0);

@@ -30,6 +30,7 @@
 
 #include "engine/internal/huge_page_allocator.hpp"
 #include "engine/never.hpp"
+#include "engine/state_bytes.hpp"
 
 namespace vg {
 
@@ -59,6 +60,12 @@ class EventQueue {
     std::size_t size() const { return end_; }
     bool valid() const;  // list and bucket consistency and the minimum (tests, validation mode)
     double bucket_width() const { return width_; }
+
+    // The whole calendar as it is (checkpoints): keys, links, ring position, width and the cached
+    // minimum, so a restored calendar makes the same decisions (re-tunes included) bit for bit.
+    // load() refuses bytes whose links or positions are inconsistent (valid(), and the ranges).
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
   private:
     static constexpr std::uint32_t kHeadTag = 0x80000000u;  // prev of a list's first node: tag | bucket

@@ -18,6 +18,7 @@
 
 #include "engine/assert.hpp"
 #include "engine/internal/huge_page_allocator.hpp"
+#include "engine/state_bytes.hpp"
 
 namespace vg {
 
@@ -57,6 +58,32 @@ class IntrusiveLists {
     bool linked(std::uint32_t id) const {
         const std::uint32_t q = link_[id];
         return link_[prev_[id]] == id && (q == end_ || prev_[q] == id);
+    }
+
+    // The links as they are (checkpoints): load() takes them for the same numbers of lists and
+    // elements as reset() gave, and checks that every link names an element, the sentinel or a head,
+    // and that the lists are consistent, holding every element once (each element's neighbours point back to
+    // it, no cycles).
+    void save(ByteWriter& out) const {
+        out.put_values(link_);
+        out.put_values(prev_);
+    }
+    void load(ByteReader& in) {
+        const std::size_t links = link_.size(), prevs = prev_.size();
+        in.get_values(link_, "cell list links", links);
+        in.get_values(prev_, "cell list back links", prevs);
+        for (std::uint32_t v : link_)
+            if (v > end_) throw StateError("cell list: a link names no element");
+        // Walk every list: each element at most once, each one's back link the link that named it.
+        std::vector<char> seen(end_, 0);
+        for (std::size_t h = end_ + 1; h < link_.size(); ++h)
+            for (std::uint32_t at = static_cast<std::uint32_t>(h), id = link_[h]; id != end_;
+                 at = id, id = link_[id]) {
+                if (seen[id] || prev_[id] != at) throw StateError("cell list: the lists are inconsistent");
+                seen[id] = 1;
+            }
+        for (char c : seen)
+            if (!c) throw StateError("cell list: an element is in no list");
     }
 
   private:

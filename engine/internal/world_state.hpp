@@ -128,4 +128,8 @@ struct WorldState {
     }
 };
 
+// What follows from the definition alone (resolved def, tables, walls, the cell grid's geometry for
+// n disks and empty cells): the first step of a new World and of a restored one (world.cpp).
+void set_up_static(WorldState& s, const WorldDef& def, std::size_t n);
+
 }  // namespace vg

@@ -45,6 +45,29 @@ void Histogram::clear() {
     underflow_ = overflow_ = total_ = 0.0;
 }
 
+void Histogram::save(ByteWriter& out) const {
+    out.put(lo_);
+    out.put(hi_);
+    out.put(static_cast<std::uint8_t>(scale_));
+    out.put_values(counts_);
+    out.put(underflow_);
+    out.put(overflow_);
+    out.put(total_);
+}
+
+void Histogram::load(ByteReader& in) {
+    const double lo = in.get<double>("histogram"), hi = in.get<double>("histogram");
+    const auto scale = in.get<std::uint8_t>("histogram");
+    std::vector<double> counts;
+    in.get_values(counts, "histogram bins", counts_.size());
+    if (lo != lo_ || hi != hi_ || scale != static_cast<std::uint8_t>(scale_))
+        throw StateError("histogram: another range or scale");
+    counts_ = std::move(counts);
+    underflow_ = in.get<double>("histogram");
+    overflow_ = in.get<double>("histogram");
+    total_ = in.get<double>("histogram");
+}
+
 double Histogram::edge(std::size_t k) const {
     const double u = static_cast<double>(k) / inv_step_;
     return scale_ == Scale::Log ? lo_ * std::exp(u) : lo_ + u;
@@ -85,6 +108,16 @@ Moments Moments::scaled(double f) const {
     double fk = 1.0;
     for (int k = 0; k < 4; ++k) m.s_[k] *= (fk *= f);
     return m;
+}
+
+void Moments::save(ByteWriter& out) const {
+    out.put(n_);
+    for (double v : s_) out.put(v);
+}
+
+void Moments::load(ByteReader& in) {
+    n_ = in.get<std::uint64_t>("moments");
+    for (double& v : s_) v = in.get<double>("moments");
 }
 
 double Moments::raw(int k) const {

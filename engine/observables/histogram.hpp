@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/state_bytes.hpp"
+
 namespace vg::obs {
 
 // Bins on [lo, hi), uniform in x (Linear) or in log x (Log, lo > 0). Samples outside the range are
@@ -38,6 +40,10 @@ class Histogram {
     // Poisson error of density(k): sqrt(count) / (total * width).
     double density_error(std::size_t k) const;
     const std::vector<double>& counts() const { return counts_; }
+    // The accumulated values as bytes (checkpoints, engine/state_bytes.hpp). load() reads them into
+    // one made with the same configuration, and throws StateError if the layout differs.
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
   private:
     double lo_ = 0.0, hi_ = 1.0;
@@ -64,6 +70,8 @@ class Moments {
     // Sonine coefficient of a one-component distribution, a2 = <c^4> / (3 <c^2>^2) - 1 (0 for a
     // Gaussian); one component, so the prefactor is 1/3 (the 2D speed form would use 1/2).
     double sonine_a2() const { return kurtosis() / 3.0 - 1.0; }
+    void save(ByteWriter& out) const;  // as Histogram's
+    void load(ByteReader& in);
 
   private:
     std::uint64_t n_ = 0;

@@ -345,6 +345,51 @@ ProfileAccumulator::ProfileAccumulator(const ProfileConfig& config) : config_(co
     start(0.0);
 }
 
+namespace {
+
+void save_sums(ByteWriter& out, const ProfileSums& s) {
+    out.put<std::uint64_t>(s.samples);
+    out.put(s.duration);
+    for (SumArray v : kSpeciesSliceArrays) out.put_values(s.*v);
+    for (SumArray v : kSliceArrays) out.put_values(s.*v);
+    for (SumArray v : kRegionArrays) out.put_values(s.*v);
+    out.put(s.wall_impulse[0]);
+    out.put(s.wall_impulse[1]);
+}
+
+// Into `s`, already sized for the accumulator's layout (resize_sums).
+void load_sums(ByteReader& in, ProfileSums& s) {
+    s.samples = in.get<std::uint64_t>("profile samples");
+    s.duration = in.get<double>("profile duration");
+    for (SumArray v : kSpeciesSliceArrays) in.get_values(s.*v, "profile sums", (s.*v).size());
+    for (SumArray v : kSliceArrays) in.get_values(s.*v, "profile stress sums", (s.*v).size());
+    for (SumArray v : kRegionArrays) in.get_values(s.*v, "profile region sums", (s.*v).size());
+    s.wall_impulse[0] = in.get<double>("profile wall impulse");
+    s.wall_impulse[1] = in.get<double>("profile wall impulse");
+}
+
+}  // namespace
+
+void ProfileAccumulator::save(ByteWriter& out) const {
+    out.tag("PROF");
+    out.put(t_start_);
+    out.put(t_block_);
+    out.put<std::uint64_t>(closed_.size());
+    for (const ProfileSums& s : closed_) save_sums(out, s);
+    save_sums(out, open_);
+}
+
+void ProfileAccumulator::load(ByteReader& in) {
+    in.expect_tag("PROF");
+    const double t_start = in.get<double>("profile start"), t_block = in.get<double>("profile block");
+    start(t_start);
+    t_block_ = t_block;
+    const std::uint64_t blocks = in.count(64, "profile blocks");
+    closed_.assign(blocks, open_);
+    for (ProfileSums& s : closed_) load_sums(in, s);
+    load_sums(in, open_);
+}
+
 void ProfileAccumulator::start(double t) {
     t_start_ = t_block_ = t;
     closed_.clear();

@@ -29,6 +29,7 @@
 
 #include "engine/event_observer.hpp"
 #include "engine/snapshot.hpp"
+#include "engine/state_bytes.hpp"
 
 namespace vg::obs {
 
@@ -128,6 +129,10 @@ class ProfileAccumulator : public EventObserver {
     Scalar wall_pressure(int side, double t) const;
 
     const ProfileConfig& config() const { return config_; }
+    // The accumulated values as bytes (checkpoints, engine/state_bytes.hpp). load() reads them into
+    // one made with the same configuration, and throws StateError if the layout differs.
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
     int bin_of(double y) const;
     std::size_t closed_blocks() const { return closed_.size(); }
 

@@ -58,6 +58,36 @@ RestitutionAccumulator::RestitutionAccumulator(const RestitutionConfig& config)
     clear();
 }
 
+void RestitutionAccumulator::save(ByteWriter& out) const {
+    out.tag("REST");
+    field_.save(out);
+    alpha1d_.save(out);
+    tail_.save(out);
+    beta_.save(out);
+    out.put<std::uint64_t>(conditional_.size());
+    for (const Histogram& h : conditional_) h.save(out);
+    out.put(collisions_);
+    out.put(counted_);
+    out.put(above_one_);
+    beta_moments_.save(out);
+}
+
+void RestitutionAccumulator::load(ByteReader& in) {
+    in.expect_tag("REST");
+    clear();
+    field_.load(in);
+    alpha1d_.load(in);
+    tail_.load(in);
+    beta_.load(in);
+    if (in.count(8, "restitution windows") != conditional_.size())
+        throw StateError("restitution: another number of g_x windows");
+    for (Histogram& h : conditional_) h.load(in);
+    collisions_ = in.get<std::uint64_t>("restitution counts");
+    counted_ = in.get<std::uint64_t>("restitution counts");
+    above_one_ = in.get<std::uint64_t>("restitution counts");
+    beta_moments_.load(in);
+}
+
 void RestitutionAccumulator::clear() {
     alpha1d_.clear();
     tail_.clear();

@@ -65,6 +65,10 @@ class RestitutionAccumulator : public EventObserver {
     PdfTable alpha1d_tail() const;      // log bins for alpha_1d > tail_range.first, with the fitted law
     PdfTable alpha1d_given_gx() const;  // one column per g_x window
     PdfTable beta() const;
+    // The accumulated values as bytes (checkpoints, engine/state_bytes.hpp). load() reads them into
+    // one made with the same configuration, and throws StateError if the layout differs.
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
   private:
     RestitutionConfig config_;

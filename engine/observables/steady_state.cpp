@@ -39,6 +39,34 @@ double block_error(const std::vector<double>& x, int blocks) {
     return std::sqrt(ss / static_cast<double>(b * (b - 1)));
 }
 
+void SteadyStateDetector::save(ByteWriter& out) const {
+    out.tag("STDY");
+    out.put<std::uint8_t>(steady_);
+    out.put<std::uint8_t>(runaway_);
+    out.put_string(reason_);
+    out.put(drift_);
+    out.put(balance_);
+    out.put<std::uint64_t>(history_.size());
+    for (const EnergyWindow& w : history_)
+        for (double v : {w.t_end, w.mean_energy, w.injected, w.dissipated, w.exchanged, w.collisions_per_disk,
+                         w.energy_error})
+            out.put(v);
+}
+
+void SteadyStateDetector::load(ByteReader& in) {
+    in.expect_tag("STDY");
+    steady_ = in.get_bool("steady-state verdict");
+    runaway_ = in.get_bool("steady-state runaway");
+    reason_ = in.get_string("steady-state reason");
+    drift_ = in.get<double>("steady-state drift");
+    balance_ = in.get<double>("steady-state balance");
+    history_.resize(in.count(56, "steady-state windows"));
+    for (EnergyWindow& w : history_)
+        for (double* v : {&w.t_end, &w.mean_energy, &w.injected, &w.dissipated, &w.exchanged,
+                          &w.collisions_per_disk, &w.energy_error})
+            *v = in.get<double>("steady-state window");
+}
+
 bool SteadyStateDetector::add(const EnergyWindow& w) {
     history_.push_back(w);
     steady_ = runaway_ = false;

@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/state_bytes.hpp"
+
 namespace vg::obs {
 
 struct EnergyWindow {
@@ -64,6 +66,10 @@ class SteadyStateDetector {
     // them (NaN before enough windows).
     double last_drift() const { return drift_; }
     double last_balance() const { return balance_; }
+    // The windows and the verdict so far as bytes (checkpoints); load() into a detector with the
+    // same windows and tolerance.
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
   private:
     int windows_;

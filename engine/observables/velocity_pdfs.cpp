@@ -44,6 +44,70 @@ TemperatureField temperature_field(const Profiles& p) {
     return f;
 }
 
+void TemperatureField::save(ByteWriter& out) const {
+    out.put<std::int32_t>(bins);
+    out.put(ly);
+    out.put<std::uint64_t>(species);
+    for (const auto* v : {&tx, &ty, &tr, &t_total}) out.put_values(*v);
+}
+
+void TemperatureField::load(ByteReader& in) {
+    const auto b = in.get<std::int32_t>("temperature field");
+    ly = in.get<double>("temperature field");
+    const auto ns = in.get<std::uint64_t>("temperature field");
+    if (b < 1 || ns < 1 || ns > 1u << 20) throw StateError("temperature field: bins or species out of range");
+    bins = b;
+    species = ns;
+    const std::size_t per = static_cast<std::size_t>(b) * ns;
+    if (per > in.left()) throw StateError("temperature field: more slices than the data holds");
+    for (auto* v : {&tx, &ty, &tr}) in.get_values(*v, "temperature field", per);
+    in.get_values(t_total, "temperature field", static_cast<std::size_t>(b));
+}
+
+void VelocityPdfAccumulator::save(ByteWriter& out) const {
+    out.tag("VPDF");
+    field_.save(out);
+    for (const auto* d : {&cx_, &omega_, &cx_slice_, &cy_slice_})
+        for (const Dist& h : *d) h.save(out);
+    out.put<std::uint64_t>(raw_.size());
+    for (const RawSums& r : raw_) {
+        out.put<std::int32_t>(r.bins);
+        out.put(r.ly);
+        for (const auto* v : {&r.cx, &r.omega, &r.cx_slice, &r.cy_slice}) {
+            out.put<std::uint64_t>(v->size());
+            for (const Moments& m : *v) m.save(out);
+        }
+    }
+}
+
+void VelocityPdfAccumulator::load(ByteReader& in) {
+    in.expect_tag("VPDF");
+    clear();
+    field_.load(in);
+    if (field_.species != ns_) throw StateError("velocity distributions: another number of species");
+    for (auto* d : {&cx_, &omega_, &cx_slice_, &cy_slice_})
+        for (Dist& h : *d) h.load(in);
+    const std::uint64_t slicings = in.count(12, "velocity distribution sums");
+    for (std::uint64_t k = 0; k < slicings; ++k) {
+        RawSums r;
+        r.bins = in.get<std::int32_t>("velocity distribution sums");
+        r.ly = in.get<double>("velocity distribution sums");
+        if (r.bins < 1) throw StateError("velocity distribution sums: bins out of range");
+        const std::size_t per_column = ns_ * static_cast<std::size_t>(r.bins);
+        const std::size_t sizes[] = {per_column, per_column,
+                                     static_cast<std::size_t>(config_.cx_slices) * per_column,
+                                     static_cast<std::size_t>(config_.cy_slices) * per_column};
+        int which = 0;
+        for (auto* v : {&r.cx, &r.omega, &r.cx_slice, &r.cy_slice}) {
+            if (in.count(40, "velocity distribution sums") != sizes[which++])
+                throw StateError("velocity distribution sums: another layout");
+            v->resize(sizes[which - 1]);
+            for (Moments& m : *v) m.load(in);
+        }
+        raw_.push_back(std::move(r));
+    }
+}
+
 VelocityPdfAccumulator::VelocityPdfAccumulator(const VelocityPdfConfig& config)
     : config_(config), ns_(config.species.size()) {
     if (ns_ == 0 || config_.bins < 2 || config_.cx_slices < 1 || config_.cy_slices < 1 ||

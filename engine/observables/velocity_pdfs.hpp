@@ -54,6 +54,8 @@ struct TemperatureField {
     std::vector<double> t_total;     // per slice, (Tx + Ty) / 2 of all particles
 
     int bin_of(double y) const;
+    void save(ByteWriter& out) const;  // checkpoints (engine/state_bytes.hpp)
+    void load(ByteReader& in);
     // Uniform field (tests, or before anything is measured).
     static TemperatureField uniform(int bins, double ly, std::size_t species, double tx, double ty,
                                     double tr);
@@ -85,6 +87,10 @@ class VelocityPdfAccumulator {
     PdfTable cx_slices() const;
     PdfTable cy_slices() const;
     PdfTable omega() const;
+    // The accumulated values as bytes (checkpoints, engine/state_bytes.hpp). load() reads them into
+    // one made with the same configuration, and throws StateError if the layout differs.
+    void save(ByteWriter& out) const;
+    void load(ByteReader& in);
 
   private:
     // One table column's histogram of c.
