@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # CRC-32 of checkpoints (app/checkpoint/)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
 # The revision is read at every build, not at configure time (cmake/GitRevision.cmake).
@@ -39,7 +40,11 @@ add_library(vibrogas_app STATIC
   run_file/run_file.cpp
   run_file/toml_reader.cpp
   run_file/world.cpp
+  checkpoint/checkpoint_file.cpp
+  checkpoint/run_recipe.cpp
+  resume/command.cpp
   run/command.cpp
+  run/run_steps.cpp
   run/flags.cpp
   run/manifest.cpp
   run/progress.cpp
@@ -88,7 +93,7 @@ set(VIBROGAS_MPI ${VIBROGAS_MPI} PARENT_SCOPE)
 target_include_directories(vibrogas_app PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(vibrogas_app vibrogas_version)
 target_link_libraries(vibrogas_app PUBLIC vibrogas_engine vibrogas_observables vibrogas_fileio CLI11::CLI11 nlohmann_json::nlohmann_json
-                      PkgConfig::TOMLPP HDF5::HDF5 PRIVATE vibrogas_warnings)
+                      PkgConfig::TOMLPP HDF5::HDF5 ZLIB::ZLIB PRIVATE vibrogas_warnings)
 if(VIBROGAS_BUILD_RENDER)
   target_sources(vibrogas_app PRIVATE render/live_observables.cpp
     explore/action.cpp explore/collision_history.cpp explore/engine_thread.cpp explore/explorer.cpp

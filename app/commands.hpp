@@ -12,6 +12,7 @@ void add_explore_command(CLI::App& cli, int& exit_code);
 void add_compare_command(CLI::App& cli, int& exit_code);
 void add_export_command(CLI::App& cli, int& exit_code);
 void add_render_command(CLI::App& cli, int& exit_code);
+void add_resume_command(CLI::App& cli, int& exit_code);
 void add_run_command(CLI::App& cli, int& exit_code);
 void add_sweep_command(CLI::App& cli, int& exit_code);
 

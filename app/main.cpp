@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     vg::app::add_compare_command(cli, exit_code);
     vg::app::add_export_command(cli, exit_code);
     vg::app::add_render_command(cli, exit_code);
+    vg::app::add_resume_command(cli, exit_code);
     vg::app::add_run_command(cli, exit_code);
     vg::app::add_sweep_command(cli, exit_code);
 

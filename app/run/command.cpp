@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -22,6 +23,7 @@
 #include "app/resource_limits.hpp"
 #include "app/run/manifest.hpp"
 #include "app/run/progress.hpp"
+#include "app/run/run_steps.hpp"
 #include "app/run/summary.hpp"
 #include "app/run/times.hpp"
 #include "app/run/warnings.hpp"
@@ -39,314 +41,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The accumulators of the averaging stage. P(c) and mu(alpha_1d) are binned in units of the local
-// temperature, a field refreshed from the profile measured so far at each block end.
-struct Averages {
-    obs::ProfileAccumulator profiles;
-    obs::VelocityPdfAccumulator velocities;
-    obs::RestitutionAccumulator restitution;
-
-    void set_field(const obs::Profiles& so_far) {
-        const obs::TemperatureField field = obs::temperature_field(so_far);
-        velocities.set_field(field);
-        restitution.set_field(field);
+// When the run now resumed in out_dir began (its run.json), if that can be read.
+std::optional<std::string> resumed_run_started(const std::string& out_dir) {
+    try {
+        std::ifstream in(fs::path(out_dir) / "run.json");
+        const nlohmann::json manifest = nlohmann::json::parse(in);
+        return manifest.at("started_utc").get<std::string>();
+    } catch (const std::exception&) {
+        return std::nullopt;
     }
-};
-
-// Averaging by collisions ends only if disks collide. A gas whose disks no longer meet (one or two
-// disks on paths that never cross, between elastic walls) would run for ever, so the run stops
-// (exit 1) after 1000 mean times between pair collisions without one: the longer of the estimate
-// 2 tau / N and the time per collision measured while equilibrating. A Poisson process goes that
-// long without an event with probability e^-1000.
-class CollisionWatch {
-  public:
-    CollisionWatch(const World& world, double tau, double t_avg0, std::uint64_t collisions_avg0)
-        : collisions_avg0_(collisions_avg0), last_time_(world.time()), last_(world.counters().collisions) {
-        double per_collision = 2.0 * tau / static_cast<double>(world.size());
-        if (collisions_avg0 > 0)
-            per_collision = std::max(per_collision, t_avg0 / static_cast<double>(collisions_avg0));
-        cap_ = 1000.0 * per_collision;
-    }
-
-    // Throws (after `before_throw`) when the cap has passed since the last collision.
-    template <class F>
-    void check(const World& world, std::uint64_t target, F&& before_throw) {
-        const std::uint64_t now = world.counters().collisions;
-        if (now != last_) {
-            last_ = now;
-            last_time_ = world.time();
-            return;
-        }
-        if (world.time() - last_time_ <= cap_) return;
-        before_throw();
-        throw std::runtime_error("averaging by collisions stopped at t = " + significant(world.time(), 6) +
-                                 ": no pair collision in the last " +
-                                 significant(world.time() - last_time_, 6) +
-                                 " time units (1000 mean times between collisions), " +
-                                 std::to_string(now - collisions_avg0_) + " of " + std::to_string(target) +
-                                 " collisions done; the disks do not meet: average by time (average.time), "
-                                 "or add disks");
-    }
-
-  private:
-    std::uint64_t collisions_avg0_;
-    double last_time_;
-    std::uint64_t last_;
-    double cap_ = 0.0;
-};
-
-// One `vibrogas run`, in the stages of app/run/command.hpp: start (world, run.json), equilibrate,
-// average, write the results. Members in the order they are made: the stop request first, so a
-// signal during make_world already counts.
-class RunSteps {
-  public:
-    RunSteps(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-             bool progress_is_terminal, const std::string& started, const StopSignal& signals)
-        : signals_(signals),
-          run_(run),
-          out_dir_(out_dir),
-          progress_(progress_out, run.output.progress, progress_is_terminal, run.output.progress_interval),
-          world_(start_world(run.world)),
-          snap_(world_.snapshot()),
-          times_(run_times(run, world_.definition())),
-          manifest_(written_start_manifest(started)),
-          advance_([this] { return stopped(); }),
-          profile_config_(profile_config(run, world_, snap_)),
-          detector_(run.steady.windows, run.steady.tolerance, run.steady.min_collisions) {
-        if (run.output.trajectory_every > 0)
-            recorder_.emplace(out_dir, run.output.trajectory_every, run, world_);
-    }
-
-    RunOutcome execute() {
-        equilibrate();
-        average();
-        return write_results();
-    }
-
-  private:
-    bool stopped() const { return signals_.requested(); }
-
-    // The world, asking for a stop during start-up: nothing is written when one comes then.
-    World start_world(const WorldDef& def) const {
-        try {
-            return make_world(def, [this] { return stopped(); });
-        } catch (const Stopped&) {
-            throw StoppedAtStart(signals_.signal());
-        }
-    }
-    std::string path(const std::string& name) const { return (fs::path(out_dir_) / name).string(); }
-
-    // run.json says "running" from here on (a failure after this point marks it "failed").
-    nlohmann::json written_start_manifest(const std::string& started) const {
-        nlohmann::json manifest = manifest_at_start(run_, world_, times_, started);
-        write_json(path("run.json"), manifest);
-        return manifest;
-    }
-
-    // --- 1. equilibration: windows until the detector finds a steady state (or the cap, or a stop).
-    void equilibrate() {
-        obs::ProfileAccumulator reference(profile_config_);
-        progress_.begin_phase();
-        while (!stopped()) {
-            if (!equilibration_window(reference)) break;  // a window cut short is no window
-            if (detector_.steady() && world_.time() >= run_.steady.min_time) {
-                start_ = AveragingStart::Steady;
-                break;
-            }
-            if (world_.time() >= times_.max_time) break;
-        }
-        t_avg0_ = world_.time();
-        c_avg0_ = world_.counters();
-        if (stopped() && start_ != AveragingStart::Steady) start_ = AveragingStart::Interrupted;
-        manifest_["steady_state"] = steady_state_json(detector_, start_, t_avg0_, c_avg0_.collisions);
-        reference_ = reference.profiles(t_avg0_);
-        e_avg0_ = world_.kinetic_energy();
-    }
-
-    // One window: samples the profile and the mean kinetic energy, then hands the window to the
-    // detector. False when a stop cut it short (it may hold no sample at all).
-    bool equilibration_window(obs::ProfileAccumulator& reference) {
-        const double t0 = world_.time(), dt = times_.sample_interval;
-        const Counters c0 = world_.counters();
-        reference.start(t0);
-        std::vector<double> energies;
-        // Windows hold window_collisions collisions per disk (the gas's own time scale), unless the
-        // run file gives a window_time; either way the last one ends at the cap (a steady.max_time
-        // shorter than a window is the time asked for).
-        const bool by_collisions = !(run_.steady.window_time > 0.0);
-        const double n = static_cast<double>(world_.size());
-        const auto target = static_cast<std::uint64_t>(std::ceil(run_.steady.window_collisions * n / 2.0));
-        const double t_cap = std::max(times_.max_time, t0 + dt);
-        const double t_end = by_collisions ? t_cap : std::min(t0 + times_.window, t_cap);
-        auto open = [&] {
-            return world_.time() < t_end &&
-                   (!by_collisions || world_.counters().collisions - c0.collisions < target);
-        };
-        while (open() && !stopped()) {
-            if (!advance_recording(recorder_, advance_, world_, std::min(world_.time() + dt, t_end))) break;
-            world_.fill_snapshot(snap_);
-            reference.sample(snap_);
-            energies.push_back(world_.kinetic_energy());
-            progress_.update("equilibrating", world_.time(), world_.counters().collisions, -1.0);
-        }
-        if (stopped()) return false;
-        obs::EnergyWindow w = energy_flows(world_.time(), obs::mean_of(energies), c0, world_.counters());
-        w.energy_error = obs::block_error(energies);
-        w.collisions_per_disk = 2.0 * static_cast<double>(world_.counters().collisions - c0.collisions) / n;
-        detector_.add(w);
-        return true;
-    }
-
-    // --- 2. averaging: sample every sample_interval for average.time (or average.collisions), in
-    // average.blocks blocks.
-    void average() {
-        averages_.emplace(Averages{obs::ProfileAccumulator(profile_config_),
-                                   obs::VelocityPdfAccumulator(velocity_pdf_config(run_, world_, snap_)),
-                                   obs::RestitutionAccumulator(restitution_config(run_))});
-        Averages& a = *averages_;
-        a.profiles.start(t_avg0_);
-        a.set_field(reference_);
-        world_.add_observer(&a.profiles);
-        world_.add_observer(&a.restitution);
-        progress_.begin_phase();
-        std::optional<CollisionWatch> watch;
-        if (!by_time()) watch.emplace(world_, times_.tau, t_avg0_, c_avg0_.collisions);
-        int blocks_done = 0;
-        while (!stopped() && more_to_average()) {
-            if (!advance_recording(recorder_, advance_, world_, next_sample_time()))
-                break;  // stopped between samples
-            if (watch) watch->check(world_, run_.average.collisions, [this] { progress_.finish(); });
-            world_.fill_snapshot(snap_);
-            a.profiles.sample(snap_);
-            a.velocities.sample(snap_);
-            const double f = std::min(fraction_done(), 1.0);
-            // Close a block when the run has passed its end.
-            const int blocks = run_.average.blocks;
-            if (blocks_done < blocks - 1 && f >= static_cast<double>(blocks_done + 1) / blocks) {
-                a.profiles.end_block(world_.time());
-                ++blocks_done;
-                a.set_field(a.profiles.profiles(world_.time()));
-            }
-            progress_.update("averaging", world_.time(), world_.counters().collisions, f);
-        }
-        if (!stopped()) a.profiles.end_block(world_.time());
-        world_.remove_observer(&a.profiles);
-        world_.remove_observer(&a.restitution);
-        progress_.update(stopped() ? "interrupted" : "done", world_.time(), world_.counters().collisions,
-                         std::min(fraction_done(), 1.0), true);
-        progress_.finish();
-    }
-
-    bool by_time() const { return run_.average.time > 0.0; }
-    double fraction_done() const {
-        return by_time() ? (world_.time() - t_avg0_) / run_.average.time
-                         : static_cast<double>(world_.counters().collisions - c_avg0_.collisions) /
-                               static_cast<double>(run_.average.collisions);
-    }
-    // (By time, the loop tests the clock itself: the fraction may round to just below 1 at the end.)
-    bool more_to_average() const {
-        return by_time() ? world_.time() < t_avg0_ + run_.average.time : fraction_done() < 1.0;
-    }
-    double next_sample_time() {
-        const double dt = times_.sample_interval;
-        const double t_next =
-            by_time() ? std::min(world_.time() + dt, t_avg0_ + run_.average.time) : world_.time() + dt;
-        if (!(t_next > world_.time())) {
-            progress_.finish();
-            throw std::runtime_error("averaging stopped at t = " + fixed(world_.time(), 6) +
-                                     ": the sample interval " + fixed(dt, 6) +
-                                     " no longer advances the clock; raise average.sample_interval");
-        }
-        return t_next;
-    }
-
-    // --- 3. results: profiles.csv, distributions/*.csv, summary.json, the finished run.json.
-    RunOutcome write_results() {
-        RunOutcome outcome;
-        outcome.signal = signals_.signal();
-        outcome.averaging_start = start_;
-        outcome.complete = !signals_.requested();
-        const double t_end = world_.time();
-        if (recorder_) recorder_->finish();  // its frames are complete, whether the run is or not
-        outcome.warnings = run_warnings(detector_, start_, t_avg0_, e_avg0_, world_.kinetic_energy());
-        Averages& a = *averages_;
-        const obs::Profiles prof = a.profiles.profiles(t_end);
-        // The velocity moments are rescaled by the field in effect when the tables are made: the final
-        // profile of the whole averaging window (the histograms keep the running field they were binned
-        // with).
-        a.velocities.set_field(obs::temperature_field(prof));
-        write_file_atomic(
-            path("profiles.csv"),
-            profiles_csv(prof, profiles_notes(run_, prof, times_.sample_interval, outcome.complete)));
-        const obs::PdfTable cx = write_distributions(a);
-
-        const RunAverages averages{a.profiles,
-                                   prof,
-                                   t_end,
-                                   a.restitution,
-                                   cx,
-                                   energy_flows(t_end, kNaN, c_avg0_, world_.counters()),
-                                   !is_periodic_y(world_.definition())};
-        outcome.summary = summary_json(run_, averages, outcome.complete);
-        outcome.summary["warnings"] = outcome.warnings;
-        write_json(path("summary.json"), outcome.summary);
-
-        finish_manifest(manifest_, world_.counters(), c_avg0_, t_avg0_, t_end, prof, progress_.elapsed(),
-                        outcome.complete, outcome.signal);
-        write_json(path("run.json"), manifest_);
-        outcome.manifest = manifest_;
-        return outcome;
-    }
-
-    // distributions/<table>.csv; returns the bulk P(c_x), whose moments go into the summary.
-    obs::PdfTable write_distributions(const Averages& a) const {
-        const fs::path dist = fs::path(out_dir_) / "distributions";
-        fs::create_directories(dist);
-        obs::PdfTable cx = a.velocities.cx();
-        for (const obs::PdfTable& t :
-             {cx, a.velocities.cx_slices(), a.velocities.cy_slices(), a.velocities.omega(),
-              a.restitution.alpha1d(), a.restitution.alpha1d_tail(), a.restitution.alpha1d_given_gx(),
-              a.restitution.beta()}) {
-            write_file_atomic((dist / (t.name + ".csv")).string(), pdf_csv(t));
-        }
-        return cx;
-    }
-
-    const StopSignal& signals_;  // this run's, or shared by the runs of a sweep
-    const RunFile& run_;
-    const std::string out_dir_;
-    Progress progress_;
-    World world_;
-    Snapshot snap_;
-    const RunTimes times_;
-    nlohmann::json manifest_;
-    // Sample intervals are advanced in pieces of bounded work so a stop is seen within a second at any N.
-    InterruptibleAdvance advance_;
-    std::optional<TrajectoryRecorder> recorder_;  // --trajectory-every: stops at each frame on the way
-    const obs::ProfileConfig profile_config_;
-    obs::SteadyStateDetector detector_;
-    AveragingStart start_ = AveragingStart::MaxTime;
-    double t_avg0_ = 0.0;  // where averaging began
-    double e_avg0_ = 0.0;  // the kinetic energy then
-    Counters c_avg0_{};
-    obs::Profiles reference_;  // the equilibration's last window: the first temperature field
-    std::optional<Averages> averages_;
-};
+}
 
 }  // namespace
 
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress_out,
-                       bool progress_is_terminal, const StopSignal* stop) {
-    const std::string started = utc_now();
+                       bool progress_is_terminal, const StopSignal* stop, const RunCheckpointing& ck) {
+    // A resumed run is the run that started then: its failure is marked in that run's run.json.
+    std::string started = utc_now();
+    if (ck.resume) started = resumed_run_started(out_dir).value_or(started);
     try {
         if (stop != nullptr)
-            return RunSteps(run, out_dir, progress_out, progress_is_terminal, started, *stop).execute();
+            return run_steps(run, out_dir, progress_out, progress_is_terminal, started, *stop, ck);
         const StopSignal own;
-        return RunSteps(run, out_dir, progress_out, progress_is_terminal, started, own).execute();
+        return run_steps(run, out_dir, progress_out, progress_is_terminal, started, own, ck);
     } catch (const StoppedAtStart&) {
         throw;  // nothing of this run was written
+    } catch (const CheckpointError&) {
+        throw;  // bad input: the run.json of the stopped run stays as it is
     } catch (const std::exception& e) {
         mark_failed(out_dir, started, e.what());
         throw;
@@ -392,7 +113,10 @@ void print_summary(const RunFile& run, const RunOutcome& r) {
 }
 
 int run_main(const RunOptions& o) {
-    const RunFile run = load_with_flags(o);
+    RunCheckpointing ck;
+    ck.recipe = make_recipe(o);  // the run file's text as read now, for `vibrogas resume`
+    ck.stop_at = o.stop_at;
+    const RunFile run = load_recipe(*ck.recipe);
     require_simulable(run, memory_available_to_process());
     const FolderLock lock(run.output.dir, "run");  // a second command into this folder is refused
     remove_stale_temporaries(run.output.dir);
@@ -401,16 +125,31 @@ int run_main(const RunOptions& o) {
         check_trajectory_request(run.output.trajectory_every, HUGE_VAL, run.output.dir);
     RunOutcome r;
     try {
-        r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0);
+        r = execute_run(run, run.output.dir, &std::cerr, ::isatty(STDERR_FILENO) != 0, nullptr, ck);
     } catch (const StoppedAtStart& e) {
         print_error(e.what());
         return 128 + e.signal;
     }
-    print_summary(run, r);
-    return r.complete ? kExitOk : 128 + r.signal;
+    return report_run(run, r);
 }
 
 }  // namespace
+
+void add_stop_at_flag(CLI::App* sub, std::optional<double>& stop_at) {
+    sub->add_option("--stop-at", stop_at,
+                    "stop once the simulated clock reaches T, as SIGTERM would: write the checkpoint and the "
+                    "results so far, exit 3 (continue with `vibrogas resume DIR`)");
+}
+
+int report_run(const RunFile& run, const RunOutcome& r) {
+    print_summary(run, r);
+    if (!r.checkpoint.empty()) {
+        std::cout << "  checkpoint: " << r.checkpoint << " (continue with: vibrogas resume " << run.output.dir
+                  << ")\n";
+    }
+    if (r.complete) return kExitOk;
+    return r.signal != 0 ? 128 + r.signal : kExitStopped;
+}
 
 void add_run_command(CLI::App& cli, int& exit_code) {
     auto opts = std::make_shared<RunOptions>();
@@ -423,6 +162,7 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     add_run_file_flags(sub, *opts);
     sub->add_option("--trajectory-every", opts->trajectory_every,
                     "write DIR/trajectory.h5 (H5MD): the disks every DT of simulated time from t = 0");
+    add_stop_at_flag(sub, opts->stop_at);
     sub->callback([opts, sub, &exit_code] {
         opts->out_given = sub->count("--out") > 0;
         exit_code = run_main(*opts);

@@ -12,19 +12,40 @@
 // sample interval); the averages so far are written with "complete": false and the exit status is
 // 128 + signal. A signal during start-up (placement, cells) ends the run with nothing written
 // (StoppedAtStart).
+// Checkpoints (DIR/checkpoint.vgck, app/checkpoint/): the complete state is written at the first
+// sample after every multiple of output.checkpoint_every (--checkpoint-every), and when a signal
+// stops the run, before the partial results; `vibrogas resume DIR` continues from it, giving the
+// same bits in every result file as the run uninterrupted. A run that completes removes it.
 
 #include <iosfwd>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/checkpoint/checkpoint_file.hpp"
+#include "app/checkpoint/run_recipe.hpp"
 #include "app/run/flags.hpp"
 #include "app/run/manifest.hpp"
 #include "app/run_file/run_file.hpp"
 #include "app/stop_signal.hpp"
 
 namespace vg::app {
+
+// What a run does about checkpoints beyond writing them.
+struct RunCheckpointing {
+    // How the run file was made, stored in each checkpoint for `vibrogas resume DIR` (none: the
+    // checkpoint can still be resumed by whoever holds the RunFile, a restarted sweep).
+    std::optional<RunRecipe> recipe;
+    // Continue from this checkpoint (already checked against the run's parameters and build).
+    const Checkpoint* resume = nullptr;
+    // --stop-at T: stop as a signal would (checkpoint, partial results) once the clock reaches T,
+    // at the first stop check from there (within one piece of InterruptibleAdvance): a run split
+    // into sessions, e.g. under a batch system's time limit. Exit status kExitStopped.
+    std::optional<double> stop_at;
+};
 
 struct RunOutcome {
     bool complete = false;
@@ -33,6 +54,7 @@ struct RunOutcome {
     nlohmann::json manifest;            // run.json
     nlohmann::json summary;             // summary.json
     std::vector<std::string> warnings;  // printed and in summary.json's "warnings"
+    std::string checkpoint;             // the checkpoint a stopped run left (empty when complete)
 };
 
 // A stop signal arrived while the World was being built: nothing was written.
@@ -50,6 +72,16 @@ class StoppedAtStart : public std::runtime_error {
 // when several runs share one process (a sweep's worker threads: one handler, one request stops
 // them all); null = the run installs its own for its duration.
 RunOutcome execute_run(const RunFile& run, const std::string& out_dir, std::ostream* progress,
-                       bool progress_is_terminal, const StopSignal* stop = nullptr);
+                       bool progress_is_terminal, const StopSignal* stop = nullptr,
+                       const RunCheckpointing& checkpointing = {});
+
+// Prints the run's summary on stdout (and where its checkpoint is, if it stopped); returns the exit
+// status: 0 when complete, 128 + signal when stopped.
+// --stop-at T on `sub` (run and resume).
+void add_stop_at_flag(CLI::App* sub, std::optional<double>& stop_at);
+
+// kExitStopped when --stop-at stopped it.
+int report_run(const RunFile& run, const RunOutcome& outcome);
+inline constexpr int kExitStopped = 3;
 
 }  // namespace vg::app

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <limits>
 
 #include "app/cli_errors.hpp"
@@ -53,9 +54,16 @@ LoadOptions flag_load_options(const RunOptions& o) {
 RunFile load_with_flags(const RunOptions& o) {
     LoadOptions lo = flag_load_options(o);
     lo.require_steady_state = true;
-    RunFile run = load_run_file(find_run_file(o.run_file), o.sets, lo);
+    RunFile run = o.run_file_text ? parse_run_file(*o.run_file_text, o.run_file, o.sets, lo)
+                                  : load_run_file(find_run_file(o.run_file), o.sets, lo);
     if (!o.out.empty()) run.output.dir = o.out;
     if (o.trajectory_every) run.output.trajectory_every = *o.trajectory_every;
+    if (o.checkpoint_every) {
+        if (!(*o.checkpoint_every > 0.0) || !std::isfinite(*o.checkpoint_every))
+            throw UsageError("--checkpoint-every must be a positive simulated time, got " +
+                             significant(*o.checkpoint_every, 6));
+        run.output.checkpoint_every = *o.checkpoint_every;
+    }
 
     // Where a run-control key was set, for the messages below (the run file has the rest).
     auto origin = [&](const std::string& key) {
@@ -124,6 +132,10 @@ void add_run_file_flags(CLI::App* sub, RunOptions& o) {
     add_world_flags(*sub, o);
     sub->add_option("--average-time", o.average_time, "simulated averaging time");
     sub->add_option("--bins", o.bins, "number of y slices of the profiles");
+    sub->add_option("--checkpoint-every", o.checkpoint_every,
+                    "write DIR/checkpoint.vgck (the complete state, for `vibrogas resume DIR`) every DT of "
+                    "simulated time, at the first sample after each multiple of DT; a stop by SIGINT or "
+                    "SIGTERM always writes one");
 }
 
 }  // namespace vg::app

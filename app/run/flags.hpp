@@ -30,6 +30,11 @@ struct RunOptions {
     // --vary: messages name them as typed, e.g. "--vary restitution.alpha=0.8").
     std::vector<FlagOverride> more_flags;
     std::optional<double> trajectory_every;  // DIR/trajectory.h5, a frame every this simulated time
+    std::optional<double> checkpoint_every;  // DIR/checkpoint.vgck every this simulated time
+    // The run file's text as read when the run began (a checkpoint's recipe): when set, it is parsed
+    // instead of reading run_file, which then only names it (messages, output.dir's default).
+    std::optional<std::string> run_file_text;
+    std::optional<double> stop_at;  // --stop-at (this session only: not part of a checkpoint's recipe)
 };
 
 // The flags above as the run-file assignments they stand for (--alpha 0.8 is restitution.alpha=0.8;

@@ -99,6 +99,9 @@ struct OutputDef {
     double progress_interval = 2.0;  // wall-clock seconds between progress lines
     // --trajectory-every: simulated time between frames of DIR/trajectory.h5; 0 = no trajectory.
     double trajectory_every = 0.0;
+    // --checkpoint-every: simulated time between checkpoints (DIR/checkpoint.vgck); 0 = only when
+    // stopped by a signal.
+    double checkpoint_every = 0.0;
 };
 
 struct RunFile {

@@ -200,6 +200,9 @@ SweepPlan plan_sweep(const RunOptions& base, const std::vector<VaryAxis>& axes, 
             run.run.world.seed = run.seed;
             run.run.output.dir = run.dir.string();
             run.run.output.progress = ProgressMode::None;
+            run.options = o;
+            run.options.seed = run.seed;
+            run.options.out = run.dir.string();
             plan.runs.push_back(std::move(run));
         }
     }

@@ -49,6 +49,7 @@ struct SweepRun {
     std::uint64_t seed = 0;
     std::filesystem::path dir;  // OUT/<point>/rep<r>
     RunFile run;                // with the point's values and the replica's seed
+    RunOptions options;  // the options that give `run` (the point's, --seed, --out): its checkpoints' recipe
 };
 
 struct SweepPlan {

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <optional>
+#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -59,11 +61,30 @@ bool already_complete(const SweepRun& run) {
 
 namespace {
 
+// The checkpoint an interrupted run of this sweep left, checked: the run resumes from it. A
+// checkpoint that cannot be used fails the run with the reason (never silently run from zero
+// over it: the user decides).
+std::optional<Checkpoint> checkpoint_to_resume(const SweepRun& r) {
+    const fs::path file = r.dir / kCheckpointFile;
+    std::error_code ec;
+    if (!fs::exists(file, ec)) return std::nullopt;
+    Checkpoint c = read_checkpoint(file);
+    std::ostringstream no_warning;
+    require_same_build(c, file.string(), false, no_warning);
+    require_same_parameters(c, r.run, file.string(), "this sweep's run");
+    return c;
+}
+
 RunResult run_one(const SweepRun& r, const StopSignal& stop) {
     RunResult result;
     try {
         prepare_output_dir(r.dir.string());
-        const RunOutcome outcome = execute_run(r.run, r.dir.string(), nullptr, false, &stop);
+        RunCheckpointing ck;
+        ck.recipe = make_recipe(r.options);
+        const std::optional<Checkpoint> resume = checkpoint_to_resume(r);
+        if (resume) ck.resume = &*resume;
+        result.resumed = resume.has_value();
+        const RunOutcome outcome = execute_run(r.run, r.dir.string(), nullptr, false, &stop, ck);
         if (outcome.complete) {
             result.state = RunState::Ok;
         } else {

@@ -6,8 +6,11 @@
 // (temporary names are per file), its progress is off, and the one process-wide variable, the
 // stop flag of SIGINT/SIGTERM (app/stop_signal.hpp), is installed once by the sweep and read by every
 // run through execute_run's `stop`. So a stop reaches all workers at once: each running run stops
-// within a second (app/interruptible_advance.hpp) and writes its averages so far marked
-// "complete": false, no new run starts, and the runs already complete are left as they are.
+// within a second (app/interruptible_advance.hpp), writes its checkpoint and its averages so far
+// marked "complete": false, no new run starts, and the runs already complete are left as they are.
+// A sweep started again skips the complete runs and resumes each interrupted one from its checkpoint
+// (DIR/checkpoint.vgck, checked against the run's parameters and the build: one that cannot be
+// used fails that run with the reason; the user removes it to run from zero).
 // A run that fails (an inelastic collapse, ...) is recorded with its reason; the others go on.
 
 #include <string>
@@ -24,7 +27,8 @@ const char* to_string(RunState state);  // "not_run", "ok", "failed", "interrupt
 
 struct RunResult {
     RunState state = RunState::NotRun;
-    std::string reason;  // why it failed or stopped
+    std::string reason;    // why it failed or stopped
+    bool resumed = false;  // continued from its checkpoint
 };
 
 // True when run.dir holds this run complete (run.json "complete": true, status "complete", and

@@ -41,6 +41,12 @@ TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, co
     writer_->append(snap_);
 }
 
+TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, const World& world,
+                                       std::uint64_t frames)
+    : every_(every),
+      writer_(std::make_unique<TrajectoryWriter>(TrajectoryWriter::Continue{}, out_dir / kTrajectoryFile,
+                                                 world.size(), frames)) {}
+
 bool TrajectoryRecorder::advance(InterruptibleAdvance& advance, World& world, double t) {
     // Frame times are k * every, not a running sum, so they do not drift.
     while (next_time() <= t) {

@@ -28,6 +28,12 @@ class TrajectoryRecorder {
     // Creates out_dir/trajectory.h5.partial and records frame 0 of `world`, which must be at t = 0.
     TrajectoryRecorder(const std::filesystem::path& out_dir, double every, const RunFile& run, World& world);
 
+    // Continues a checkpoint's trajectory (TrajectoryWriter::Continue) after its `frames` frames.
+    TrajectoryRecorder(const std::filesystem::path& out_dir, double every, const World& world,
+                       std::uint64_t frames);
+    // The frames so far on disk (before a checkpoint records frames()).
+    void flush() { writer_->flush(); }
+
     // Advances `world` to t through `advance`, writing every frame due at or before t. False if a
     // stop was requested first (as InterruptibleAdvance::to).
     bool advance(InterruptibleAdvance& advance, World& world, double t);

@@ -144,6 +144,59 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
     last_write_ = std::chrono::steady_clock::now();
 }
 
+TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n, std::uint64_t frames)
+    : final_(std::move(final_path)), partial_(final_.string() + h5md::kPartialSuffix), n_(n) {
+    constexpr std::size_t kBatchBytes = std::size_t{1} << 20, kMaxBatch = 256;
+    batch_frames_ = std::clamp<std::size_t>(kBatchBytes / (40 * std::max<std::size_t>(n_, 1)), 1, kMaxBatch);
+    h5::quiet_hdf5_errors();
+    std::error_code ec;
+    if (!fs::exists(partial_, ec)) {
+        if (!fs::exists(final_, ec))
+            throw h5::TrajectoryError(final_.string() + " is missing: the checkpoint continues its " +
+                                      std::to_string(frames) + " frames");
+        fs::rename(final_, partial_, ec);
+        if (ec) throw h5::TrajectoryError("cannot rename " + final_.string() + ": " + ec.message());
+    }
+    Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
+    check_status(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_LATEST, H5F_LIBVER_LATEST), "file format");
+    file_ = Handle(H5Fopen(partial_.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose);
+    if (!file_.valid()) throw h5::TrajectoryError("cannot open " + partial_.string() + " to continue it");
+    const hid_t f = file_.get();
+    auto series = [&](const std::string& element, const char* name) {
+        return h5::open_dataset(f, element + "/" + name);
+    };
+    position_ = series(h5md::kPosition, "value");
+    velocity_ = series(h5md::kVelocity, "value");
+    spin_ = series(h5md::kSpin, "value");
+    walls_ = series(h5md::kWalls, "value");
+    collisions_ = series(h5md::kCollisions, "value");
+    checksum_ = series(h5md::kParameters, "frame_checksum");
+    time_ = series(h5md::kPosition, "time");
+    step_ = series(h5md::kPosition, "step");
+    const std::vector<hsize_t> shape = h5::extent(position_.get());
+    if (shape.size() != 3 || shape[1] != n_)
+        throw h5::TrajectoryError(partial_.string() + " holds another number of disks than the checkpoint");
+    // The frames complete are the fewest rows of any series (h5md_layout.hpp): step is written last.
+    for (const Handle* h :
+         {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_}) {
+        if (h5::extent(h->get()).at(0) < frames) {
+            throw h5::TrajectoryError(partial_.string() + " holds fewer frames than the checkpoint's " +
+                                      std::to_string(frames) + ": it cannot be continued");
+        }
+    }
+    for (const Handle* h :
+         {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_}) {
+        std::vector<hsize_t> dims = h5::extent(h->get());
+        dims[0] = frames;
+        check_status(H5Dset_extent(h->get(), dims.data()),
+                     "cutting " + partial_.string() + " to the checkpoint");
+    }
+    check_status(H5Fflush(f, H5F_SCOPE_LOCAL), "flushing " + partial_.string());
+    check_status(H5Fstart_swmr_write(f), "starting SWMR writing");
+    frames_ = written_ = frames;
+    last_write_ = std::chrono::steady_clock::now();
+}
+
 TrajectoryWriter::~TrajectoryWriter() {
     // Not finished (the run failed): the gathered frames are complete, keep them in the .partial file.
     if (!finished_) {

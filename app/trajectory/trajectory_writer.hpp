@@ -30,6 +30,14 @@ class TrajectoryWriter {
     // `frames_per_write` 0 = the batch above; 1 writes and flushes every frame (tests).
     TrajectoryWriter(std::filesystem::path final_path, const Snapshot& first, const TrajectoryMetadata& meta,
                      std::size_t frames_per_write = 0);
+    // Continues the trajectory of a checkpoint (`vibrogas resume`): opens `final_path` + ".partial",
+    // or the finished `final_path` (renamed back to .partial), keeps its first `frames` frames (a run
+    // that went on past the checkpoint wrote more: they are cut) and appends from there. Throws
+    // h5::TrajectoryError if the file is missing, holds another N or fewer frames.
+    struct Continue {};
+    TrajectoryWriter(Continue, std::filesystem::path final_path, std::size_t n, std::uint64_t frames);
+    // Writes the gathered frames now, so the file on disk holds frames() frames (a checkpoint).
+    void flush() { write_batch(); }
     // Closes the file, leaving the .partial name, unless finish() was called.
     ~TrajectoryWriter();
     TrajectoryWriter(const TrajectoryWriter&) = delete;
