@@ -288,7 +288,7 @@ class RunSteps {
             in.expect_end("the checkpoint");
             if ((run_.output.trajectory_every > 0) != (frames > 0))
                 throw StateError("a trajectory where the run has none, or none where it has one");
-            if (frames > 0) recorder_.emplace(out_dir_, run_.output.trajectory_every, world_, frames);
+            if (frames > 0) recorder_.emplace(out_dir_, run_.output.trajectory_every, run_, world_, frames);
         } catch (const StateError& e) {
             throw CheckpointError(std::string("the checkpoint's run state is unusable (") + e.what() + ")");
         } catch (const nlohmann::json::exception& e) {

@@ -5,6 +5,7 @@
 
 #include "app/cli_errors.hpp"
 #include "app/trajectory/h5md_layout.hpp"
+#include "app/trajectory/trajectory_reader.hpp"
 
 namespace vg::app {
 
@@ -41,11 +42,41 @@ TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, co
     writer_->append(snap_);
 }
 
-TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, const World& world,
-                                       std::uint64_t frames)
-    : every_(every),
-      writer_(std::make_unique<TrajectoryWriter>(TrajectoryWriter::Continue{}, out_dir / kTrajectoryFile,
-                                                 world.size(), frames)) {}
+TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, const RunFile& run,
+                                       World& world, std::uint64_t frames)
+    : every_(every) {
+    const fs::path final_path = out_dir / kTrajectoryFile;
+    const fs::path partial = final_path.string() + h5md::kPartialSuffix;
+    try {
+        writer_ = std::make_unique<TrajectoryWriter>(TrajectoryWriter::Continue{}, final_path, world.size(),
+                                                     frames);
+        return;
+    } catch (const h5::TrajectoryError&) {
+        std::error_code ec;
+        if (!fs::exists(partial, ec)) throw;  // missing, or the finished file unusable: nothing to copy
+    }
+    const fs::path old = out_dir / (std::string(kTrajectoryFile) + ".before-resume");
+    std::error_code ec;
+    fs::rename(partial, old, ec);
+    if (ec) throw h5::TrajectoryError("cannot rename " + partial.string() + ": " + ec.message());
+    const TrajectoryReader reader(old);
+    if (reader.frames() < frames || reader.size() != world.size())
+        throw h5::TrajectoryError(old.string() + " holds fewer frames than the checkpoint's " +
+                                  std::to_string(frames) + ", or another N: it cannot be continued");
+    world.fill_snapshot(snap_);
+    TrajectoryMetadata meta;
+    meta.run_file_json = to_json(run).dump(2);
+    meta.every = every;
+    meta.alpha = world.definition().alpha;
+    writer_ = std::make_unique<TrajectoryWriter>(final_path, snap_, meta);
+    Snapshot frame;
+    for (std::uint64_t k = 0; k < frames; ++k) {
+        reader.read_frame(k, frame);
+        writer_->append(frame);
+    }
+    writer_->flush();
+    fs::remove(old, ec);
+}
 
 bool TrajectoryRecorder::advance(InterruptibleAdvance& advance, World& world, double t) {
     // Frame times are k * every, not a running sum, so they do not drift.

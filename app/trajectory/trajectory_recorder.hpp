@@ -28,8 +28,11 @@ class TrajectoryRecorder {
     // Creates out_dir/trajectory.h5.partial and records frame 0 of `world`, which must be at t = 0.
     TrajectoryRecorder(const std::filesystem::path& out_dir, double every, const RunFile& run, World& world);
 
-    // Continues a checkpoint's trajectory (TrajectoryWriter::Continue) after its `frames` frames.
-    TrajectoryRecorder(const std::filesystem::path& out_dir, double every, const World& world,
+    // Continues a checkpoint's trajectory after its `frames` frames: in place (TrajectoryWriter::
+    // Continue) when the file was closed (a stop), else, when HDF5 will not reopen it for writing (a
+    // killed run's .partial stays marked open), by copying its first `frames` frames into a new
+    // .partial (the old file is kept as trajectory.h5.before-resume until the copy is complete).
+    TrajectoryRecorder(const std::filesystem::path& out_dir, double every, const RunFile& run, World& world,
                        std::uint64_t frames);
     // The frames so far on disk (before a checkpoint records frames()).
     void flush() { writer_->flush(); }

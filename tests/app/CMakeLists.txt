@@ -48,3 +48,11 @@ vibrogas_add_test(app_process_tests
   LABELS physics)
 target_compile_definitions(app_process_tests PRIVATE VIBROGAS_EXE="$<TARGET_FILE:vibrogas>")
 add_dependencies(app_process_tests vibrogas)
+
+# `vibrogas resume` as a process: bit-identical results after stops anywhere, refusals by name.
+vibrogas_add_test(app_resume_process_tests
+  SOURCES resume_process_test.cpp
+  LIBS vibrogas_app
+  LABELS physics)
+target_compile_definitions(app_resume_process_tests PRIVATE VIBROGAS_BINARY="$<TARGET_FILE:vibrogas>")
+add_dependencies(app_resume_process_tests vibrogas)

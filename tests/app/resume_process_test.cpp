@@ -1,0 +1,292 @@
+// `vibrogas resume DIR` as a process: a run stopped anywhere (during equilibration, just after
+// averaging began, mid-averaging, by SIGTERM, killed after a periodic checkpoint) and resumed gives
+// the same bits in profiles.csv, summary.json, distributions/*.csv and every trajectory frame as
+// the run never stopped; a checkpoint with a flipped byte, cut short, of another run or of another
+// build is refused by name with exit status 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/checkpoint/checkpoint_file.hpp"
+#include "app/trajectory/trajectory_reader.hpp"
+#include "tests/scratch_dir.hpp"
+
+#ifndef VIBROGAS_BINARY
+#error "VIBROGAS_BINARY must name the vibrogas executable (tests/app/CMakeLists.txt)"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+pid_t start(const std::vector<std::string>& args, const fs::path& log) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+        std::vector<char*> argv{const_cast<char*>(VIBROGAS_BINARY)};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(VIBROGAS_BINARY, argv.data());
+        ::_exit(127);
+    }
+    return pid;
+}
+
+int wait_for(pid_t pid) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::vector<std::string>& args, const fs::path& log) {
+    return wait_for(start(args, log));
+}
+
+// About half a second of work: equilibration capped at t = 1000 (windows of 100), averaging 400.
+fs::path run_file(const fs::path& dir, double average_time = 400.0, int seed = 5) {
+    const fs::path p = dir / ("r" + std::to_string(seed) + ".toml");
+    std::ofstream(p) << "seed = " << seed
+                     << "\n[particles]\nn = 200\n[steady]\nwindow_time = 100.0\ntolerance = 0.1\n"
+                        "max_time = 1000.0\n[average]\ntime = "
+                     << average_time
+                     << "\nblocks = 4\n[observables]\nbins = 10\n[output]\nprogress = \"none\"\n";
+    return p;
+}
+
+// Every result file of two run folders, byte for byte, and every trajectory frame bit for bit.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+    std::vector<fs::path> files = {"profiles.csv", "summary.json"};
+    for (const auto& e : fs::directory_iterator(a / "distributions"))
+        files.push_back(fs::path("distributions") / e.path().filename());
+    ASSERT_GT(files.size(), 5u);
+    for (const auto& f : files) {
+        ASSERT_TRUE(fs::exists(b / f)) << b / f;
+        EXPECT_TRUE(slurp(a / f) == slurp(b / f)) << f << " differs between " << a << " and " << b;
+    }
+    if (!fs::exists(a / "trajectory.h5")) return;
+    const vg::app::TrajectoryReader ta(a / "trajectory.h5"), tb(b / "trajectory.h5");
+    ASSERT_EQ(ta.frames(), tb.frames());
+    ASSERT_GT(ta.frames(), 10u);
+    EXPECT_TRUE(tb.warnings().empty());
+    for (std::uint64_t k = 0; k < ta.frames(); ++k) {
+        const vg::Snapshot fa = ta.frame(k), fb = tb.frame(k);
+        ASSERT_EQ(fa.time, fb.time) << "frame " << k;
+        ASSERT_EQ(fa.counters.collisions, fb.counters.collisions) << "frame " << k;
+        ASSERT_EQ(std::memcmp(fa.position.data(), fb.position.data(), fa.position.size() * sizeof(vg::Vec2)),
+                  0)
+            << "frame " << k;
+        ASSERT_EQ(std::memcmp(fa.velocity.data(), fb.velocity.data(), fa.velocity.size() * sizeof(vg::Vec2)),
+                  0)
+            << "frame " << k;
+        ASSERT_EQ(fa.omega, fb.omega) << "frame " << k;
+    }
+}
+
+double averaging_began(const fs::path& dir) {
+    return nlohmann::json::parse(slurp(dir / "run.json"))["averaging"]["began_at_time"].get<double>();
+}
+
+class Resume : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = vg::testing::scratch_dir();
+        rf_ = run_file(dir_).string();
+        ASSERT_EQ(run({"run", rf_, "--out", ref().string(), "--trajectory-every", "20"}, dir_ / "ref.log"), 0)
+            << slurp(dir_ / "ref.log");
+    }
+    fs::path ref() const { return dir_ / "uninterrupted"; }
+    // Stops a run at simulated time t (--stop-at: the stop a signal makes, at a reproducible time),
+    // then resumes it, and compares it with the run never stopped.
+    void stop_at_then_resume(double t, const std::string& name) {
+        const fs::path out = dir_ / name;
+        ASSERT_EQ(run({"run", rf_, "--out", out.string(), "--trajectory-every", "20", "--stop-at",
+                       std::to_string(t)},
+                      dir_ / (name + ".log")),
+                  3)
+            << slurp(dir_ / (name + ".log"));
+        ASSERT_TRUE(fs::exists(out / "checkpoint.vgck"));
+        EXPECT_FALSE(nlohmann::json::parse(slurp(out / "run.json")).value("complete", true));
+        ASSERT_EQ(run({"resume", out.string()}, dir_ / (name + "_resume.log")), 0)
+            << slurp(dir_ / (name + "_resume.log"));
+        EXPECT_FALSE(fs::exists(out / "checkpoint.vgck")) << "a complete run leaves no checkpoint";
+        EXPECT_TRUE(nlohmann::json::parse(slurp(out / "run.json")).value("complete", false));
+        expect_same_results(ref(), out);
+    }
+    fs::path dir_;
+    std::string rf_;
+};
+
+TEST_F(Resume, StoppedDuringEquilibrationGivesTheUninterruptedBits) {
+    stop_at_then_resume(0.5 * averaging_began(ref()), "equilibration");
+}
+
+TEST_F(Resume, StoppedJustAfterAveragingBeganGivesTheUninterruptedBits) {
+    // Within the first sample interval of the averaging (about 1.7 time units here).
+    stop_at_then_resume(averaging_began(ref()) + 0.3, "averaging_start");
+}
+
+TEST_F(Resume, StoppedMidAveragingGivesTheUninterruptedBits) {
+    stop_at_then_resume(averaging_began(ref()) + 201.0, "mid_averaging");
+}
+
+TEST_F(Resume, StoppedTwiceAndResumedTwiceGivesTheUninterruptedBits) {
+    const fs::path out = dir_ / "twice";
+    const double t0 = averaging_began(ref());
+    ASSERT_EQ(run({"run", rf_, "--out", out.string(), "--trajectory-every", "20", "--stop-at", "333.3"},
+                  dir_ / "twice1.log"),
+              3);
+    ASSERT_EQ(run({"resume", out.string(), "--stop-at", std::to_string(t0 + 100.5)}, dir_ / "twice2.log"), 3)
+        << slurp(dir_ / "twice2.log");
+    ASSERT_EQ(run({"resume", out.string()}, dir_ / "twice3.log"), 0) << slurp(dir_ / "twice3.log");
+    expect_same_results(ref(), out);
+    EXPECT_EQ(nlohmann::json::parse(slurp(out / "run.json"))["resumed"].size(), 2u);
+}
+
+TEST_F(Resume, KilledAfterAPeriodicCheckpointResumesFromItWithTheUninterruptedBits) {
+    // SIGKILL writes nothing: the last periodic checkpoint is what is left, and the trajectory has
+    // frames beyond it, which the resumed run cuts and writes again.
+    const fs::path out = dir_ / "killed";
+    const pid_t pid = start({"run", rf_, "--out", out.string(), "--trajectory-every", "20",
+                             "--checkpoint-every", "150", "--set", "average.time=4000"},
+                            dir_ / "killed.log");
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!fs::exists(out / "checkpoint.vgck") &&
+           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    ASSERT_TRUE(fs::exists(out / "checkpoint.vgck"));
+    ASSERT_FALSE(fs::exists(out / "summary.json")) << "the run was too short to be killed in the middle";
+    ASSERT_EQ(run({"resume", out.string()}, dir_ / "killed_resume.log"), 0)
+        << slurp(dir_ / "killed_resume.log");
+    const fs::path full = dir_ / "full";
+    ASSERT_EQ(
+        run({"run", rf_, "--out", full.string(), "--trajectory-every", "20", "--set", "average.time=4000"},
+            dir_ / "full.log"),
+        0);
+    expect_same_results(full, out);
+}
+
+TEST(ResumeSignal, StoppedBySigtermWritesACheckpointAndResumesToTheUninterruptedBits) {
+    const fs::path dir = vg::testing::scratch_dir();
+    const std::string rf = run_file(dir, 8000.0).string();
+    const fs::path out = dir / "sigterm";
+    const pid_t pid =
+        start({"run", rf, "--out", out.string(), "--trajectory-every", "20"}, dir / "sigterm.log");
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!fs::exists(out / "run.json") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ::kill(pid, SIGTERM);
+    ASSERT_EQ(wait_for(pid), 128 + SIGTERM) << slurp(dir / "sigterm.log");
+    ASSERT_TRUE(fs::exists(out / "checkpoint.vgck")) << slurp(dir / "sigterm.log");
+    EXPECT_NE(slurp(dir / "sigterm.log").find("vibrogas resume " + out.string()), std::string::npos);
+    ASSERT_EQ(run({"resume", out.string()}, dir / "resume.log"), 0) << slurp(dir / "resume.log");
+    const fs::path full = dir / "full";
+    ASSERT_EQ(run({"run", rf, "--out", full.string(), "--trajectory-every", "20"}, dir / "full.log"), 0);
+    expect_same_results(full, out);
+}
+
+// --- refusals
+
+class ResumeRefuses : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = vg::testing::scratch_dir();
+        for (int seed : {5, 6}) {
+            const fs::path out = dir_ / ("stopped" + std::to_string(seed));
+            ASSERT_EQ(
+                run({"run", run_file(dir_, 400.0, seed).string(), "--out", out.string(), "--stop-at", "300"},
+                    dir_ / "stop.log"),
+                3);
+        }
+        file_ = dir_ / "stopped5" / "checkpoint.vgck";
+        bytes_ = slurp(file_);
+    }
+    // Resumes stopped5 with its checkpoint replaced by `bytes`: exit status and the one message line.
+    std::pair<int, std::string> resume_with(const std::string& bytes, std::vector<std::string> extra = {}) {
+        std::ofstream(file_, std::ios::binary | std::ios::trunc) << bytes;
+        std::vector<std::string> args = {"resume", (dir_ / "stopped5").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const int rc = run(args, dir_ / "resume.log");
+        return {rc, slurp(dir_ / "resume.log")};
+    }
+    fs::path dir_, file_;
+    std::string bytes_;
+};
+
+TEST_F(ResumeRefuses, ACheckpointWithOneFlippedByteAsCorrupt) {
+    for (std::size_t at : {std::size_t{20}, bytes_.size() / 2, bytes_.size() - 3}) {
+        std::string b = bytes_;
+        b[at] = static_cast<char>(b[at] ^ 0x10);
+        const auto [rc, log] = resume_with(b);
+        EXPECT_EQ(rc, 2) << log;
+        EXPECT_NE(log.find("checkpoint.vgck: corrupt"), std::string::npos) << "byte " << at << ": " << log;
+    }
+}
+
+TEST_F(ResumeRefuses, ATruncatedCheckpointAsTruncated) {
+    for (std::size_t keep : {std::size_t{12}, bytes_.size() / 3, bytes_.size() - 1}) {
+        const auto [rc, log] = resume_with(bytes_.substr(0, keep));
+        EXPECT_EQ(rc, 2) << log;
+        EXPECT_NE(log.find("truncated"), std::string::npos) << keep << " bytes: " << log;
+    }
+}
+
+TEST_F(ResumeRefuses, ACheckpointOfAnotherRunFileAsAnotherRun) {
+    const auto [rc, log] = resume_with(slurp(dir_ / "stopped6" / "checkpoint.vgck"));
+    EXPECT_EQ(rc, 2) << log;
+    EXPECT_NE(log.find("belongs to another run than"), std::string::npos) << log;
+    EXPECT_NE(log.find("/seed"), std::string::npos) << "names the first difference: " << log;
+}
+
+TEST_F(ResumeRefuses, ACheckpointOfAnotherBuildUnlessAllowedThenWarns) {
+    vg::app::Checkpoint c =
+        vg::app::decode_checkpoint(std::vector<std::uint8_t>(bytes_.begin(), bytes_.end()), "test");
+    c.meta.revision = "0123456789ab";
+    const vg::ByteReader state = c.state();
+    std::vector<std::uint8_t> rest(c.payload.begin() + static_cast<std::ptrdiff_t>(c.state_offset),
+                                   c.payload.end());
+    (void)state;
+    const std::vector<std::uint8_t> other = vg::app::encode_checkpoint(c.meta, rest);
+    const std::string other_bytes(other.begin(), other.end());
+    {
+        const auto [rc, log] = resume_with(other_bytes);
+        EXPECT_EQ(rc, 2) << log;
+        EXPECT_NE(log.find("written by vibrogas"), std::string::npos) << log;
+        EXPECT_NE(log.find("--allow-other-build"), std::string::npos) << log;
+    }
+    const auto [rc, log] = resume_with(other_bytes, {"--allow-other-build"});
+    EXPECT_EQ(rc, 0) << log;
+    EXPECT_NE(log.find("warning"), std::string::npos) << log;
+    EXPECT_NE(log.find("may differ in the last bits"), std::string::npos) << log;
+}
+
+TEST(ResumeRefusesFolder, AFolderWithoutACheckpointSaysSo) {
+    const fs::path dir = vg::testing::scratch_dir();
+    const int rc = run({"resume", dir.string()}, dir / "log");
+    EXPECT_EQ(rc, 2);
+    EXPECT_NE(slurp(dir / "log").find("no checkpoint there"), std::string::npos) << slurp(dir / "log");
+}
+
+}  // namespace
