@@ -41,6 +41,8 @@ add_library(vibrogas_app STATIC
   run_file/toml_reader.cpp
   run_file/world.cpp
   checkpoint/checkpoint_file.cpp
+  checkpoint/recipe_bytes.cpp
+  checkpoint/run_match.cpp
   checkpoint/run_recipe.cpp
   resume/command.cpp
   run/command.cpp

@@ -7,8 +7,6 @@
 #include <fstream>
 #include <ostream>
 
-#include <nlohmann/json.hpp>
-
 #include "app/version.hpp"
 #include "fileio/atomic_file.hpp"
 
@@ -34,6 +32,17 @@ T read_at(const std::vector<std::uint8_t>& b, std::size_t at) {
 template <class T>
 void write_at(std::vector<std::uint8_t>& b, std::size_t at, T v) {
     std::memcpy(b.data() + at, &v, sizeof(T));
+}
+
+// Fills in the header of b (kHeaderBytes, then the payload).
+void seal(std::vector<std::uint8_t>& b) {
+    const std::size_t payload = b.size() - kHeaderBytes;
+    std::memcpy(b.data(), kMagic, sizeof kMagic);
+    write_at<std::uint32_t>(b, 8, kCheckpointFormat);
+    write_at<std::uint32_t>(b, 12, kByteOrder);
+    write_at<std::uint64_t>(b, 16, payload);
+    write_at<std::uint32_t>(b, 24, crc32_of(b.data() + kHeaderBytes, payload));
+    write_at<std::uint32_t>(b, 28, crc32_of(b.data(), 28));
 }
 
 void save_meta(ByteWriter& out, const CheckpointMeta& m) {
@@ -63,22 +72,6 @@ CheckpointMeta load_meta(ByteReader& in) {
 
 }  // namespace
 
-std::string run_parameters_json(const RunFile& run) {
-    nlohmann::json j = to_json(run);
-    j.erase("output");
-    j["trajectory_every"] = run.output.trajectory_every;
-    return j.dump();
-}
-
-std::uint64_t run_parameters_hash(const RunFile& run) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const unsigned char c : run_parameters_json(run)) {
-        h ^= c;
-        h *= 0x100000001b3ULL;
-    }
-    return h;
-}
-
 std::vector<std::uint8_t> encode_checkpoint(const CheckpointMeta& meta,
                                             const std::vector<std::uint8_t>& state) {
     ByteWriter w;
@@ -86,15 +79,15 @@ std::vector<std::uint8_t> encode_checkpoint(const CheckpointMeta& meta,
     w.bytes().resize(kHeaderBytes);
     save_meta(w, meta);
     w.bytes().insert(w.bytes().end(), state.begin(), state.end());
-    std::vector<std::uint8_t>& b = w.bytes();
-    const std::size_t payload = b.size() - kHeaderBytes;
-    std::memcpy(b.data(), kMagic, sizeof kMagic);
-    write_at<std::uint32_t>(b, 8, kCheckpointFormat);
-    write_at<std::uint32_t>(b, 12, kByteOrder);
-    write_at<std::uint64_t>(b, 16, payload);
-    write_at<std::uint32_t>(b, 24, crc32_of(b.data() + kHeaderBytes, payload));
-    write_at<std::uint32_t>(b, 28, crc32_of(b.data(), 28));
-    return std::move(b);
+    seal(w.bytes());
+    return std::move(w.bytes());
+}
+
+std::vector<std::uint8_t> wrap_payload(const std::vector<std::uint8_t>& payload) {
+    std::vector<std::uint8_t> b(kHeaderBytes + payload.size());
+    if (!payload.empty()) std::memcpy(b.data() + kHeaderBytes, payload.data(), payload.size());
+    seal(b);
+    return b;
 }
 
 void write_checkpoint(const fs::path& path, const CheckpointMeta& meta,
@@ -159,21 +152,6 @@ Checkpoint read_checkpoint(const fs::path& path) {
         !in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size())))
         throw CheckpointError(path.string() + ": cannot read the checkpoint");
     return decode_checkpoint(std::move(bytes), path.string());
-}
-
-void require_same_parameters(const Checkpoint& c, const RunFile& run, const std::string& name,
-                             const std::string& where) {
-    if (c.meta.parameters_hash == run_parameters_hash(run)) return;
-    std::string first = "?";
-    try {
-        const nlohmann::json patch = nlohmann::json::diff(nlohmann::json::parse(run_parameters_json(run)),
-                                                          nlohmann::json::parse(c.meta.parameters_json));
-        if (!patch.empty()) first = patch.front().value("path", "?");
-    } catch (const std::exception&) {
-    }
-    throw CheckpointError(name + ": written by a run of other parameters than " + where +
-                          " (first difference at " + first +
-                          "); it belongs to another run file or flags, not this run");
 }
 
 void require_same_build(const Checkpoint& c, const std::string& name, bool allow_other_build,

@@ -25,7 +25,6 @@
 
 #include "app/checkpoint/run_recipe.hpp"
 #include "app/cli_errors.hpp"
-#include "app/run_file/run_file.hpp"
 #include "engine/state_bytes.hpp"
 
 namespace vg::app {
@@ -58,11 +57,6 @@ struct Checkpoint {
     }
 };
 
-// The run's parameters as JSON without where its files go or how progress is shown (output), plus
-// the trajectory interval, and their 64-bit FNV-1a hash: what a checkpoint must match to continue.
-std::string run_parameters_json(const RunFile& run);
-std::uint64_t run_parameters_hash(const RunFile& run);
-
 // Writes meta and the run's state (bytes from ByteWriter) to `path` atomically (fileio/).
 void write_checkpoint(const std::filesystem::path& path, const CheckpointMeta& meta,
                       const std::vector<std::uint8_t>& state);
@@ -75,11 +69,6 @@ Checkpoint decode_checkpoint(std::vector<std::uint8_t> bytes, const std::string&
 // The whole file's bytes (header and payload) for meta and state: what write_checkpoint writes.
 std::vector<std::uint8_t> encode_checkpoint(const CheckpointMeta& meta,
                                             const std::vector<std::uint8_t>& state);
-
-// CheckpointError unless the checkpoint was written for `run`'s parameters (`where` names the run
-// the caller holds, e.g. "DIR/run.json").
-void require_same_parameters(const Checkpoint& c, const RunFile& run, const std::string& name,
-                             const std::string& where);
 
 // CheckpointError unless the checkpoint was written by this build, or `allow_other_build` (then a
 // warning on `warn`: the continuation may differ in the last bits).

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/checkpoint/checkpoint_file.hpp"
+#include "app/checkpoint/run_match.hpp"
 #include "app/cli_errors.hpp"
 #include "app/commands.hpp"
 #include "app/output_files.hpp"

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/checkpoint/run_match.hpp"
 #include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/number_format.hpp"

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/checkpoint/run_match.hpp"
 #include "app/cli_errors.hpp"
 #include "app/output_files.hpp"
 

@@ -7,3 +7,10 @@ add_test(NAME benchmarks_smoke
          COMMAND vibrogas_benchmarks --benchmark_min_time=0.001
                  "--benchmark_filter=BM_(Pair|Collide|EventQueue|WorldVibrated|WorldPeriodicElastic/10000/)")
 set_tests_properties(benchmarks_smoke PROPERTIES LABELS smoke TIMEOUT 300)
+
+# Writing and reading checkpoints (app/checkpoint/): `vibrogas_checkpoint_benchmarks`.
+add_executable(vibrogas_checkpoint_benchmarks checkpoint_benchmarks.cpp)
+target_link_libraries(vibrogas_checkpoint_benchmarks PRIVATE vibrogas_app benchmark::benchmark vibrogas_warnings)
+add_test(NAME checkpoint_benchmarks_smoke
+         COMMAND vibrogas_checkpoint_benchmarks --benchmark_min_time=0.001 "--benchmark_filter=/100000")
+set_tests_properties(checkpoint_benchmarks_smoke PROPERTIES LABELS smoke TIMEOUT 300)

@@ -15,3 +15,44 @@ target_include_directories(trajectory_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(trajectory_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
 target_link_options(trajectory_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(trajectory_fuzz PRIVATE HDF5::HDF5 nlohmann_json::nlohmann_json PkgConfig::TOMLPP vibrogas_warnings)
+
+# The checkpoint reader (app/checkpoint/ and the engine's restore), built from its own sources with
+# the same instrumentation; the engine, observables and envelope are all vibrogas code, so the
+# fuzzer sees all of it. The seed corpus is tests/fuzz/corpus/checkpoint (make_checkpoint_corpus
+# rewrites it: `build-fuzz/tests/fuzz/make_checkpoint_corpus tests/fuzz/corpus/checkpoint`).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+find_package(CLI11 REQUIRED)
+set(CHECKPOINT_READER_SOURCES
+  ${PROJECT_SOURCE_DIR}/engine/rng.cpp
+  ${PROJECT_SOURCE_DIR}/engine/world_def.cpp
+  ${PROJECT_SOURCE_DIR}/engine/world.cpp
+  ${PROJECT_SOURCE_DIR}/engine/world_live.cpp
+  ${PROJECT_SOURCE_DIR}/engine/world_state_io.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/cell_grid.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/dynamics.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/event_queue.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/initial_state.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/slot_order.cpp
+  ${PROJECT_SOURCE_DIR}/engine/internal/validation.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/block_average.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/histogram.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/hydro_fit.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/eos.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/pdf_table.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/profiles.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/restitution.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/steady_state.cpp
+  ${PROJECT_SOURCE_DIR}/engine/observables/velocity_pdfs.cpp
+  ${PROJECT_SOURCE_DIR}/app/checkpoint/checkpoint_file.cpp
+  ${PROJECT_SOURCE_DIR}/app/checkpoint/recipe_bytes.cpp
+  ${PROJECT_SOURCE_DIR}/fileio/atomic_file.cpp)
+foreach(target checkpoint_fuzz make_checkpoint_corpus)
+  add_executable(${target} ${target}.cpp ${CHECKPOINT_READER_SOURCES})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/app/generated)
+  add_dependencies(${target} vibrogas_version)
+  target_compile_definitions(${target} PRIVATE VG_ENABLE_ASSERTS)
+  target_link_libraries(${target} PRIVATE Eigen3::Eigen ZLIB::ZLIB CLI11::CLI11 nlohmann_json::nlohmann_json vibrogas_warnings)
+endforeach()
+target_compile_options(checkpoint_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g)
+target_link_options(checkpoint_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
