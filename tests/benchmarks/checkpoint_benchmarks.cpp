@@ -75,3 +75,4 @@ void BM_CheckpointRead(benchmark::State& state) {
 BENCHMARK(BM_CheckpointRead)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+BENCHMARK_MAIN();
