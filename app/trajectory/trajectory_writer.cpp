@@ -142,6 +142,11 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
     // From here on no object is created: frames only grow datasets, which SWMR allows.
     check_status(H5Fstart_swmr_write(f), "starting SWMR writing");
     wait_for_writes_ = frames_per_write > 0;
+    start_writer_thread();
+}
+
+// The batches sized once, then the writer thread (after the file is open, by both constructors).
+void TrajectoryWriter::start_writer_thread() {
     for (Batch* b : {&gathering_, &writing_}) {
         b->position.resize(batch_frames_ * 2 * n_);
         b->velocity.resize(batch_frames_ * 2 * n_);
@@ -201,7 +206,7 @@ TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n,
     check_status(H5Fflush(f, H5F_SCOPE_LOCAL), "flushing " + partial_.string());
     check_status(H5Fstart_swmr_write(f), "starting SWMR writing");
     frames_ = written_ = frames;
-    last_write_ = std::chrono::steady_clock::now();
+    start_writer_thread();
 }
 
 TrajectoryWriter::~TrajectoryWriter() {

@@ -49,8 +49,9 @@ class TrajectoryWriter {
     // h5::TrajectoryError if the file is missing, holds another N or fewer frames.
     struct Continue {};
     TrajectoryWriter(Continue, std::filesystem::path final_path, std::size_t n, std::uint64_t frames);
-    // Writes the gathered frames now, so the file on disk holds frames() frames (a checkpoint).
-    void flush() { write_batch(); }
+    // Writes the gathered frames now and waits for the writer thread, so the file on disk holds
+    // frames() frames (a checkpoint).
+    void flush() { hand_over(true); }
     // Closes the file, leaving the .partial name, unless finish() was called.
     ~TrajectoryWriter();
     TrajectoryWriter(const TrajectoryWriter&) = delete;
@@ -86,6 +87,7 @@ class TrajectoryWriter {
     // `wait`, returns once they are flushed. Rethrows the writer thread's error.
     void hand_over(bool wait);
     void stop_thread() noexcept;
+    void start_writer_thread();
 
     Batch gathering_, writing_;
     std::size_t batch_frames_ = 1;

@@ -63,7 +63,7 @@ TEST(WorldStateIo, RestoredWorldContinuesBitForBitAtEventBoundariesAndBetweenThe
 
 TEST(WorldStateIo, RestoreOfALargerSortedWorldKeepsTheCalendarsRunnerUp) {
     // From 50,000 disks the calendar tracks its runner-up (world.cpp): a different path in find_min.
-    WorldDef d = test::periodic_gas(60000, 0.3, 0.95, 3);
+    WorldDef d = testing::periodic_gas(60000, 0.3, 0.95, 3);
     World original(d);
     original.advance_events(200000);
     const std::vector<std::uint8_t> bytes = bytes_of(original);

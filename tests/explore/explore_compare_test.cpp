@@ -8,8 +8,13 @@
 #include "tests/support/explore_fixture.hpp"
 #include "tests/support/golden_compare.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::app::explore {
 namespace {
+
+using vg::testing::expect_golden;
+using vg::testing::ExploreTest;
+using vg::testing::kMixture;
+using vg::testing::kSmallGas;
 
 // The mean of a series' x values (a profile: the quantity at each height).
 double mean_x(const render::Series& s) {
@@ -79,4 +84,4 @@ TEST_F(ExploreTest, ACompareThatCannotRunIsRefusedWithWhatToChange) {
 }
 
 }  // namespace
-}  // namespace vg::app::explore::testing
+}  // namespace vg::app::explore

@@ -6,8 +6,13 @@
 #include "tests/support/explore_fixture.hpp"
 #include "tests/support/golden_compare.hpp"
 
-namespace vg::app::explore::testing {
+namespace vg::app::explore {
 namespace {
+
+using vg::testing::expect_golden;
+using vg::testing::ExploreTest;
+using vg::testing::kMixture;
+using vg::testing::kSmallGas;
 
 // The box point drawn at frame pixel (px, py).
 Vec2 box_point(const render::BoxLayout& v, double px, double py) {
@@ -85,4 +90,4 @@ TEST_F(ExploreTest, TheColourmapChangesTheDisksColoursAndBadNamesAreRefused) {
 }
 
 }  // namespace
-}  // namespace vg::app::explore::testing
+}  // namespace vg::app::explore
