@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/support/logged_child.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 #ifndef VIBROGAS_BINARY
@@ -25,32 +26,16 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return vg::testing::slurp(p.string());
 }
 
 // Starts the binary with `args`, stdout and stderr to `log`.
 pid_t start(const std::vector<std::string>& args, const fs::path& log) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        std::vector<char*> argv{const_cast<char*>(VIBROGAS_BINARY)};
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        ::execv(VIBROGAS_BINARY, argv.data());
-        ::_exit(127);
-    }
-    return pid;
+    return vg::testing::start_logged(VIBROGAS_BINARY, args, log.string());
 }
 
 int wait_for(pid_t pid) {
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return vg::testing::wait_for_exit(pid);
 }
 
 bool complete(const fs::path& dir) {
