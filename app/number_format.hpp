@@ -19,4 +19,10 @@ std::string significant(double x, int digits);
 // `decimals` digits after the point (printf "%.<decimals>f": 1.25e9 / 1e9, 1 -> "1.2").
 std::string fixed(double x, int decimals);
 
+// A CSV number: "%.10g", or nan, inf, -inf (sweep.csv, the reproduced figures' CSVs).
+std::string csv_number(double x);
+
+// A CSV field: as it is, or quoted with "" for a quote when it holds a comma, quote or newline.
+std::string csv_field(const std::string& s);
+
 }  // namespace vg::app

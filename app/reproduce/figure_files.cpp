@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/cli_errors.hpp"
+#include "app/number_format.hpp"
 
 #ifdef VIBROGAS_HAS_RENDER
 #include "render/gl/gl_context.hpp"
@@ -11,24 +12,6 @@
 #endif
 
 namespace vg::app::reproduce {
-namespace {
-
-std::string field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
-std::string number(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
-
-}  // namespace
 
 std::string figure_csv(const render::Figure& figure) {
     std::string out = "panel,panel_title,series,x_label,x,y_label,y,y_err\n";
@@ -36,9 +19,10 @@ std::string figure_csv(const render::Figure& figure) {
         const render::PlotData& plot = figure.panels[p].plot;
         for (const render::Series& s : plot.series) {
             for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-                out += std::to_string(p + 1) + ',' + field(plot.title) + ',' + field(s.label) + ',' +
-                       field(plot.x.label) + ',' + number(s.x[i]) + ',' + field(plot.y.label) + ',' +
-                       number(s.y[i]) + ',' + (i < s.y_err.size() ? number(s.y_err[i]) : "") + '\n';
+                out += std::to_string(p + 1) + ',' + csv_field(plot.title) + ',' + csv_field(s.label) + ',' +
+                       csv_field(plot.x.label) + ',' + csv_number(s.x[i]) + ',' + csv_field(plot.y.label) +
+                       ',' + csv_number(s.y[i]) + ',' + (i < s.y_err.size() ? csv_number(s.y_err[i]) : "") +
+                       '\n';
             }
         }
     }

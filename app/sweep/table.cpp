@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/number_format.hpp"
 #include "app/sweep/replica_merge.hpp"
 #include "app/sweep/summary_scalars.hpp"
 
@@ -24,21 +25,6 @@ std::optional<nlohmann::json> read_summary(const fs::path& p) {
     } catch (const std::exception&) {
         return std::nullopt;
     }
-}
-
-std::string csv_field(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
-std::string csv_number(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
 }
 
 }  // namespace
