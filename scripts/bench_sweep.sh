@@ -6,6 +6,8 @@
 # measured inside the K-worker sweep (on a machine shared with other work, the runs slow down when
 # K of them share the cores; this second ratio is the sweep's own overhead and load balance).
 # Usage: scripts/bench_sweep.sh [BINARY] [K] [POINTS]   (defaults: build/app/vibrogas 2 8)
+# AVG=T sets the runs' averaging time (default 4000, 0.2 s a run; the sweep's fixed cost of ~0.2 s
+# then weighs 9%: AVG=40000 gives 2 s runs).
 set -eu
 bin=${1:-build/app/vibrogas}
 k=${2:-2}
@@ -13,7 +15,7 @@ points=${3:-8}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 values=$(seq -s, 1 "$points" | sed 's/\([0-9]*\)/0.8\1/g')  # alpha = 0.81, 0.82, ...
-args="sweep default --vary alpha=$values --n 300 --average-time 4000 --set output.progress=none"
+args="sweep default --vary alpha=$values --n 300 --average-time ${AVG:-4000} --set output.progress=none"
 now() { date +%s.%N; }
 t0=$(now); "$bin" $args --jobs 1 --out "$dir/one" >/dev/null; t1=$(now)
 "$bin" $args --jobs "$k" --out "$dir/many" >/dev/null; t2=$(now)

@@ -234,6 +234,9 @@ function cpuMs(pid, group) {
   return ticks * 10;  // USER_HZ = 100
 }
 if (benchSeconds > 0) {
+  // Check 3 paused the world, and a paused, unchanged frame is not sent again: play it first.
+  if ((await api(base, token, "POST", "/action", "play")).status !== 200) fail("POST /action play");
+  await sleep(500);
   const page0 = await evaluate("({ f: window.vibrogas.frames, d: window.vibrogas.decodeMs })"), t0 = Date.now();
   const chrome0 = cpuMs(browser.pid, true), server0 = cpuMs(server.pid, false);
   await sleep(benchSeconds * 1000);
