@@ -6,6 +6,9 @@
 
 namespace vg {
 
+class ByteWriter;
+class ByteReader;
+
 struct Counters {
     std::uint64_t events = 0;        // events popped from the calendar, stale ones included
     std::uint64_t stale_events = 0;  // popped but invalidated (partner changed since prediction)
@@ -26,5 +29,10 @@ struct Counters {
     double virial =
         0.0;  // sum over collisions (each once) of r_ij . Delta p_i: P V = N T + virial / (2 t) in 2D
 };
+
+// The counters as bytes, for checkpoints (engine/state_bytes.hpp; engine/world_state_io.cpp): the
+// world's own and the averaging stage's copies at its start (app/run/run_steps.cpp).
+void put_counters(ByteWriter& out, const Counters& c);
+Counters get_counters(ByteReader& in);
 
 }  // namespace vg

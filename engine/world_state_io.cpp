@@ -30,6 +30,8 @@ Rng get_rng(ByteReader& in, const char* what) {
     return r;
 }
 
+}  // namespace
+
 void put_counters(ByteWriter& out, const Counters& c) {
     for (std::uint64_t v : {c.events, c.stale_events, c.collisions, c.wall_hits, c.cell_crossings, c.kicks,
                             c.tc_elastic, c.validations})
@@ -48,8 +50,6 @@ Counters get_counters(ByteReader& in) {
         *v = in.get<double>("counters");
     return c;
 }
-
-}  // namespace
 
 void World::save_state(ByteWriter& out) const {
     const WorldState& s = *s_;

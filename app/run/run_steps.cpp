@@ -46,25 +46,6 @@ namespace fs = std::filesystem;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void put_counters(ByteWriter& out, const Counters& c) {
-    for (std::uint64_t v : {c.events, c.stale_events, c.collisions, c.wall_hits, c.cell_crossings, c.kicks,
-                            c.tc_elastic, c.validations})
-        out.put(v);
-    for (double v : {c.energy_injected, c.energy_driven, c.energy_dissipated, c.energy_exchanged,
-                     c.wall_impulse_y[0], c.wall_impulse_y[1], c.virial})
-        out.put(v);
-}
-Counters get_counters(ByteReader& in) {
-    Counters c;
-    for (std::uint64_t* v : {&c.events, &c.stale_events, &c.collisions, &c.wall_hits, &c.cell_crossings,
-                             &c.kicks, &c.tc_elastic, &c.validations})
-        *v = in.get<std::uint64_t>("counters");
-    for (double* v : {&c.energy_injected, &c.energy_driven, &c.energy_dissipated, &c.energy_exchanged,
-                      &c.wall_impulse_y[0], &c.wall_impulse_y[1], &c.virial})
-        *v = in.get<double>("counters");
-    return c;
-}
-
 // The accumulators of the averaging stage. P(c) and mu(alpha_1d) are binned in units of the local
 // temperature, a field refreshed from the profile measured so far at each block end.
 struct Averages {

@@ -27,17 +27,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-    return vg::testing::slurp(p.string());
-}
+using vg::testing::slurp;
 
 using vg::testing::Child;
 using vg::testing::Logs;
 
 // Runs the binary with `args` to its end, stdout and stderr to `log`; its exit code.
-int run(const std::vector<std::string>& args, const fs::path& log) {
-    return vg::testing::run_to_end(args, log.string());
-}
+constexpr auto run = vg::testing::run_to_end;
 
 // About half a second of work: equilibration capped at t = 1000 (windows of 100), averaging 400.
 fs::path run_file(const fs::path& dir, double average_time = 400.0, int seed = 5) {

@@ -21,17 +21,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-    return vg::testing::slurp(p.string());
-}
+using vg::testing::slurp;
 
 using vg::testing::Child;
 using vg::testing::Logs;
 
 // Runs the binary with `args` to its end, stdout and stderr to `log`; its exit code.
-int run(const std::vector<std::string>& args, const fs::path& log) {
-    return vg::testing::run_to_end(args, log.string());
-}
+constexpr auto run = vg::testing::run_to_end;
 
 bool complete(const fs::path& dir) {
     try {

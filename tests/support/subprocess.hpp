@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,7 +24,7 @@
 namespace vg::testing {
 
 // The whole file `path` as bytes ("" when it cannot be read).
-inline std::string slurp(const std::string& path) {
+inline std::string slurp(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
@@ -134,8 +135,8 @@ class Child {
 };
 
 // Runs VIBROGAS_EXE with `args` to its end, stdout and stderr both into `log`; its exit code.
-inline int run_to_end(const std::vector<std::string>& args, const std::string& log) {
-    Child c(args, log, Logs::Combined);
+inline int run_to_end(const std::vector<std::string>& args, const std::filesystem::path& log) {
+    Child c(args, log.string(), Logs::Combined);
     return c.wait();
 }
 
