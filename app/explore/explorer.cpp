@@ -75,7 +75,12 @@ void Explorer::new_renderer(int width, int height) {
 }
 
 void Explorer::take_engine_frame() {
-    if (auto f = engine_->take()) state_.frame = std::move(*f);
+    if (auto f = engine_->take()) {
+        const bool new_stop = f->stopped && (!state_.frame.stopped || f->world_id != state_.frame.world_id ||
+                                             f->stopped->time != state_.frame.stopped->time);
+        state_.frame = std::move(*f);
+        if (new_stop && stop_hook_) stop_hook_(*state_.frame.stopped);
+    }
     for (const std::string& e : engine_->take_errors()) state_.message = "refused: " + e;
     engine_->rethrow_failure();
 }
@@ -148,7 +153,9 @@ void Explorer::draw_frame() {
     char buf[96];
     std::snprintf(buf, sizeof buf, "eta0 = %.3g   alpha = %.3g   %s", packing_fraction(f.definition),
                   f.definition.alpha.empty() ? 1.0 : f.definition.alpha.front(),
-                  state_.playing ? "playing" : "paused");
+                  f.stopped        ? "stopped"
+                  : state_.playing ? "playing"
+                                   : "paused");
     info.parameters = buf;
     if (pair) {
         const EngineFrame& b = f.twin.front();
@@ -188,6 +195,13 @@ std::string Explorer::output_path(const std::string& name) const {
     return p.is_absolute() ? name : (std::filesystem::path(options_.out_dir) / p).string();
 }
 
+void Explorer::post_to_both(EngineCommand first, std::optional<EngineCommand> second) {
+    if (second)
+        engine_->post_both(std::move(first), std::move(*second));
+    else
+        engine_->post(std::move(first));
+}
+
 void Explorer::set(const act::Set& s) {
     const std::string assignment = s.key + "=" + s.value;
     std::vector<std::string> overrides = state_.overrides;
@@ -218,19 +232,32 @@ void Explorer::set(const act::Set& s) {
             fail(std::string("compare mode's second world: ") + e.what());
         }
     }
-    switch (effect) {
-        case KeyEffect::Live:
-            engine_->post(cmd::ApplyLive{live_parameters(wanted), next, change});
-            if (second)
-                engine_->post(cmd::ApplyLive{live_parameters(resolve(second->world)), *second, change}, true);
-            break;
-        case KeyEffect::Averages:
-            engine_->post(cmd::ResetAverages{next, change});
-            if (second) engine_->post(cmd::ResetAverages{*second, change}, true);
-            break;
-        case KeyEffect::Restart:
-            state_.pending_restart.push_back(change);
-            break;
+    // A stopped world (an inelastic collapse...) cannot go on: a change to what it is restarts it
+    // now, with the changes that waited for a restart.
+    if (effect != KeyEffect::Averages && engine_->stopped()) {
+        std::string changes;
+        for (const auto& p : state_.pending_restart) changes += p + ", ";
+        changes += change + " (the world had stopped)";
+        post_to_both(cmd::Rebuild{next, changes},
+                     second ? std::optional<EngineCommand>(cmd::Rebuild{*second, changes}) : std::nullopt);
+        state_.pending_restart.clear();
+    } else {
+        switch (effect) {
+            case KeyEffect::Live:
+                post_to_both(cmd::ApplyLive{live_parameters(wanted), next, change},
+                             second ? std::optional<EngineCommand>(cmd::ApplyLive{
+                                          live_parameters(resolve(second->world)), *second, change})
+                                    : std::nullopt);
+                break;
+            case KeyEffect::Averages:
+                post_to_both(cmd::ResetAverages{next, change},
+                             second ? std::optional<EngineCommand>(cmd::ResetAverages{*second, change})
+                                    : std::nullopt);
+                break;
+            case KeyEffect::Restart:
+                state_.pending_restart.push_back(change);
+                break;
+        }
     }
     if (second) state_.compare->run = *second;
     if (engine_->mode() == EngineMode::Lockstep) {
@@ -360,8 +387,10 @@ void Explorer::apply(const Action& action) {
             } else if constexpr (std::is_same_v<T, act::Restart>) {
                 std::string change;
                 for (const auto& p : state_.pending_restart) change += (change.empty() ? "" : ", ") + p;
-                engine_->post(cmd::Rebuild{state_.run, change});
-                if (state_.compare) engine_->post(cmd::Rebuild{state_.compare->run, change}, true);
+                post_to_both(cmd::Rebuild{state_.run, change},
+                             state_.compare
+                                 ? std::optional<EngineCommand>(cmd::Rebuild{state_.compare->run, change})
+                                 : std::nullopt);
                 state_.pending_restart.clear();
                 if (engine_->mode() == EngineMode::Lockstep) {
                     try {
@@ -377,6 +406,7 @@ void Explorer::apply(const Action& action) {
                 state_.playing = false;
                 engine_->set_playing(false);
             } else if constexpr (std::is_same_v<T, act::Play>) {
+                if (const auto stop = engine_->stopped()) fail("play: " + stop_notice(*stop));
                 state_.playing = true;
                 engine_->set_playing(true);
             } else if constexpr (std::is_same_v<T, act::Step>) {

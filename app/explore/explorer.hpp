@@ -72,6 +72,8 @@ class Explorer {
     void queue_input(const InputEvent& e) { input_.push_back(e); }
     bool input_pending() const { return !input_.empty(); }
 
+    // Called when a frame first shows a stopped world (an inelastic collapse...): a front-end says so.
+    void set_stop_hook(std::function<void(const WorldStop&)> hook) { stop_hook_ = std::move(hook); }
     // Called after every UI frame is drawn (a window shows it then), before the frame's actions run.
     void set_frame_hook(std::function<void()> hook) { frame_hook_ = std::move(hook); }
     // Copies the last frame into the context's own framebuffer of width x height pixels (a window's
@@ -94,6 +96,7 @@ class Explorer {
     void new_renderer(int width, int height);
     void take_engine_frame();
     void set(const act::Set& s);
+    void post_to_both(EngineCommand first, std::optional<EngineCommand> second);  // second: compare mode's
     void compare(const act::Compare& c);
     render::BoxView box_view() const;
     void set_view(double zoom, double x, double y);
@@ -115,6 +118,7 @@ class Explorer {
     std::unique_ptr<render::MovieSink> movie_;
     std::string movie_path_;
     std::function<void()> frame_hook_;
+    std::function<void(const WorldStop&)> stop_hook_;
     bool view_changed_ = false;
     std::chrono::steady_clock::time_point last_box_draw_{};  // large boxes: when last drawn, and how long
     std::chrono::steady_clock::duration

@@ -3,10 +3,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "app/make_world.hpp"
 
 namespace vg::app::explore {
+
+std::string stop_notice(const WorldStop& s) {
+    return "the world stopped: " + s.reason +
+           "; to go on, set a parameter (a higher alpha, say: the world restarts with it) or restart";
+}
 
 double kinetic_temperature(const Snapshot& s) {
     if (s.size() == 0) return 0.0;
@@ -53,8 +59,41 @@ void Simulation::sample() {
     ++samples_;
 }
 
+void Simulation::rebuild(const RunFile& run, const std::string& change) {
+    World next = make_world(run.world);
+    if (live_) {
+        world_.remove_observer(&live_->profiles());
+        world_.remove_observer(&live_->restitution());
+        live_.reset();
+    }
+    world_.remove_observer(history_.get());
+    log_.push_back({world_.time(), "restart" + (change.empty() ? "" : ": " + change)});
+    world_ = std::move(next);
+    run_ = run;
+    ++world_id_;
+    history_ = std::make_unique<CollisionHistory>(world_.size());
+    world_.add_observer(history_.get());
+    energy_start_ = total_energy();
+    energy_changes_ = 0.0;
+    stopped_.reset();
+    if (selected_ && *selected_ >= world_.size()) selected_.reset();
+    start_window("restart");
+}
+
+// The engine's failure stops the world where it happened; nothing more is asked of that World.
+template <class F>
+void Simulation::guarded(F&& f) {
+    try {
+        f();
+    } catch (const EngineError& e) {
+        stopped_ = WorldStop{e.what(), world_.time()};
+    }
+}
+
 void Simulation::apply(const EngineCommand& c) {
-    if (const auto* live = std::get_if<cmd::ApplyLive>(&c)) {
+    if (const auto* live = std::get_if<cmd::ApplyLive>(&c); live && stopped_) {
+        rebuild(live->run, live->change + " (the world had stopped)");
+    } else if (live) {
         const double before = world_.potential_energy();
         world_.set_live_parameters(live->parameters);  // validates the whole system
         energy_changes_ += world_.potential_energy() - before;
@@ -62,23 +101,7 @@ void Simulation::apply(const EngineCommand& c) {
         log_.push_back({world_.time(), live->change});
         start_window(live->change);
     } else if (const auto* rebuild = std::get_if<cmd::Rebuild>(&c)) {
-        World next = make_world(rebuild->run.world);
-        if (live_) {
-            world_.remove_observer(&live_->profiles());
-            world_.remove_observer(&live_->restitution());
-            live_.reset();
-        }
-        world_.remove_observer(history_.get());
-        log_.push_back({world_.time(), "restart" + (rebuild->change.empty() ? "" : ": " + rebuild->change)});
-        world_ = std::move(next);
-        run_ = rebuild->run;
-        ++world_id_;
-        history_ = std::make_unique<CollisionHistory>(world_.size());
-        world_.add_observer(history_.get());
-        energy_start_ = total_energy();
-        energy_changes_ = 0.0;
-        if (selected_ && *selected_ >= world_.size()) selected_.reset();
-        start_window("restart");
+        this->rebuild(rebuild->run, rebuild->change);
     } else if (const auto* reset = std::get_if<cmd::ResetAverages>(&c)) {
         if (reset->run) run_ = *reset->run;
         if (!reset->change.empty()) log_.push_back({world_.time(), reset->change});
@@ -87,28 +110,35 @@ void Simulation::apply(const EngineCommand& c) {
         selected_ = select->disk;
         if (selected_ && *selected_ >= world_.size()) selected_.reset();
     } else if (const auto* step = std::get_if<cmd::Step>(&c)) {
-        switch (step->step.kind) {
-            case act::StepKind::Collision:
-                world_.advance_collisions(1);
-                break;
-            case act::StepKind::Event:
-                world_.advance_events(1);
-                break;
-            case act::StepKind::Time:
-                world_.advance_to(world_.time() + step->step.time);
-                break;
-        }
-        sample();
+        if (stopped_) throw std::invalid_argument("step: " + stop_notice(*stopped_));
+        guarded([&] {
+            switch (step->step.kind) {
+                case act::StepKind::Collision:
+                    world_.advance_collisions(1);
+                    break;
+                case act::StepKind::Event:
+                    world_.advance_events(1);
+                    break;
+                case act::StepKind::Time:
+                    world_.advance_to(world_.time() + step->step.time);
+                    break;
+            }
+            sample();
+        });
     }
 }
 
 void Simulation::advance(double dt, int samples) {
+    if (stopped_) return;
     const std::uint64_t c0 = world_.counters().collisions;
     const double start = world_.time();
-    for (int j = 1; j <= samples; ++j) {
-        world_.advance_to(j == samples ? start + dt : start + dt * j / samples);
-        sample();
-    }
+    guarded([&] {
+        for (int j = 1; j <= samples; ++j) {
+            world_.advance_to(j == samples ? start + dt : start + dt * j / samples);
+            sample();
+        }
+    });
+    if (stopped_) return;
     // Per disk per unit simulated time (2 disks a collision), over this advance: simulated time
     // only, so the same script draws the same header whatever the machine's speed.
     const auto n = static_cast<double>(world_.size());
@@ -135,6 +165,7 @@ void Simulation::fill(EngineFrame& out) {
     out.energy_residual = (total_energy() - energy_start_ - account) / scale;
     out.log = log_;
     out.definition = world_.definition();
+    out.stopped = stopped_;
     out.selected.reset();
     if (selected_) {
         const Snapshot& s = out.live.snapshot;

@@ -6,6 +6,10 @@
 // Energy account: with E = E_kin + E_pot, E(t) - E(0) = injected + driven - dissipated + changes,
 // where `changes` is the potential energy a change of gravity gives at once (m g y jumps with g;
 // E_kin does not change at a parameter change). The residual of that equation is published.
+//
+// A world the engine cannot follow (an inelastic collapse, a stalled clock: EngineError) stops: it
+// keeps its last state, advances no more, and says why (WorldStop) until it is rebuilt. A World that
+// threw is never continued (engine/world.hpp), so a live change to a stopped world rebuilds it.
 
 #include <cstdint>
 #include <memory>
@@ -73,6 +77,12 @@ struct DiskInfo {
     std::vector<DiskCollision> collisions;  // newest first
 };
 
+// Why a world stopped advancing: the engine's message (EngineError) and the simulated time.
+struct WorldStop {
+    std::string reason;
+    double time = 0.0;
+};
+
 // What the engine publishes, each frame.
 struct EngineFrame {
     LiveFrame live;              // snapshot, plot panels, compute rate
@@ -85,7 +95,8 @@ struct EngineFrame {
     double energy_residual = 0.0;     // see the file note; relative to the energy exchanged, if any
     std::vector<ParameterChange> log;
     std::optional<DiskInfo> selected;
-    WorldDef definition;  // resolved, with the live parameters now in force
+    WorldDef definition;               // resolved, with the live parameters now in force
+    std::optional<WorldStop> stopped;  // the world stopped (an inelastic collapse...): see the file note
     // Compare mode: the second world's frame at the same simulated time (empty: not comparing).
     std::vector<EngineFrame> twin;
 };
@@ -96,17 +107,23 @@ class Simulation {
     ~Simulation();
 
     // Carries out a command at the current time (an event boundary). Throws std::invalid_argument
-    // (a change the World refuses: it is then unchanged) or UsageError (a world that cannot be built).
+    // (a change the World refuses, or a step of a stopped world: it is then unchanged) or UsageError
+    // (a world that cannot be built). A live change to a stopped world rebuilds it from its run file.
     void apply(const EngineCommand& c);
-    // Advances `dt` in simulated time, sampling the observables `samples` times on the way.
+    // Advances `dt` in simulated time, sampling the observables `samples` times on the way; a
+    // stopped world does not advance. An EngineError on the way stops the world (stopped()).
     void advance(double dt, int samples);
     void fill(EngineFrame& out);
 
+    const std::optional<WorldStop>& stopped() const { return stopped_; }
     double time() const { return world_.time(); }
     const World& world() const { return world_; }
 
   private:
     void start_window(const std::string& reason);
+    void rebuild(const RunFile& run, const std::string& change);
+    template <class F>
+    void guarded(F&& f);
     void sample();
     double total_energy() const { return world_.kinetic_energy() + world_.potential_energy(); }
 
@@ -124,7 +141,11 @@ class Simulation {
     std::vector<ParameterChange> log_;
     std::optional<std::uint32_t> selected_;
     double collision_frequency_ = -1.0;  // of the last advance (app/render/live_observables.hpp)
+    std::optional<WorldStop> stopped_;
 };
+
+// One line for a stopped world: its reason, and what brings it back (set a parameter, or restart).
+std::string stop_notice(const WorldStop& s);
 
 // Mean translational kinetic energy per disk and degree of freedom, sum m |v|^2 / (2 N) in 2D.
 double kinetic_temperature(const Snapshot& s);

@@ -69,6 +69,9 @@ std::optional<std::string> Explorer::value(const std::string& key) const {
         {"driving.kind",
          [&] { return std::string(d.driving.kind == Driving::None ? "none" : "white_noise"); }},
         {"driving.strength", [&] { return num(d.driving.strength); }},
+        {"stopped", [&] { return std::string(f.stopped ? "true" : "false"); }},
+        {"stopped.time", [&] { return f.stopped ? num(f.stopped->time) : std::string("none"); }},
+        {"stopped.reason", [&] { return f.stopped ? f.stopped->reason : std::string("none"); }},
         {"compare", [&] { return s.compare ? s.compare->key + "=" + s.compare->value : std::string("off"); }},
     };
     if (const auto it = values.find(key); it != values.end()) return it->second();

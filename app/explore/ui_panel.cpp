@@ -352,6 +352,11 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, const render:
         const Snapshot& snap = s.frame.live.snapshot;
         ImGui::TextWrapped("t = %.2f   collisions = %llu", snap.time,
                            static_cast<unsigned long long>(snap.counters.collisions));
+        if (s.frame.stopped) {  // an inelastic collapse...: the session goes on, the world does not
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.05f, 0.05f, 1.0f));
+            ImGui::TextWrapped("%s", stop_notice(*s.frame.stopped).c_str());
+            ImGui::PopStyleColor();
+        }
         if (ImGui::Button(s.playing ? "pause" : "play"))
             out.push_back(s.playing ? Action{act::Pause{}} : Action{act::Play{}});
         ImGui::SameLine();

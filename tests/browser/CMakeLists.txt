@@ -9,6 +9,10 @@ add_test(NAME explore_serve_api
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_api_test.py $<TARGET_FILE:vibrogas>
           ${PROJECT_SOURCE_DIR}/assets/presets/default.toml ${SERVE_OUT}/api)
 set_tests_properties(explore_serve_api PROPERTIES LABELS render TIMEOUT 600)
+add_test(NAME explore_serve_collapse
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_collapse_test.py $<TARGET_FILE:vibrogas>
+          ${PROJECT_SOURCE_DIR}/assets/presets/default.toml ${SERVE_OUT}/collapse)
+set_tests_properties(explore_serve_collapse PROPERTIES LABELS render TIMEOUT 300)
 if(NODE_EXECUTABLE)
   add_test(NAME explore_serve_browser
     COMMAND ${NODE_EXECUTABLE} --experimental-websocket ${CMAKE_CURRENT_SOURCE_DIR}/serve_browser_test.mjs

@@ -3,7 +3,7 @@
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(explore_tests
-  SOURCES explore_test.cpp explore_compare_test.cpp explore_view_test.cpp explore_input_test.cpp explore_script_test.cpp explore_simulation_test.cpp ../render/lsan_suppressions.cpp
+  SOURCES explore_test.cpp explore_compare_test.cpp explore_view_test.cpp explore_input_test.cpp explore_script_test.cpp explore_simulation_test.cpp explore_collapse_test.cpp ../render/lsan_suppressions.cpp
   LIBS vibrogas_app
   LABELS render)
 target_compile_definitions(explore_tests PRIVATE

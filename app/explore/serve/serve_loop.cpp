@@ -69,6 +69,12 @@ nlohmann::json state_json(const Explorer& e) {
     nlohmann::json log = nlohmann::json::array();
     for (const ParameterChange& c : s.frame.log) log.push_back({{"time", c.time}, {"change", c.change}});
     j["log"] = log;
+    // A world the engine could not follow (an inelastic collapse...): play and run are refused
+    // until a restart or a change of a parameter (which restarts it).
+    j["stopped"] = s.frame.stopped ? nlohmann::json{{"reason", s.frame.stopped->reason},
+                                                    {"time", s.frame.stopped->time},
+                                                    {"notice", stop_notice(*s.frame.stopped)}}
+                                   : nlohmann::json(nullptr);
     j["recording"] = s.recording;
     j["message"] = s.message;
     return j;
@@ -92,7 +98,13 @@ void check_for_server(const Action& a) {
 }  // namespace
 
 ServeLoop::ServeLoop(Explorer& e, WebServer& s, const ServeOptions& o, std::ostream& err)
-    : explorer_(e), server_(s), options_(o), err_(err), publisher_(s, o.jpeg_quality) {}
+    : explorer_(e), server_(s), options_(o), err_(err), publisher_(s, o.jpeg_quality) {
+    explorer_.set_stop_hook([this](const WorldStop& w) { err_ << "vibrogas: " << stop_notice(w) << "\n"; });
+}
+
+ServeLoop::~ServeLoop() {
+    explorer_.set_stop_hook(nullptr);
+}
 
 void ServeLoop::run(const std::function<bool()>& stop) {
     const auto period =
@@ -159,11 +171,20 @@ void ServeLoop::frame() {
                  << "\n";  // a widget's request refused (e.g. a typed value); the UI goes on
         }
     }
-    const double t = explorer_.state().frame.live.snapshot.time;
+    const EngineFrame& f = explorer_.state().frame;
+    const double t = f.live.snapshot.time;
+    const auto stop = explorer_.engine().stopped();
     for (auto it = runs_.begin(); it != runs_.end();) {
-        if (t >= it->until || !explorer_.state().playing) {
-            server_.reply(it->reply_id, t >= it->until ? 200 : 400, "text/plain",
-                          t >= it->until ? "ok\n" : "run: paused before the time had passed\n");
+        if (f.world_id != it->world_id) {  // the world restarted (at t = 0): T counts from there
+            it->world_id = f.world_id;
+            it->until = it->time;
+        }
+        const bool done = t >= it->until;
+        if (done || !explorer_.state().playing || stop) {
+            server_.reply(it->reply_id, done ? 200 : 400, "text/plain",
+                          done   ? "ok\n"
+                          : stop ? "run: " + stop_notice(*stop) + "\n"
+                                 : "run: paused before the time had passed\n");
             it = runs_.erase(it);
         } else {
             ++it;
@@ -188,7 +209,8 @@ void ServeLoop::action(const ServerRequest& r) {
         check_for_server(*a);
         if (const auto* run = std::get_if<act::Run>(&*a)) {
             explorer_.apply(act::Play{});
-            runs_.push_back({r.reply_id, explorer_.state().frame.live.snapshot.time + run->time});
+            const EngineFrame& f = explorer_.state().frame;
+            runs_.push_back({r.reply_id, f.live.snapshot.time + run->time, run->time, f.world_id});
             return;
         }
         explorer_.apply(*a);

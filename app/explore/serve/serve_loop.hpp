@@ -32,6 +32,9 @@ class ServeLoop {
   public:
     // `err`: where a widget's refused request is said (as window mode says it).
     ServeLoop(Explorer& explorer, WebServer& server, const ServeOptions& options, std::ostream& err);
+    ~ServeLoop();
+    ServeLoop(const ServeLoop&) = delete;
+    ServeLoop& operator=(const ServeLoop&) = delete;
 
     // Serves until stop() says so (checked between frames and requests).
     void run(const std::function<bool()>& stop);
@@ -42,6 +45,8 @@ class ServeLoop {
     struct PendingRun {  // a POST /action `run T`: answered when the simulated time has passed
         std::uint64_t reply_id;
         double until;
+        double time;             // T
+        std::uint64_t world_id;  // a restart on the way: T counts from the new world's t = 0
     };
     void handle(const ServerRequest& r);
     void frame();

@@ -79,6 +79,8 @@ int run_window(ExplorerOptions eo, const WindowOptions& wo, std::ostream& out, s
         return status != kExitOk ? status : finished;
     }
 
+    // A world that stops (an inelastic collapse...) keeps the window: the panel says why, and so does this.
+    explorer.set_stop_hook([&](const WorldStop& w) { err << "vibrogas: " << stop_notice(w) << "\n"; });
     const StopSignal stop;
     const auto period =
         std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(1.0 / wo.fps));
