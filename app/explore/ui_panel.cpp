@@ -353,9 +353,15 @@ void draw_ui(const ExplorerState& s, const render::BoxLayout& box, const render:
         ImGui::TextWrapped("t = %.2f   collisions = %llu", snap.time,
                            static_cast<unsigned long long>(snap.counters.collisions));
         if (s.frame.stopped) {  // an inelastic collapse...: the session goes on, the world does not
+            const WorldStop& w = *s.frame.stopped;
+            const bool collapse = w.reason.find("inelastic collapse") != std::string::npos;
             ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.75f, 0.05f, 0.05f, 1.0f));
-            ImGui::TextWrapped("%s", stop_notice(*s.frame.stopped).c_str());
+            ImGui::TextWrapped(
+                "%s at t = %.4g: raise alpha (or change another parameter), or restart "
+                "(hover: the engine's message)",
+                collapse ? "inelastic collapse" : "the engine stopped", w.time);
             ImGui::PopStyleColor();
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", stop_notice(w).c_str());
         }
         if (ImGui::Button(s.playing ? "pause" : "play"))
             out.push_back(s.playing ? Action{act::Pause{}} : Action{act::Play{}});
