@@ -4,7 +4,7 @@
 # --window-capture) equals script mode's frame of the same script within the golden tolerance
 # (`vibrogas compare`, render/output/image_diff); a `size` line resizes the window with the frame.
 # Then the interactive window starts, draws with its engine thread running, and quits on SIGTERM
-# with 128 + 15. Exit 77 (skipped) with the reason where no X server can start or this build has
+# with 128 + 15; an inelastic collapse stops its world, not the window. Exit 77 (skipped) with the reason where no X server can start or this build has
 # no window mode; VIBROGAS_REQUIRE_RENDER=1 makes a skip a failure.
 # Usage: window_test.sh VIBROGAS_BINARY RUNFILE OUT_DIR HAS_WINDOW(ON/OFF)
 set -eu
@@ -73,4 +73,28 @@ kill -TERM $pid
 status=0
 wait $pid || status=$?
 [ $status -eq 143 ] || { echo "FAIL: the interactive window exited $status on SIGTERM, expected 143"; cat "$out/interactive.log"; exit 1; }
-echo "window mode: the window's frames equal script mode's; the interactive window quit on SIGTERM"
+
+# An inelastic collapse (300 disks on a lattice, eta0 = 0.5, alpha = 0.3, periodic, seed 7: within a
+# second) stops the world, not the window: it says so once on stderr, keeps drawing, and quits on SIGTERM.
+"$bin" explore "$runfile" --out "$out/window" --set particles.n=300 --set box.eta0=0.5 --set restitution.alpha=0.3 \
+    --set walls.kind=periodic --set initial.placement=lattice --set seed=7 >"$out/collapse.log" 2>&1 &
+pid=$!
+tries=0
+until grep -q "the world stopped: .*inelastic collapse" "$out/collapse.log"; do
+    tries=$((tries + 1))
+    if [ $tries -gt 600 ] || ! kill -0 $pid 2>/dev/null; then
+        echo "FAIL: the window did not report the collapse (or it exited)"
+        cat "$out/collapse.log"
+        kill $pid 2>/dev/null || true
+        exit 1
+    fi
+    sleep 0.1
+done
+sleep 2
+kill -0 $pid 2>/dev/null || { echo "FAIL: the window exited after the collapse"; cat "$out/collapse.log"; exit 1; }
+kill -TERM $pid
+status=0
+wait $pid || status=$?
+[ $status -eq 143 ] || { echo "FAIL: after the collapse the window exited $status on SIGTERM, expected 143"; cat "$out/collapse.log"; exit 1; }
+[ "$(grep -c "the world stopped" "$out/collapse.log")" -eq 1 ] || { echo "FAIL: the collapse was not said once"; cat "$out/collapse.log"; exit 1; }
+echo "window mode: the window's frames equal script mode's; the interactive window quit on SIGTERM; a collapse stopped the world, not the window"
