@@ -47,6 +47,19 @@ std::map<std::string, double> cpu_by_thread() {
     return out;
 }
 
+// How many of this process's threads are Mesa's llvmpipe rasterisers (LP_NUM_THREADS, default one
+// a CPU).
+int llvmpipe_threads() {
+    int n = 0;
+    std::error_code ec;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/self/task", ec)) {
+        std::ifstream comm_file(task.path() / "comm");
+        std::string comm;
+        if (std::getline(comm_file, comm) && comm.rfind("llvmpipe", 0) == 0) ++n;
+    }
+    return n;
+}
+
 double seconds_since(clock::time_point t) {
     return std::chrono::duration<double>(clock::now() - t).count();
 }
@@ -65,7 +78,7 @@ struct Measured {
 };
 
 // The client's side: frames per second, then clicks; runs beside the UI loop, stops it at the end.
-void drive(const ServeBenchOptions& o, unsigned short port, const std::string& token, const ServeLoop& loop,
+void drive(const ServeBenchOptions& o, unsigned short port, const std::string& token, ServeLoop& loop,
            std::atomic<bool>& stop, Measured& out, std::ostream& progress) {
     pthread_setname_np(pthread_self(), "vg-bench");
     try {
@@ -78,6 +91,7 @@ void drive(const ServeBenchOptions& o, unsigned short port, const std::string& t
         const BenchClient::Counters c0 = client.counters();
         const ServeLoopStats s0 = loop.stats();
         const auto cpu0 = cpu_by_thread();
+        loop.reset_worst();
         const auto t0 = clock::now();
         std::this_thread::sleep_for(std::chrono::duration<double>(o.seconds));
         const BenchClient::Counters c1 = client.counters();
@@ -106,7 +120,9 @@ void drive(const ServeBenchOptions& o, unsigned short port, const std::string& t
         nlohmann::json st;
         st["draw"] = {{"per_frame_drawn_wall_ms", per(s1.draw.wall_ms - s0.draw.wall_ms, drawn)},
                       {"per_frame_drawn_ui_cpu_ms", per(s1.draw.cpu_ms - s0.draw.cpu_ms, drawn)},
-                      {"per_frame_drawn_llvmpipe_cpu_ms", per(cpu("llvmpipe"), drawn)}};
+                      {"per_frame_drawn_llvmpipe_cpu_ms", per(cpu("llvmpipe"), drawn)},
+                      {"worst_wall_ms", s1.draw.worst_wall_ms},
+                      {"worst_ui_cpu_ms", s1.draw.worst_cpu_ms}};
         st["compare"] = {
             {"per_frame_wall_ms", per(s1.publish.compare.wall_ms - s0.publish.compare.wall_ms, compares)},
             {"per_frame_cpu_ms", per(s1.publish.compare.cpu_ms - s0.publish.compare.cpu_ms, compares)}};
@@ -208,6 +224,9 @@ nlohmann::json bench_serve(const ServeBenchOptions& o, std::ostream& progress) {
     j["frame_cap_per_s"] = o.fps;
     double load[3] = {0, 0, 0};
     if (getloadavg(load, 3) == 3) j["load_average_1min"] = load[0];
+    j["llvmpipe_threads"] = llvmpipe_threads();
+    const char* lp = std::getenv("LP_NUM_THREADS");
+    j["LP_NUM_THREADS"] = lp != nullptr ? nlohmann::json(lp) : nlohmann::json(nullptr);
     j["frames"] = m.frames;
     j["clicks"] = m.clicks;
     // An even number of clicks on play/pause leaves it playing: each click reached the UI.

@@ -122,6 +122,11 @@ void ServeLoop::run(const std::function<bool()>& stop) {
     }
 }
 
+void ServeLoop::reset_worst() {
+    const std::lock_guard lock(stats_mutex_);
+    stats_.draw.worst_wall_ms = stats_.draw.worst_cpu_ms = 0;
+}
+
 ServeLoopStats ServeLoop::stats() const {
     ServeLoopStats s;
     {
@@ -196,6 +201,8 @@ void ServeLoop::frame() {
     stats_.draw.count += draw.count;
     stats_.draw.wall_ms += draw.wall_ms;
     stats_.draw.cpu_ms += draw.cpu_ms;
+    stats_.draw.worst_wall_ms = std::max(stats_.draw.worst_wall_ms, draw.worst_wall_ms);
+    stats_.draw.worst_cpu_ms = std::max(stats_.draw.worst_cpu_ms, draw.worst_cpu_ms);
     stats_.offered += viewers ? 1 : 0;
 }
 

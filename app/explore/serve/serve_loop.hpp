@@ -40,6 +40,7 @@ class ServeLoop {
     void run(const std::function<bool()>& stop);
     // Safe to call from any thread.
     ServeLoopStats stats() const;
+    void reset_worst();  // the draw's worst wall time counts from here (any thread)
 
   private:
     struct PendingRun {  // a POST /action `run T`: answered when the simulated time has passed

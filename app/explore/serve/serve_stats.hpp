@@ -6,6 +6,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 
@@ -20,6 +21,9 @@ inline double thread_cpu_ms() {
 struct StageTime {
     std::uint64_t count = 0;
     double wall_ms = 0, cpu_ms = 0;
+    // The slowest call, and the most CPU one took: a stall shows here, not in the mean (a draw that
+    // compiles a new llvmpipe shader variant takes 50-250 ms of the UI thread's CPU).
+    double worst_wall_ms = 0, worst_cpu_ms = 0;
 };
 
 // Adds the wall and thread-CPU time of its own lifetime to a StageTime.
@@ -29,9 +33,13 @@ class StageTimer {
         : into_(into), wall0_(std::chrono::steady_clock::now()), cpu0_(thread_cpu_ms()) {}
     ~StageTimer() {
         into_.count += 1;
-        into_.wall_ms +=
+        const double wall =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0_).count();
-        into_.cpu_ms += thread_cpu_ms() - cpu0_;
+        into_.wall_ms += wall;
+        into_.worst_wall_ms = std::max(into_.worst_wall_ms, wall);
+        const double cpu = thread_cpu_ms() - cpu0_;
+        into_.cpu_ms += cpu;
+        into_.worst_cpu_ms = std::max(into_.worst_cpu_ms, cpu);
     }
     StageTimer(const StageTimer&) = delete;
     StageTimer& operator=(const StageTimer&) = delete;
