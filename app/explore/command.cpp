@@ -71,8 +71,13 @@ Script verbs (one a line, # comments):
   expect KEY OP VALUE (OP: < <= > >= == !=; keys: time, collisions, T, T.window, window.start,
     energy.residual, selected, selected.species|x|y|vx|vy|omega|energy_over_T, plot.NAME,
     panel, color, colormap, zoom, view.x, view.y, playing, log.size, restitution.alpha, gravity,
-    walls.bottom.kind, ..., compare, compare.time|T|T.window|N|restitution.alpha|gravity)
-A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1.
+    walls.bottom.kind, ..., stopped, stopped.time, stopped.reason, compare,
+    compare.time|T|T.window|N|restitution.alpha|gravity)
+A line that cannot run stops the script with FILE:LINE (exit 2); a failed expect exits 1; an
+  inelastic collapse (the engine cannot go on) stops the script with its message (exit 1).
+Window and browser: an inelastic collapse stops the world, not the explorer: the panel says so
+  (and stderr, and /state.json's "stopped"); play, step and run are refused until a set (any key
+  that changes the world: it restarts with it, e.g. set restitution.alpha 0.9) or a restart.
 
 Window (the default, where DISPLAY is set): the frame in a window of --size; the mouse (click,
   drag, wheel) and the keys above go to the panel and the box. Close the window, or Ctrl-C, to quit
