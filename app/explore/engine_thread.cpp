@@ -61,12 +61,13 @@ std::optional<WorldStop> Engine::stopped() const {
 }
 
 std::optional<WorldStop> Engine::world_stop() const {
+    // A world stops at most once between two restarts (it does not advance until rebuilt).
     if (sim_.stopped()) {
-        if (!second_) return sim_.stopped();
-        return WorldStop{"world A: " + sim_.stopped()->reason, sim_.stopped()->time};
+        if (!second_) return WorldStop{sim_.stopped()->reason, sim_.stopped()->time, restarts_done_};
+        return WorldStop{"world A: " + sim_.stopped()->reason, sim_.stopped()->time, restarts_done_};
     }
     if (second_ && second_->stopped())
-        return WorldStop{"world B: " + second_->stopped()->reason, second_->stopped()->time};
+        return WorldStop{"world B: " + second_->stopped()->reason, second_->stopped()->time, restarts_done_};
     return std::nullopt;
 }
 
@@ -140,6 +141,7 @@ void Engine::drain(bool rethrow) {
     try {
         for (const Queued& c : commands) {
             try {
+                if (restarts(c.command)) ++restarts_done_;
                 carry_out(c, restart_live);
             } catch (const std::invalid_argument& e) {
                 if (rethrow) throw;

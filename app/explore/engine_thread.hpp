@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -92,6 +93,7 @@ class Engine {
     // Under queue_mutex_: the stop as of the last boundary, and the queued commands that restart.
     std::optional<WorldStop> world_stopped_;
     int restarts_queued_ = 0;
+    std::uint64_t restarts_done_ = 0;  // engine thread: restarting commands carried out (WorldStop::serial)
     std::mutex frame_mutex_;
     std::optional<EngineFrame> latest_;
     EngineFrame back_;

@@ -76,8 +76,8 @@ void Explorer::new_renderer(int width, int height) {
 
 void Explorer::take_engine_frame() {
     if (auto f = engine_->take()) {
-        const bool new_stop = f->stopped && (!state_.frame.stopped || f->world_id != state_.frame.world_id ||
-                                             f->stopped->time != state_.frame.stopped->time);
+        const bool new_stop =
+            f->stopped && (!state_.frame.stopped || f->stopped->serial != state_.frame.stopped->serial);
         state_.frame = std::move(*f);
         if (new_stop && stop_hook_) stop_hook_(*state_.frame.stopped);
     }

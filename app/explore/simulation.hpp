@@ -81,6 +81,9 @@ struct DiskInfo {
 struct WorldStop {
     std::string reason;
     double time = 0.0;
+    // Which stop (the engine's count of restarts when it happened): a frame that carries the same
+    // serial as Engine::stopped() was drawn after that stop, so its time is the stop's.
+    std::uint64_t serial = 0;
 };
 
 // What the engine publishes, each frame.

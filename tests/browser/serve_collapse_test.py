@@ -87,7 +87,8 @@ try:
     check(st == 200 and b"<html" in page.lower(), "the server still serves the page")
     for line in ["play", "run 1"]:
         st, body = call("POST", "/action", line)
-        check(st == 400 and b"inelastic collapse" in body and b"restart" in body,
+        check(st == 400 and body.startswith(line.split()[0].encode() + b": the world stopped: ") and
+              b"inelastic collapse" in body and b"restart" in body,
               f"POST /action {line!r} on a stopped world -> 400 with the reason (got {st} {body[:120]!r})")
     st, body = call("POST", "/action", "color speed")
     check(st == 200, "other verbs still work (color speed)")

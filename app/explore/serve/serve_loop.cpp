@@ -178,7 +178,10 @@ void ServeLoop::frame() {
     }
     const EngineFrame& f = explorer_.state().frame;
     const double t = f.live.snapshot.time;
-    const auto stop = explorer_.engine().stopped();
+    // A stop counts once this frame shows it (then its time is the stop's): the engine may have
+    // stopped after publishing the frame drawn, or, after a restart, shown a stale stopped frame.
+    auto stop = explorer_.engine().stopped();
+    if (stop && !(f.stopped && f.stopped->serial == stop->serial)) stop.reset();
     for (auto it = runs_.begin(); it != runs_.end();) {
         if (f.world_id != it->world_id) {  // the world restarted (at t = 0): T counts from there
             it->world_id = f.world_id;
@@ -215,6 +218,8 @@ void ServeLoop::action(const ServerRequest& r) {
         if (!a) throw ActionError{"the body holds no action (one script line, e.g. 'pause')"};
         check_for_server(*a);
         if (const auto* run = std::get_if<act::Run>(&*a)) {
+            if (const auto stop = explorer_.engine().stopped())
+                throw ActionError{"run: " + stop_notice(*stop)};
             explorer_.apply(act::Play{});
             const EngineFrame& f = explorer_.state().frame;
             runs_.push_back({r.reply_id, f.live.snapshot.time + run->time, run->time, f.world_id});
