@@ -87,11 +87,13 @@ void read_observables(const TableReader& root, RunFile& run) {
 
 void read_output(const TableReader& root, RunFile& run) {
     const TableReader r = root.sub("output");
-    r.only({"dir", "progress", "progress_interval"});
+    r.only({"dir", "progress", "progress_interval", "trajectory_precision"});
     run.output.dir = default_output_dir(run.path);
     r.read("dir", run.output.dir);
     read_choice(r, "progress", "progress mode", kProgressModes, run.output.progress);
     r.read("progress_interval", run.output.progress_interval);
+    read_choice(r, "trajectory_precision", "trajectory precision", kTrajectoryPrecisions,
+                run.output.trajectory_precision);
     r.require(run.output.progress_interval > 0.0, "progress_interval", "must be > 0");
     r.require(!run.output.dir.empty(), "dir", "must not be empty");
 }

@@ -86,7 +86,8 @@ nlohmann::json to_json(const RunFile& run) {
                         {"beta_range", pair_json(o.beta_range)}};
     j["output"] = {{"dir", run.output.dir},
                    {"progress", name_of(kProgressModes, run.output.progress)},
-                   {"progress_interval", run.output.progress_interval}};
+                   {"progress_interval", run.output.progress_interval},
+                   {"trajectory_precision", name_of(kTrajectoryPrecisions, run.output.trajectory_precision)}};
     return j;
 }
 

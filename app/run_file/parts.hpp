@@ -28,6 +28,8 @@ inline constexpr Choice<ProgressMode> kProgressModes[] = {{"auto", ProgressMode:
                                                           {"bar", ProgressMode::Bar},
                                                           {"lines", ProgressMode::Lines},
                                                           {"none", ProgressMode::None}};
+inline constexpr Choice<TrajectoryPrecision> kTrajectoryPrecisions[] = {
+    {"single", TrajectoryPrecision::Single}, {"double", TrajectoryPrecision::Double}};
 
 // The run-file key of species i (0-based, as in --set species[1].mass=3): "species[1]".
 inline std::string species_key(std::size_t i) {

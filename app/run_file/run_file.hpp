@@ -20,7 +20,8 @@
 //   [steady]       window_time, windows, tolerance, min_time, max_time
 //   [average]      time, collisions, sample_interval, blocks
 //   [observables]  bins, mid_cell, bulk, fit_window, cy_slices, gx, gx_halfwidth, ...
-//   [output]       dir, progress ("auto" | "bar" | "lines" | "none"), progress_interval
+//   [output]       dir, progress ("auto" | "bar" | "lines" | "none"), progress_interval,
+//                  trajectory_precision ("single" | "double": floats of DIR/trajectory.h5)
 //
 // Overrides "--set key=value" use dotted keys ("walls.bottom.kind=thermal", "species[1].mass=3");
 // the value is read as a TOML value, or as a string when it is not one (so kind=thermal works).
@@ -94,12 +95,18 @@ struct ObservablesDef {
 
 enum class ProgressMode { Auto, Bar, Lines, None };
 
+// The float type of the particle data in DIR/trajectory.h5 (app/trajectory/h5md_layout.hpp).
+// Single (float32, 7 significant digits, as HOOMD's GSD stores positions) by default: it meets the
+// trajectory's cost target and resolves positions to ~1e-7 L; the exact state is a checkpoint's.
+enum class TrajectoryPrecision { Single, Double };
+
 struct OutputDef {
     std::string dir = "out";  // set by the parser to out/<run file stem> when not given
     ProgressMode progress = ProgressMode::Auto;
     double progress_interval = 2.0;  // wall-clock seconds between progress lines
     // --trajectory-every: simulated time between frames of DIR/trajectory.h5; 0 = no trajectory.
     double trajectory_every = 0.0;
+    TrajectoryPrecision trajectory_precision = TrajectoryPrecision::Single;
     // --checkpoint-every: simulated time between checkpoints (DIR/checkpoint.vgck); 0 = only when
     // stopped by a signal.
     double checkpoint_every = 0.0;

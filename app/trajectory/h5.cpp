@@ -259,6 +259,11 @@ std::vector<hsize_t> extent(hid_t dataset) {
     return space_dims(space.get());
 }
 
+std::size_t float_size(hid_t dataset) {
+    Handle type(check(H5Dget_type(dataset), "dataset type"), H5Tclose);
+    return H5Tget_class(type.get()) == H5T_FLOAT ? H5Tget_size(type.get()) : 0;
+}
+
 Handle create_series(hid_t parent, const std::string& name, hid_t file_type, const std::vector<hsize_t>& row,
                      hsize_t chunk_rows) {
     std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED}, chunk{chunk_rows};

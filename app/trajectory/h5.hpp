@@ -89,6 +89,8 @@ std::string read_text_dataset(hid_t parent, const std::string& name);
 
 // The shape of a dataset: its current dimensions.
 std::vector<hsize_t> extent(hid_t dataset);
+// Bytes per value of a float dataset (4: single, 8: double); 0 if its type is not a float.
+std::size_t float_size(hid_t dataset);
 
 // A dataset of shape [0][row...] growing along the first dimension, chunked `chunk_rows` rows at a
 // time (no filter: the trajectory's own frame checksums catch damage, frame_checksum.hpp).

@@ -8,20 +8,28 @@
 //   /particles/all
 //     /box                     +dimension = 2, +boundary = ["periodic", "none" | "periodic"]
 //       edges: Float[2]        lx, ly (y is "none" between walls: ly is then where the walls rest)
-//     /position                step: Integer[F], time: Float[F], value: Float[F][N][2]
-//     /velocity                step, time (hard links to position's), value: Float[F][N][2]
-//     /spin                    step, time (links), value: Float[F][N]: angular velocity omega
-//                              (a vibrogas element; H5MD allows non-specified ones)
+//     /position                step: Integer[F], time: Float[F], value: Real[F][N][2]
+//     /velocity                step, time (hard links to position's), value: Real[F][N][2]
+//     /spin                    step, time (links), value: Real[F][N]: angular velocity omega
+//                              (a vibrogas element; H5MD allows non-specified ones). Absent when
+//                              every disk is smooth (every alpha_t = -1) and every spin is zero at
+//                              t = 0: spins then stay zero, and the reader gives zeros.
+//     (Real: float32 or float64, output.trajectory_precision "single" | "double"; H5MD allows
+//     any float type, and readers convert. Time, walls and box are always float64.)
 //     species: Integer[N]      index into the species table below (time-independent: disks never
 //                              change species)
 //   /observables
 //     /walls                   step, time (links), value: Float[F][2]: bottom and top wall surface
 //     /collisions              step, time (links), value: Integer[F]: pair collisions since t = 0
-//   /parameters/vibrogas       +format = 1, +trajectory_every, +wall_kinds[2], +wall_reach[2],
+//   /parameters/vibrogas       +format = 2, +trajectory_every, +wall_kinds[2], +wall_reach[2],
 //                              +species_name[S], +species_mass[S], +species_diameter[S],
 //                              +species_inertia[S], +alpha (resolved pair restitutions)
 //     run_file: String[]       the run file after defaults, as JSON (app/run_file.hpp to_json)
-//     frame_checksum: Integer[F]  FNV-1a of each frame's data (frame_checksum.hpp)
+//     frame_checksum: Integer[F]  FNV-1a of each frame's data as stored (frame_checksum.hpp)
+//
+// Formats: 1 had float64 particle data and always a spin dataset; 2 (since the precision option)
+// allows float32 and no spin. The checksum is the same, over the stored bytes, so the reader reads
+// both; a format-1 reader refuses a format-2 file by name instead of failing its checksums.
 //
 // step k is frame k, at time k * trajectory_every (an event-driven run has no integration step).
 //
@@ -39,7 +47,8 @@
 namespace vg::app::h5md {
 
 inline constexpr const char* kPartialSuffix = ".partial";
-inline constexpr int kFormat = 1;  // /parameters/vibrogas +format
+inline constexpr int kFormat = 2;        // /parameters/vibrogas +format, as written
+inline constexpr int kOldestFormat = 1;  // the oldest the reader reads
 
 inline constexpr const char* kParticles = "particles/all";
 inline constexpr const char* kBox = "particles/all/box";

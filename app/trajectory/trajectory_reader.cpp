@@ -28,6 +28,14 @@ namespace {
 constexpr std::uint64_t kMaxDisks = std::uint64_t{1} << 31;  // the engine's limit
 constexpr hsize_t kBlock = 4096;                             // rows of a 1-D series read at once
 
+// A float dataset of single or double precision: its bytes per value.
+std::size_t require_float_size(hid_t d, const std::string& name) {
+    const std::size_t bytes = h5::float_size(d);
+    if (bytes != 4 && bytes != 8)
+        throw TrajectoryError(name + " is neither a single nor a double precision float dataset");
+    return bytes;
+}
+
 // The dataset's type class must be `cls` (H5T_FLOAT or H5T_INTEGER) and its shape [*, row...].
 void require_shape(hid_t d, const std::string& name, H5T_class_t cls, const std::vector<hsize_t>& row) {
     Handle type(h5::check(H5Dget_type(d), "type of " + name), H5Tclose);
@@ -110,9 +118,12 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
         creator_ = h5::read_string_attribute(h5::open_group(f, "h5md/creator").get(), "name");
         Handle p = h5::open_group(f, h5md::kParameters);
         const auto format = h5::read_integer_attribute(p.get(), "format");
-        if (format.size() != 1 || format[0] != h5md::kFormat)
-            throw TrajectoryError("not a vibrogas trajectory of format " + std::to_string(h5md::kFormat) +
-                                  " (" + h5md::kParameters + " +format)");
+        if (format.size() != 1 || format[0] < h5md::kOldestFormat || format[0] > h5md::kFormat)
+            throw TrajectoryError("not a vibrogas trajectory of format " +
+                                  std::to_string(h5md::kOldestFormat) + " to " +
+                                  std::to_string(h5md::kFormat) + " (" + h5md::kParameters + " +format" +
+                                  (format.size() == 1 ? " is " + std::to_string(format[0]) : "") +
+                                  ": written by a newer vibrogas?)");
 
         // --- Box, walls, species.
         Handle box = h5::open_group(f, h5md::kBox);
@@ -186,9 +197,10 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
             if (dims[0] < 1 || dims[0] > kMaxDisks) throw TrajectoryError("impossible number of disks");
             n_ = static_cast<std::size_t>(dims[0]);
         }
-        // Every frame of N disks takes 40 N bytes uncompressed, and vibrogas never compresses: a file
-        // smaller than one frame's positions cannot hold one (nor make the reader allocate for it).
-        if (static_cast<std::uintmax_t>(n_) * 16 > file_size)
+        // Every frame of N disks takes at least 16 N bytes uncompressed (single precision, no spin), and
+        // vibrogas never compresses: a file smaller than one frame's positions (8 N bytes) cannot hold
+        // one (nor make the reader allocate for it).
+        if (static_cast<std::uintmax_t>(n_) * 8 > file_size)
             throw TrajectoryError(name + " holds no complete frame of " + std::to_string(n_) + " disks");
         {
             std::vector<std::int32_t> s(n_);
@@ -205,7 +217,9 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
         const hsize_t n = n_;
         position_ = h5::open_dataset(f, std::string(h5md::kPosition) + "/value");
         velocity_ = h5::open_dataset(f, std::string(h5md::kVelocity) + "/value");
-        spin_ = h5::open_dataset(f, std::string(h5md::kSpin) + "/value");
+        // Spins are stored unless every disk is smooth and never spins (h5md_layout.hpp).
+        if (h5::exists(f, std::string(h5md::kSpin) + "/value"))
+            spin_ = h5::open_dataset(f, std::string(h5md::kSpin) + "/value");
         Handle time = h5::open_dataset(f, std::string(h5md::kPosition) + "/time");
         Handle step = h5::open_dataset(f, std::string(h5md::kPosition) + "/step");
         Handle walls = h5::open_dataset(f, std::string(h5md::kWalls) + "/value");
@@ -214,7 +228,12 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
         require_shape(checksum.get(), "frame_checksum", H5T_INTEGER, {});
         require_shape(position_.get(), "position/value", H5T_FLOAT, {n, 2});
         require_shape(velocity_.get(), "velocity/value", H5T_FLOAT, {n, 2});
-        require_shape(spin_.get(), "spin/value", H5T_FLOAT, {n});
+        if (spin_.valid()) {
+            require_shape(spin_.get(), "spin/value", H5T_FLOAT, {n});
+            spin_bytes_ = require_float_size(spin_.get(), "spin/value");
+        }
+        position_bytes_ = require_float_size(position_.get(), "position/value");
+        velocity_bytes_ = require_float_size(velocity_.get(), "velocity/value");
         require_shape(time.get(), "position/time", H5T_FLOAT, {});
         require_shape(step.get(), "position/step", H5T_INTEGER, {});
         require_shape(walls.get(), "walls/value", H5T_FLOAT, {2});
@@ -222,12 +241,12 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
 
         // --- The complete frames.
         recorded_ = std::numeric_limits<std::uint64_t>::max();
-        for (hid_t d : {position_.get(), velocity_.get(), spin_.get(), time.get(), step.get(), walls.get(),
+        for (hid_t d : {position_.get(), velocity_.get(), time.get(), step.get(), walls.get(),
                         collisions.get(), checksum.get()})
             recorded_ = std::min<std::uint64_t>(recorded_, h5::extent(d)[0]);
-        // At most one frame per 16 N bytes of file (see above); more rows are a damaged extent.
-        recorded_ =
-            std::min<std::uint64_t>(recorded_, file_size / (16 * static_cast<std::uintmax_t>(n_)) + 1);
+        if (spin_.valid()) recorded_ = std::min<std::uint64_t>(recorded_, h5::extent(spin_.get())[0]);
+        // At most one frame per 8 N bytes of file (see above); more rows are a damaged extent.
+        recorded_ = std::min<std::uint64_t>(recorded_, file_size / (8 * static_cast<std::uintmax_t>(n_)) + 1);
         std::uint64_t good = recorded_;
         good = std::min<std::uint64_t>(good, read_prefix(step.get(), good, 1, H5T_NATIVE_INT64, steps_));
         good = std::min<std::uint64_t>(good,
@@ -251,6 +270,7 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
         // that fails. (Not by bisection: HDF5 places chunk-index blocks between frames, so a cut can
         // lose frames in the middle and leave later ones readable.) That reads the file once.
         row_.resize(2 * n_);
+        row32_.resize(2 * n_);
         if (good > 0 && (swmr || !particles_readable(good - 1))) {
             std::uint64_t k = 0;
             while (k < good && particles_readable(k)) ++k;
@@ -279,20 +299,34 @@ bool TrajectoryReader::particles_readable(std::uint64_t k) const {
     return read_particles(k, probe_);
 }
 
+bool TrajectoryReader::read_values(hid_t dataset, std::size_t bytes, std::uint64_t k, std::size_t values,
+                                   double* out, FrameChecksum& sum) const {
+    if (bytes == 8) {
+        if (!h5::read_row(dataset, k, H5T_NATIVE_DOUBLE, out)) return false;
+        sum.add(out, values * sizeof(double));
+        return true;
+    }
+    // Single precision: the checksum covers the stored floats; each widens to a double exactly.
+    if (!h5::read_row(dataset, k, H5T_NATIVE_FLOAT, row32_.data())) return false;
+    sum.add(row32_.data(), values * sizeof(float));
+    std::copy(row32_.begin(), row32_.begin() + static_cast<std::ptrdiff_t>(values), out);
+    return true;
+}
+
 bool TrajectoryReader::read_particles(std::uint64_t k, Snapshot& out) const {
     out.position.resize(n_);
     out.velocity.resize(n_);
     out.omega.resize(n_);
-    const std::size_t row_bytes = 2 * n_ * sizeof(double);
     FrameChecksum sum;
-    if (!h5::read_row(position_.get(), k, H5T_NATIVE_DOUBLE, row_.data())) return false;
-    sum.add(row_.data(), row_bytes);
+    if (!read_values(position_.get(), position_bytes_, k, 2 * n_, row_.data(), sum)) return false;
     for (std::size_t i = 0; i < n_; ++i) out.position[i] = {row_[2 * i], row_[2 * i + 1]};
-    if (!h5::read_row(velocity_.get(), k, H5T_NATIVE_DOUBLE, row_.data())) return false;
-    sum.add(row_.data(), row_bytes);
+    if (!read_values(velocity_.get(), velocity_bytes_, k, 2 * n_, row_.data(), sum)) return false;
     for (std::size_t i = 0; i < n_; ++i) out.velocity[i] = {row_[2 * i], row_[2 * i + 1]};
-    if (!h5::read_row(spin_.get(), k, H5T_NATIVE_DOUBLE, out.omega.data())) return false;
-    sum.add(out.omega.data(), n_ * sizeof(double));
+    if (spin_.valid()) {
+        if (!read_values(spin_.get(), spin_bytes_, k, n_, out.omega.data(), sum)) return false;
+    } else {
+        std::fill(out.omega.begin(), out.omega.end(), 0.0);
+    }
     sum.add(&walls_[2 * k], 2 * sizeof(double));
     sum.add(&collisions_[k], sizeof(std::int64_t));
     sum.add(&time_[k], sizeof(double));

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "app/run_file/run_file.hpp"
+#include "app/trajectory/frame_checksum.hpp"
 #include "app/trajectory/h5.hpp"
 #include "engine/snapshot.hpp"
 
@@ -37,6 +39,12 @@ class TrajectoryReader {
     const std::vector<double>& alpha() const { return alpha_; }
     const std::string& creator() const { return creator_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
+    // The float type of the stored positions and velocities (format 1 files: double).
+    TrajectoryPrecision precision() const {
+        return position_bytes_ == 4 ? TrajectoryPrecision::Single : TrajectoryPrecision::Double;
+    }
+    // False when the file has no spin dataset (smooth disks): frames then have zero spins.
+    bool has_spin() const { return spin_.valid(); }
     // The stored checksum of complete frame k < frames() (frame_checksum.hpp): equal checksums mean
     // equal frames, short of a 64-bit collision.
     std::uint64_t checksum(std::uint64_t k) const { return checksums_[k]; }
@@ -53,9 +61,14 @@ class TrajectoryReader {
     bool particles_readable(std::uint64_t k) const;
     // Reads frame k's particle rows into out (sized) and says whether they match its checksum.
     bool read_particles(std::uint64_t k, Snapshot& out) const;
+    // Reads row k of a dataset of `values` floats of `bytes` each (4 or 8) into out as doubles,
+    // adding the stored bytes to `sum`; false if HDF5 cannot read it.
+    bool read_values(hid_t dataset, std::size_t bytes, std::uint64_t k, std::size_t values, double* out,
+                     FrameChecksum& sum) const;
 
     std::filesystem::path path_;
-    h5::Handle file_, position_, velocity_, spin_;
+    h5::Handle file_, position_, velocity_, spin_;                          // spin_ invalid: no spins stored
+    std::size_t position_bytes_ = 8, velocity_bytes_ = 8, spin_bytes_ = 8;  // bytes per stored value
     std::size_t n_ = 0;
     std::uint64_t frames_ = 0, recorded_ = 0;
     Snapshot layout_;  // box, walls, species; no particles
@@ -68,6 +81,7 @@ class TrajectoryReader {
     std::vector<double> alpha_;
     std::vector<std::string> warnings_;
     mutable std::vector<double> row_;
+    mutable std::vector<float> row32_;
     mutable Snapshot probe_;  // frames read to check them
 };
 

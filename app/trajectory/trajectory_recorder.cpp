@@ -1,5 +1,6 @@
 #include "app/trajectory/trajectory_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,25 @@
 namespace vg::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The trajectory's metadata for `run`: spins are left out when every pair is smooth (alpha_t = -1,
+// whose collisions keep spins as they are: engine/kernels/collision_law.hpp) and every disk's spin
+// is zero in `now` (they then stay zero).
+TrajectoryMetadata metadata(const RunFile& run, double every, const World& world, const Snapshot& now) {
+    TrajectoryMetadata meta;
+    meta.run_file_json = to_json(run).dump(2);
+    meta.every = every;
+    meta.alpha = world.definition().alpha;
+    meta.precision = run.output.trajectory_precision;
+    const auto& alpha_t = world.definition().alpha_t;
+    const bool smooth = std::all_of(alpha_t.begin(), alpha_t.end(), [](double a) { return a == -1.0; });
+    meta.spin = !smooth || std::any_of(now.omega.begin(), now.omega.end(), [](double w) { return w != 0.0; });
+    return meta;
+}
+
+}  // namespace
 
 void check_trajectory_request(double every, double t_end, const fs::path& out_dir) {
     if (!(every > 0) || !std::isfinite(every))
@@ -34,11 +54,8 @@ TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, co
     : every_(every) {
     if (world.time() != 0.0) throw h5::TrajectoryError("a trajectory starts at t = 0");
     world.fill_snapshot(snap_);
-    TrajectoryMetadata meta;
-    meta.run_file_json = to_json(run).dump(2);
-    meta.every = every;
-    meta.alpha = world.definition().alpha;
-    writer_ = std::make_unique<TrajectoryWriter>(out_dir / kTrajectoryFile, snap_, meta);
+    writer_ = std::make_unique<TrajectoryWriter>(out_dir / kTrajectoryFile, snap_,
+                                                 metadata(run, every, world, snap_));
     writer_->append(snap_);
 }
 
@@ -64,10 +81,10 @@ TrajectoryRecorder::TrajectoryRecorder(const fs::path& out_dir, double every, co
         throw h5::TrajectoryError(old.string() + " holds fewer frames than the checkpoint's " +
                                   std::to_string(frames) + ", or another N: it cannot be continued");
     world.fill_snapshot(snap_);
-    TrajectoryMetadata meta;
-    meta.run_file_json = to_json(run).dump(2);
-    meta.every = every;
-    meta.alpha = world.definition().alpha;
+    // As the old file was: its precision, its spins or none (the run file and the world say the same).
+    TrajectoryMetadata meta = metadata(run, every, world, snap_);
+    meta.precision = reader.precision();
+    meta.spin = reader.has_spin();
     writer_ = std::make_unique<TrajectoryWriter>(final_path, snap_, meta);
     Snapshot frame;
     for (std::uint64_t k = 0; k < frames; ++k) {

@@ -23,14 +23,33 @@ namespace {
 // a new one every 256 frames.
 constexpr hsize_t kSeriesChunk = 256;
 
-// Frames per batch (and rows per chunk of position, velocity and spin): ~4 MiB of frames (40 bytes
-// a disk), at most 1024. Measured at N = 500, a frame every 1.0 (README "Trajectories", Cost): with
-// 1 MiB batches the H5Fflush after each batch was half the writer's CPU time (8.4 us a frame); at
-// 4 MiB there are a quarter as many, and a chunk (1.7 MB) is larger than HDF5's default 1 MiB chunk
-// cache, so whole chunks go to the file directly instead of through a copy in the cache.
-std::size_t default_batch_frames(std::size_t n) {
+// Frames per batch (and rows per chunk of position, velocity and spin): ~4 MiB of frames
+// (`disk_bytes` a disk: 16 in single precision without spins, up to 40), at most 1024. Measured at
+// N = 500, a frame every 1.0 (README "Trajectories", Cost): with 1 MiB batches the H5Fflush after
+// each batch was half the writer's CPU time; at 4 MiB there are a quarter as many, and a chunk
+// (> 1 MB) is larger than HDF5's default 1 MiB chunk cache, so whole chunks go to the file directly
+// instead of through a copy in the cache.
+std::size_t default_batch_frames(std::size_t n, std::size_t disk_bytes) {
     constexpr std::size_t kBatchBytes = std::size_t{4} << 20, kMaxBatch = 1024;
-    return std::clamp<std::size_t>(kBatchBytes / (40 * std::max<std::size_t>(n, 1)), 1, kMaxBatch);
+    return std::clamp<std::size_t>(kBatchBytes / (disk_bytes * std::max<std::size_t>(n, 1)), 1, kMaxBatch);
+}
+
+std::size_t disk_bytes(bool single, bool spin) {
+    return (single ? 4 : 8) * (spin ? 5 : 4);
+}
+
+// Copies one frame into rows of T (float or double).
+template <class T>
+void copy_frame(const Snapshot& s, T* position, T* velocity, T* spin) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        position[2 * i] = static_cast<T>(s.position[i].x);
+        position[2 * i + 1] = static_cast<T>(s.position[i].y);
+        velocity[2 * i] = static_cast<T>(s.velocity[i].x);
+        velocity[2 * i + 1] = static_cast<T>(s.velocity[i].y);
+    }
+    if (spin) {
+        for (std::size_t i = 0; i < s.size(); ++i) spin[i] = static_cast<T>(s.omega[i]);
+    }
 }
 
 void link_time(hid_t file, const std::string& from_element, const std::string& to_element) {
@@ -52,8 +71,12 @@ std::string author() {
 
 TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, const TrajectoryMetadata& meta,
                                    std::size_t frames_per_write)
-    : final_(std::move(final_path)), partial_(final_.string() + h5md::kPartialSuffix), n_(first.size()) {
-    batch_frames_ = frames_per_write > 0 ? frames_per_write : default_batch_frames(n_);
+    : final_(std::move(final_path)),
+      partial_(final_.string() + h5md::kPartialSuffix),
+      n_(first.size()),
+      single_(meta.precision == TrajectoryPrecision::Single) {
+    batch_frames_ =
+        frames_per_write > 0 ? frames_per_write : default_batch_frames(n_, disk_bytes(single_, meta.spin));
     h5::quiet_hdf5_errors();
     Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "file properties"), H5Pclose);
     // SWMR needs the latest format (HDF5 >= 1.10 reads it).
@@ -85,19 +108,20 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
     const hsize_t n = n_;
     const hsize_t rows = batch_frames_;  // a batch is whole chunks
     auto element = [&](const char* path) { return h5::create_group(f, path); };
+    const hid_t value_type = single_ ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
     {
         Handle g = element(h5md::kPosition);
-        position_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n, 2}, rows);
+        position_ = h5::create_series(g.get(), "value", value_type, {n, 2}, rows);
         step_ = h5::create_series(g.get(), "step", H5T_STD_I64LE, {}, kSeriesChunk);
         time_ = h5::create_series(g.get(), "time", H5T_IEEE_F64LE, {}, kSeriesChunk);
     }
     {
         Handle g = element(h5md::kVelocity);
-        velocity_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n, 2}, rows);
+        velocity_ = h5::create_series(g.get(), "value", value_type, {n, 2}, rows);
     }
-    {
+    if (meta.spin) {
         Handle g = element(h5md::kSpin);
-        spin_ = h5::create_series(g.get(), "value", H5T_IEEE_F64LE, {n}, rows);
+        spin_ = h5::create_series(g.get(), "value", value_type, {n}, rows);
         h5::write_attribute(g.get(), "description", std::string("angular velocity omega of each disk"));
     }
     {
@@ -116,9 +140,8 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
         collisions_ = h5::create_series(g.get(), "value", H5T_STD_I64LE, {}, kSeriesChunk);
         h5::write_attribute(g.get(), "description", std::string("pair collisions since t = 0"));
     }
-    for (const char* e : {h5md::kVelocity, h5md::kSpin, h5md::kWalls, h5md::kCollisions}) {
-        link_time(f, h5md::kPosition, e);
-    }
+    for (const char* e : {h5md::kVelocity, h5md::kWalls, h5md::kCollisions}) link_time(f, h5md::kPosition, e);
+    if (meta.spin) link_time(f, h5md::kPosition, h5md::kSpin);
     {
         Handle parameters = h5::create_group(f, "parameters");
         Handle p = h5::create_group(parameters.get(), "vibrogas");
@@ -154,9 +177,16 @@ TrajectoryWriter::TrajectoryWriter(fs::path final_path, const Snapshot& first, c
 // The batches sized once, then the writer thread (after the file is open, by both constructors).
 void TrajectoryWriter::start_writer_thread() {
     for (Batch* b : {&gathering_, &writing_}) {
-        b->position.resize(batch_frames_ * 2 * n_);
-        b->velocity.resize(batch_frames_ * 2 * n_);
-        b->spin.resize(batch_frames_ * n_);
+        const std::size_t spins = spin_.valid() ? batch_frames_ * n_ : 0;
+        if (single_) {
+            b->position.f32.resize(batch_frames_ * 2 * n_);
+            b->velocity.f32.resize(batch_frames_ * 2 * n_);
+            b->spin.f32.resize(spins);
+        } else {
+            b->position.f64.resize(batch_frames_ * 2 * n_);
+            b->velocity.f64.resize(batch_frames_ * 2 * n_);
+            b->spin.f64.resize(spins);
+        }
     }
     last_hand_over_ = std::chrono::steady_clock::now();
     thread_ = std::thread([this] { writer_loop(); });
@@ -164,7 +194,6 @@ void TrajectoryWriter::start_writer_thread() {
 
 TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n, std::uint64_t frames)
     : final_(std::move(final_path)), partial_(final_.string() + h5md::kPartialSuffix), n_(n) {
-    batch_frames_ = default_batch_frames(n_);
     h5::quiet_hdf5_errors();
     std::error_code ec;
     if (!fs::exists(partial_, ec)) {
@@ -184,7 +213,7 @@ TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n,
     };
     position_ = series(h5md::kPosition, "value");
     velocity_ = series(h5md::kVelocity, "value");
-    spin_ = series(h5md::kSpin, "value");
+    if (h5::exists(f, std::string(h5md::kSpin) + "/value")) spin_ = series(h5md::kSpin, "value");
     walls_ = series(h5md::kWalls, "value");
     collisions_ = series(h5md::kCollisions, "value");
     checksum_ = series(h5md::kParameters, "frame_checksum");
@@ -193,16 +222,27 @@ TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n,
     const std::vector<hsize_t> shape = h5::extent(position_.get());
     if (shape.size() != 3 || shape[1] != n_)
         throw h5::TrajectoryError(partial_.string() + " holds another number of disks than the checkpoint");
+    // Appended in the precision the file has (its run file asked for it).
+    const std::size_t value_bytes = h5::float_size(position_.get());
+    single_ = value_bytes == 4;
+    for (const Handle* h : {&position_, &velocity_, &spin_}) {
+        if (h->valid() && h5::float_size(h->get()) != value_bytes)
+            throw h5::TrajectoryError(partial_.string() + " stores its particle data in mixed float types");
+    }
+    if (value_bytes != 4 && value_bytes != 8)
+        throw h5::TrajectoryError(partial_.string() +
+                                  " stores positions in neither single nor double precision");
+    batch_frames_ = default_batch_frames(n_, disk_bytes(single_, spin_.valid()));
+    std::vector<const Handle*> all{&position_, &velocity_, &walls_, &collisions_, &checksum_, &time_, &step_};
+    if (spin_.valid()) all.push_back(&spin_);
     // The frames complete are the fewest rows of any series (h5md_layout.hpp): step is written last.
-    for (const Handle* h :
-         {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_}) {
+    for (const Handle* h : all) {
         if (h5::extent(h->get()).at(0) < frames) {
             throw h5::TrajectoryError(partial_.string() + " holds fewer frames than the checkpoint's " +
                                       std::to_string(frames) + ": it cannot be continued");
         }
     }
-    for (const Handle* h :
-         {&position_, &velocity_, &spin_, &walls_, &collisions_, &checksum_, &time_, &step_}) {
+    for (const Handle* h : all) {
         std::vector<hsize_t> dims = h5::extent(h->get());
         dims[0] = frames;
         check_status(H5Dset_extent(h->get(), dims.data()),
@@ -228,17 +268,24 @@ TrajectoryWriter::~TrajectoryWriter() {
 void TrajectoryWriter::append(const Snapshot& s) {
     if (finished_) throw h5::TrajectoryError("trajectory already finished");
     if (s.size() != n_) throw h5::TrajectoryError("a snapshot with another number of disks");
-    Batch& b = gathering_;
-    // The only per-frame work on the caller's thread: copies into rows sized once.
-    double* position = b.position.data() + b.frames * 2 * n_;
-    double* velocity = b.velocity.data() + b.frames * 2 * n_;
-    for (std::size_t i = 0; i < n_; ++i) {
-        position[2 * i] = s.position[i].x;
-        position[2 * i + 1] = s.position[i].y;
-        velocity[2 * i] = s.velocity[i].x;
-        velocity[2 * i + 1] = s.velocity[i].y;
+    if (!spin_.valid()) {
+        // Smooth disks keep their spins; a spin here means the recorder misjudged the world.
+        const auto spinning = std::find_if(s.omega.begin(), s.omega.end(), [](double w) { return w != 0.0; });
+        if (spinning != s.omega.end())
+            throw h5::TrajectoryError("disk " + std::to_string(spinning - s.omega.begin()) + " spins, but " +
+                                      partial_.string() + " stores no spins");
     }
-    std::copy(s.omega.begin(), s.omega.end(), b.spin.begin() + static_cast<std::ptrdiff_t>(b.frames * n_));
+    Batch& b = gathering_;
+    // The only per-frame work on the caller's thread: copies (rounded to float in single precision)
+    // into rows sized once.
+    const std::size_t at = b.frames * n_;
+    if (single_) {
+        copy_frame(s, b.position.f32.data() + 2 * at, b.velocity.f32.data() + 2 * at,
+                   spin_.valid() ? b.spin.f32.data() + at : nullptr);
+    } else {
+        copy_frame(s, b.position.f64.data() + 2 * at, b.velocity.f64.data() + 2 * at,
+                   spin_.valid() ? b.spin.f64.data() + at : nullptr);
+    }
     b.walls.insert(b.walls.end(), {s.wall_y[0], s.wall_y[1]});
     b.collisions.push_back(static_cast<std::int64_t>(s.counters.collisions));
     b.time.push_back(s.time);
@@ -295,24 +342,36 @@ void TrajectoryWriter::stop_thread() noexcept {
     thread_.join();
 }
 
+const void* TrajectoryWriter::frame_values(const Rows& rows, std::size_t f, std::size_t values) const {
+    return single_ ? static_cast<const void*>(rows.f32.data() + f * values)
+                   : static_cast<const void*>(rows.f64.data() + f * values);
+}
+
+void TrajectoryWriter::write_rows(hid_t dataset, hsize_t first, hsize_t count, const Rows& rows) const {
+    h5::append_rows(
+        dataset, first, count, single_ ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE,
+        single_ ? static_cast<const void*>(rows.f32.data()) : static_cast<const void*>(rows.f64.data()));
+}
+
 void TrajectoryWriter::write_batch(Batch& b) {
     const hsize_t k = written_, c = b.frames;
+    const std::size_t value_bytes = single_ ? sizeof(float) : sizeof(double);
     // The checksums of frame_checksum.hpp, over the rows as they will be stored.
     b.checksum.clear();
     for (std::size_t f = 0; f < b.frames; ++f) {
         FrameChecksum sum;
-        sum.add(&b.position[f * 2 * n_], 2 * n_ * sizeof(double));
-        sum.add(&b.velocity[f * 2 * n_], 2 * n_ * sizeof(double));
-        sum.add(&b.spin[f * n_], n_ * sizeof(double));
+        sum.add(frame_values(b.position, f, 2 * n_), 2 * n_ * value_bytes);
+        sum.add(frame_values(b.velocity, f, 2 * n_), 2 * n_ * value_bytes);
+        if (spin_.valid()) sum.add(frame_values(b.spin, f, n_), n_ * value_bytes);
         sum.add(&b.walls[2 * f], 2 * sizeof(double));
         sum.add(&b.collisions[f], sizeof(std::int64_t));
         sum.add(&b.time[f], sizeof(double));
         sum.add(&b.step[f], sizeof(std::int64_t));
         b.checksum.push_back(sum.value());
     }
-    h5::append_rows(position_.get(), k, c, H5T_NATIVE_DOUBLE, b.position.data());
-    h5::append_rows(velocity_.get(), k, c, H5T_NATIVE_DOUBLE, b.velocity.data());
-    h5::append_rows(spin_.get(), k, c, H5T_NATIVE_DOUBLE, b.spin.data());
+    write_rows(position_.get(), k, c, b.position);
+    write_rows(velocity_.get(), k, c, b.velocity);
+    if (spin_.valid()) write_rows(spin_.get(), k, c, b.spin);
     h5::append_rows(walls_.get(), k, c, H5T_NATIVE_DOUBLE, b.walls.data());
     h5::append_rows(collisions_.get(), k, c, H5T_NATIVE_INT64, b.collisions.data());
     h5::append_rows(checksum_.get(), k, c, H5T_NATIVE_UINT64, b.checksum.data());

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/run_file/run_file.hpp"
 #include "app/trajectory/h5.hpp"
 #include "engine/snapshot.hpp"
 
@@ -33,6 +34,11 @@ struct TrajectoryMetadata {
     std::string run_file_json;  // the run file after defaults (to_json)
     double every = 0.0;         // simulated time between frames
     std::vector<double> alpha;  // resolved pair restitutions (WorldDef::alpha)
+    // The float type of position, velocity and spin (output.trajectory_precision).
+    TrajectoryPrecision precision = TrajectoryPrecision::Single;
+    // False: no spin dataset (smooth disks whose spins are all zero and stay so); append() then
+    // refuses a frame with a spinning disk.
+    bool spin = true;
 };
 
 class TrajectoryWriter {
@@ -45,7 +51,8 @@ class TrajectoryWriter {
                      std::size_t frames_per_write = 0);
     // Continues the trajectory of a checkpoint (`vibrogas resume`): opens `final_path` + ".partial",
     // or the finished `final_path` (renamed back to .partial), keeps its first `frames` frames (a run
-    // that went on past the checkpoint wrote more: they are cut) and appends from there. Throws
+    // that went on past the checkpoint wrote more: they are cut) and appends from there, in the
+    // file's precision and with its spins or without (as its datasets are). Throws
     // h5::TrajectoryError if the file is missing, holds another N or fewer frames.
     struct Continue {};
     TrajectoryWriter(Continue, std::filesystem::path final_path, std::size_t n, std::uint64_t frames);
@@ -61,6 +68,10 @@ class TrajectoryWriter {
     // h5::TrajectoryError when an earlier batch could not be written.
     void append(const Snapshot& s);
     std::uint64_t frames() const { return frames_; }
+    TrajectoryPrecision precision() const {
+        return single_ ? TrajectoryPrecision::Single : TrajectoryPrecision::Double;
+    }
+    bool stores_spin() const { return spin_.valid(); }
 
     // Closes the file and renames it onto the final name (replacing an earlier trajectory).
     void finish();
@@ -72,15 +83,27 @@ class TrajectoryWriter {
     std::filesystem::path final_, partial_;
     std::size_t n_ = 0;
     std::uint64_t frames_ = 0;
+    bool single_ = true;  // particle data as float32 (else float64)
+    // spin_ is not valid when the file stores no spins.
     h5::Handle file_, position_, velocity_, spin_, walls_, collisions_, checksum_, time_, step_;
 
-    // Frames in row order; position, velocity and spin are sized for a whole batch once.
+    // One per-particle dataset's rows for a whole batch (sized once), in the file's float type:
+    // f32 or f64 is used.
+    struct Rows {
+        std::vector<float> f32;
+        std::vector<double> f64;
+    };
+    // Frames in row order.
     struct Batch {
-        std::vector<double> position, velocity, spin, walls, time;
+        Rows position, velocity, spin;
+        std::vector<double> walls, time;
         std::vector<std::int64_t> collisions, step;
         std::vector<std::uint64_t> checksum;
         std::size_t frames = 0;
     };
+    // Frame f's `values` values of `rows` as stored (their bytes are what the checksum covers).
+    const void* frame_values(const Rows& rows, std::size_t f, std::size_t values) const;
+    void write_rows(hid_t dataset, hsize_t first, hsize_t count, const Rows& rows) const;
     void write_batch(Batch& b);  // on the writer thread: checksums, the rows, then H5Fflush
     void writer_loop();
     // Gives the gathered frames to the writer thread (after the batch before is written); with

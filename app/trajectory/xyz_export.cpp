@@ -17,8 +17,9 @@ std::string token(std::string name) {
 }
 }  // namespace
 
-void write_xyz_frame(const Snapshot& s, std::ostream& out) {
+void write_xyz_frame(const Snapshot& s, std::ostream& out, int digits) {
     constexpr int d = kXyzDigits;
+    const int p = digits;
     char buf[512];
     const bool periodic_y = s.bottom == WallKind::Periodic;
     std::snprintf(buf, sizeof buf,
@@ -30,8 +31,8 @@ void write_xyz_frame(const Snapshot& s, std::ostream& out) {
     for (const SpeciesInfo& sp : s.species) names.push_back(token(sp.name));
     for (std::size_t i = 0; i < s.size(); ++i) {
         const std::uint32_t k = s.species_of[i];
-        std::snprintf(buf, sizeof buf, "%s %.*g %.*g 0 %.*g %.*g 0 %.*g %.*g\n", names[k].c_str(), d,
-                      s.position[i].x, d, s.position[i].y, d, s.velocity[i].x, d, s.velocity[i].y, d,
+        std::snprintf(buf, sizeof buf, "%s %.*g %.*g 0 %.*g %.*g 0 %.*g %.*g\n", names[k].c_str(), p,
+                      s.position[i].x, p, s.position[i].y, p, s.velocity[i].x, p, s.velocity[i].y, p,
                       s.omega[i], d, 0.5 * s.species[k].diameter);
         out << buf;
     }
@@ -45,7 +46,7 @@ std::uint64_t write_xyz(const TrajectoryReader& reader, const XyzSelection& sel,
     for (; k < reader.frames(); k += sel.every) {
         if (sel.to && t[k] > *sel.to) break;
         reader.read_frame(k, s);
-        write_xyz_frame(s, out);
+        write_xyz_frame(s, out, xyz_digits(reader.precision()));
         ++written;
     }
     return written;

@@ -8,7 +8,9 @@
 //
 // The 2-D box is the x-y face of a 3-D cell of height 1 (z = 0, v_z = 0); pbc is periodic in x,
 // and in y only without walls; spin is the angular velocity omega, radius half the diameter.
-// Numbers have 10 significant digits.
+// Numbers have 10 significant digits from a double-precision trajectory, 9 from a single-precision
+// one (float's max_digits10: each printed number reads back as the stored float exactly, and
+// nothing past what was stored is printed). Time and box are always 10 (stored as doubles).
 
 #include <cstdint>
 #include <iosfwd>
@@ -19,7 +21,11 @@
 
 namespace vg::app {
 
-inline constexpr int kXyzDigits = 10;
+inline constexpr int kXyzDigits = 10;       // numbers stored as doubles
+inline constexpr int kXyzSingleDigits = 9;  // particle data stored as floats
+inline int xyz_digits(TrajectoryPrecision p) {
+    return p == TrajectoryPrecision::Single ? kXyzSingleDigits : kXyzDigits;
+}
 
 struct XyzSelection {
     std::uint64_t every = 1;     // every K-th frame of those in [from, to]
@@ -27,7 +33,8 @@ struct XyzSelection {
     std::optional<double> to;    // last time (inclusive); unset = the last frame
 };
 
-void write_xyz_frame(const Snapshot& s, std::ostream& out);
+// `digits`: significant digits of the particle columns (xyz_digits of the trajectory's precision).
+void write_xyz_frame(const Snapshot& s, std::ostream& out, int digits = kXyzDigits);
 
 // Writes the selected frames of `reader` to `out`, one frame in memory at a time; returns how many.
 std::uint64_t write_xyz(const TrajectoryReader& reader, const XyzSelection& selection, std::ostream& out);

@@ -187,6 +187,21 @@ TEST(RunFile, OutOfRangeValuesAreRefused) {
     EXPECT_TRUE(mentions(error_of("[observables]\nmid_cell = [0.6, 0.4]\n"), "lo < hi"));
 }
 
+// output.trajectory_precision: "single" (the default) or "double", anything else named with the
+// choices; it travels in the run file's JSON (so a trajectory and a checkpoint record it).
+TEST(RunFile, TrajectoryPrecisionIsSingleOrDouble) {
+    using vg::app::TrajectoryPrecision;
+    EXPECT_EQ(parse_run_file("", "test.toml", {}).output.trajectory_precision, TrajectoryPrecision::Single);
+    const auto run = parse_run_file("[output]\ntrajectory_precision = \"double\"\n", "test.toml", {});
+    EXPECT_EQ(run.output.trajectory_precision, TrajectoryPrecision::Double);
+    EXPECT_EQ(vg::app::to_json(run)["output"]["trajectory_precision"], "double");
+    const std::string e = error_of("[output]\ntrajectory_precision = \"half\"\n");
+    EXPECT_TRUE(mentions(e, "test.toml:2"));
+    EXPECT_TRUE(mentions(e, "single"));
+    EXPECT_TRUE(mentions(e, "double"));
+    EXPECT_TRUE(mentions(error_of("", {"output.trajectory_precision=float16"}), "trajectory_precision"));
+}
+
 TEST(RunFile, MalformedTomlNamesTheLine) {
     const std::string e = error_of("seed = 1\n[box\neta0 = 0.1\n");
     EXPECT_TRUE(mentions(e, "test.toml:2"));

@@ -68,8 +68,9 @@ std::string slurp(const fs::path& p) {
 }
 
 // A world recorded every `every` up to t_end, advanced in steps of `step` (not multiples of every).
-fs::path record(const fs::path& dir, double every, double t_end, double step, World* end_state = nullptr) {
-    const RunFile run = small_run();
+fs::path record(const fs::path& dir, double every, double t_end, double step, World* end_state = nullptr,
+                const std::string& extra = "") {
+    const RunFile run = small_run(extra);
     World world = make_world(run.world);
     InterruptibleAdvance advance([] { return false; });
     TrajectoryRecorder recorder(dir, every, run, world);
@@ -81,7 +82,7 @@ fs::path record(const fs::path& dir, double every, double t_end, double step, Wo
     return dir / kTrajectoryFile;
 }
 
-// The metadata of a writer fed by hand: a frame every 1.0, no run file.
+// The metadata of a writer fed by hand: a frame every 1.0, no run file, single precision, spins.
 TrajectoryMetadata frame_every_1(const World& world) {
     TrajectoryMetadata meta;
     meta.every = 1.0;
@@ -90,7 +91,14 @@ TrajectoryMetadata frame_every_1(const World& world) {
     return meta;
 }
 
-void expect_same_particles(const Snapshot& a, const Snapshot& b) {
+// x as a trajectory of precision p stores it: rounded to the nearest float in single precision.
+double stored(double x, TrajectoryPrecision p) {
+    return p == TrajectoryPrecision::Single ? static_cast<double>(static_cast<float>(x)) : x;
+}
+
+// `a` (read from a trajectory of precision p) holds b's particles as p stores them, bit for bit.
+void expect_same_particles(const Snapshot& a, const Snapshot& b,
+                           TrajectoryPrecision p = TrajectoryPrecision::Double) {
     ASSERT_EQ(a.size(), b.size());
     EXPECT_EQ(a.time, b.time);
     EXPECT_EQ(a.wall_y[0], b.wall_y[0]);
@@ -98,9 +106,11 @@ void expect_same_particles(const Snapshot& a, const Snapshot& b) {
     EXPECT_EQ(a.counters.collisions, b.counters.collisions);
     EXPECT_EQ(a.species_of, b.species_of);
     for (std::size_t i = 0; i < a.size(); ++i) {
-        ASSERT_EQ(a.position[i], b.position[i]) << "disk " << i;
-        ASSERT_EQ(a.velocity[i], b.velocity[i]) << "disk " << i;
-        ASSERT_EQ(a.omega[i], b.omega[i]) << "disk " << i;
+        ASSERT_EQ(a.position[i].x, stored(b.position[i].x, p)) << "disk " << i;
+        ASSERT_EQ(a.position[i].y, stored(b.position[i].y, p)) << "disk " << i;
+        ASSERT_EQ(a.velocity[i].x, stored(b.velocity[i].x, p)) << "disk " << i;
+        ASSERT_EQ(a.velocity[i].y, stored(b.velocity[i].y, p)) << "disk " << i;
+        ASSERT_EQ(a.omega[i], stored(b.omega[i], p)) << "disk " << i;
     }
 }
 
@@ -143,6 +153,13 @@ std::string fixed_string(hid_t obj, const char* name) {
     return s.substr(0, s.find('\0'));
 }
 
+std::size_t float_bytes(hid_t dataset) {
+    const hid_t t = H5Dget_type(dataset);
+    const std::size_t size = H5Tget_class(t) == H5T_FLOAT ? H5Tget_size(t) : 0;
+    H5Tclose(t);
+    return size;
+}
+
 haddr_t address_of(hid_t file, const char* path) {
     H5O_info_t info;
     EXPECT_GE(H5Oget_info_by_name2(file, path, &info, H5O_INFO_BASIC, H5P_DEFAULT), 0) << path;
@@ -151,9 +168,11 @@ haddr_t address_of(hid_t file, const char* path) {
 
 }  // namespace
 
+// Rough disks in double precision: every element, spin included.
 TEST(Trajectory, RunWritesTheLayoutH5md11Requires) {
     const fs::path out = vg::testing::scratch_dir();
-    RunFile run = small_run();
+    RunFile run = small_run("trajectory_precision = \"double\"\n");
+    run.world.alpha_t_all = 0.5;
     run.output.trajectory_every = 2.5;
     const RunOutcome r = execute_run(run, out.string(), nullptr, false);
     ASSERT_TRUE(r.complete);
@@ -226,10 +245,12 @@ TEST(Trajectory, RunWritesTheLayoutH5md11Requires) {
         Obj value(H5Oopen(f, (std::string(e) + "/value").c_str(), H5P_DEFAULT));
         EXPECT_EQ(dims_of(value.id), (std::vector<hsize_t>{frames, n, 2})) << e;
         EXPECT_EQ(class_of(value.id), H5T_FLOAT) << e;
+        EXPECT_EQ(float_bytes(value.id), 8u) << e << ": output.trajectory_precision = \"double\"";
     }
     {
         Obj spin(H5Oopen(f, "particles/all/spin/value", H5P_DEFAULT));
         EXPECT_EQ(dims_of(spin.id), (std::vector<hsize_t>{frames, n}));
+        EXPECT_EQ(float_bytes(spin.id), 8u);
         Obj step(H5Oopen(f, "particles/all/position/step", H5P_DEFAULT));
         EXPECT_EQ(class_of(step.id), H5T_INTEGER);
         EXPECT_EQ(dims_of(step.id), (std::vector<hsize_t>{frames}));
@@ -285,30 +306,123 @@ TEST(Trajectory, RecordingChangesNoResultOfARun) {
     EXPECT_EQ(slurp(a / "distributions/cx.csv"), slurp(b / "distributions/cx.csv"));
 }
 
+// In both precisions: frame k holds the World at k * DT as the file's floats store it (single: each
+// number rounded to the nearest float, then widened back exactly).
 TEST(Trajectory, FrameKIsTheWorldAtKTimesDt) {
-    const fs::path dir = vg::testing::scratch_dir();
-    World recorded_end = make_world(small_run().world);
-    const fs::path file = record(dir, 1.5, 12.0, 0.7, &recorded_end);
-    const TrajectoryReader reader(file);
-    ASSERT_EQ(reader.frames(), 9u);  // t = 0, 1.5, ..., 12
-    EXPECT_TRUE(reader.warnings().empty());
-    EXPECT_EQ(reader.size(), 60u);
-    EXPECT_EQ(reader.every(), 1.5);
+    for (const char* precision : {"single", "double"}) {
+        SCOPED_TRACE(precision);
+        const fs::path dir = vg::testing::scratch_dir(precision);
+        World recorded_end = make_world(small_run().world);
+        const std::string extra = std::string("trajectory_precision = \"") + precision + "\"\n";
+        const fs::path file = record(dir, 1.5, 12.0, 0.7, &recorded_end, extra);
+        const TrajectoryReader reader(file);
+        const TrajectoryPrecision p =
+            std::string(precision) == "single" ? TrajectoryPrecision::Single : TrajectoryPrecision::Double;
+        EXPECT_EQ(reader.precision(), p);
+        ASSERT_EQ(reader.frames(), 9u);  // t = 0, 1.5, ..., 12
+        EXPECT_TRUE(reader.warnings().empty());
+        EXPECT_EQ(reader.size(), 60u);
+        EXPECT_EQ(reader.every(), 1.5);
 
-    // The same world advanced straight to each frame time, without a recorder.
-    World world = make_world(small_run().world);
-    for (std::uint64_t k = 0; k < reader.frames(); ++k) {
-        world.advance_to(1.5 * static_cast<double>(k));
-        expect_same_particles(reader.frame(k), world.snapshot());
+        // The same world advanced straight to each frame time, without a recorder.
+        World world = make_world(small_run().world);
+        for (std::uint64_t k = 0; k < reader.frames(); ++k) {
+            world.advance_to(1.5 * static_cast<double>(k));
+            expect_same_particles(reader.frame(k), world.snapshot(), p);
+        }
+        // And the recorded world ended where the unrecorded one does.
+        world.advance_to(12.0);
+        expect_same_particles(recorded_end.snapshot(), world.snapshot());
+        const Snapshot s = reader.frame(3);
+        EXPECT_EQ(s.species.size(), 1u);
+        EXPECT_EQ(s.bottom, WallKind::Sawtooth);
+        EXPECT_EQ(s.top, WallKind::Thermal);
+        EXPECT_EQ(s.lx, world.lx());
     }
-    // And the recorded world ended where the unrecorded one does.
-    world.advance_to(12.0);
-    expect_same_particles(recorded_end.snapshot(), world.snapshot());
-    const Snapshot s = reader.frame(3);
-    EXPECT_EQ(s.species.size(), 1u);
-    EXPECT_EQ(s.bottom, WallKind::Sawtooth);
-    EXPECT_EQ(s.top, WallKind::Thermal);
-    EXPECT_EQ(s.lx, world.lx());
+}
+
+// Smooth disks (every alpha_t = -1, spins zero at t = 0) keep zero spins: the file has no spin
+// element (H5MD: a non-standard element is optional), the reader gives zeros, and the default is
+// float32 particle data. Rough disks get their spins stored.
+TEST(Trajectory, SmoothDisksStoreNoSpinsAndTheDefaultIsSinglePrecision) {
+    const fs::path dir = vg::testing::scratch_dir("smooth");
+    const fs::path file = record(dir, 1.0, 6.0, 1.0);
+    {
+        const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        ASSERT_GE(f, 0);
+        EXPECT_EQ(H5Lexists(f, "particles/all/spin", H5P_DEFAULT), 0) << "no spin element for smooth disks";
+        for (const char* e : {"particles/all/position/value", "particles/all/velocity/value"}) {
+            Obj value(H5Oopen(f, e, H5P_DEFAULT));
+            EXPECT_EQ(float_bytes(value.id), 4u) << e << ": float32 by default";
+        }
+        Obj time(H5Oopen(f, "particles/all/position/time", H5P_DEFAULT));
+        EXPECT_EQ(float_bytes(time.id), 8u) << "times stay double";
+        H5Fclose(f);
+    }
+    const TrajectoryReader smooth(file);
+    EXPECT_FALSE(smooth.has_spin());
+    EXPECT_EQ(smooth.precision(), TrajectoryPrecision::Single);
+    ASSERT_EQ(smooth.frames(), 7u);
+    for (std::uint64_t k = 0; k < smooth.frames(); ++k) {
+        const Snapshot s = smooth.frame(k);
+        for (double w : s.omega) ASSERT_EQ(w, 0.0);
+    }
+
+    // Rough disks: spins stored, as floats, equal to the world's.
+    const fs::path rough_dir = vg::testing::scratch_dir("rough");
+    RunFile run = small_run();
+    run.world.alpha_t_all = 0.5;
+    World world = make_world(run.world);
+    {
+        InterruptibleAdvance advance([] { return false; });
+        TrajectoryRecorder recorder(rough_dir, 1.0, run, world);
+        ASSERT_TRUE(recorder.advance(advance, world, 3.0));
+        recorder.finish();
+    }
+    const TrajectoryReader rough(rough_dir / kTrajectoryFile);
+    EXPECT_TRUE(rough.has_spin());
+    ASSERT_EQ(rough.frames(), 4u);
+    expect_same_particles(rough.frame(3), world.snapshot(), TrajectoryPrecision::Single);
+    bool spins = false;
+    for (double w : rough.frame(3).omega) spins = spins || w != 0.0;
+    EXPECT_TRUE(spins) << "rough disks spin";
+}
+
+// A writer told the disks never spin refuses a frame where one does, by name, instead of
+// dropping its spin.
+TEST(Trajectory, AWriterWithoutSpinsRefusesASpinningDisk) {
+    const fs::path dir = vg::testing::scratch_dir();
+    World world = make_world(small_run().world);
+    Snapshot s = world.snapshot();
+    TrajectoryMetadata meta = frame_every_1(world);
+    meta.spin = false;
+    TrajectoryWriter writer(dir / "trajectory.h5", s, meta, 1);
+    writer.append(s);
+    s.omega[7] = 0.25;
+    try {
+        writer.append(s);
+        FAIL() << "a spin was dropped";
+    } catch (const h5::TrajectoryError& e) {
+        EXPECT_NE(std::string(e.what()).find("disk 7 spins"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(writer.frames(), 1u);
+}
+
+// A trajectory of format 1 (float64 particle data, always spins: written before the precision
+// option) is still read, its frames passing their checksums: a fuzz seed of 4 rough disks, 11 frames,
+// written by main at 4862853.
+TEST(Trajectory, AFormat1FileIsStillRead) {
+    const TrajectoryReader old("tests/fuzz/corpus/trajectory/format1_rough.h5");
+    EXPECT_EQ(old.precision(), TrajectoryPrecision::Double);
+    EXPECT_TRUE(old.has_spin());
+    EXPECT_EQ(old.size(), 4u);
+    ASSERT_EQ(old.frames(), 11u);
+    EXPECT_TRUE(old.warnings().empty());
+    const Snapshot last = old.frame(10);
+    EXPECT_EQ(last.time, 20.0);
+    bool spins = false;
+    for (double w : last.omega) spins = spins || w != 0.0;
+    EXPECT_TRUE(spins) << "rough disks, spins read";
 }
 
 // A writer killed (no close: SIGKILL) leaves trajectory.h5.partial marked open in SWMR mode. Cut at
@@ -399,9 +513,9 @@ TEST(Trajectory, AKilledRunsFileFromTheWriterThreadHoldsItsHandedOverFramesExact
                 writer.append(s);
                 ::usleep(35000);  // 40 frames over ~1.4 s: one hand-over by time, then more gathered
             }
-            // Until the handed-over batch (~29 frames of 60 disks, 40 bytes each) is on disk, at most
-            // 10 s on a loaded machine; the batch gathering is never written.
-            for (int wait = 0; wait < 1000 && fs::file_size(partial) < empty + 20 * 60 * 40; ++wait)
+            // Until the handed-over batch (~29 frames of 60 disks, 20 bytes each: floats, with spins)
+            // is on disk, at most 10 s on a loaded machine; the batch gathering is never written.
+            for (int wait = 0; wait < 1000 && fs::file_size(partial) < empty + 20 * 60 * 20; ++wait)
                 ::usleep(10000);
             ::kill(::getpid(), SIGKILL);
         } catch (...) {
@@ -418,7 +532,7 @@ TEST(Trajectory, AKilledRunsFileFromTheWriterThreadHoldsItsHandedOverFramesExact
     World world = make_world(small_run().world);
     for (std::uint64_t k = 0; k < reader.frames(); ++k) {
         world.advance_to(static_cast<double>(k));
-        expect_same_particles(reader.frame(k), world.snapshot());
+        expect_same_particles(reader.frame(k), world.snapshot(), TrajectoryPrecision::Single);
     }
 }
 
@@ -468,42 +582,55 @@ TEST(Trajectory, AKilledRunsPartialFileIsNeverOverwritten) {
     EXPECT_EQ(slurp(dir / "trajectory.h5.partial"), "frames of a killed run");
 }
 
-// Extended XYZ: the printed numbers are the stored ones to 10 significant digits, in the columns the
-// Properties key declares; --every and --from/--to pick frames by number and time.
+// Extended XYZ: the printed numbers are the stored ones to 10 significant digits from a double
+// trajectory, and from a single one to 9 (float's max_digits10: each reads back as the stored float
+// exactly), in the columns the Properties key declares; --every and --from/--to pick frames by
+// number and time.
 TEST(Trajectory, XyzExportRoundTripsPositionsToThePrintedPrecision) {
-    const fs::path dir = vg::testing::scratch_dir();
-    const TrajectoryReader reader(record(dir, 0.5, 10.0, 0.5));
-    ASSERT_EQ(reader.frames(), 21u);
-    std::stringstream xyz;
-    const std::uint64_t written = write_xyz(reader, XyzSelection{3, 2.0, 8.0}, xyz);
-    EXPECT_EQ(written, 5u);  // frames 4, 7, 10, 13, 16 (t = 2, 3.5, 5, 6.5, 8)
-    const double rel = 0.5 * std::pow(10.0, 1 - kXyzDigits);
-    for (std::uint64_t f = 0; f < written; ++f) {
-        const Snapshot s = reader.frame(4 + 3 * f);
-        std::string line;
-        std::getline(xyz, line);
-        ASSERT_EQ(std::stoul(line), s.size());
-        std::getline(xyz, line);
-        EXPECT_NE(line.find("Properties=species:S:1:pos:R:3:velo:R:3:spin:R:1:radius:R:1"),
-                  std::string::npos);
-        EXPECT_NE(line.find("pbc=\"T F F\""), std::string::npos);
-        const auto t_at = line.find("Time=");
-        ASSERT_NE(t_at, std::string::npos);
-        EXPECT_EQ(std::stod(line.substr(t_at + 5)), s.time);
-        for (std::size_t i = 0; i < s.size(); ++i) {
+    for (const char* precision : {"single", "double"}) {
+        SCOPED_TRACE(precision);
+        const bool single = std::string(precision) == "single";
+        const fs::path dir = vg::testing::scratch_dir(precision);
+        const TrajectoryReader reader(record(dir, 0.5, 10.0, 0.5, nullptr,
+                                             std::string("trajectory_precision = \"") + precision + "\"\n"));
+        ASSERT_EQ(reader.frames(), 21u);
+        std::stringstream xyz;
+        const std::uint64_t written = write_xyz(reader, XyzSelection{3, 2.0, 8.0}, xyz);
+        EXPECT_EQ(written, 5u);  // frames 4, 7, 10, 13, 16 (t = 2, 3.5, 5, 6.5, 8)
+        const int digits = single ? kXyzSingleDigits : kXyzDigits;
+        const double rel = 0.5 * std::pow(10.0, 1 - digits);
+        for (std::uint64_t f = 0; f < written; ++f) {
+            const Snapshot s = reader.frame(4 + 3 * f);
+            std::string line;
             std::getline(xyz, line);
-            std::istringstream in(line);
-            std::string species;
-            double x, y, z, vx, vy, vz, w, r;
-            ASSERT_TRUE(in >> species >> x >> y >> z >> vx >> vy >> vz >> w >> r) << line;
-            EXPECT_EQ(species, s.species[s.species_of[i]].name);
-            EXPECT_LE(std::abs(x - s.position[i].x), rel * std::abs(s.position[i].x)) << line;
-            EXPECT_LE(std::abs(y - s.position[i].y), rel * std::abs(s.position[i].y)) << line;
-            EXPECT_LE(std::abs(vx - s.velocity[i].x), rel * std::abs(s.velocity[i].x)) << line;
-            EXPECT_EQ(z, 0.0);
-            EXPECT_EQ(r, 0.5 * s.species[s.species_of[i]].diameter);
+            ASSERT_EQ(std::stoul(line), s.size());
+            std::getline(xyz, line);
+            EXPECT_NE(line.find("Properties=species:S:1:pos:R:3:velo:R:3:spin:R:1:radius:R:1"),
+                      std::string::npos);
+            EXPECT_NE(line.find("pbc=\"T F F\""), std::string::npos);
+            const auto t_at = line.find("Time=");
+            ASSERT_NE(t_at, std::string::npos);
+            EXPECT_EQ(std::stod(line.substr(t_at + 5)), s.time);
+            for (std::size_t i = 0; i < s.size(); ++i) {
+                std::getline(xyz, line);
+                std::istringstream in(line);
+                std::string species;
+                double x, y, z, vx, vy, vz, w, r;
+                ASSERT_TRUE(in >> species >> x >> y >> z >> vx >> vy >> vz >> w >> r) << line;
+                EXPECT_EQ(species, s.species[s.species_of[i]].name);
+                EXPECT_LE(std::abs(x - s.position[i].x), rel * std::abs(s.position[i].x)) << line;
+                EXPECT_LE(std::abs(y - s.position[i].y), rel * std::abs(s.position[i].y)) << line;
+                EXPECT_LE(std::abs(vx - s.velocity[i].x), rel * std::abs(s.velocity[i].x)) << line;
+                if (single) {
+                    EXPECT_EQ(static_cast<float>(x), static_cast<float>(s.position[i].x)) << line;
+                    EXPECT_EQ(static_cast<float>(vy), static_cast<float>(s.velocity[i].y)) << line;
+                }
+                EXPECT_EQ(z, 0.0);
+                EXPECT_EQ(w, 0.0) << "smooth disks";
+                EXPECT_EQ(r, 0.5 * s.species[s.species_of[i]].diameter);
+            }
         }
+        std::string rest;
+        EXPECT_FALSE(std::getline(xyz, rest)) << "nothing after the last frame";
     }
-    std::string rest;
-    EXPECT_FALSE(std::getline(xyz, rest)) << "nothing after the last frame";
 }
