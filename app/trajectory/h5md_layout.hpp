@@ -27,9 +27,10 @@
 //     run_file: String[]       the run file after defaults, as JSON (app/run_file.hpp to_json)
 //     frame_checksum: Integer[F]  FNV-1a of each frame's data as stored (frame_checksum.hpp)
 //
-// Formats: 1 had float64 particle data and always a spin dataset; 2 (since the precision option)
-// allows float32 and no spin. The checksum is the same, over the stored bytes, so the reader reads
-// both; a format-1 reader refuses a format-2 file by name instead of failing its checksums.
+// Formats: 1 had float64 particle data, always a spin dataset, and a one-chain checksum; 2 (since
+// the precision option) allows float32 and no spin, and its checksum has four lanes. The reader
+// reads both (each with its checksum), a resumed run appends in its file's format, and a format-1
+// reader refuses a format-2 file by name instead of failing its checksums.
 //
 // step k is frame k, at time k * trajectory_every (an event-driven run has no integration step).
 //

@@ -124,6 +124,7 @@ TrajectoryReader::TrajectoryReader(const fs::path& path) : path_(path) {
                                   std::to_string(h5md::kFormat) + " (" + h5md::kParameters + " +format" +
                                   (format.size() == 1 ? " is " + std::to_string(format[0]) : "") +
                                   ": written by a newer vibrogas?)");
+        format_ = static_cast<int>(format[0]);
 
         // --- Box, walls, species.
         Handle box = h5::open_group(f, h5md::kBox);
@@ -317,7 +318,7 @@ bool TrajectoryReader::read_particles(std::uint64_t k, Snapshot& out) const {
     out.position.resize(n_);
     out.velocity.resize(n_);
     out.omega.resize(n_);
-    FrameChecksum sum;
+    FrameChecksum sum(format_);
     if (!read_values(position_.get(), position_bytes_, k, 2 * n_, row_.data(), sum)) return false;
     for (std::size_t i = 0; i < n_; ++i) out.position[i] = {row_[2 * i], row_[2 * i + 1]};
     if (!read_values(velocity_.get(), velocity_bytes_, k, 2 * n_, row_.data(), sum)) return false;

@@ -43,6 +43,7 @@ class TrajectoryReader {
     TrajectoryPrecision precision() const {
         return position_bytes_ == 4 ? TrajectoryPrecision::Single : TrajectoryPrecision::Double;
     }
+    int format() const { return format_; }  // /parameters/vibrogas +format
     // False when the file has no spin dataset (smooth disks): frames then have zero spins.
     bool has_spin() const { return spin_.valid(); }
     // The stored checksum of complete frame k < frames() (frame_checksum.hpp): equal checksums mean
@@ -70,6 +71,7 @@ class TrajectoryReader {
     h5::Handle file_, position_, velocity_, spin_;                          // spin_ invalid: no spins stored
     std::size_t position_bytes_ = 8, velocity_bytes_ = 8, spin_bytes_ = 8;  // bytes per stored value
     std::size_t n_ = 0;
+    int format_ = 0;  // +format: which checksum (frame_checksum.hpp)
     std::uint64_t frames_ = 0, recorded_ = 0;
     Snapshot layout_;  // box, walls, species; no particles
     std::vector<std::uint32_t> species_of_;

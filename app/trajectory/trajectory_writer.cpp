@@ -211,6 +211,14 @@ TrajectoryWriter::TrajectoryWriter(Continue, fs::path final_path, std::size_t n,
     auto series = [&](const std::string& element, const char* name) {
         return h5::open_dataset(f, element + "/" + name);
     };
+    {
+        // Frames appended to an older format's file take that format's checksum.
+        Handle p = h5::open_group(f, h5md::kParameters);
+        const auto format = h5::read_integer_attribute(p.get(), "format");
+        if (format.size() != 1 || format[0] < h5md::kOldestFormat || format[0] > h5md::kFormat)
+            throw h5::TrajectoryError(partial_.string() + " is not a trajectory format this build writes");
+        format_ = static_cast<int>(format[0]);
+    }
     position_ = series(h5md::kPosition, "value");
     velocity_ = series(h5md::kVelocity, "value");
     if (h5::exists(f, std::string(h5md::kSpin) + "/value")) spin_ = series(h5md::kSpin, "value");
@@ -359,7 +367,7 @@ void TrajectoryWriter::write_batch(Batch& b) {
     // The checksums of frame_checksum.hpp, over the rows as they will be stored.
     b.checksum.clear();
     for (std::size_t f = 0; f < b.frames; ++f) {
-        FrameChecksum sum;
+        FrameChecksum sum(format_);
         sum.add(frame_values(b.position, f, 2 * n_), 2 * n_ * value_bytes);
         sum.add(frame_values(b.velocity, f, 2 * n_), 2 * n_ * value_bytes);
         if (spin_.valid()) sum.add(frame_values(b.spin, f, n_), n_ * value_bytes);

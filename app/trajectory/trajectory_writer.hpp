@@ -26,6 +26,7 @@
 
 #include "app/run_file/run_file.hpp"
 #include "app/trajectory/h5.hpp"
+#include "app/trajectory/h5md_layout.hpp"
 #include "engine/snapshot.hpp"
 
 namespace vg::app {
@@ -83,7 +84,8 @@ class TrajectoryWriter {
     std::filesystem::path final_, partial_;
     std::size_t n_ = 0;
     std::uint64_t frames_ = 0;
-    bool single_ = true;  // particle data as float32 (else float64)
+    bool single_ = true;          // particle data as float32 (else float64)
+    int format_ = h5md::kFormat;  // +format of the file: which checksum (frame_checksum.hpp)
     // spin_ is not valid when the file stores no spins.
     h5::Handle file_, position_, velocity_, spin_, walls_, collisions_, checksum_, time_, step_;
 

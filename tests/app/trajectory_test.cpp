@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -18,6 +20,7 @@
 #include "app/make_world.hpp"
 #include "app/run/command.hpp"
 #include "app/run_file/run_file.hpp"
+#include "app/trajectory/frame_checksum.hpp"
 #include "app/trajectory/h5.hpp"
 #include "app/trajectory/trajectory_reader.hpp"
 #include "app/trajectory/trajectory_recorder.hpp"
@@ -423,6 +426,55 @@ TEST(Trajectory, AFormat1FileIsStillRead) {
     bool spins = false;
     for (double w : last.omega) spins = spins || w != 0.0;
     EXPECT_TRUE(spins) << "rough disks, spins read";
+}
+
+// The frame checksum as frame_checksum.hpp defines it, computed the plain way: the words of every
+// piece (its tail zero-padded), then format 1's one FNV-1a chain over them all, or format 2's four
+// chains over words k = 0, 1, 2, 3 (mod 4) and FNV-1a over the four results. Pieces of any length
+// and alignment, as the writer and reader add them (floats of a row, then doubles, then integers).
+TEST(Trajectory, FrameChecksumsAreFnv1aInOneChainOrFourLanes) {
+    constexpr std::uint64_t basis = 0xcbf29ce484222325ULL, prime = 0x100000001b3ULL;
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 50; ++trial) {
+        std::vector<std::string> pieces(1 + rng() % 6);
+        for (std::string& piece : pieces) {
+            piece.resize(rng() % 100);
+            for (char& c : piece) c = static_cast<char>(rng());
+        }
+        std::vector<std::uint64_t> words;
+        for (const std::string& piece : pieces) {
+            for (std::size_t i = 0; i < piece.size(); i += 8) {
+                std::uint64_t w = 0;
+                std::memcpy(&w, piece.data() + i, std::min<std::size_t>(8, piece.size() - i));
+                words.push_back(w);
+            }
+        }
+        std::uint64_t chain = basis, lane[4] = {basis, basis, basis, basis};
+        for (std::size_t k = 0; k < words.size(); ++k) {
+            chain = (chain ^ words[k]) * prime;
+            lane[k % 4] = (lane[k % 4] ^ words[k]) * prime;
+        }
+        std::uint64_t lanes = basis;
+        for (std::uint64_t l : lane) lanes = (lanes ^ l) * prime;
+        FrameChecksum one(1), four(2);
+        for (const std::string& piece : pieces) {
+            one.add(piece.data(), piece.size());
+            four.add(piece.data(), piece.size());
+        }
+        EXPECT_EQ(one.value(), chain) << "trial " << trial;
+        EXPECT_EQ(four.value(), lanes) << "trial " << trial;
+    }
+    // A frame of zeros (a cut file reads as zeros) never checks out as zero; one changed word shows.
+    const std::vector<double> zeros(1000, 0.0);
+    std::vector<double> changed = zeros;
+    changed[777] = 1e-300;
+    for (int format : {1, 2}) {
+        FrameChecksum z(format), c(format);
+        z.add(zeros.data(), zeros.size() * sizeof(double));
+        c.add(changed.data(), changed.size() * sizeof(double));
+        EXPECT_NE(z.value(), 0u) << "format " << format;
+        EXPECT_NE(z.value(), c.value()) << "format " << format;
+    }
 }
 
 // A writer killed (no close: SIGKILL) leaves trajectory.h5.partial marked open in SWMR mode. Cut at

@@ -4,7 +4,8 @@
 //
 // BM_TrajectoryWriter: one frame of N disks appended (gathered, checksummed, written by the batch):
 // wall time per frame, and the CPU time per frame of the calling (simulation) thread and of the
-// whole process (the writer's thread included).
+// whole process (the writer's thread included); in single precision without spins (the default
+// preset's file: smooth disks) or in double precision with spins (what format 1 always wrote).
 // BM_DefaultRunTrajectoryCost: the default preset (N = 500) with its averaging cut to
 // --average-time, run without and then with --trajectory-every 1 in each iteration (pairs, so a
 // change in the machine's load hits both), reporting each one's CPU and wall seconds and the
@@ -51,9 +52,10 @@ vg::app::RunFile default_run(double average_time) {
     return run;
 }
 
-// Arguments: N, and 0 = batches written by the writer's thread while the next gathers (the
-// default), 1 = the caller waits for each batch's write (the wall time of writing on the
-// simulation thread, as before the writer thread; the CPU time is then the writer thread's).
+// Arguments: N; 0 = batches written by the writer's thread while the next gathers (the default),
+// 1 = the caller waits for each batch's write (the wall time of writing on the simulation thread,
+// as before the writer thread; the CPU time is then the writer thread's); 0 = single precision
+// without spins, 1 = double precision with spins.
 void BM_TrajectoryWriter(benchmark::State& state) {
     vg::WorldDef def = default_run(1.0).world;
     def.species[0].count = 0;
@@ -65,6 +67,9 @@ void BM_TrajectoryWriter(benchmark::State& state) {
     const fs::path dir = scratch("writer");
     vg::app::TrajectoryMetadata meta;
     meta.every = 1.0;
+    const bool full = state.range(2) == 1;
+    meta.precision = full ? vg::app::TrajectoryPrecision::Double : vg::app::TrajectoryPrecision::Single;
+    meta.spin = full;
     const std::size_t batch = std::clamp<std::size_t>((std::size_t{1} << 20) / (40 * s.size()), 1, 256);
     std::size_t frames = 0;
     double caller = 0.0, process = 0.0;
@@ -86,7 +91,7 @@ void BM_TrajectoryWriter(benchmark::State& state) {
     state.counters["process_cpu_us_per_frame"] = 1e6 * process / static_cast<double>(frames);
     fs::remove_all(dir);
 }
-BENCHMARK(BM_TrajectoryWriter)->ArgsProduct({{500, 10000}, {0, 1}})->UseRealTime();
+BENCHMARK(BM_TrajectoryWriter)->ArgsProduct({{500, 10000}, {0, 1}, {0, 1}})->UseRealTime();
 
 void BM_DefaultRunTrajectoryCost(benchmark::State& state) {
     const double average_time = static_cast<double>(state.range(0));
