@@ -196,7 +196,8 @@ void add_run_command(CLI::App& cli, int& exit_code) {
     sub->add_option("--out", opts->out, "output folder (default: [output] dir of the run file)");
     add_run_file_flags(sub, *opts);
     sub->add_option("--trajectory-every", opts->trajectory_every,
-                    "write DIR/trajectory.h5 (H5MD): the disks every DT of simulated time from t = 0");
+                    "write DIR/trajectory.h5 (H5MD): the disks every DT of simulated time from t = 0, as "
+                    "float32 (output.trajectory_precision = \"double\" for float64)");
     add_stop_at_flag(sub, opts->stop_at);
     sub->callback([opts, sub, &exit_code] {
         opts->out_given = sub->count("--out") > 0;
