@@ -132,7 +132,9 @@ void print_comparison(std::ostream& out, std::uint64_t frame, const FrameCompari
     if (tolerance > 0)
         out << "  tolerance: " << significant(tolerance, 6) << " (displacement, velocity, spin, walls)\n";
     const std::uint64_t common = std::min(a.frames(), b.frames());
-    if (const auto k = compare::first_differing_frame(a, b)) {
+    if (const std::string why = compare::checksums_incomparable(a, b); !why.empty()) {
+        out << "  stored checksums: not comparable (" << why << ")\n";
+    } else if (const auto k = compare::first_differing_frame(a, b)) {
         out << "  stored checksums: " << (*k > 0 ? "frames 0.." + std::to_string(*k - 1) + " agree; " : "")
             << "first frame that differs: " << *k << " (t = " << significant(a.times()[*k], 10) << ")\n";
     } else {

@@ -76,6 +76,14 @@ std::string comparability_problem(const TrajectoryReader& a, const TrajectoryRea
     return {};
 }
 
+std::string checksums_incomparable(const TrajectoryReader& a, const TrajectoryReader& b) {
+    if (a.format() != b.format())
+        return "trajectory formats " + std::to_string(a.format()) + " and " + std::to_string(b.format());
+    if (a.precision() != b.precision()) return "one file stores single precision, the other double";
+    if (a.has_spin() != b.has_spin()) return "one file stores spins, the other none";
+    return {};
+}
+
 std::optional<std::uint64_t> first_differing_frame(const TrajectoryReader& a, const TrajectoryReader& b) {
     const std::uint64_t common = std::min(a.frames(), b.frames());
     for (std::uint64_t k = 0; k < common; ++k)

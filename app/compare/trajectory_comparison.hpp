@@ -44,6 +44,10 @@ FrameComparison compare_frames(const Snapshot& a, const Snapshot& b);
 // (disk counts, box edges, periodic or walled y).
 std::string comparability_problem(const TrajectoryReader& a, const TrajectoryReader& b);
 
+// Why the two files' frame checksums say nothing about each other ("" if they do): other formats
+// (another checksum) or other stored data (single and double precision, spins stored or not).
+std::string checksums_incomparable(const TrajectoryReader& a, const TrajectoryReader& b);
+
 // The first frame, of those both hold, whose stored checksums differ (none: all agree).
 std::optional<std::uint64_t> first_differing_frame(const TrajectoryReader& a, const TrajectoryReader& b);
 

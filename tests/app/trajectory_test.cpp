@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "app/cli_errors.hpp"
+#include "app/compare/trajectory_comparison.hpp"
 #include "app/interruptible_advance.hpp"
 #include "app/make_world.hpp"
 #include "app/run/command.hpp"
@@ -389,6 +390,21 @@ TEST(Trajectory, SmoothDisksStoreNoSpinsAndTheDefaultIsSinglePrecision) {
     bool spins = false;
     for (double w : rough.frame(3).omega) spins = spins || w != 0.0;
     EXPECT_TRUE(spins) << "rough disks spin";
+}
+
+// The frame checksums of two files compare frames only when they checksum the same bytes the same
+// way: one run in single and in double precision has other stored bytes, and `compare` says so
+// instead of "first frame that differs: 0"; the same run twice agrees.
+TEST(Trajectory, ChecksumsOfOtherPrecisionsAreNotCompared) {
+    const TrajectoryReader single(record(vg::testing::scratch_dir("single"), 1.0, 4.0, 1.0));
+    const TrajectoryReader again(record(vg::testing::scratch_dir("again"), 1.0, 4.0, 1.0));
+    const TrajectoryReader twice(record(vg::testing::scratch_dir("double"), 1.0, 4.0, 1.0, nullptr,
+                                        "trajectory_precision = \"double\"\n"));
+    EXPECT_EQ(compare::checksums_incomparable(single, again), "");
+    EXPECT_EQ(compare::first_differing_frame(single, again), std::nullopt);
+    EXPECT_NE(compare::checksums_incomparable(single, twice).find("single precision"), std::string::npos);
+    const TrajectoryReader old("tests/fuzz/corpus/trajectory/format1_rough.h5");
+    EXPECT_NE(compare::checksums_incomparable(old, twice).find("formats 1 and 2"), std::string::npos);
 }
 
 // A writer told the disks never spin refuses a frame where one does, by name, instead of
