@@ -52,6 +52,7 @@ add_library(vibrogas_render STATIC
   draw/imgui_layer.cpp
   draw/axis_scale.cpp
   draw/plot.cpp
+  draw/text_fit.cpp
   draw/plot_draw.cpp
   draw/obs_plots.cpp
   draw/frame_layout.cpp

@@ -46,6 +46,7 @@ ItemOutput build_fig6(const Inputs& in) {
         panel.plot.series.back().markers = false;
         panel.plot.series.back().dashed = true;
         panel.plot.series.back().y_err.clear();
+        panel.plot.series.back().reference = true;
         f.figure.panels.push_back(std::move(panel));
     }
     out.plots.push_back(std::move(f));
@@ -142,6 +143,7 @@ ItemOutput build_fig7(const Inputs& in) {
         column_series(need(s.points[0], "distributions/cx.csv"), "gaussian", "unit Gaussian", kBlack));
     a.plot.series.back().markers = false;
     a.plot.series.back().y_err.clear();
+    a.plot.series.back().reference = true;
     f.figure.panels.push_back(std::move(a));
     f.figure.panels.push_back(std::move(b));
     out.plots.push_back(std::move(f));

@@ -347,6 +347,7 @@ ItemOutput build_fig17(const Inputs& in) {
         panel.plot.series.push_back(column_series(t, "gaussian", "unit Gaussian", kBlack));
         panel.plot.series.back().markers = false;
         panel.plot.series.back().y_err.clear();
+        panel.plot.series.back().reference = true;
         f.figure.panels.push_back(std::move(panel));
         const obs::Column* p1 = column(t, "P_heavy");
         const obs::Column* p2 = column(t, "P_light");

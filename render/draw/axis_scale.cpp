@@ -83,6 +83,24 @@ AxisTicks nice_ticks(double lo, double hi, int min_count, int max_count, bool wi
     return t;
 }
 
+std::vector<LabelSpan> place_labels(const std::vector<float>& centres, const std::vector<float>& extents,
+                                    float room_lo, float room_hi) {
+    std::vector<LabelSpan> out;
+    for (std::size_t k = 0; k < centres.size() && k < extents.size(); ++k) {
+        const float half = 0.5f * extents[k];
+        float c = centres[k];
+        if (extents[k] <= room_hi - room_lo) c = std::clamp(c, room_lo + half, room_hi - half);
+        out.push_back({c - half, c + half});
+    }
+    return out;
+}
+
+bool labels_collide(const std::vector<LabelSpan>& spans, float gap) {
+    for (std::size_t k = 1; k < spans.size(); ++k)
+        if (spans[k].lo - spans[k - 1].hi < gap) return true;
+    return false;
+}
+
 std::vector<bool> carries_weight(const std::vector<double>& values, const std::vector<double>& weights) {
     const std::size_t n = values.size();
     std::vector<bool> keep(n, false);

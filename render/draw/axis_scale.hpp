@@ -34,6 +34,21 @@ struct AxisTicks {
 AxisTicks nice_ticks(double lo, double hi, int min_count, int max_count, bool widen_lo = true,
                      bool widen_hi = true);
 
+// Tick labels along an axis: where each lands and whether neighbours collide ("0 0.050.1" in a
+// narrow P_yy panel). A label is an interval [lo, hi] of pixels along the axis (its width on an x
+// axis, its height on a y axis).
+struct LabelSpan {
+    float lo = 0.0f, hi = 0.0f;
+};
+
+// Labels of these extents centred on these pixel positions (ascending), each shifted to stay inside
+// [room_lo, room_hi] where it fits there (a label wider than the room stays centred).
+std::vector<LabelSpan> place_labels(const std::vector<float>& centres, const std::vector<float>& extents,
+                                    float room_lo, float room_hi);
+
+// Whether two neighbouring labels (ascending, as place_labels gives them) are less than `gap` apart.
+bool labels_collide(const std::vector<LabelSpan>& spans, float gap);
+
 // Points with less than this share of the median weight never set an autoscaled range.
 constexpr double kMinWeightShare = 0.2;
 

@@ -136,7 +136,7 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
             if (c.name == "P_all")
                 d.series.push_back({"measured", cx->x, c.value, 0, false, true, false, {}});
             if (c.name == "gaussian")
-                d.series.push_back({"Gaussian", cx->x, c.value, 0x555555, true, false, true, {}});
+                d.series.push_back({"Gaussian", cx->x, c.value, 0x555555, true, false, true, {}, {}, true});
         }
         if (!d.series.empty()) panels.others.push_back(std::move(d));
     }
@@ -150,10 +150,8 @@ PlotPanels observable_panels(const obs::Profiles& p, double eta0, const obs::Pdf
             const std::string x = alpha1d->x_name.empty() || alpha1d->x_name == "alpha_1d"
                                       ? "alpha_1d = -v'_12,x/v_12,x"
                                       : alpha1d->x_name;
-            PlotData d{"mu(alpha_1d): pairs' 1-D restitution",
-                       Axis{x, AxisScale::Linear, lo, hi},
-                       log_from(kFloor),
-                       {}};
+            PlotData d{
+                "mu(alpha_1d): 1-D restitution", Axis{x, AxisScale::Linear, lo, hi}, log_from(kFloor), {}};
             d.series.push_back({"", alpha1d->x, mu->value, 0, true, false, false, {}});
             panels.others.push_back(std::move(d));
         }

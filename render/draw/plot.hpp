@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "render/draw/layout.hpp"  // PixelRect
+
 namespace vg::render {
 
 enum class AxisScale { Linear, Log };
@@ -31,6 +33,8 @@ struct Series {
     // length as x. An autoscaled axis leaves out the points that carry little weight and marks
     // them at its edge when they fall off it (axis_scale.hpp); empty = every point alike.
     std::vector<double> weight = {};
+    // A model curve drawn for comparison (the Gaussian), not data: never marked off scale.
+    bool reference = false;
 };
 
 struct PlotData {
@@ -57,9 +61,18 @@ struct PlotDrawn {
     // The tick labels drawn on each axis, in order. A profile's y axis is the box's height axis,
     // labelled left of the box: the renderer reports those labels here.
     std::vector<std::string> x_ticks, y_ticks;
-    int off_scale = 0;          // points marked at an axis edge, beyond an autoscaled range
+    // Where those labels were drawn (in the same order; empty for the y axis of a profile beside
+    // the box, whose labels are the box's): no two of one axis overlap.
+    std::vector<PixelRect> x_tick_boxes, y_tick_boxes;
+    // The title row's text (title and y label) and the span right-aligned on it, the x label's
+    // lines, as drawn (x0 == x1: not drawn). None leaves its panel (cut with "..." if need be).
+    PixelRect title_box, span_box;
+    std::vector<PixelRect> x_label_boxes;
+    int off_scale = 0;          // points marked at an axis edge, beyond the axis range (fixed or autoscaled)
     int legend_entries = 0;     // 0 = no legend (a single labelled series, or no room anywhere)
     bool legend_below = false;  // under the x label: the panel was too narrow for it inside
+    PixelRect legend_box;       // where the legend went
+    int legend_covers = 0;      // data points and line samples under it (the fewest of the corners)
     bool span_shown = false;    // PlotData::span was drawn (on the title row, or the group's caption)
 };
 

@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
+#include <tuple>
 
 #include "render/draw/axis_scale.hpp"
 #include "render/draw/colourmap.hpp"
 #include "render/draw/plot_draw.hpp"
+#include "render/draw/text_fit.hpp"
 
 namespace vg::render {
 namespace {
@@ -104,14 +107,92 @@ struct Mapping {
     }
 };
 
+// Ticks of one axis as chosen for its labels' room.
+struct ChosenTicks {
+    std::vector<double> values;
+    double lo = 0.0, hi = 1.0;  // the axis range (widened to whole steps at an autoscaled end)
+    int exponent = 0;           // labels in units of 10^exponent (said in the axis label); 0 = plain
+};
+
+std::string label_of(double v, int exponent) {
+    return tick_label(exponent == 0 ? v : v / std::pow(10.0, exponent));
+}
+
+// Whether labels of these ticks (axis lo..hi) keep clear of each other: (values, lo, hi, exponent).
+using TicksFit = std::function<bool(const std::vector<double>&, double, double, int)>;
+
+// Linear ticks: the densest nice step from `most` labels down to three whose labels keep clear of
+// each other; else three in units of a power of ten ("0.020.0250.03" -> "2 2.5 3", x1e-2); else
+// two, plain or in such units. A panel too narrow for even two keeps the two, as short as they get.
+ChosenTicks choose_linear(double lo, double hi, bool widen_lo, bool widen_hi, int most,
+                          const TicksFit& fits) {
+    for (int m = std::max(most, 3); m >= 3; --m) {
+        const AxisTicks t = nice_ticks(lo, hi, 3, m, widen_lo, widen_hi);
+        if (t.values.empty()) return {{}, lo, hi, 0};
+        if (fits(t.values, t.lo, t.hi, 0)) return {t.values, t.lo, t.hi, 0};
+    }
+    // In units of the largest tick's power of ten ("0.9 0.95 1") or of the step's ("90 95 100").
+    auto exponents = [](const AxisTicks& t) {
+        std::vector<int> e{tick_exponent(t.values)};
+        if (t.step > 0) {
+            const int of_step = static_cast<int>(std::floor(std::log10(t.step) + 1e-9));
+            for (int k = e.front() - 1; k >= of_step; --k) e.push_back(k);
+        }
+        return e;
+    };
+    for (int m = std::max(most, 3); m >= 3; --m) {
+        const AxisTicks t = nice_ticks(lo, hi, 3, m, widen_lo, widen_hi);
+        for (int e : exponents(t))
+            if (e != 0 && fits(t.values, t.lo, t.hi, e)) return {t.values, t.lo, t.hi, e};
+    }
+    const AxisTicks two = nice_ticks(lo, hi, 2, 2, widen_lo, widen_hi);
+    if (fits(two.values, two.lo, two.hi, 0)) return {two.values, two.lo, two.hi, 0};
+    const std::vector<int> e2 = exponents(two);
+    for (int e : e2)
+        if (e != 0 && fits(two.values, two.lo, two.hi, e)) return {two.values, two.lo, two.hi, e};
+    return {two.values, two.lo, two.hi, e2.back()};
+}
+
+// Log ticks: every other one dropped while their labels collide, down to two.
+ChosenTicks choose_log(double lo, double hi, int most, const TicksFit& fits) {
+    std::vector<double> v = log_ticks(lo, hi, most);
+    while (v.size() > 2 && !fits(v, lo, hi, 0)) {
+        std::vector<double> kept;
+        for (std::size_t k = 0; k < v.size(); k += 2) kept.push_back(v[k]);
+        if (kept.size() < 2) kept = {v.front(), v.back()};
+        v = std::move(kept);
+    }
+    return {v, lo, hi, 0};
+}
+
+// Where a legend of this size goes: the corner of the data area (top right, top left, bottom
+// right, bottom left, in that order of preference) that covers the fewest of `samples` (the
+// series' points and points along their lines). Returns its rectangle and how many it covers.
+std::pair<PixelRect, int> legend_corner(const PixelRect& r, float w, float h, float inset,
+                                        const std::vector<ImVec2>& samples) {
+    const PixelRect corners[] = {{r.x1 - inset - w, r.y0 + inset, r.x1 - inset, r.y0 + inset + h},
+                                 {r.x0 + inset, r.y0 + inset, r.x0 + inset + w, r.y0 + inset + h},
+                                 {r.x1 - inset - w, r.y1 - inset - h, r.x1 - inset, r.y1 - inset},
+                                 {r.x0 + inset, r.y1 - inset - h, r.x0 + inset + w, r.y1 - inset}};
+    std::pair<PixelRect, int> best{corners[0], -1};
+    for (const PixelRect& c : corners) {
+        int covered = 0;
+        for (const ImVec2& p : samples)
+            covered +=
+                p.x >= c.x0 - inset && p.x <= c.x1 + inset && p.y >= c.y0 - inset && p.y <= c.y1 + inset;
+        if (best.second < 0 || covered < best.second) best = {c, covered};
+    }
+    return best;
+}
+
 }  // namespace
 
-void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
-               float align_y) {
+PixelRect draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s,
+                    float align_x, float align_y) {
     const ImVec2 extent = font->CalcTextSizeA(size, 1e9f, 0.0f, s.c_str());
-    list.AddText(font, size,
-                 ImVec2(std::round(at.x - align_x * extent.x), std::round(at.y - align_y * extent.y)), kInk,
-                 s.c_str());
+    const float x = std::round(at.x - align_x * extent.x), y = std::round(at.y - align_y * extent.y);
+    list.AddText(font, size, ImVec2(x, y), kInk, s.c_str());
+    return {x, y, x + extent.x, y + extent.y};
 }
 
 std::uint32_t series_colour(std::size_t k) {
@@ -124,83 +205,85 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     const PixelRect r = layout.data;
     const float u = layout.ui_scale;  // lengths of a 1280x720 frame times this
     PlotDrawn drawn;
-    auto label_width = [&](const std::string& text) {
-        return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x + 6.0f * u;
-    };
-    auto [xlo, xhi] = data_range(plot, true, plot.x);
-    // x ticks: as many as the labels' widths allow (at least three), the axis widened to whole
-    // steps at an autoscaled end when that is what three labels need.
-    std::vector<double> xv;
-    int x_exponent = 0;  // x tick labels in units of 10^x_exponent
-    {
-        const float room =
-            layout.x_label_room ? layout.x_label_room->second - layout.x_label_room->first : r.x1 - r.x0;
-        if (plot.x.scale == AxisScale::Log) {
-            xv = log_ticks(xlo, xhi, std::max(3, static_cast<int>((r.x1 - r.x0) / (60 * u))));
-        } else {
-            for (int most = std::max(3, static_cast<int>((r.x1 - r.x0) / (40 * u)));; --most) {
-                const AxisTicks t = nice_ticks(xlo, xhi, 3, most, !plot.x.min, !plot.x.max);
-                float used = 0;
-                for (double v : t.values) used += label_width(tick_label(v));
-                if (used <= room || most <= 3) {
-                    xv = t.values;
-                    xlo = t.lo;
-                    xhi = t.hi;
-                    // Three labels too wide for a narrow panel ("0.020.0250.03"): in units of a power
-                    // of ten, said in the x label ("2 2.5 3", "x1e-2").
-                    if (used > room && !xv.empty()) x_exponent = tick_exponent(xv);
-                    break;
-                }
-            }
-        }
-    }
-    auto [ylo, yhi] = layout.y_range ? *layout.y_range : data_range(plot, false, plot.y);
-    std::vector<double> yv;
-    if (layout.y_ticks) {
-        yv = *layout.y_ticks;
-    } else if (plot.y.scale == AxisScale::Log) {
-        yv = log_ticks(ylo, yhi, std::max(3, static_cast<int>((r.y1 - r.y0) / (2 * fs))));
-    } else {
-        const AxisTicks t = nice_ticks(ylo, yhi, 3, std::max(3, static_cast<int>((r.y1 - r.y0) / (2 * fs))),
-                                       !plot.y.min, !plot.y.max);
-        yv = t.values;
-        ylo = t.lo;
-        yhi = t.hi;
-    }
-    const Mapping mx{xlo, xhi, plot.x.scale, r.x0, r.x1};
-    const Mapping my{ylo, yhi, layout.y_range ? AxisScale::Linear : plot.y.scale, r.y1, r.y0};
-
-    list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
-    struct Tick {
-        double value;
-        std::string label;
-    };
-    std::vector<Tick> xt;
-    for (double t : xv) xt.push_back({t, tick_label(x_exponent == 0 ? t : t / std::pow(10.0, x_exponent))});
-    const auto& yt = yv;
     auto text_width = [&](const std::string& text) {
         return font->CalcTextSizeA(fs, 1e9f, 0.0f, text.c_str()).x;
     };
-    // Centre of a label of width w at px, kept inside the label room (a neighbour's labels beyond).
-    auto label_centre = [&](float px, float w) {
-        if (!layout.x_label_room) return px;
-        const auto [lo, hi] = *layout.x_label_room;
-        return std::max(lo + 0.5f * w, std::min(px, hi - 0.5f * w));
+    // Neighbouring tick labels keep this far apart (less would read "0 0.050.1").
+    const float x_gap = 5 * u, y_gap = 2 * u;
+    // x tick labels stay inside the label room (panels side by side), else are centred on their ticks.
+    const float room_lo = layout.x_label_room ? layout.x_label_room->first : -1e9f,
+                room_hi = layout.x_label_room ? layout.x_label_room->second : 1e9f;
+    auto x_spans = [&](const std::vector<double>& v, double lo, double hi, int exponent) {
+        const Mapping m{lo, hi, plot.x.scale, r.x0, r.x1};
+        std::vector<float> centres, widths;
+        for (double t : v) {
+            centres.push_back(std::round(m(t)) + 0.5f);
+            widths.push_back(text_width(label_of(t, exponent)));
+        }
+        return place_labels(centres, widths, room_lo, room_hi);
     };
-    for (const Tick& t : xt) {
-        const float px = std::round(mx(t.value)) + 0.5f;
-        list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid, u);
-        list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4 * u), kInk, u);
-        draw_text(list, font, fs, ImVec2(label_centre(px, text_width(t.label)), r.y1 + 5 * u), t.label, 0.5f,
-                  0.0f);
-        drawn.x_ticks.push_back(t.label);
+    const TicksFit x_fits = [&](const std::vector<double>& v, double lo, double hi, int exponent) {
+        return !labels_collide(x_spans(v, lo, hi, exponent), x_gap);
+    };
+    const auto [x_data_lo, x_data_hi] = data_range(plot, true, plot.x);
+    const ChosenTicks xc =
+        plot.x.scale == AxisScale::Log
+            ? choose_log(x_data_lo, x_data_hi, std::max(3, static_cast<int>((r.x1 - r.x0) / (60 * u))),
+                         x_fits)
+            : choose_linear(x_data_lo, x_data_hi, !plot.x.min, !plot.x.max,
+                            std::max(3, static_cast<int>((r.x1 - r.x0) / (40 * u))), x_fits);
+    const double xlo = xc.lo, xhi = xc.hi;
+    const int x_exponent = xc.exponent;
+
+    double ylo = 0, yhi = 1;
+    std::vector<double> yv;
+    const AxisScale y_scale = layout.y_range ? AxisScale::Linear : plot.y.scale;
+    // y labels (one text line each, centred on their ticks) must not touch vertically.
+    const TicksFit y_fits = [&](const std::vector<double>& v, double lo, double hi, int) {
+        const Mapping m{lo, hi, y_scale, r.y1, r.y0};
+        std::vector<float> centres;
+        for (auto it = v.rbegin(); it != v.rend(); ++it) centres.push_back(std::round(m(*it)) + 0.5f);
+        return !labels_collide(place_labels(centres, std::vector<float>(v.size(), fs), -1e9f, 1e9f), y_gap);
+    };
+    if (layout.y_range) {
+        std::tie(ylo, yhi) = *layout.y_range;
+    } else {
+        std::tie(ylo, yhi) = data_range(plot, false, plot.y);
     }
-    for (double t : yt) {
+    if (layout.y_ticks) {
+        yv = *layout.y_ticks;
+    } else {
+        const int most = std::max(3, static_cast<int>((r.y1 - r.y0) / (2 * fs)));
+        const ChosenTicks yc = plot.y.scale == AxisScale::Log
+                                   ? choose_log(ylo, yhi, most, y_fits)
+                                   : choose_linear(ylo, yhi, !plot.y.min, !plot.y.max, most, y_fits);
+        yv = yc.values;
+        ylo = yc.lo;
+        yhi = yc.hi;
+    }
+    const Mapping mx{xlo, xhi, plot.x.scale, r.x0, r.x1};
+    const Mapping my{ylo, yhi, y_scale, r.y1, r.y0};
+
+    list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
+    {
+        const std::vector<LabelSpan> spans = x_spans(xc.values, xlo, xhi, x_exponent);
+        for (std::size_t k = 0; k < xc.values.size(); ++k) {
+            const float px = std::round(mx(xc.values[k])) + 0.5f;
+            const std::string label = label_of(xc.values[k], x_exponent);
+            list.AddLine(ImVec2(px, r.y0), ImVec2(px, r.y1), kGrid, u);
+            list.AddLine(ImVec2(px, r.y1), ImVec2(px, r.y1 + 4 * u), kInk, u);
+            drawn.x_tick_boxes.push_back(draw_text(
+                list, font, fs, ImVec2(0.5f * (spans[k].lo + spans[k].hi), r.y1 + 5 * u), label, 0.5f, 0.0f));
+            drawn.x_ticks.push_back(label);
+        }
+    }
+    for (double t : yv) {
         const float py = std::round(my(t)) + 0.5f;
         list.AddLine(ImVec2(r.x0, py), ImVec2(r.x1, py), kGrid, u);
         list.AddLine(ImVec2(r.x0 - 4 * u, py), ImVec2(r.x0, py), kInk, u);
         if (layout.y_tick_labels) {
-            draw_text(list, font, fs, ImVec2(r.x0 - 6 * u, py), tick_label(t), 1.0f, 0.5f);
+            drawn.y_tick_boxes.push_back(
+                draw_text(list, font, fs, ImVec2(r.x0 - 6 * u, py), tick_label(t), 1.0f, 0.5f));
             drawn.y_ticks.push_back(tick_label(t));
         }
     }
@@ -220,6 +303,15 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
         ImU32 colour;
     };
     std::vector<OffScale> off_scale;
+    std::vector<ImVec2> samples;  // where data are drawn: what a legend must not cover
+    auto sample_segment = [&](ImVec2 a, ImVec2 b) {
+        const float len = std::hypot(b.x - a.x, b.y - a.y);
+        const int n = std::min(2000, static_cast<int>(len / (2 * u)));
+        for (int k = 1; k <= n; ++k) {
+            const float t = static_cast<float>(k) / static_cast<float>(n + 1);
+            samples.push_back(ImVec2(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)));
+        }
+    };
     for (const Series& s : plot.series) {
         const std::uint32_t rgb = s.colour != 0 ? s.colour : series_colour(auto_colour++);
         const ImU32 col = to_imu32(rgb);
@@ -235,6 +327,7 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
                     list.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None,
                                      1.5f * u);
                 }
+                for (std::size_t k = 0; k + 1 < run.size(); ++k) sample_segment(run[k], run[k + 1]);
             }
             run.clear();
         };
@@ -246,6 +339,7 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
             }
             const ImVec2 p(mx(s.x[i]), my(s.y[i]));
             run.push_back(p);
+            samples.push_back(p);
             if (i < s.y_err.size() && std::isfinite(s.y_err[i]) && s.y_err[i] > 0) {
                 // The bar is clipped to the data area; on a log axis its lower end may leave it.
                 const double lo = s.y[i] - s.y_err[i], hi = s.y[i] + s.y_err[i];
@@ -255,12 +349,11 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
                 list.AddLine(ImVec2(p.x - 2 * u, bottom), ImVec2(p.x + 3 * u, bottom), col, u);
             }
             if (s.markers) list.AddCircleFilled(p, 2.5f * u, col, 8);
-            // Beyond an autoscaled end (a point that carries little weight): marked at the edge.
-            const int side_x = s.x[i] < xlo && !plot.x.min ? -1 : s.x[i] > xhi && !plot.x.max ? 1 : 0;
-            const int side_y = layout.y_range                ? 0
-                               : s.y[i] < ylo && !plot.y.min ? -1
-                               : s.y[i] > yhi && !plot.y.max ? 1
-                                                             : 0;
+            // Beyond the axis range, autoscaled (a point that carries little weight) or fixed (a
+            // run file's or the panel's own limit): marked at the edge. A model curve is not data.
+            if (s.reference) continue;
+            const int side_x = s.x[i] < xlo ? -1 : s.x[i] > xhi ? 1 : 0;
+            const int side_y = layout.y_range ? 0 : s.y[i] < ylo ? -1 : s.y[i] > yhi ? 1 : 0;
             if (side_x != 0 || side_y != 0) off_scale.push_back({p, side_x, side_y, col});
         }
         flush();
@@ -268,7 +361,9 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     }
     if (legend.size() < 2) legend.clear();  // one series: the axis label names it
     list.PopClipRect();
-    // Off-scale points: a small triangle inside the frame at the edge they left by, pointing out.
+    // Off-scale points: a small triangle inside the frame at the edge they left by, pointing out;
+    // one for points that would be drawn on top of each other (a run of tail bins off a fixed end).
+    std::vector<ImVec2> marked;
     for (const OffScale& m : off_scale) {
         const float x = m.side_x < 0   ? r.x0 + u
                         : m.side_x > 0 ? r.x1 - u
@@ -276,6 +371,10 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
         const float y = m.side_y > 0   ? r.y0 + u
                         : m.side_y < 0 ? r.y1 - u
                                        : std::clamp(m.at.y, r.y0 + 5 * u, r.y1 - 5 * u);
+        if (std::any_of(marked.begin(), marked.end(),
+                        [&](ImVec2 q) { return std::fabs(q.x - x) < 4 * u && std::fabs(q.y - y) < 4 * u; }))
+            continue;
+        marked.push_back(ImVec2(x, y));
         const float dx = static_cast<float>(m.side_x) * u,
                     dy = static_cast<float>(-m.side_y) * u;  // pixel rows grow down
         if (m.side_x != 0) {                                 // the tip on the edge, the base 6 px inside
@@ -289,24 +388,40 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     drawn.off_scale = static_cast<int>(off_scale.size());
     list.AddRect(ImVec2(r.x0, r.y0), ImVec2(r.x1 + 1, r.y1 + 1), kInk, 0.0f, 0, u);
 
-    // Axis labels and title.
+    // Axis labels and title, each cut with "..." where it does not fit its room.
     float below = r.y1 + 6 * u + fs;  // the first free row under the x tick labels
-    const std::string x_label =
-        x_exponent == 0 ? plot.x.label : plot.x.label + " x1e" + std::to_string(x_exponent);
+    // Labels in units of a power of ten say so after the quantity, before its unit: "P_yy x1e-1
+    // (mv0^2/sigma^2)" (on the first line when the label wraps).
+    std::string x_label = plot.x.label;
+    if (x_exponent != 0) {
+        const std::string factor = " x1e" + std::to_string(x_exponent);
+        const std::size_t unit = x_label.find(" (");
+        x_label = unit == std::string::npos ? x_label + factor : x_label.insert(unit, factor);
+    }
     if (!x_label.empty()) {
         const auto [lo, hi] = layout.x_label_room.value_or(std::make_pair(r.x0, r.x1));
+        const float room = hi - lo;
         std::vector<std::string> lines{x_label};
-        if (layout.x_label_room && text_width(x_label) > hi - lo) {
-            auto wrapped = wrap_words(x_label, hi - lo, text_width);
-            if (wrapped.size() <= static_cast<std::size_t>(std::max(layout.x_label_lines, 1)))
-                lines = std::move(wrapped);
+        if (layout.x_label_room && text_width(x_label) > room) {
+            // Wrapped onto the lines there are; the last one cut when more would be needed.
+            lines = wrap_words(x_label, room, text_width);
+            const auto most = static_cast<std::size_t>(std::max(layout.x_label_lines, 1));
+            if (lines.size() > most) {
+                lines.resize(most);
+                lines.back() = cut_with_ellipsis(lines.back(), room, text_width);
+            }
         }
+        for (std::string& line : lines) line = ellipsized(line, room, text_width);
         const auto n = static_cast<float>(lines.size());
         list.PushClipRect(ImVec2(lo, r.y1), ImVec2(hi, r.y1 + 8 * u + (n + 1) * fs), true);
         for (std::size_t k = 0; k < lines.size(); ++k) {
-            const float x = label_centre(0.5f * (r.x0 + r.x1), text_width(lines[k]));
-            draw_text(list, font, fs, ImVec2(x, r.y1 + 6 * u + fs * static_cast<float>(k + 1)), lines[k],
-                      0.5f, 0.0f);
+            const float w = text_width(lines[k]);
+            const float x = layout.x_label_room
+                                ? std::max(lo + 0.5f * w, std::min(0.5f * (r.x0 + r.x1), hi - 0.5f * w))
+                                : 0.5f * (r.x0 + r.x1);
+            drawn.x_label_boxes.push_back(draw_text(list, font, fs,
+                                                    ImVec2(x, r.y1 + 6 * u + fs * static_cast<float>(k + 1)),
+                                                    lines[k], 0.5f, 0.0f));
         }
         list.PopClipRect();
         below += fs * n;
@@ -314,17 +429,21 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     std::string top = plot.title;
     if (!plot.y.label.empty() && !layout.y_range)
         top = top.empty() ? plot.y.label : top + ": " + plot.y.label;
-    if (!top.empty()) draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3 * u), top, 0.0f, 1.0f);
+    const float title_room = r.x1 - r.x0 + u;
+    top = ellipsized(top, title_room, text_width);
+    if (!top.empty())
+        drawn.title_box = draw_text(list, font, fs, ImVec2(r.x0, r.y0 - 3 * u), top, 0.0f, 1.0f);
     // What the panel averages over, right-aligned on the title row when it fits beside the title.
     if (!plot.span.empty()) {
         const float used = top.empty() ? 0.0f : text_width(top) + 2 * fs;
-        if (used + text_width(plot.span) <= r.x1 - r.x0 + u) {
-            draw_text(list, font, fs, ImVec2(r.x1 + u, r.y0 - 3 * u), plot.span, 1.0f, 1.0f);
+        if (used + text_width(plot.span) <= title_room) {
+            drawn.span_box = draw_text(list, font, fs, ImVec2(r.x1 + u, r.y0 - 3 * u), plot.span, 1.0f, 1.0f);
             drawn.span_shown = true;
         }
     }
 
-    // Legend in the top-right corner, or under the x label when the panel is too narrow for it.
+    // Legend in the corner that covers the fewest data, or under the x label when the panel is too
+    // narrow for it.
     auto swatch = [&](float x0, float x1, float y, const LegendEntry& e) {
         if (e.dashed) {
             for (float x = x0; x < x1; x += 6 * u)
@@ -335,33 +454,42 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     };
     float w = 0;
     for (const LegendEntry& e : legend) w = std::max(w, text_width(e.label));
-    if (!legend.empty() && w + 32 * u <= r.x1 - r.x0) {
-        const float line_h = fs + 2 * u, x1 = r.x1 - 4 * u, x0 = x1 - w - 24 * u, y0 = r.y0 + 4 * u;
-        const ImVec2 corner(x1, y0 + line_h * static_cast<float>(legend.size()) + 4 * u);
-        list.AddRectFilled(ImVec2(x0, y0), corner, IM_COL32(255, 255, 255, 220));
-        list.AddRect(ImVec2(x0, y0), corner, IM_COL32(160, 160, 160, 255));
-        float y = y0 + 2 * u;
+    const float line_h = fs + 2 * u;
+    const float legend_h = line_h * static_cast<float>(legend.size()) + 4 * u;
+    // Inside: swatches 14 px long, or 10 px and closer to the frame in a narrow panel (P_yy's).
+    const bool roomy = w + 32 * u <= r.x1 - r.x0;
+    const float swatch_w = roomy ? 14 * u : 10 * u, inset = roomy ? 4 * u : 2 * u;
+    const float legend_w = w + swatch_w + 10 * u;
+    if (!legend.empty() && legend_w + 2 * inset <= r.x1 - r.x0 && legend_h + 2 * inset <= r.y1 - r.y0) {
+        const auto [box, covers] = legend_corner(r, legend_w, legend_h, inset, samples);
+        list.AddRectFilled(ImVec2(box.x0, box.y0), ImVec2(box.x1, box.y1), IM_COL32(255, 255, 255, 220));
+        list.AddRect(ImVec2(box.x0, box.y0), ImVec2(box.x1, box.y1), IM_COL32(160, 160, 160, 255), 0.0f, 0,
+                     u);
+        float y = box.y0 + 2 * u;
         for (const LegendEntry& e : legend) {
-            swatch(x0 + 4 * u, x0 + 18 * u, y + 0.5f * line_h, e);
-            list.AddText(font, fs, ImVec2(x0 + 21 * u, y + u), kInk, e.label.c_str());
+            swatch(box.x0 + 4 * u, box.x0 + 4 * u + swatch_w, y + 0.5f * line_h, e);
+            list.AddText(font, fs, ImVec2(box.x0 + swatch_w + 7 * u, y + u), kInk, e.label.c_str());
             y += line_h;
         }
         drawn.legend_entries = static_cast<int>(legend.size());
+        drawn.legend_box = box;
+        drawn.legend_covers = covers;
     } else if (!legend.empty() && layout.x_label_room) {
         // Short swatches, one entry a line, inside the label room and above the frame's bottom.
         const auto [lo, hi] = *layout.x_label_room;
-        const float line_h = fs + u;
+        const float below_h = fs + u;
         const bool fits = lo + 13 * u + w <= hi &&
-                          below + 4 * u + line_h * static_cast<float>(legend.size()) <= layout.bottom;
+                          below + 4 * u + below_h * static_cast<float>(legend.size()) <= layout.bottom;
         if (fits) {
             float y = below + 4 * u;
             for (const LegendEntry& e : legend) {
-                swatch(lo + u, lo + 11 * u, y + 0.5f * line_h, e);
+                swatch(lo + u, lo + 11 * u, y + 0.5f * below_h, e);
                 list.AddText(font, fs, ImVec2(lo + 13 * u, y), kInk, e.label.c_str());
-                y += line_h;
+                y += below_h;
             }
             drawn.legend_entries = static_cast<int>(legend.size());
             drawn.legend_below = true;
+            drawn.legend_box = {lo, below + 4 * u, lo + 13 * u + w, y};
         }
     }
     return drawn;

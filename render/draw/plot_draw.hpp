@@ -32,14 +32,18 @@ struct PlotLayout {
 
 // Draws frame, grid, ticks, tick labels, axis labels, title, series and legend. Labels go outside
 // `layout.data`: x tick labels and x label below it, y tick labels left of it, title and y label above.
-// The legend (two or more labelled series) goes in the top-right corner, or, in a panel too narrow
-// for it, under the x label inside x_label_room; dashed series have dashed swatches.
+// Tick labels are as many as keep clear of each other (at least three where they fit, else in
+// units of a power of ten, else two); text that does not fit its room is cut with "...". Points
+// beyond an axis end, fixed or autoscaled, are marked by triangles at that edge. The legend (two
+// or more labelled series) goes in the corner of the data area that covers the fewest data
+// (top right first), or, in a panel too narrow for it, under the x label inside x_label_room;
+// dashed series have dashed swatches.
 PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float font_size, const PlotData& plot,
                     const PlotLayout& layout);
 
 // `s` in the ink colour, placed so that the point (align_x, align_y) of its extent (0 = left/top,
-// 1 = right/bottom) lands on `at`, rounded to whole pixels.
-void draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s, float align_x,
-               float align_y);
+// 1 = right/bottom) lands on `at`, rounded to whole pixels. Returns where it went.
+PixelRect draw_text(ImDrawList& list, ImFont* font, float size, ImVec2 at, const std::string& s,
+                    float align_x, float align_y);
 
 }  // namespace vg::render

@@ -182,6 +182,7 @@ struct Overlay {
     float fs;
     float bx0, by0, bx1, by1;
     const FrameLayout& frame;
+    std::vector<PixelRect>* captions = nullptr;  // where group captions were drawn (for tests)
     float u() const { return frame.ui_scale; }
     float width(const std::string& t) const { return font->CalcTextSizeA(fs, 1e9f, 0.0f, t.c_str()).x; }
 };
@@ -203,40 +204,53 @@ std::vector<double> height_ticks(const BoxLayout& box, float pixels, float spaci
         .values;
 }
 
-std::vector<double> draw_height_axis(const Overlay& o, const BoxLayout& box) {
+std::vector<double> draw_height_axis(const Overlay& o, const BoxLayout& box, std::vector<PixelRect>& boxes) {
     const std::vector<double> ticks = height_ticks(box, o.by1 - o.by0, o.frame.tick_spacing_px);
     const float u = o.u();
     for (double t : ticks) {
         const float py = std::round(static_cast<float>(box.pixel_row(t))) + 0.5f;
         o.list.AddLine(ImVec2(o.bx0 - 12 * u, py), ImVec2(o.bx0 - 8 * u, py), kInk, u);
-        draw_text(o.list, o.font, o.fs, ImVec2(o.bx0 - 14 * u, py), tick_label(t), 1.0f, 0.5f);
+        boxes.push_back(
+            draw_text(o.list, o.font, o.fs, ImVec2(o.bx0 - 14 * u, py), tick_label(t), 1.0f, 0.5f));
     }
     return ticks;
 }
 
 // Width axis of the box: ticks under its bottom wall band in units of sigma, over the x in view
-// (`view`; `frame` is the unzoomed box), at least three, labels as many as fit. Returns the labels.
-std::vector<std::string> draw_width_axis(const Overlay& o, const BoxLayout& frame, const BoxLayout& view) {
+// (`view`; `frame` is the unzoomed box), at least three (two in a box too narrow for three labels
+// apart), as many as keep their labels apart. Returns the labels; `boxes` gets where they went.
+std::vector<std::string> draw_width_axis(const Overlay& o, const BoxLayout& frame, const BoxLayout& view,
+                                         std::vector<PixelRect>* boxes = nullptr) {
     const float u = o.u();
     const double x0 = (frame.left - view.left) / view.scale, x1 = x0 + frame.width_px() / view.scale;
     const float y0 = o.by1 + static_cast<float>(frame.wall_px);
     std::vector<std::string> labels;
-    for (int most = std::max(3, static_cast<int>((o.bx1 - o.bx0) / (40 * u)));; --most) {
-        const AxisTicks t = nice_ticks(x0, x1, 3, most, false, false);
-        float used = 0;
-        labels.clear();
+    auto apart = [&](const AxisTicks& t) {
+        std::vector<float> centres, widths;
         for (double v : t.values) {
-            labels.push_back(tick_label(v));
-            used += o.width(labels.back()) + 8 * u;
+            centres.push_back(std::round(static_cast<float>(view.pixel_x(v))) + 0.5f);
+            widths.push_back(o.width(tick_label(v)));
         }
-        if (used > o.bx1 - o.bx0 + 20 * u && most > 3) continue;
-        for (std::size_t k = 0; k < t.values.size(); ++k) {
-            const float px = std::round(static_cast<float>(view.pixel_x(t.values[k]))) + 0.5f;
-            o.list.AddLine(ImVec2(px, y0), ImVec2(px, y0 + 4 * u), kInk, u);
-            draw_text(o.list, o.font, o.fs, ImVec2(px, y0 + 4 * u), labels[k], 0.5f, 0.0f);
+        return !labels_collide(place_labels(centres, widths, -1e9f, 1e9f), 8 * u);
+    };
+    AxisTicks t;
+    for (int most = std::max(3, static_cast<int>((o.bx1 - o.bx0) / (40 * u)));; --most) {
+        t = nice_ticks(x0, x1, 3, most, false, false);
+        if (apart(t)) break;
+        if (most <= 3) {
+            t = nice_ticks(x0, x1, 2, 2, false, false);
+            break;
         }
-        return labels;
     }
+    for (double v : t.values) {
+        const float px = std::round(static_cast<float>(view.pixel_x(v))) + 0.5f;
+        labels.push_back(tick_label(v));
+        o.list.AddLine(ImVec2(px, y0), ImVec2(px, y0 + 4 * u), kInk, u);
+        const PixelRect r =
+            draw_text(o.list, o.font, o.fs, ImVec2(px, y0 + 4 * u), labels.back(), 0.5f, 0.0f);
+        if (boxes != nullptr) boxes->push_back(r);
+    }
+    return labels;
 }
 
 // The box's size under it and its colour bar; the unit goes first when that is too narrow.
@@ -344,9 +358,12 @@ bool draw_bottom_caption(const Overlay& o, const std::string& text, float x0, fl
     const float line_h = o.fs + o.u();
     const float y0 = bottom - line_h * static_cast<float>(lines.size());
     if (y0 < top) return false;
-    for (std::size_t k = 0; k < lines.size(); ++k)
-        draw_text(o.list, o.font, o.fs, ImVec2(std::round(x0), y0 + line_h * static_cast<float>(k)), lines[k],
-                  0.0f, 0.0f);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const PixelRect r =
+            draw_text(o.list, o.font, o.fs, ImVec2(std::round(x0), y0 + line_h * static_cast<float>(k)),
+                      lines[k], 0.0f, 0.0f);
+        if (o.captions != nullptr) o.captions->push_back(r);
+    }
     return true;
 }
 
@@ -377,6 +394,7 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const BoxLayout& b
     // The profiles share what they average over (one accumulator): one caption over the group,
     // on their title row (profile panels have no title of their own) when it fits, else under it.
     bool caption = false;
+    const bool row_below = n > 0 && !f.others.empty() && f.others.front().y0 > f.profiles.front().y1;
     if (n > 0) {
         const std::string& span = plots.profiles.front().span;
         const bool shared = std::all_of(plots.profiles.begin(), plots.profiles.begin() + static_cast<long>(n),
@@ -384,14 +402,15 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const BoxLayout& b
         const float gx0 = f.profiles.front().x0, group = f.profiles[n - 1].x1 - gx0;
         if (shared && !span.empty()) {
             if (o.width(span) <= group + 0.5f * gap) {
-                draw_text(o.list, o.font, o.fs, ImVec2(std::round(gx0), f.profiles.front().y0 - 3 * u), span,
-                          0.0f, 1.0f);
+                const PixelRect r =
+                    draw_text(o.list, o.font, o.fs, ImVec2(std::round(gx0), f.profiles.front().y0 - 3 * u),
+                              span, 0.0f, 1.0f);
+                if (o.captions != nullptr) o.captions->push_back(r);
                 caption = true;
             } else {
                 // Under the group: at the frame's bottom, or above the titles of a row of
                 // distributions under the profiles.
                 const float top = below_panel(o, f.profiles.front(), f.profile_tick_labels);
-                const bool row_below = !f.others.empty() && f.others.front().y0 > f.profiles.front().y1;
                 const float bottom =
                     row_below ? f.others.front().y0 - o.fs - 8 * u : static_cast<float>(frame_height) - 3 * u;
                 caption = draw_bottom_caption(o, span, gx0, group, top, bottom);
@@ -414,7 +433,8 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const BoxLayout& b
             pl.y_ticks = box_ticks;
             // Labels may use half the gap on each side, less a pixel between neighbours.
             pl.x_label_room = std::make_pair(x0 - 0.5f * gap + 1, x1 + 0.5f * gap - 1);
-            pl.bottom = static_cast<float>(frame_height) - 2;
+            // Above the titles of a row of distributions under the profiles, else the frame's bottom.
+            pl.bottom = row_below ? f.others.front().y0 - o.fs - 8 * u : static_cast<float>(frame_height) - 2;
         }
         // A wide x label wraps below if there is room.
         pl.x_label_lines = std::max(1, static_cast<int>((pl.bottom - pl.data.y1 - 8 * u) / o.fs) - 1);
@@ -512,6 +532,9 @@ void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const Fra
     profiles_drawn_.clear();
     box_x_ticks_.clear();
     box_y_ticks_.clear();
+    box_x_tick_boxes_.clear();
+    box_y_tick_boxes_.clear();
+    captions_drawn_.clear();
     others_drawn_.clear();
     if (!box_.box_only) {  // else no room for text: the box alone
         const Overlay o{list,
@@ -521,12 +544,13 @@ void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const Fra
                         static_cast<float>(box_.top),
                         static_cast<float>(box_.left + box_.width_px()),
                         static_cast<float>(box_.top + box_.height_px()),
-                        frame_};
+                        frame_,
+                        &captions_drawn_};
         draw_header(o, header);
-        const std::vector<double> height_ticks = draw_height_axis(o, view_);
+        const std::vector<double> height_ticks = draw_height_axis(o, view_, box_y_tick_boxes_);
         box_y_ticks_.clear();
         for (double t : height_ticks) box_y_ticks_.push_back(tick_label(t));
-        box_x_ticks_ = draw_width_axis(o, box_, view_);
+        box_x_ticks_ = draw_width_axis(o, box_, view_, &box_x_tick_boxes_);
         auto caption = [&](std::size_t k) -> std::string {
             if (k < info.box_captions.size() && !info.box_captions[k].empty()) return info.box_captions[k];
             if (view_.scale == box_.scale) return "";

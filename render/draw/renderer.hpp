@@ -133,6 +133,11 @@ class Renderer {
     // The tick labels of the box's own axes in the last frame (width under it, height left of it).
     const std::vector<std::string>& box_x_ticks() const { return box_x_ticks_; }
     const std::vector<std::string>& box_y_ticks() const { return box_y_ticks_; }
+    // Where those labels were drawn, in the same order.
+    const std::vector<PixelRect>& box_x_tick_boxes() const { return box_x_tick_boxes_; }
+    const std::vector<PixelRect>& box_y_tick_boxes() const { return box_y_tick_boxes_; }
+    // The lines of the captions shared by a group of panels (what they average over), as drawn.
+    const std::vector<PixelRect>& captions_drawn() const { return captions_drawn_; }
 
   private:
     // The stages of render(): header lines and box layout; the GL pass of the box (background,
@@ -157,6 +162,7 @@ class Renderer {
     ColourScale scale_;
     std::vector<PlotDrawn> profiles_drawn_, others_drawn_;
     std::vector<std::string> box_x_ticks_, box_y_ticks_;
+    std::vector<PixelRect> box_x_tick_boxes_, box_y_tick_boxes_, captions_drawn_;
 };
 
 // The view of `frame` (a box's place in the picture) that `view` shows: the same pixels, a part of

@@ -6,7 +6,7 @@ set(RENDER_TEST_DEFS
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 vibrogas_add_test(render_image_tests
-  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp frame_layout_test.cpp panel_axes_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp
+  SOURCES golden_test.cpp orientation_test.cpp geometry_test.cpp frame_layout_test.cpp panel_axes_test.cpp panel_fit_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/render_fixture.cpp
           lsan_suppressions.cpp
   LIBS vibrogas_render
   LABELS render)

@@ -116,7 +116,7 @@ PlotPanels fixed_panels(double ly) {
     p.profiles.push_back({"", {"A", AxisScale::Linear, {}, {}}, {"y", AxisScale::Linear, {}, {}}, {a}});
 
     Series pdf{"P(c_x)", {}, {}, 0, false, true, false, {}};
-    Series gauss{"Gaussian", {}, {}, 0x555555, true, false, true, {}};
+    Series gauss{"Gaussian", {}, {}, 0x555555, true, false, true, {}, {}, true};
     for (int k = -20; k <= 20; ++k) {
         const double c = 0.2 * k;
         gauss.x.push_back(c);
