@@ -92,8 +92,10 @@ render::PlotPanels finished_run_panels(const fs::path& dir) {
     const double t0 = number_at(manifest, {"averaging", "began_at_time"}, -1.0);
     const double t1 = number_at(manifest, {"averaging", "ended_at_time"}, -1.0);
     const double samples = number_at(manifest, {"averaging", "samples"}, -1.0);
-    std::string span = "final profiles of run " + dir.filename().string();
-    if (dir.filename().empty()) span = "final profiles of run " + dir.parent_path().filename().string();
+    // The folder as given (the renderer shortens a long path from the left, ".../default").
+    std::string shown = dir.lexically_normal().generic_string();
+    while (shown.size() > 1 && shown.back() == '/') shown.pop_back();
+    std::string span = "final profiles of run " + shown;
     if (t0 >= 0 && t1 > t0 && samples > 0)
         span += ", " + render::averaging_span(t0, t1, static_cast<std::size_t>(samples));
     render::set_span(panels, span);

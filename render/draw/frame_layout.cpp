@@ -191,6 +191,7 @@ FrameLayout lay_out_frame(const FrameSpec& spec) {
     const double by0 = b.top, by1 = b.top + b.scale * box_h;
     const double below_box = box_bottom + b.wall_px + kBottomPx * u;  // first row under the box row
     const double bottom = spec.height - kMargin * u;
+    const double caption_rows = std::clamp(spec.others_caption_rows, 0, 2);
 
     auto profile_row = [&](double x0, double x1) {
         const auto n = static_cast<double>(best.profiles);
@@ -226,8 +227,9 @@ FrameLayout lay_out_frame(const FrameSpec& spec) {
         }
         case PanelArrangement::OthersBelow: {
             profile_row(cursor, f.right_edge);
-            out.others = row_of(best.others, kMargin * u, f.right_edge, below_box + f.title_px(),
-                                bottom - f.under_px(), u);
+            out.others =
+                row_of(best.others, kMargin * u, f.right_edge,
+                       below_box + f.title_px() + caption_rows * kHeaderLinePx * u, bottom - f.under_px(), u);
             break;
         }
         case PanelArrangement::PanelsBelow: {
@@ -242,7 +244,8 @@ FrameLayout lay_out_frame(const FrameSpec& spec) {
                 out.profile_tick_labels = true;
             }
             if (best.others > 0)
-                out.others = row_of(best.others, kMargin * u, f.right_edge, below_box + hp + f.title_px(),
+                out.others = row_of(best.others, kMargin * u, f.right_edge,
+                                    below_box + hp + f.title_px() + caption_rows * kHeaderLinePx * u,
                                     bottom - f.under_px(), u);
             break;
         }

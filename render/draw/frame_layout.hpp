@@ -30,6 +30,8 @@ struct FrameSpec {
     double lx = 1.0, y_min = 0.0, y_max = 1.0;  // the (first) box, box units
     std::size_t profiles = 0, others = 0;       // plot panels
     float ui_scale = 1.0f;                      // ui_scale_for(frame width, frame height)
+    // Text rows kept free above a row of distributions under the box (their shared caption).
+    int others_caption_rows = 0;
 };
 
 enum class PanelArrangement { None, Side, OthersBelow, PanelsBelow };

@@ -436,8 +436,11 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
     // What the panel averages over, right-aligned on the title row when it fits beside the title.
     if (!plot.span.empty()) {
         const float used = top.empty() ? 0.0f : text_width(top) + 2 * fs;
-        if (used + text_width(plot.span) <= title_room) {
-            drawn.span_box = draw_text(list, font, fs, ImVec2(r.x1 + u, r.y0 - 3 * u), plot.span, 1.0f, 1.0f);
+        // With the run's path shortened from the left (".../default") if that makes it fit.
+        const std::string span = shortened_paths(
+            plot.span, [&](const std::string& t) { return used + text_width(t) <= title_room; });
+        if (used + text_width(span) <= title_room) {
+            drawn.span_box = draw_text(list, font, fs, ImVec2(r.x1 + u, r.y0 - 3 * u), span, 1.0f, 1.0f);
             drawn.span_shown = true;
         }
     }

@@ -19,6 +19,7 @@
 #include "render/draw/disk_renderer.hpp"
 #include "render/draw/imgui_layer.hpp"
 #include "render/draw/plot_draw.hpp"
+#include "render/draw/text_fit.hpp"
 #include "render/gl/gl_program.hpp"
 
 namespace vg::render {
@@ -348,29 +349,131 @@ void draw_colour_bar(const Overlay& o, const ColourScale& scale, float x0) {
     }
 }
 
-// A caption shared by a group of panels (what they average over), wrapped to `width` with its last
-// line ending at `bottom`, but not above `top` (below the group's tick labels, x labels and legend).
-// False when there is no room.
-bool draw_bottom_caption(const Overlay& o, const std::string& text, float x0, float width, float top,
-                         float bottom) {
-    const std::vector<std::string> lines =
-        wrap_words(text, width, [&](const std::string& t) { return o.width(t); });
-    const float line_h = o.fs + o.u();
-    const float y0 = bottom - line_h * static_cast<float>(lines.size());
-    if (y0 < top) return false;
-    for (std::size_t k = 0; k < lines.size(); ++k) {
-        const PixelRect r =
-            draw_text(o.list, o.font, o.fs, ImVec2(std::round(x0), y0 + line_h * static_cast<float>(k)),
-                      lines[k], 0.0f, 0.0f);
-        if (o.captions != nullptr) o.captions->push_back(r);
+// Where the profiles' shared span goes (they have no titles of their own), first that fits: on
+// their title row; under the group (at the frame's bottom, or above the titles of a row of
+// distributions under them); the same two with the run's path shortened from the left
+// (".../default"); and, when the layout keeps `rows` header rows free above the title row, on
+// those, wider (from the colour bar's column). No lines: no shared span, or no room.
+struct ProfileCaption {
+    std::vector<std::string> lines;
+    float x0 = 0, y0 = 0, line_h = 0;  // the first line's top-left corner (or top-right), the line pitch
+    float align_x = 0.0f;              // 1: x0 is the lines' right end
+};
+
+ProfileCaption profile_caption(const FrameLayout& f, const PlotPanels& plots, const TextWidth& width,
+                               int frame_width, int frame_height, int rows) {
+    ProfileCaption c;
+    const std::size_t n = std::min(f.profiles.size(), plots.profiles.size());
+    if (n == 0) return c;
+    const std::string& span = plots.profiles.front().span;
+    const bool shared = std::all_of(plots.profiles.begin(), plots.profiles.begin() + static_cast<long>(n),
+                                    [&](const PlotData& p) { return p.span == span && p.title.empty(); });
+    if (!shared || span.empty()) return c;
+    const float u = f.ui_scale, fs = f.font_px;
+    const PixelRect& first = f.profiles.front();
+    const float group = f.profiles[n - 1].x1 - first.x0, row = group + 0.5f * f.profile_gap;
+    const bool row_below = !f.others.empty() && f.others.front().y0 > first.y1;
+    const float top = first.y1 + 6 * u + (f.profile_tick_labels ? 4 : 3) * fs + 8 * u;
+    const float bottom =
+        row_below ? f.others.front().y0 - fs - 8 * u : static_cast<float>(frame_height) - 3 * u;
+    c.x0 = std::round(first.x0);
+    c.line_h = fs + u;
+    auto place = [&](const std::string& text) {
+        if (width(text) <= row) {
+            c.lines = {text};
+            c.y0 = first.y0 - 3 * u - fs;
+            return true;
+        }
+        const std::vector<std::string> lines = wrap_words(text, group, width);
+        const float y0 = bottom - c.line_h * static_cast<float>(lines.size());
+        if (y0 < top) return false;
+        c.lines = lines;
+        c.y0 = y0;
+        return true;
+    };
+    if (place(span)) return c;
+    const std::string short_span =
+        shortened_paths(span, [&](const std::string& t) { return width(t) <= row; });
+    if (place(short_span)) return c;
+    // Rows kept free above the title row: from the colour bar's column to the frame's margin.
+    if (rows > 0 && !f.profile_tick_labels) {
+        const float x0 = f.colour_bar_w > 0 ? f.colour_bar_x : first.x0;
+        const float room = static_cast<float>(frame_width) - f.margin - x0;
+        for (const std::string& text : {span, short_span}) {
+            const std::vector<std::string> lines = wrap_words(text, room, width);
+            if (lines.size() <= static_cast<std::size_t>(rows)) {
+                c.lines = lines;
+                c.x0 = std::round(x0);
+                c.line_h = f.header_line_px;
+                c.y0 = first.y0 - 3 * u - fs - c.line_h * static_cast<float>(lines.size());
+                return c;
+            }
+        }
     }
-    return true;
+    return c;
 }
 
-// The lowest pixel row a panel's tick labels and x label (two lines), and a legend under them
-// (narrow panels), may reach.
-float below_panel(const Overlay& o, const PixelRect& r, bool legend_below = true) {
-    return r.y1 + 6 * o.u() + (legend_below ? 4 : 3) * o.fs + 8 * o.u();
+// Where the distributions' shared span goes, first that fits: under the last panel (in full,
+// then with the run's path shortened); in a row of panels, right-aligned on the last one's title
+// row as far left as the titles leave free; on `rows` rows the layout keeps free above the row.
+ProfileCaption others_caption(const FrameLayout& f, const PlotPanels& plots, const TextWidth& width,
+                              int frame_height, int rows) {
+    ProfileCaption c;
+    const std::size_t n = std::min(f.others.size(), plots.others.size());
+    if (n == 0) return c;
+    const std::string& span = plots.others.front().span;
+    const bool shared =
+        !span.empty() && std::all_of(plots.others.begin(), plots.others.begin() + static_cast<long>(n),
+                                     [&](const PlotData& p) { return p.span == span; });
+    if (!shared) return c;
+    const float u = f.ui_scale, fs = f.font_px;
+    const PixelRect& last = f.others[n - 1];
+    const float x0 = f.arrangement == PanelArrangement::Side ? last.x0 : f.others.front().x0,
+                w = last.x1 - x0;
+    const float top = last.y1 + 6 * u + 4 * fs + 8 * u, bottom = static_cast<float>(frame_height) - 3 * u;
+    c.line_h = fs + u;
+    c.x0 = std::round(x0);
+    const std::string short_span = shortened_paths(span, [&](const std::string& t) { return width(t) <= w; });
+    for (const std::string& text : {span, short_span}) {
+        const std::vector<std::string> lines = wrap_words(text, w, width);
+        const float y0 = bottom - c.line_h * static_cast<float>(lines.size());
+        if (y0 >= top) {
+            c.lines = lines;
+            c.y0 = y0;
+            return c;
+        }
+    }
+    if (f.arrangement == PanelArrangement::Side) return c;
+    float left = f.others.front().x0;  // the caption starts right of every title
+    for (std::size_t k = 0; k < n; ++k) {
+        const PlotData& p = plots.others[k];
+        const std::string title = p.title.empty()     ? p.y.label
+                                  : p.y.label.empty() ? p.title
+                                                      : p.title + ": " + p.y.label;
+        if (!title.empty()) left = std::max(left, f.others[k].x0 + width(title) + 2 * fs);
+    }
+    const float room = last.x1 + u - left;
+    const std::string row_span =
+        shortened_paths(span, [&](const std::string& t) { return width(t) <= room; });
+    for (const std::string& text : {span, row_span}) {
+        if (width(text) > room) continue;
+        c.lines = {text};
+        c.x0 = last.x1 + u;
+        c.y0 = last.y0 - 3 * u - fs;
+        c.align_x = 1.0f;
+        return c;
+    }
+    if (rows > 0) {
+        for (const std::string& text : {span, short_span}) {
+            const std::vector<std::string> lines = wrap_words(text, w, width);
+            if (lines.size() > static_cast<std::size_t>(rows)) continue;
+            c.lines = lines;
+            c.x0 = std::round(x0);
+            c.y0 = f.others.front().y0 - 3 * u - fs - c.line_h * static_cast<float>(lines.size());
+            return c;
+        }
+    }
+    return c;
 }
 
 // One panel; when a caption under its group already says what it averages (`captioned`), its own
@@ -387,36 +490,23 @@ PlotDrawn draw_spanned_plot(const Overlay& o, const PlotData& data, const PlotLa
 // The profiles where the frame's layout puts them: beside the box sharing its heights, tick marks
 // and tick labels, or in a row below it with the same heights and tick labels of their own.
 void draw_profiles(const Overlay& o, const PlotPanels& plots, const BoxLayout& box,
-                   const std::vector<double>& box_ticks, int frame_height, std::vector<PlotDrawn>& drawn) {
+                   const std::vector<double>& box_ticks, int frame_width, int frame_height, int caption_rows,
+                   std::vector<PlotDrawn>& drawn) {
     const FrameLayout& f = o.frame;
     const float u = o.u(), gap = f.profile_gap;
     const std::size_t n = std::min(f.profiles.size(), plots.profiles.size());
-    // The profiles share what they average over (one accumulator): one caption over the group,
-    // on their title row (profile panels have no title of their own) when it fits, else under it.
-    bool caption = false;
+    // The profiles share what they average over (one accumulator): one caption over the group
+    // (profile_caption), drawn where it was planned.
     const bool row_below = n > 0 && !f.others.empty() && f.others.front().y0 > f.profiles.front().y1;
-    if (n > 0) {
-        const std::string& span = plots.profiles.front().span;
-        const bool shared = std::all_of(plots.profiles.begin(), plots.profiles.begin() + static_cast<long>(n),
-                                        [&](const PlotData& p) { return p.span == span && p.title.empty(); });
-        const float gx0 = f.profiles.front().x0, group = f.profiles[n - 1].x1 - gx0;
-        if (shared && !span.empty()) {
-            if (o.width(span) <= group + 0.5f * gap) {
-                const PixelRect r =
-                    draw_text(o.list, o.font, o.fs, ImVec2(std::round(gx0), f.profiles.front().y0 - 3 * u),
-                              span, 0.0f, 1.0f);
-                if (o.captions != nullptr) o.captions->push_back(r);
-                caption = true;
-            } else {
-                // Under the group: at the frame's bottom, or above the titles of a row of
-                // distributions under the profiles.
-                const float top = below_panel(o, f.profiles.front(), f.profile_tick_labels);
-                const float bottom =
-                    row_below ? f.others.front().y0 - o.fs - 8 * u : static_cast<float>(frame_height) - 3 * u;
-                caption = draw_bottom_caption(o, span, gx0, group, top, bottom);
-            }
-        }
+    const ProfileCaption plan = profile_caption(
+        f, plots, [&](const std::string& t) { return o.width(t); }, frame_width, frame_height, caption_rows);
+    for (std::size_t k = 0; k < plan.lines.size(); ++k) {
+        const PixelRect r =
+            draw_text(o.list, o.font, o.fs, ImVec2(plan.x0, plan.y0 + plan.line_h * static_cast<float>(k)),
+                      plan.lines[k], 0.0f, 0.0f);
+        if (o.captions != nullptr) o.captions->push_back(r);
     }
+    const bool caption = !plan.lines.empty();
     for (std::size_t k = 0; k < n; ++k) {
         PlotLayout pl;
         pl.data = f.profiles[k];
@@ -444,21 +534,19 @@ void draw_profiles(const Overlay& o, const PlotPanels& plots, const BoxLayout& b
 
 // The other plots (distributions) where the frame's layout puts them: a column or a row. Their
 // shared span (one accumulator) is said once, under the last panel.
-void draw_other_plots(const Overlay& o, const PlotPanels& plots, int frame_height,
+void draw_other_plots(const Overlay& o, const PlotPanels& plots, int frame_height, int caption_rows,
                       std::vector<PlotDrawn>& drawn) {
     const FrameLayout& f = o.frame;
     const std::size_t n = std::min(f.others.size(), plots.others.size());
-    bool caption = false;
-    if (n > 0) {
-        const std::string& span = plots.others.front().span;
-        const bool shared =
-            !span.empty() && std::all_of(plots.others.begin(), plots.others.begin() + static_cast<long>(n),
-                                         [&](const PlotData& p) { return p.span == span; });
-        const PixelRect& last = f.others[n - 1];
-        const float x0 = f.arrangement == PanelArrangement::Side ? last.x0 : f.others.front().x0;
-        caption = shared && draw_bottom_caption(o, span, x0, last.x1 - x0, below_panel(o, last),
-                                                static_cast<float>(frame_height) - 3 * o.u());
+    const ProfileCaption plan = others_caption(
+        f, plots, [&](const std::string& t) { return o.width(t); }, frame_height, caption_rows);
+    for (std::size_t k = 0; k < plan.lines.size(); ++k) {
+        const PixelRect r =
+            draw_text(o.list, o.font, o.fs, ImVec2(plan.x0, plan.y0 + plan.line_h * static_cast<float>(k)),
+                      plan.lines[k], plan.align_x, 0.0f);
+        if (o.captions != nullptr) o.captions->push_back(r);
     }
+    const bool caption = !plan.lines.empty();
     for (std::size_t k = 0; k < n; ++k) {
         PlotLayout pl;
         pl.data = f.others[k];
@@ -485,7 +573,44 @@ std::vector<std::string> Renderer::lay_out(const Snapshot& s, const FrameInfo& i
         // Never fewer lines than an earlier frame had: the box does not jump back and forth.
         header_lines_ = std::max(header_lines_, static_cast<int>(header.size()));
     }
-    frame_ = lay_out_frame(frame_spec(options_, s, plots, header_lines_));
+    auto spec = [&] {
+        FrameSpec f = frame_spec(options_, s, plots, header_lines_ + caption_rows_);
+        f.others_caption_rows = other_caption_rows_;
+        return f;
+    };
+    frame_ = lay_out_frame(spec());
+    // The profiles' shared span too long for their title row and the room under them ("final
+    // profiles of run DIR, t = ..."): rows above their title row are kept free for it, as header
+    // lines more (from then on, so the box does not jump).
+    if (!frame_.box.box_only && !frame_.profiles.empty() && !frame_.profile_tick_labels) {
+        ImGuiLayer& ui = impl_->overlay;
+        auto width = [&](const std::string& t) {
+            return ui.font()->CalcTextSizeA(ui.font_size(), 1e9f, 0.0f, t.c_str()).x;
+        };
+        const int w = options_.width - options_.panel_width;
+        if (profile_caption(frame_, plots, width, w, options_.height, caption_rows_).lines.empty()) {
+            for (int rows = caption_rows_ + 1; rows <= 2; ++rows) {
+                if (!profile_caption(frame_, plots, width, w, options_.height, rows).lines.empty()) {
+                    caption_rows_ = rows;
+                    frame_ = lay_out_frame(spec());
+                    break;
+                }
+            }
+        }
+    }
+    // The same for the distributions' span in a row under the box: a row kept above their titles.
+    if (!frame_.box.box_only && !frame_.others.empty() && frame_.arrangement != PanelArrangement::Side) {
+        ImGuiLayer& ui = impl_->overlay;
+        auto width = [&](const std::string& t) {
+            return ui.font()->CalcTextSizeA(ui.font_size(), 1e9f, 0.0f, t.c_str()).x;
+        };
+        if (other_caption_rows_ == 0 &&
+            others_caption(frame_, plots, width, options_.height, 0).lines.empty() &&
+            !others_caption(frame_, plots, width, options_.height, 1).lines.empty()) {
+            other_caption_rows_ = 1;
+            frame_ = lay_out_frame(spec());
+        }
+    }
     box_ = frame_.box;
     return header;
 }
@@ -573,11 +698,12 @@ void Renderer::draw_overlay(const Snapshot& s, const Snapshot* second, const Fra
         // The colour bar follows the box(es): one column right of the last.
         if (options_.colour_bar) draw_colour_bar(o, scale_, frame_.colour_bar_x);
         if (!plots.empty()) {
-            draw_profiles(o, plots, view_, height_ticks, options_.height, profiles_drawn_);
+            draw_profiles(o, plots, view_, height_ticks, options_.width - options_.panel_width,
+                          options_.height, caption_rows_, profiles_drawn_);
             // Beside the box the profiles share its height axis (and its tick labels).
             if (!frame_.profile_tick_labels)
                 for (PlotDrawn& d : profiles_drawn_) d.y_ticks = box_y_ticks_;
-            draw_other_plots(o, plots, options_.height, others_drawn_);
+            draw_other_plots(o, plots, options_.height, other_caption_rows_, others_drawn_);
         }
     }
     if (pass.widgets) pass.widgets();

@@ -152,8 +152,10 @@ class Renderer {
     struct Impl;
     std::unique_ptr<Impl> impl_;
     RendererOptions options_;
-    int header_lines_ = 1;     // most lines of any header so far
-    bool box_cached_ = false;  // the cache holds the last box pass, drawn with cached_options_
+    int header_lines_ = 1;        // most lines of any header so far
+    int caption_rows_ = 0;        // rows above the profiles kept for their caption (0..2)
+    int other_caption_rows_ = 0;  // rows above a row of distributions kept for their caption (0..1)
+    bool box_cached_ = false;     // the cache holds the last box pass, drawn with cached_options_
     RendererOptions cached_options_;
     BoxLayout cached_box_;
     FrameLayout frame_;       // the last frame's layout

@@ -322,19 +322,17 @@ TEST_F(FrameLayout, At8192PxTextAndTicksAreScaledWithTheFrame) {
 
 // Issue 14: each plot panel states what it averages over ("t = 2000..2030, 300 samples"): on the
 // profiles' title row or under the group, and under the distribution column, at every size with
-// room for plots.
+// room for plots. The long "final profiles of run DIR, ..." had no room at 1280x720 and 1024x768:
+// its path is shortened from the left and rows are kept for it above the panels.
 TEST_F(FrameLayout, EveryPanelSaysWhatItAveragesOver) {
     const Snapshot s = testing::fixed_state();
-    for (const std::string span : {"t = 2000..2030, 300 samples",
-                                   "final profiles of run out/default, t = 1005..41005, 160000 samples"}) {
+    for (const std::string span :
+         {"t = 2000..2030, 300 samples",
+          "final profiles of run /home/physicist/runs/alpha-0.9/default, t = 1005..41005, 160000 samples"}) {
         PlotPanels panels = testing::fixed_panels(s.ly);
         for (auto* list : {&panels.profiles, &panels.others})
             for (PlotData& p : *list) p.span = span;
         for (auto [w, h] : {std::pair{1280, 720}, {1920, 1080}, {1024, 768}}) {
-            // Known gap (port onto h-colour's layout): the 66-character "final profiles of run
-            // ..." caption finds no room under the profiles or the distribution row at 1280x720
-            // and 1024x768 (OthersBelow leaves one text row between them); only 1920x1080 is held.
-            if (span.size() > 40 && w != 1920) continue;
             Renderer renderer(sized(w, h));
             Image image;
             renderer.render(s, FrameInfo{}, panels, image);
