@@ -177,6 +177,7 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
     glEnable(GL_SCISSOR_TEST);
     disks_.use();
     set_box_uniforms(disks_, box, width, height);
+    glUniform1f(disks_.uniform("u_outline_px"), std::max(1.0f, options.ui_scale));
     glBindVertexArray(disk_buffers_.vao);
     glBindBuffer(GL_ARRAY_BUFFER, disk_buffers_.vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances_.size() * sizeof(Instance)),
@@ -187,7 +188,11 @@ void DiskRenderer::draw(const Snapshot& s, const std::vector<Rgba8>& colours, co
     line_vertices_.clear();
     if (options.trail > 0) add_trails(s, options.trail);
     if (options.arrows && s.size() > 0) add_arrows(s);
-    if (!line_vertices_.empty()) draw_lines(box, width, height);
+    if (!line_vertices_.empty()) {
+        glLineWidth(std::max(1.0f, options.ui_scale));
+        draw_lines(box, width, height);
+        glLineWidth(1.0f);
+    }
     reset_pass_state();
     check_gl("DiskRenderer::draw");
 }

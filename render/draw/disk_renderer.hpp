@@ -20,6 +20,8 @@ struct BoxDrawOptions {
     // A zoomed view: everything (walls included) is cut to this rectangle of GL pixels
     // {x, y, width, height}; width 0 = no cut (the whole box is in view).
     int clip[4] = {0, 0, 0, 0};
+    // Disk outlines and arrow and trail lines are this many pixels wide (the frame's ui scale).
+    float ui_scale = 1.0f;
 };
 
 class DiskRenderer {

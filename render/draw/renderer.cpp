@@ -623,7 +623,7 @@ void Renderer::draw_box(const Snapshot& s, const Snapshot* second) {
     glClear(GL_COLOR_BUFFER_BIT);
     // Zoomed: the view's mapping, cut to the box's frame (its wall bands included).
     auto options_for = [&](const BoxLayout& frame, const BoxLayout& view) {
-        BoxDrawOptions d{options_.arrows, options_.trail, {0, 0, 0, 0}};
+        BoxDrawOptions d{options_.arrows, options_.trail, {0, 0, 0, 0}, frame_.ui_scale};
         if (view.scale != frame.scale) {
             d.clip[0] = static_cast<int>(std::lround(frame.gl_origin_x()));
             d.clip[1] = static_cast<int>(std::lround(frame.gl_y(frame.y_min) - frame.wall_px));

@@ -314,6 +314,35 @@ TEST_F(FrameLayout, At8192PxTextAndTicksAreScaledWithTheFrame) {
     const int m1 = tick_marks(small, r1.box_layout(), 10), m6 = tick_marks(big, r6.box_layout(), 60);
     EXPECT_GE(m1, 3);
     EXPECT_NEAR(m6, m1, 2) << "about as many ticks as at 1280 px, not one every 0.5 sigma";
+    // Lines follow the ui scale too: a panel's frame and a disk's outline are about six times as
+    // wide (they stayed 1 px, hairlines in an 8192 px picture).
+    auto frame_width = [](const Image& image, const PixelRect& r) {
+        const int y = static_cast<int>(0.5f * (r.y0 + r.y1));
+        int n = 0;
+        for (int x = static_cast<int>(r.x0) - 12; x <= static_cast<int>(r.x0) + 12; ++x)
+            n += is_ink(image.at(x, y));
+        return n;
+    };
+    auto outline_width = [&](const Image& image, const BoxLayout& box) {
+        // Along a ray right from disk 0's centre: the darker rim pixels before the background.
+        const int cx = static_cast<int>(box.pixel_x(s.position[0].x)),
+                  cy = static_cast<int>(box.pixel_row(s.position[0].y));
+        const std::uint8_t* fill = image.at(cx, cy);
+        const int fill_sum = fill[0] + fill[1] + fill[2];
+        int n = 0;
+        for (int x = cx; x < cx + static_cast<int>(box.scale); ++x) {
+            const std::uint8_t* p = image.at(x, cy);
+            n += p[0] + p[1] + p[2] < 0.7 * fill_sum;
+        }
+        return n;
+    };
+    const int f1 = frame_width(small, r1.frame_layout().profiles[0]),
+              f6 = frame_width(big, r6.frame_layout().profiles[0]);
+    EXPECT_GE(f1, 1);
+    EXPECT_NEAR(static_cast<double>(f6) / f1, 6.0, 1.5) << f1 << " and " << f6 << " px";
+    const int o1 = outline_width(small, r1.box_layout()), o6 = outline_width(big, r6.box_layout());
+    EXPECT_GE(o1, 1);
+    EXPECT_GE(o6, 4 * o1) << o1 << " and " << o6 << " px";
     ASSERT_EQ(r6.profiles_drawn().size(), panels.profiles.size());
     ASSERT_EQ(r6.others_drawn().size(), panels.others.size());
     EXPECT_GE(r6.profiles_drawn()[1].legend_entries, 3) << "T, Tx, Ty";
