@@ -121,6 +121,11 @@ std::optional<Action> parse_action(const std::string& raw) {
         need(w, 2, "a colourmap: viridis, magma, coolwarm, or auto (each colour mode's own)");
         return act::Colormap{w[1]};
     }
+    if (verb == "color-species" || verb == "colour-species") {
+        need(w, 2,
+             "the species species-temperature colours: its name, its number from 1, or auto (the lightest)");
+        return act::ColorSpecies{w[1]};
+    }
     if (verb == "zoom") {
         if (w.size() != 2 && w.size() != 4)
             fail(
@@ -245,6 +250,7 @@ std::string to_line(const Action& a) {
             }
             if constexpr (std::is_same_v<T, act::Color>) o << "color " << x.mode;
             if constexpr (std::is_same_v<T, act::Colormap>) o << "colormap " << x.name;
+            if constexpr (std::is_same_v<T, act::ColorSpecies>) o << "color-species " << x.name;
             if constexpr (std::is_same_v<T, act::Zoom>) {
                 o << "zoom " << x.factor;
                 if (x.x && x.y) o << ' ' << *x.x << ' ' << *x.y;

@@ -5,7 +5,8 @@
 //
 // Script syntax, one action per line (`#` starts a comment):
 //   size WxH | set KEY VALUE | restart | run T | pause | play | step [collision|event|T]
-//   speed X|max | color MODE | colormap NAME|auto | arrows on|off | zoom F [X Y] | pan DX DY
+//   speed X|max | color MODE | colormap NAME|auto | color-species NAME|NUMBER|auto
+//   arrows on|off | zoom F [X Y] | pan DX DY
 //   view reset | trail K | plot NAME on|off | reset-averages | panel
 //   open|closed click X Y | click-pixel X Y | key NAME | select I | screenshot NAME | record start FILE
 //   record stop | save-runfile FILE | compare KEY VALUE | compare off | expect KEY OP VALUE
@@ -46,6 +47,9 @@ struct Arrows {
 };
 struct Colormap {  // the colourmap of the continuous colour modes; "auto" = each mode's own
     std::string name;
+};
+struct ColorSpecies {  // the species `color species-temperature` colours: name, number from 1, or auto
+    std::string name;  // "auto" = the lightest
 };
 struct Zoom {  // the box drawn `factor` times larger (1 = whole box, up to 64), centred on (x, y)
     double factor = 1.0;
@@ -100,10 +104,10 @@ struct Expect {
 }  // namespace act
 
 using Action = std::variant<act::Size, act::Set, act::Restart, act::Run, act::Pause, act::Play, act::Step,
-                            act::Speed, act::Color, act::Colormap, act::Arrows, act::Zoom, act::Pan,
-                            act::ViewReset, act::Trail, act::Plot, act::ResetAverages, act::Panel, act::Click,
-                            act::ClickPixel, act::Key, act::Select, act::Screenshot, act::RecordStart,
-                            act::RecordStop, act::SaveRunfile, act::Compare, act::Expect>;
+                            act::Speed, act::Color, act::Colormap, act::ColorSpecies, act::Arrows, act::Zoom,
+                            act::Pan, act::ViewReset, act::Trail, act::Plot, act::ResetAverages, act::Panel,
+                            act::Click, act::ClickPixel, act::Key, act::Select, act::Screenshot,
+                            act::RecordStart, act::RecordStop, act::SaveRunfile, act::Compare, act::Expect>;
 
 // A line that is not an action: what is wrong, in one line.
 struct ActionError {
@@ -118,7 +122,8 @@ std::string to_line(const Action& a);
 
 // The verbs, for --help and error messages.
 inline constexpr const char* kVerbs =
-    "size, set, restart, run, pause, play, step, speed, color, colormap, arrows, zoom, pan, view, trail, "
+    "size, set, restart, run, pause, play, step, speed, color, colormap, color-species, arrows, zoom, pan, "
+    "view, trail, "
     "plot, "
     "reset-averages, panel, click, click-pixel, key, select, screenshot, record, save-runfile, compare, "
     "expect";

@@ -60,6 +60,7 @@ Script verbs (one a line, # comments):
   run T (let T of simulated time pass while playing, drawing a UI frame every --frame-dt)
   pause | play | step [collision|event|T] | speed X|max | color MODE | arrows on|off
   colormap viridis|magma|coolwarm|auto (continuous colour modes; auto: each mode's own)
+  color-species NAME|NUMBER|auto (the species color species-temperature colours; auto: the lightest)
   zoom F [X Y] (F = 1..64 times the whole box, centred on box point X Y) | pan DX DY (sigma)
   view reset | trail K (0..64 past frames)
   plot eta|T|A|gamma|Pyy|cx|mu on|off | reset-averages | panel open|closed

@@ -88,6 +88,7 @@ void Explorer::draw_frame() {
     o.trail = state_.trail;
     o.panel_width = state_.panel_open ? panel_width(state_.width) : 0;
     o.colourmap = state_.colourmap;
+    o.colour_species = state_.color_species;
     o.view = box_view();
     view_changed_ = false;
     // A box too large to draw in every UI frame (10^5 disks take 100-200 ms) is drawn at most every
@@ -404,6 +405,25 @@ void Explorer::apply(const Action& action) {
                              list_names(render::kContinuousColourmaps, ", ") +
                              ", or auto; species always use tab10)");
                     state_.colourmap = *map;
+                }
+            } else if constexpr (std::is_same_v<T, act::ColorSpecies>) {
+                // A species by name, or by number from 1 (as render --color-species).
+                const auto& species = state_.frame.definition.species;
+                std::string names;
+                std::optional<std::size_t> pick;
+                for (std::size_t k = 0; k < species.size(); ++k) {
+                    const std::string name =
+                        species[k].name.empty() ? std::to_string(k + 1) : species[k].name;
+                    names += (k ? ", " : "") + name;
+                    if (name == a.name || std::to_string(k + 1) == a.name) pick = pick.value_or(k);
+                }
+                if (a.name == "auto") {
+                    state_.color_species.reset();
+                } else if (!pick) {
+                    fail("color-species " + a.name + ": no such species (the run has " + names +
+                         "; or auto, the lightest)");
+                } else {
+                    state_.color_species = *pick;
                 }
             } else if constexpr (std::is_same_v<T, act::Zoom>) {
                 set_view(a.factor, a.x.value_or(state_.view_x), a.y.value_or(state_.view_y));

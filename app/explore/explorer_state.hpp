@@ -36,6 +36,7 @@ struct ExplorerState {
     double speed = 0.0;  // simulated time per wall second; 0 = as fast as it goes
     render::ColourMode color = render::ColourMode::Species;
     std::optional<render::ColourmapId> colourmap;  // unset: each colour mode's own
+    std::optional<std::size_t> color_species;      // species-temperature's species; unset: the lightest
     bool arrows = false;
     // Zoom and pan: the box drawn zoom times larger around (view_x, view_y) (box coordinates;
     // NaN = the box's middle). The renderer keeps the view inside the box.

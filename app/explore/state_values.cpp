@@ -46,6 +46,12 @@ std::optional<std::string> Explorer::value(const std::string& key) const {
          [&] {
              return s.colourmap ? std::string(render::colourmap_name(*s.colourmap)) : std::string("auto");
          }},
+        {"color_species",
+         [&] {
+             if (!s.color_species || *s.color_species >= d.species.size()) return std::string("auto");
+             const std::string& name = d.species[*s.color_species].name;
+             return name.empty() ? std::to_string(*s.color_species + 1) : name;
+         }},
         {"zoom", [&] { return num(s.zoom); }},
         {"view.x", [&] { return num(std::isfinite(s.view_x) ? s.view_x : 0.5 * snap.lx); }},
         {"view.y",

@@ -135,6 +135,21 @@ void view_section(const ExplorerState& s, std::vector<Action>& out) {
     const int was = map;
     if (s.color != render::ColourMode::Species && ImGui::Combo("colormap", &map, maps, 4) && map != was)
         out.push_back(act::Colormap{maps[map]});
+    // species-temperature's species (`color-species`): the lightest, or one by name.
+    const auto& species = s.frame.definition.species;
+    if (s.color == render::ColourMode::SpeciesTemperature && species.size() > 1) {
+        std::vector<std::string> names{"lightest"};
+        for (std::size_t k = 0; k < species.size(); ++k)
+            names.push_back(species[k].name.empty() ? std::to_string(k + 1) : species[k].name);
+        int pick = s.color_species ? static_cast<int>(*s.color_species) + 1 : 0;
+        const int was_pick = pick;
+        auto item = [](void* data, int k, const char** text) {
+            *text = (*static_cast<std::vector<std::string>*>(data))[static_cast<std::size_t>(k)].c_str();
+            return true;
+        };
+        if (ImGui::Combo("species", &pick, item, &names, static_cast<int>(names.size())) && pick != was_pick)
+            out.push_back(act::ColorSpecies{pick == 0 ? "auto" : names[static_cast<std::size_t>(pick)]});
+    }
     ImGui::TextWrapped("zoom %.3gx (wheel on the box; drag to pan)", s.zoom);
     if (s.zoom > 1.0 && ImGui::Button("reset view (v)")) out.push_back(act::ViewReset{});
     bool arrows = s.arrows;

@@ -20,6 +20,8 @@ TEST(ExploreAction, EachVerbReadsBackIntoTheLineItCameFrom) {
                              "speed 20",
                              "speed max",
                              "color temperature",
+                             "color-species big",
+                             "color-species auto",
                              "arrows on",
                              "trail 8",
                              "plot T off",

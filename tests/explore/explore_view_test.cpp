@@ -89,5 +89,27 @@ TEST_F(ExploreTest, TheColourmapChangesTheDisksColoursAndBadNamesAreRefused) {
     EXPECT_EQ(b->value("colormap"), "auto");
 }
 
+// Issue 14: species-temperature colours one species (the lightest unless chosen); render has
+// --color-species, the explorer the script's `color-species NAME|NUMBER|auto` (and the panel's
+// "species" combo, which emits it). The choice reaches the renderer and is shown as color_species.
+TEST_F(ExploreTest, ColorSpeciesChoosesTheSpeciesOfSpeciesTemperature) {
+    auto e = open(kMixture);
+    play(*e, "run 2\ncolor species-temperature\nscreenshot lightest");
+    EXPECT_EQ(e->value("color_species"), "auto");
+    EXPECT_FALSE(e->renderer().options().colour_species.has_value());
+    const std::string lightest = e->renderer().colour_scale().note;
+    play(*e, "color-species big\nscreenshot big");
+    EXPECT_EQ(e->value("color_species"), "big");
+    ASSERT_TRUE(e->renderer().options().colour_species.has_value());
+    EXPECT_EQ(*e->renderer().options().colour_species, 1u);
+    EXPECT_NE(e->renderer().colour_scale().note, lightest) << "the note names the species coloured";
+    play(*e, "colour-species 1");
+    EXPECT_EQ(e->value("color_species"), "small");
+    EXPECT_THROW(play(*e, "color-species medium"), ActionError);
+    EXPECT_THROW(play(*e, "color-species 3"), ActionError);
+    play(*e, "color-species auto");
+    EXPECT_EQ(e->value("color_species"), "auto");
+}
+
 }  // namespace
 }  // namespace vg::app::explore

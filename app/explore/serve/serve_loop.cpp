@@ -57,6 +57,7 @@ nlohmann::json state_json(const Explorer& e) {
         j["selected"] = nullptr;
     }
     j["view"] = {{"color", as_json(e.value("color"))},
+                 {"color_species", as_json(e.value("color_species"))},
                  {"arrows", s.arrows},
                  {"panel", s.panel_open ? "open" : "closed"},
                  {"size", as_json(e.value("size"))},
