@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include "render/draw/axis_scale.hpp"
@@ -261,8 +262,78 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
         ylo = yc.lo;
         yhi = yc.hi;
     }
+    // Where the data are drawn (points, and points every 2 px along lines): what a legend must
+    // not cover.
+    auto data_samples = [&](const Mapping& sx, const Mapping& sy) {
+        std::vector<ImVec2> out;
+        for (const Series& s : plot.series) {
+            ImVec2 last(0, 0);
+            bool have_last = false;  // a point before this one on the same line
+            for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
+                if (!usable(s.x[i], sx.scale) || !usable(s.y[i], sy.scale)) {
+                    have_last = false;
+                    continue;
+                }
+                const ImVec2 p(sx(s.x[i]), sy(s.y[i]));
+                if (have_last && s.line) {
+                    const float len = std::hypot(p.x - last.x, p.y - last.y);
+                    const int n = std::min(2000, static_cast<int>(len / (2 * u)));
+                    for (int k = 1; k <= n; ++k) {
+                        const float t = static_cast<float>(k) / static_cast<float>(n + 1);
+                        out.push_back(ImVec2(last.x + t * (p.x - last.x), last.y + t * (p.y - last.y)));
+                    }
+                }
+                out.push_back(p);
+                last = p;
+                have_last = true;
+            }
+        }
+        return out;
+    };
+    // The legend's size (two or more labelled series), and whether it goes inside.
+    std::size_t labelled = 0;
+    float legend_text_w = 0;
+    for (const Series& s : plot.series) {
+        if (s.label.empty()) continue;
+        ++labelled;
+        legend_text_w = std::max(legend_text_w, text_width(s.label));
+    }
+    const float line_h = fs + 2 * u;
+    const float legend_h = line_h * static_cast<float>(labelled) + 4 * u;
+    const bool roomy = legend_text_w + 32 * u <= r.x1 - r.x0;
+    const float swatch_w = roomy ? 14 * u : 10 * u, inset = roomy ? 4 * u : 2 * u;
+    const float legend_w = legend_text_w + swatch_w + 10 * u;
+    const bool legend_inside =
+        labelled >= 2 && legend_w + 2 * inset <= r.x1 - r.x0 && legend_h + 2 * inset <= r.y1 - r.y0;
+    // Every corner covers data (Fig. 13's T_1 rises into both top corners): an autoscaled linear
+    // top is raised until the top-right corner is free, if the legend takes less than half the height.
+    if (legend_inside && !layout.y_range && !layout.y_ticks && !plot.y.max &&
+        plot.y.scale == AxisScale::Linear && legend_h + 2 * inset < 0.5f * (r.y1 - r.y0)) {
+        const Mapping sx{xlo, xhi, plot.x.scale, r.x0, r.x1}, sy{ylo, yhi, y_scale, r.y1, r.y0};
+        const std::vector<ImVec2> pre = data_samples(sx, sy);
+        if (legend_corner(r, legend_w, legend_h, inset, pre).second > 0) {
+            double top = -std::numeric_limits<double>::infinity();  // the highest datum under the corner
+            const float cx0 = r.x1 - 2 * inset - legend_w;
+            for (const Series& s : plot.series)
+                for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+                    if (usable(s.x[i], sx.scale) && std::isfinite(s.y[i]) && s.y[i] <= yhi &&
+                        sx(s.x[i]) >= cx0)
+                        top = std::max(top, s.y[i]);
+            const double h = r.y1 - r.y0, free = legend_h + 3 * inset;
+            if (std::isfinite(top) && top > ylo) {
+                const double want = ylo + (top - ylo) * h / (h - free);
+                const ChosenTicks yc =
+                    choose_linear(ylo, std::max(yhi, want), !plot.y.min, true,
+                                  std::max(3, static_cast<int>((r.y1 - r.y0) / (2 * fs))), y_fits);
+                yv = yc.values;
+                ylo = yc.lo;
+                yhi = yc.hi;
+            }
+        }
+    }
     const Mapping mx{xlo, xhi, plot.x.scale, r.x0, r.x1};
     const Mapping my{ylo, yhi, y_scale, r.y1, r.y0};
+    const std::vector<ImVec2> samples = data_samples(mx, my);
 
     list.AddRectFilled(ImVec2(r.x0, r.y0), ImVec2(r.x1, r.y1), IM_COL32(255, 255, 255, 255));
     {
@@ -303,15 +374,6 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
         ImU32 colour;
     };
     std::vector<OffScale> off_scale;
-    std::vector<ImVec2> samples;  // where data are drawn: what a legend must not cover
-    auto sample_segment = [&](ImVec2 a, ImVec2 b) {
-        const float len = std::hypot(b.x - a.x, b.y - a.y);
-        const int n = std::min(2000, static_cast<int>(len / (2 * u)));
-        for (int k = 1; k <= n; ++k) {
-            const float t = static_cast<float>(k) / static_cast<float>(n + 1);
-            samples.push_back(ImVec2(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)));
-        }
-    };
     for (const Series& s : plot.series) {
         const std::uint32_t rgb = s.colour != 0 ? s.colour : series_colour(auto_colour++);
         const ImU32 col = to_imu32(rgb);
@@ -327,7 +389,6 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
                     list.AddPolyline(run.data(), static_cast<int>(run.size()), col, ImDrawFlags_None,
                                      1.5f * u);
                 }
-                for (std::size_t k = 0; k + 1 < run.size(); ++k) sample_segment(run[k], run[k + 1]);
             }
             run.clear();
         };
@@ -339,7 +400,6 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
             }
             const ImVec2 p(mx(s.x[i]), my(s.y[i]));
             run.push_back(p);
-            samples.push_back(p);
             if (i < s.y_err.size() && std::isfinite(s.y_err[i]) && s.y_err[i] > 0) {
                 // The bar is clipped to the data area; on a log axis its lower end may leave it.
                 const double lo = s.y[i] - s.y_err[i], hi = s.y[i] + s.y_err[i];
@@ -455,15 +515,9 @@ PlotDrawn draw_plot(ImDrawList& list, ImFont* font, float fs, const PlotData& pl
             list.AddLine(ImVec2(x0, y), ImVec2(x1, y), e.colour, 2.0f * u);
         }
     };
-    float w = 0;
-    for (const LegendEntry& e : legend) w = std::max(w, text_width(e.label));
-    const float line_h = fs + 2 * u;
-    const float legend_h = line_h * static_cast<float>(legend.size()) + 4 * u;
     // Inside: swatches 14 px long, or 10 px and closer to the frame in a narrow panel (P_yy's).
-    const bool roomy = w + 32 * u <= r.x1 - r.x0;
-    const float swatch_w = roomy ? 14 * u : 10 * u, inset = roomy ? 4 * u : 2 * u;
-    const float legend_w = w + swatch_w + 10 * u;
-    if (!legend.empty() && legend_w + 2 * inset <= r.x1 - r.x0 && legend_h + 2 * inset <= r.y1 - r.y0) {
+    const float w = legend_text_w;
+    if (!legend.empty() && legend_inside) {
         const auto [box, covers] = legend_corner(r, legend_w, legend_h, inset, samples);
         list.AddRectFilled(ImVec2(box.x0, box.y0), ImVec2(box.x1, box.y1), IM_COL32(255, 255, 255, 220));
         list.AddRect(ImVec2(box.x0, box.y0), ImVec2(box.x1, box.y1), IM_COL32(160, 160, 160, 255), 0.0f, 0,

@@ -255,6 +255,36 @@ TEST_F(PanelFit, TheLegendGoesToTheCornerWithTheFewestData) {
         << "a bottom corner: the top is full " << str(p.legend_box);
 }
 
+// Fig. 13 of `vibrogas reproduce`: T_1 rises into both top corners, and flat curves fill the
+// bottom ones; the legend covered T_1 at the top right. An autoscaled top is raised until the
+// top-right corner is free: the legend covers no data.
+TEST_F(PanelFit, WhenEveryCornerHoldsDataAnAutoscaledTopMakesRoomForTheLegend) {
+    const Snapshot s = testing::fixed_state();
+    PlotPanels panels;
+    PlotData d{
+        "(a) profiles", {"height y / L", AxisScale::Linear, 0.0, 1.0}, {"", AxisScale::Linear, {}, {}}, {}};
+    Series t1{"T_1 (heavy)", {}, {}, 0, true, true, false, {}}, t2{"T_2", {}, {}, 0, true, true, false, {}},
+        e1{"eta_1", {}, {}, 0, true, false, false, {}}, e2{"eta_2", {}, {}, 0, true, false, false, {}};
+    for (int k = 0; k <= 40; ++k) {
+        const double y = k / 40.0;
+        for (Series* x : {&t1, &t2, &e1, &e2}) x->x.push_back(y);
+        t1.y.push_back(0.9 + 8 * (y - 0.5) * (y - 0.5));
+        t2.y.push_back(0.7 + 4 * (y - 0.5) * (y - 0.5));
+        e1.y.push_back(0.1 + 0.3 * y * (1 - y));
+        e2.y.push_back(0.12 + 0.25 * y * (1 - y));
+    }
+    d.series = {t1, t2, e1, e2};
+    panels.others.push_back(d);
+    RendererOptions o;
+    Renderer renderer(o);
+    Image image;
+    renderer.render(s, FrameInfo{}, panels, image);
+    ASSERT_EQ(renderer.others_drawn().size(), 1u);
+    const PlotDrawn& p = renderer.others_drawn()[0];
+    ASSERT_EQ(p.legend_entries, 4);
+    EXPECT_EQ(p.legend_covers, 0) << str(p.legend_box);
+}
+
 // Issue 14: points beyond an autoscaled end were marked, points beyond a fixed limit (a run file's
 // or the panel's) vanished. Both are marked now; a reference curve (the Gaussian) is not data.
 TEST_F(PanelFit, PointsBeyondAFixedLimitAreMarkedOffScale) {
