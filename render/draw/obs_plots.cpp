@@ -165,8 +165,16 @@ std::string averaging_span(double t0, double t1, std::size_t samples) {
         std::snprintf(buf, sizeof buf, std::fabs(t) >= 1e4 ? "%.0f" : "%.4g", t);
         return std::string(buf);
     };
-    return "t = " + time(t0) + ".." + time(t1) + ", " + std::to_string(samples) +
-           (samples == 1 ? " sample" : " samples");
+    std::string a = time(t0), b = time(t1);
+    // A short span late in a run ("t = 1005..1005") gets the decimals that tell its ends apart.
+    const int mag = t1 != 0.0 ? static_cast<int>(std::floor(std::log10(std::fabs(t1)))) : 0;
+    for (int decimals = std::max(0, 3 - mag) + 1; a == b && t0 != t1 && decimals <= 9; ++decimals) {
+        char buf[2][48];
+        std::snprintf(buf[0], sizeof buf[0], "%.*f", decimals, t0);
+        std::snprintf(buf[1], sizeof buf[1], "%.*f", decimals, t1);
+        a = buf[0], b = buf[1];
+    }
+    return "t = " + a + ".." + b + ", " + std::to_string(samples) + (samples == 1 ? " sample" : " samples");
 }
 
 void set_span(PlotPanels& panels, const std::string& span) {

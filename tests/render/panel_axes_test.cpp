@@ -168,5 +168,13 @@ TEST_F(PanelAxes, OneWallSliceOfFewSamplesIsMarkedOffScaleAndDoesNotSquashGamma)
     for (std::size_t k : {0u, 1u, 2u, 4u}) EXPECT_EQ(renderer.profiles_drawn()[k].off_scale, 0) << k;
 }
 
+// A span caption says which stretch of time a panel averages; two ends that print alike would
+// claim a span of zero.
+TEST(AveragingSpan, TellsItsEndsApartEvenWhenTheSpanIsShortLateInARun) {
+    EXPECT_EQ(averaging_span(2000.0, 2030.0, 300), "t = 2000..2030, 300 samples");
+    EXPECT_EQ(averaging_span(1005.36, 1005.41, 21), "t = 1005.36..1005.41, 21 samples");
+    EXPECT_EQ(averaging_span(12.5, 12.5, 1), "t = 12.5..12.5, 1 sample");
+}
+
 }  // namespace
 }  // namespace vg::render
