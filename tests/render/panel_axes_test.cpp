@@ -47,35 +47,8 @@ obs::Profiles mixture_profiles(double ly) {
     return p;
 }
 
-obs::PdfTable cx_table() {
-    obs::PdfTable t;
-    t.x_name = "c_x";
-    obs::Column pdf{"P_all", {}, {}}, gauss{"gaussian", {}, {}};
-    for (int k = -40; k <= 40; ++k) {
-        const double c = 0.125 * k;
-        t.x.push_back(c);
-        pdf.value.push_back(std::exp(-std::pow(std::fabs(c), 1.5)) / 1.8);
-        gauss.value.push_back(std::exp(-0.5 * c * c) / 2.5066);
-    }
-    t.columns = {pdf, gauss};
-    return t;
-}
-
-obs::PdfTable alpha1d_table() {
-    obs::PdfTable t;
-    t.x_name = "alpha_1d";
-    obs::Column mu{"mu", {}, {}};
-    for (int k = 0; k < 400; ++k) {  // alpha1d_range -10..10, bins of 0.05
-        const double a = -10 + 0.05 * (k + 0.5);
-        t.x.push_back(a);
-        mu.value.push_back(a > 1 ? 0.6 / (a * a) : 0.6 * std::exp(-2 * (a - 0.9) * (a - 0.9)));
-    }
-    t.columns = {mu};
-    return t;
-}
-
 PlotPanels observed_panels(const Snapshot& s) {
-    const obs::PdfTable cx = cx_table(), mu = alpha1d_table();
+    const obs::PdfTable cx = testing::fixed_cx_table(), mu = testing::fixed_alpha1d_table();
     return observable_panels(mixture_profiles(s.ly), 0.015, &cx, &mu, plot_units(s.bottom, s.top));
 }
 

@@ -43,24 +43,7 @@ PlotPanels mixture_panels(const Snapshot& s) {
     column("gamma", [](double y) { return 0.7 + 0.01 * std::sin(y); });
     column("P_yy_measured", [](double y) { return 0.1 + 0.1 * std::sin(y); });
     column("P_yy_eos", [](double y) { return 0.1 + 0.08 * std::cos(y); });
-    obs::PdfTable cx, mu;
-    cx.x_name = "c_x";
-    obs::Column pdf{"P_all", {}, {}}, gauss{"gaussian", {}, {}};
-    for (int k = -40; k <= 40; ++k) {
-        const double c = 0.125 * k;
-        cx.x.push_back(c);
-        pdf.value.push_back(std::exp(-std::pow(std::fabs(c), 1.5)) / 1.8);
-        gauss.value.push_back(std::exp(-0.5 * c * c) / 2.5066);
-    }
-    cx.columns = {pdf, gauss};
-    mu.x_name = "alpha_1d";
-    obs::Column m{"mu", {}, {}};
-    for (int k = 0; k < 400; ++k) {
-        const double a = -10 + 0.05 * (k + 0.5);
-        mu.x.push_back(a);
-        m.value.push_back(a > 1 ? 0.6 / (a * a) : 0.6 * std::exp(-2 * (a - 0.9) * (a - 0.9)));
-    }
-    mu.columns = {m};
+    const obs::PdfTable cx = testing::fixed_cx_table(), mu = testing::fixed_alpha1d_table();
     PlotPanels panels =
         observable_panels(p, 0.015, &cx, &mu, plot_units(WallKind::Sawtooth, WallKind::Sawtooth));
     // The old, longer mu title, which ran past the panel at 1280x720.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/observables/pdf_table.hpp"
 #include "engine/snapshot.hpp"
 #include "render/draw/plot.hpp"
 #include "render/gl/gl_context.hpp"
@@ -25,5 +26,10 @@ Snapshot dense_state(std::size_t n, double eta);
 
 // Synthetic profile and distribution plots (shapes, not physics) for the plot-panel golden.
 render::PlotPanels fixed_panels(double ly);
+
+// Synthetic distributions as `vibrogas render` plots them (shapes, not physics): P(c_x) with a
+// stretched-exponential tail beside its Gaussian, and mu(alpha_1d) over -10..10 in bins of 0.05.
+obs::PdfTable fixed_cx_table();
+obs::PdfTable fixed_alpha1d_table();
 
 }  // namespace vg::testing
