@@ -31,6 +31,15 @@ double mean_profile_t(const render::PlotPanels& panels) {
     return NAN;
 }
 
+// `screenshot NAME` writes OUT/NAME.png; a NAME that already ends in .png is not given a second one.
+TEST_F(ExploreTest, AScreenshotIsNamePngWithOrWithoutTheSuffix) {
+    auto e = open();
+    play(*e, "screenshot plain\nscreenshot given.png");
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "plain.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "given.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "given.png.png"));
+}
+
 TEST_F(ExploreTest, ThePanelOpenAndClosed) {
     auto e = open();
     play(*e, "run 10\nscreenshot open");
