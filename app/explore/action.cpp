@@ -195,7 +195,10 @@ std::optional<Action> parse_action(const std::string& raw) {
         need(w, 2, "a name (writes OUT/NAME.png)");
         if (w[1].find('/') != std::string::npos || w[1] == "." || w[1] == "..")
             fail("a screenshot name is a file name in the output folder, without '/'");
-        return act::Screenshot{w[1]};
+        // NAME.png names the same file as NAME (OUT/NAME.png, and OUT/NAME.window.png), not NAME.png.png.
+        std::string name = w[1];
+        if (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0) name.resize(name.size() - 4);
+        return act::Screenshot{name};
     }
     if (verb == "record") {
         if (w.size() == 2 && w[1] == "stop") return act::RecordStop{};

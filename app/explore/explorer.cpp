@@ -523,9 +523,7 @@ void Explorer::apply(const Action& action) {
                 }
             } else if constexpr (std::is_same_v<T, act::Screenshot>) {
                 draw_frame();
-                // NAME or NAME.png: OUT/NAME.png either way (not NAME.png.png).
-                const bool has_png = a.name.size() > 4 && a.name.compare(a.name.size() - 4, 4, ".png") == 0;
-                const std::string path = output_path(has_png ? a.name : a.name + ".png");
+                const std::string path = output_path(a.name + ".png");
                 render::write_png(path, image_, 6);
                 state_.message = "saved " + path;
             } else if constexpr (std::is_same_v<T, act::RecordStart>) {
