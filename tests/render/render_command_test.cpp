@@ -493,14 +493,26 @@ TEST(RenderCommand, SigtermDuringALongAdvanceStopsWithinASecond) {
                             "--no-plots", "--frames", "--start", "3e6"});
     });
     // The frames' staging folder appears once the GL context and shaders are up (seconds on a
-    // loaded machine, and not interruptible): from then on the engine is in its long advance.
+    // loaded machine, and not interruptible): from then on the engine is in its long advance. It is
+    // inside the render's own staging set, ".long_advance.tmp-<pid>/" beside `out`
+    // (app/output_set.hpp).
     auto staging = [&] {
         std::error_code ec;
-        for (const auto& e : fs::directory_iterator(out, ec))
-            if (e.path().filename().string().rfind(".frames.tmp-", 0) == 0) return true;
+        for (const auto& set : fs::directory_iterator(fs::path(out).parent_path(), ec)) {
+            if (!set.path().filename().string().starts_with(".long_advance.tmp-")) continue;
+            for (const auto& e : fs::directory_iterator(set.path(), ec))
+                if (e.path().filename().string().rfind(".frames.tmp-", 0) == 0) return true;
+        }
         return false;
     };
-    for (int k = 0; k < 6000 && !staging(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    bool started = false;
+    for (int k = 0; k < 6000 && !(started = staging()); ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // Without it the SIGTERM below could come after the render ended, and end this test's process.
+    if (!started) {
+        worker.join();
+        FAIL() << "the render's frames staging folder never appeared";
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     const auto t0 = std::chrono::steady_clock::now();
     std::raise(SIGTERM);
