@@ -138,19 +138,22 @@ void Engine::drain(bool rethrow) {
     int restarting = 0;
     for (const Queued& c : commands) restarting += restarts(c.command) ? 1 : 0;
     const bool restart_live = world_stop().has_value();  // one answer for the whole batch
+    // A refused command (a bad value, or a world that cannot be built: the old one stays) is an
+    // error for the UI, or the caller's when `rethrow`; called inside the handler, `throw;` rethrows.
+    auto refused = [&](const char* why) {
+        if (rethrow) throw;
+        std::lock_guard lock(queue_mutex_);
+        errors_.push_back(why);
+    };
     try {
         for (const Queued& c : commands) {
             try {
                 if (restarts(c.command)) ++restarts_done_;
                 carry_out(c, restart_live);
             } catch (const std::invalid_argument& e) {
-                if (rethrow) throw;
-                std::lock_guard lock(queue_mutex_);
-                errors_.push_back(e.what());
-            } catch (const UsageError& e) {  // a world that cannot be built: the old one stays
-                if (rethrow) throw;
-                std::lock_guard lock(queue_mutex_);
-                errors_.push_back(e.what());
+                refused(e.what());
+            } catch (const UsageError& e) {
+                refused(e.what());
             }
         }
     } catch (...) {
